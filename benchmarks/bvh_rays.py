@@ -1,0 +1,156 @@
+"""Closest-hit throughput of gptrace's BVH vs Mitsuba 3 (Embree) on the same mesh and rays.
+
+Mesh: a cube-sphere with a bumpy radial displacement (~100k triangles; ``--big`` adds
+a ~1M-triangle one). Rays: coherent pinhole-camera rays and incoherent rays with
+random origins and directions inside the mesh bounds. Compile time is excluded (one
+warm-up call per query); each time is the best of ``--repeat`` runs.
+
+    python benchmarks/bvh_rays.py [--rays 1048576] [--big] [--repeat 5]
+"""
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+import gptrace  # noqa: F401  (sets up the LLVM backend before mitsuba loads)
+from gptrace.backend import Array3f, Float, dr
+from gptrace.bvh import BVH
+
+
+def bumpy_sphere(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Closed cube-sphere with an n x n grid per cube face: 12 n^2 triangles."""
+    g = np.linspace(-1.0, 1.0, n + 1)
+    a, b = np.meshgrid(g, g, indexing="ij")
+    one = np.ones_like(a)
+    faces_uv = [(one, a, b), (-one, b, a), (b, one, a), (a, -one, b), (a, b, one), (b, a, -one)]
+    pos, idx = [], []
+    quad = np.arange((n + 1) * (n + 1)).reshape(n + 1, n + 1)
+    q00, q10, q01, q11 = quad[:-1, :-1], quad[1:, :-1], quad[:-1, 1:], quad[1:, 1:]
+    tris = np.stack([np.stack([q00, q10, q11], -1), np.stack([q00, q11, q01], -1)], 0).reshape(-1, 3)
+    for k, (x, y, z) in enumerate(faces_uv):
+        p = np.stack([x, y, z], -1).reshape(-1, 3)
+        pos.append(p)
+        idx.append(tris + k * len(p))
+    pos = np.concatenate(pos)
+    idx = np.concatenate(idx)
+    # Merge the duplicated cube-edge vertices so the mesh is closed.
+    key = np.round(pos * n * 4).astype(np.int64)
+    _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    pos = pos[first]
+    idx = inv.reshape(-1)[idx]
+    r = pos / np.linalg.norm(pos, axis=1, keepdims=True)
+    bump = 1.0 + 0.08 * np.sin(9 * r[:, 0]) * np.sin(11 * r[:, 1]) * np.sin(7 * r[:, 2] + 1.0) \
+        + 0.03 * np.sin(37 * r[:, 0] + 23 * r[:, 1])
+    return (r * bump[:, None]).astype(np.float32), idx.astype(np.int32)
+
+
+def camera_rays(n_rays: int) -> tuple[np.ndarray, np.ndarray]:
+    """Pinhole camera at distance 3 looking at the origin, 60 degree field of view."""
+    side = int(np.sqrt(n_rays))
+    h = n_rays // side
+    y, x = np.meshgrid(np.linspace(-1, 1, h), np.linspace(-1, 1, side), indexing="ij")
+    f = np.tan(np.radians(30.0))
+    d = np.stack([x.ravel() * f, y.ravel() * f, -np.ones(side * h)], -1)
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    o = np.tile([0.3, 0.2, 3.0], (len(d), 1))
+    return o.astype(np.float32), d.astype(np.float32)
+
+
+def random_rays(n_rays: int, lo, hi, seed: int = 7) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    o = rng.uniform(lo, hi, (n_rays, 3))
+    d = rng.normal(size=(n_rays, 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    return o.astype(np.float32), d.astype(np.float32)
+
+
+def best_time(fn, repeat: int) -> float:
+    fn()  # warm-up: compiles (or loads from the kernel cache)
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def run(n_grid: int, n_rays: int, repeat: int, mi) -> None:
+    pos, faces = bumpy_sphere(n_grid)
+    t0 = time.perf_counter()
+    bvh = BVH.from_mesh(pos, faces)
+    t_build = time.perf_counter() - t0
+    print(f"mesh: {len(faces)} triangles; gptrace BVH build {t_build:.2f} s "
+          f"({bvh.n_nodes} inner nodes, depth {bvh.depth})")
+
+    mesh = mi.Mesh("bumpy", len(pos), len(faces), has_vertex_normals=False)
+    params = mi.traverse(mesh)
+    params["vertex_positions"] = mi.Float(pos.ravel())
+    params["faces"] = mi.UInt32(faces.ravel().astype(np.uint32))
+    params.update()
+    t0 = time.perf_counter()
+    scene = mi.load_dict({"type": "scene", "m": mesh})
+    dr.eval()
+    print(f"Mitsuba scene load (Embree build) {time.perf_counter() - t0:.2f} s")
+
+    for name, (o, d) in (("coherent", camera_rays(n_rays)),
+                         ("incoherent", random_rays(n_rays, pos.min(0), pos.max(0)))):
+        n = len(o)
+        go = Array3f(*(Float(o[:, i]) for i in range(3)))
+        gd = Array3f(*(Float(d[:, i]) for i in range(3)))
+        gt = Float(np.full(n, np.inf, dtype=np.float32))
+        ray = mi.Ray3f(mi.Point3f(*(mi.Float(o[:, i]) for i in range(3))),
+                       mi.Vector3f(*(mi.Float(d[:, i]) for i in range(3))))
+        dr.eval(go, gd, gt, ray)
+        out = {}
+
+        def ours():
+            out["g"] = bvh.intersect(go, gd, gt)
+            dr.eval(out["g"])
+            dr.sync_thread()
+
+        def theirs_si():
+            si = scene.ray_intersect(ray)
+            dr.eval(si)
+            dr.sync_thread()
+
+        def theirs_pi():
+            out["m"] = scene.ray_intersect_preliminary(ray)
+            dr.eval(out["m"])
+            dr.sync_thread()
+
+        t_g = best_time(ours, repeat)
+        t_si = best_time(theirs_si, repeat)
+        t_pi = best_time(theirs_pi, repeat)
+        hit_g = np.asarray(out["g"][0])
+        hit_m = np.asarray(out["m"].is_valid())
+        t_gv, t_mv = np.asarray(out["g"][1]), np.asarray(out["m"].t)
+        both = hit_g & hit_m
+        rel = np.abs(t_gv[both] - t_mv[both]) / np.maximum(t_mv[both], 1e-6)
+        agree = (hit_g == hit_m).mean()
+        r_g, r_si, r_pi = n / t_g / 1e6, n / t_si / 1e6, n / t_pi / 1e6
+        print(f"  {name:10s} {n} rays, {hit_g.mean():6.1%} hit | gptrace {r_g:6.2f} Mrays/s | "
+              f"Mitsuba ray_intersect {r_si:6.2f} ({r_g / r_si:.2f}x), "
+              f"ray_intersect_preliminary {r_pi:6.2f} ({r_g / r_pi:.2f}x) | "
+              f"hit/miss agree {agree:.5%}, t rel. err. p99.9 {np.quantile(rel, 0.999):.1e}")
+        assert agree > 0.999, "gptrace and Mitsuba disagree on hit/miss"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--rays", type=int, default=1 << 20)
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--big", action="store_true", help="also run the ~1M-triangle mesh")
+    args = ap.parse_args()
+    import mitsuba as mi
+
+    mi.set_variant("llvm_ad_rgb")
+    print(f"threads: {dr.thread_count()}")
+    run(91, args.rays, args.repeat, mi)
+    if args.big:
+        run(289, args.rays, args.repeat, mi)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,26 @@
+"""Colour: linear Rec. 709 / sRGB primaries (D65) throughout, as in Mitsuba's RGB mode.
+
+Only the preview is encoded: IEC 61966-2-1 sRGB transfer function, no tone mapping beyond
+clipping to [0, 1].
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def srgb_encode(linear: np.ndarray) -> np.ndarray:
+    """The sRGB opto-electronic transfer function (linear segment below 0.0031308)."""
+    x = np.clip(np.asarray(linear, dtype=np.float64), 0.0, 1.0)
+    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
+
+
+def srgb_decode(encoded: np.ndarray) -> np.ndarray:
+    """Inverse of :func:`srgb_encode`."""
+    y = np.asarray(encoded, dtype=np.float64)
+    return np.where(y <= 0.04045, y / 12.92, np.power((y + 0.055) / 1.055, 2.4))
+
+
+def luminance(rgb: np.ndarray) -> np.ndarray:
+    """Relative luminance Y of linear Rec. 709 RGB (ITU-R BT.709 coefficients)."""
+    rgb = np.asarray(rgb, dtype=np.float64)
+    return rgb[..., 0] * 0.212671 + rgb[..., 1] * 0.715160 + rgb[..., 2] * 0.072169

@@ -1,0 +1,136 @@
+"""Progressive rendering: the requested samples per pixel in passes of bounded size.
+
+Each pass traces at most ``max_lanes`` paths (so memory is O(pixels), whatever the spp),
+with its own seed, and its filtered sums are added on the host. The final image is the
+ratio of the accumulated sums, the same estimator as one big render. Each pass's own
+developed image is also kept as a per-pixel running sum and sum of squares (weighted by
+the pass's spp), from which the standard error of every pixel is estimated.
+
+Pixel ``i`` of a pass is lane ``i // spp_pass`` in row-major order (x = i % W, y = i // W,
+origin at the top-left); its film position is ``(x, y) + u`` with ``u`` the first 2D
+sample of the path.
+"""
+from __future__ import annotations
+
+import math
+import signal
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .backend import Array2f, UInt32, dr
+
+DEFAULT_MAX_LANES = 1 << 22
+
+
+@dataclass
+class RenderResult:
+    image: np.ndarray        # (H, W, 3) linear RGB
+    stderr: np.ndarray       # (H, W, 3) standard error of each pixel (NaN with < 2 passes)
+    spp: int                 # samples per pixel actually rendered
+    passes: int
+    seconds: float
+    interrupted: bool = False
+    pass_spp: list = field(default_factory=list)
+
+
+def plan_passes(width: int, height: int, spp: int, max_lanes: int = DEFAULT_MAX_LANES,
+                min_passes: int = 4) -> list[int]:
+    """Samples per pixel of each pass: as few passes as the lane budget allows, but at
+    least ``min_passes`` (when spp permits) so that a standard error can be estimated."""
+    if spp < 1:
+        raise ValueError(f"spp must be >= 1 (got {spp})")
+    per_pass = max(1, min(spp, max_lanes // max(width * height, 1)))
+    passes = max(math.ceil(spp / per_pass), min(min_passes, spp))
+    base, extra = divmod(spp, passes)
+    return [base + (1 if k < extra else 0) for k in range(passes)]
+
+
+def render_pass(scene, seed: int, spp: int):
+    """Trace ``spp`` paths per pixel with ``seed``; returns the film buffer (device)."""
+    film, camera, sampler = scene.film, scene.camera, scene.sampler
+    W, H = film.width, film.height
+    n = W * H * spp
+    sampler.seed(seed, n)
+    idx = dr.arange(UInt32, n)
+    pixel = idx // dr.opaque(UInt32, spp)
+    x, y = pixel % W, pixel // W
+    pos = Array2f(x, y) + sampler.next_2d()
+    ray = camera.sample_ray(Array2f(pos.x / W, pos.y / H))
+    L, _ = scene.integrator.sample(scene, sampler, ray)
+    buffer = film.new_buffer()
+    film.splat(buffer, pos, L)
+    dr.eval(buffer)
+    return buffer
+
+
+class _StopAfterPass:
+    """SIGINT handler: the first Ctrl-C asks to stop after the current pass, a second
+    one interrupts at once."""
+
+    def __init__(self):
+        self.requested = False
+        self._old = None
+
+    def __enter__(self):
+        try:
+            self._old = signal.signal(signal.SIGINT, self._handler)
+        except ValueError:  # not the main thread: no handler, Ctrl-C acts as usual
+            self._old = None
+        return self
+
+    def _handler(self, signum, frame):
+        if self.requested:
+            raise KeyboardInterrupt
+        self.requested = True
+
+    def __exit__(self, *exc):
+        if self._old is not None:
+            signal.signal(signal.SIGINT, self._old)
+        return False
+
+
+def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAULT_MAX_LANES,
+           progress=None, min_passes: int = 4) -> RenderResult:
+    """Render ``scene`` progressively.
+
+    ``spp`` defaults to the scene sampler's ``sample_count``; pass ``k`` uses seed
+    ``seed * 2**16 + k`` hashed with the lane index, so distinct ``seed`` values give
+    independent images. ``progress(done_spp, total_spp, elapsed)`` is called after every
+    pass. Ctrl-C stops after the current pass; what was accumulated is returned."""
+    spp = int(spp if spp is not None else scene.sampler.sample_count)
+    film = scene.film
+    W, H = film.width, film.height
+    plan = plan_passes(W, H, spp, max_lanes, min_passes)
+    total = np.zeros(H * W * 4, dtype=np.float64)
+    m1 = np.zeros((H, W, 3))
+    m2 = np.zeros((H, W, 3))
+    done, done_passes = 0, []
+    start = time.perf_counter()
+    interrupted = False
+    with _StopAfterPass() as stop:
+        for k, n in enumerate(plan):
+            buffer = np.asarray(render_pass(scene, (seed << 16) + k, n), dtype=np.float64)
+            total += buffer
+            img = film.develop(buffer)
+            m1 += n * img
+            m2 += n * img * img
+            done += n
+            done_passes.append(n)
+            if progress is not None:
+                progress(done, spp, time.perf_counter() - start)
+            if stop.requested and k + 1 < len(plan):
+                interrupted = True
+                break
+    image = film.develop(total)
+    K = len(done_passes)
+    if K >= 2:
+        mean = m1 / done
+        var = np.maximum(m2 - done * mean * mean, 0.0) / (K - 1)  # per-sample variance
+        stderr = np.sqrt(var / done)
+    else:
+        stderr = np.full_like(image, np.nan)
+    return RenderResult(image=image, stderr=stderr, spp=done, passes=K,
+                        seconds=time.perf_counter() - start, interrupted=interrupted,
+                        pass_spp=done_passes)

@@ -1,0 +1,63 @@
+"""A loaded scene: the queries integrators make (intersection, emitters, BSDFs).
+
+Built by ``gptrace.loader`` from a Mitsuba XML file or dict. The method names follow
+Mitsuba's ``Scene`` so that integrators read the same in both renderers.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .backend import Array2f, Array3f, Bool, Float, UInt32, dr
+from .camera import PerspectiveCamera
+from .film import Film
+from .geometry import Geometry
+from .interaction import SurfaceInteraction
+from .ray import Ray
+from .samplers import IndependentSampler
+
+
+@dataclass
+class Scene:
+    camera: PerspectiveCamera
+    film: Film
+    sampler: IndependentSampler
+    integrator: object
+    geometry: Geometry
+    bsdfs: object          # gptrace.materials.bsdf.BSDFTable
+    emitters: object       # gptrace.materials.emitter.EmitterTable
+    source: str = "<dict>"
+    shape_names: list = field(default_factory=list)
+
+    # --- geometry ----------------------------------------------------------------------
+    def ray_intersect(self, ray: Ray, active=True) -> SurfaceInteraction:
+        return self.geometry.intersect(ray, active)
+
+    def ray_test(self, ray: Ray, active=True) -> Bool:
+        return self.geometry.occluded(ray, active)
+
+    # --- emitters ----------------------------------------------------------------------
+    def eval_emitter(self, si: SurfaceInteraction, active=True) -> Array3f:
+        return self.emitters.eval(si, active)
+
+    def pdf_emitter_direction(self, ref: SurfaceInteraction, si: SurfaceInteraction,
+                              active=True) -> Float:
+        return self.emitters.pdf_direction(ref, si, active)
+
+    def sample_emitter_direction(self, ref: SurfaceInteraction, u: Array2f,
+                                 test_visibility: bool = True, active=True):
+        """(DirectionSample, Le/pdf), the weight zeroed if a shadow ray from ``ref`` to
+        the sampled point is blocked."""
+        ds, weight = self.emitters.sample_direction(ref, u, active)
+        if test_visibility:
+            active = Bool(active) & dr.any(weight != 0)
+            blocked = self.ray_test(ref.spawn_ray_to(ds.p), active)
+            weight = dr.select(blocked, 0.0, weight)
+        return ds, weight
+
+    @property
+    def has_emitters(self) -> bool:
+        return self.emitters.count > 0
+
+    @property
+    def has_environment(self) -> bool:
+        return self.emitters.env >= 0

@@ -1,0 +1,259 @@
+"""Spectral property values reduced to linear sRGB, exactly as Mitsuba 3's RGB variants do it.
+
+An RGB variant never renders spectrally: a ``spectrum`` property is integrated to a single
+colour when the scene loads (``Properties::get_texture_impl`` in ``src/core/properties.cpp``),
+through ``spectrum_list_to_srgb`` (``src/core/spectrum.cpp``). The rule, reproduced here:
+
+- 1000 wavelengths ``w_i = 360 + i/999 * 470`` nm; those outside the spectrum's first and last
+  wavelength are skipped (the spectrum is zero there, not extended);
+- the spectrum is interpolated linearly between its samples;
+- the CIE 1931 2-degree colour matching functions are Mitsuba's 95-entry float32 table
+  (360..830 nm, 5 nm steps), interpolated linearly; reflectance-like values are weighted by
+  Mitsuba's D65 table, also interpolated linearly and scaled by ``MI_CIE_D65_NORMALIZATION``;
+- the sum is scaled by ``470 / 1000`` (not ``470 / 999``) and by ``MI_CIE_Y_NORMALIZATION``,
+  then mapped with Mitsuba's rounded XYZ-to-sRGB matrix (``xyz_to_srgb`` in
+  ``include/mitsuba/core/spectrum.h``);
+- bounded results are clipped to [0, 1], unbounded ones only clamped below at 0.
+
+Which weighting applies (``get_texture_impl``): D65 weighting for every non-emitter property
+(reflectances *and* unbounded ones such as a conductor's ``eta``/``k``), none for emitters;
+clipping to [0, 1] only for bounded (reflectance) properties. The conductor presets
+(``material="Au"`` etc., ``include/mitsuba/render/ior.h ior_from_file``) are the exception:
+their ``.spd`` data is integrated without D65 weighting, i.e. with ``kind='emission'``.
+
+A constant spectrum is special-cased: on an emitter it becomes ``value * xyz_to_srgb(1, 1, 1)``
+= ``value * (1.204794, 0.948291, 0.908916)`` (the colour of an equal-energy spectrum under a
+D65 white point); anywhere else it is the plain grey ``value``, with no bound check.
+"""
+from __future__ import annotations
+
+import os
+import warnings
+from functools import lru_cache
+
+import numpy as np
+
+CIE_MIN = 360.0
+CIE_MAX = 830.0
+CIE_SAMPLES = 95
+
+# include/mitsuba/core/spectrum.h
+CIE_Y_NORMALIZATION = 1.0 / 106.7502593994140625
+CIE_D65_NORMALIZATION = 1.0 / 98.99741751876255
+
+# XYZ -> linear sRGB (Rec. 709 primaries, D65 white) as Mitsuba rounds it (float literals,
+# include/mitsuba/core/spectrum.h xyz_to_srgb); colour-science's exact matrix differs in the
+# 6th digit, so Mitsuba's is used.
+XYZ_TO_SRGB = np.array([[3.240479, -1.537150, -0.498535],
+                        [-0.969256, 1.875991, 0.041556],
+                        [0.055648, -0.204043, 1.057311]], dtype=np.float32).astype(np.float64)
+
+# CIE D65 relative spectral power, 360..830 nm in 5 nm steps, as tabulated by Mitsuba
+# (include/mitsuba/core/spectrum.h d65_table). colour-science's D65 stops at 780 nm, so the
+# table is kept here.
+_D65_TABLE = np.array([
+    46.6383, 49.3637, 52.0891, 51.0323, 49.9755, 52.3118, 54.6482,
+    68.7015, 82.7549, 87.1204, 91.486, 92.4589, 93.4318, 90.057,
+    86.6823, 95.7736, 104.865, 110.936, 117.008, 117.41, 117.812,
+    116.336, 114.861, 115.392, 115.923, 112.367, 108.811, 109.082,
+    109.354, 108.578, 107.802, 106.296, 104.79, 106.239, 107.689,
+    106.047, 104.405, 104.225, 104.046, 102.023, 100.0, 98.1671,
+    96.3342, 96.0611, 95.788, 92.2368, 88.6856, 89.3459, 90.0062,
+    89.8026, 89.5991, 88.6489, 87.6987, 85.4936, 83.2886, 83.4939,
+    83.6992, 81.863, 80.0268, 80.1207, 80.2146, 81.2462, 82.2778,
+    80.281, 78.2842, 74.0027, 69.7213, 70.6652, 71.6091, 72.979,
+    74.349, 67.9765, 61.604, 65.7448, 69.8856, 72.4863, 75.087,
+    69.3398, 63.5927, 55.0054, 46.4182, 56.6118, 66.8054, 65.0941,
+    63.3828, 63.8434, 64.304, 61.8779, 59.4519, 55.7054, 51.959,
+    54.6998, 57.4406, 58.8765, 60.3125,
+], dtype=np.float32)
+
+KINDS = ("reflectance", "unbounded", "emission")
+
+
+@lru_cache(maxsize=1)
+def cie1931_table() -> np.ndarray:
+    """(3, 95) float32 CIE 1931 2-degree x̄, ȳ, z̄ at 360, 365, ..., 830 nm.
+
+    Taken from colour-science; cast to float32 it equals Mitsuba's ``cie1931_tbl``
+    (``src/core/spectrum.cpp``) entry for entry.
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # colour warns about optional scipy/matplotlib on import
+        import colour
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    wl = CIE_MIN + 5.0 * np.arange(CIE_SAMPLES)
+    return np.ascontiguousarray(np.asarray(cmfs[wl], dtype=np.float64).T.astype(np.float32))
+
+
+def _table_lerp(table: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Mitsuba's lookup into a 95-entry 5 nm table (``cie1931_xyz``, ``cie_d65``): linear
+    interpolation, 0 outside 360..830 nm."""
+    t = (w - CIE_MIN) * ((CIE_SAMPLES - 1) / (CIE_MAX - CIE_MIN))
+    active = (w >= CIE_MIN) & (w <= CIE_MAX)
+    i0 = np.clip(np.where(active, t, 0.0).astype(np.int64), 0, CIE_SAMPLES - 2)
+    w1 = t - i0
+    w0 = 1.0 - w1
+    v0 = table[..., i0].astype(np.float64)
+    v1 = table[..., i0 + 1].astype(np.float64)
+    return np.where(active, w0 * v0 + w1 * v1, 0.0)
+
+
+def cie1931_xyz(wavelengths) -> np.ndarray:
+    """CIE 1931 x̄, ȳ, z̄ at the given wavelengths (nm), shape (3, N), as Mitsuba evaluates
+    them."""
+    return _table_lerp(cie1931_table(), np.atleast_1d(np.asarray(wavelengths, np.float64)))
+
+
+def cie_d65(wavelengths) -> np.ndarray:
+    """D65 spectral power at the given wavelengths (nm), scaled by ``CIE_D65_NORMALIZATION``."""
+    w = np.atleast_1d(np.asarray(wavelengths, np.float64))
+    return _table_lerp(_D65_TABLE, w) * CIE_D65_NORMALIZATION
+
+
+def _check_kind(kind: str) -> None:
+    if kind not in KINDS:
+        raise ValueError(f"spectrum kind must be one of {KINDS}, got {kind!r}")
+
+
+def spectrum_to_rgb(wavelengths, values, kind: str = "reflectance") -> np.ndarray:
+    """Linear sRGB (3,) float64 of a sampled spectrum, as Mitsuba's RGB variants load it.
+
+    ``kind``: ``'reflectance'`` (bounded: D65-weighted, clipped to [0, 1]), ``'unbounded'``
+    (a non-emitter such as an IOR: D65-weighted, clamped at 0 only) or ``'emission'``
+    (no D65 weighting, clamped at 0 only). Wavelengths are in nm and strictly increasing;
+    at least two samples are needed. Mitsuba stores the result as float32.
+    """
+    _check_kind(kind)
+    wl = np.asarray(wavelengths, np.float64).ravel()
+    val = np.asarray(values, np.float64).ravel()
+    if wl.size != val.size:
+        raise ValueError(f"spectrum has {wl.size} wavelengths but {val.size} values")
+    if wl.size < 2:
+        raise ValueError("a sampled spectrum needs at least two wavelength/value pairs")
+    if np.any(np.diff(wl) <= 0):
+        raise ValueError("spectrum wavelengths must be strictly increasing")
+    if not (np.all(np.isfinite(wl)) and np.all(np.isfinite(val))):
+        raise ValueError("spectrum contains non-finite wavelengths or values")
+
+    steps = 1000
+    w = CIE_MIN + (np.arange(steps) / float(steps - 1)) * (CIE_MAX - CIE_MIN)
+    w = w[(w >= wl[0]) & (w <= wl[-1])]
+    # math::find_interval: the last sample <= w, kept inside [0, n-2]
+    idx = np.clip(np.searchsorted(wl, w, side="right") - 1, 0, wl.size - 2)
+    w0, w1 = wl[idx], wl[idx + 1]
+    v0, v1 = val[idx], val[idx + 1]
+    v = ((w - w1) * v0 + (w0 - w) * v1) / (w0 - w1)
+    weight = v * cie_d65(w) if kind != "emission" else v
+    xyz = (cie1931_xyz(w) * weight).sum(axis=1)
+    xyz *= (CIE_MAX - CIE_MIN) / steps * CIE_Y_NORMALIZATION
+    rgb = XYZ_TO_SRGB @ xyz
+    if kind == "reflectance":
+        return np.clip(rgb, 0.0, 1.0)
+    return np.maximum(rgb, 0.0)
+
+
+def constant_spectrum_to_rgb(value: float, kind: str = "reflectance") -> np.ndarray:
+    """Linear sRGB (3,) of a constant ``spectrum`` (``{'type': 'spectrum', 'value': c}``).
+
+    Emitters get ``c * xyz_to_srgb(1, 1, 1)``; other properties the grey ``(c, c, c)``
+    (Mitsuba makes a ``uniform`` texture and does not bound-check it).
+    """
+    _check_kind(kind)
+    c = float(value)
+    if kind == "emission":
+        return c * (XYZ_TO_SRGB @ np.ones(3))
+    return np.full(3, c)
+
+
+def d65_to_rgb(scale: float = 1.0, color=None) -> np.ndarray:
+    """Linear sRGB (3,) of Mitsuba's ``d65`` spectrum plugin in RGB variants.
+
+    Without ``color`` it is a uniform ``scale`` (white, since sRGB's white point is D65); with
+    ``color`` it is that colour (``src/spectra/d65.cpp``), times ``scale``.
+    """
+    if color is None:
+        return np.full(3, float(scale))
+    return np.asarray(color, np.float64).reshape(3) * float(scale)
+
+
+def unsupported_spectrum(plugin: str) -> ValueError:
+    """Error for spectrum plugins that Mitsuba's RGB variants cannot evaluate either.
+
+    ``blackbody``, ``regular`` and ``irregular`` load in RGB variants but raise
+    "not implemented for non-spectral modes" when evaluated.
+    """
+    return ValueError(f"spectrum plugin {plugin!r} cannot be evaluated in an RGB variant "
+                      "(Mitsuba raises 'not implemented' for it too); use a 'spectrum' "
+                      "property with wavelength:value pairs, an rgb, or a float")
+
+
+def parse_spectrum_string(text: str):
+    """Parse a ``<spectrum value="...">`` attribute.
+
+    Returns a float for a single number (a constant spectrum), else ``(wavelengths, values)``
+    float64 arrays from ``"w1:v1, w2:v2, ..."`` pairs (separated by spaces and/or commas),
+    following ``Properties::Spectrum(std::string_view)``.
+    """
+    tokens = [t for t in text.replace(",", " ").split() if t]
+    if len(tokens) == 1 and ":" not in tokens[0]:
+        try:
+            return float(tokens[0])
+        except ValueError:
+            raise ValueError(f"could not parse uniform spectrum value {tokens[0]!r}") from None
+    wl, val = [], []
+    for tok in tokens:
+        pair = tok.split(":")
+        if len(pair) != 2:
+            raise ValueError(f"invalid spectrum value {tok!r} (expected wavelength:value pairs)")
+        try:
+            wl.append(float(pair[0]))
+            val.append(float(pair[1]))
+        except ValueError:
+            raise ValueError(f"could not parse wavelength:value pair {tok!r}") from None
+    wl_a, val_a = np.asarray(wl), np.asarray(val)
+    if wl_a.size < 2:
+        raise ValueError("spectrum must have at least two entries")
+    if np.any(np.diff(wl_a) <= 0):
+        raise ValueError("spectrum wavelengths must be specified in increasing order")
+    return wl_a, val_a
+
+
+def read_spd(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
+    """Read a ``.spd`` spectral data file: one ``wavelength value`` pair per line.
+
+    Lines starting with ``#`` and empty lines are skipped, as in
+    ``Properties::Spectrum(const fs::path &)``; a line must start with two numbers (anything
+    after them is ignored, as there). Returns float64 ``(wavelengths, values)``.
+    """
+    path = os.fspath(path)
+    wl, val = [], []
+    try:
+        with open(path, "r", encoding="utf-8", errors="replace") as f:
+            lines = f.readlines()
+    except OSError as e:
+        raise OSError(f"spectrum file {path!r}: {e.strerror or e}") from e
+    for lineno, line in enumerate(lines, 1):
+        if line[:1] in ("#", "\n", "\r", ""):
+            continue
+        parts = line.split()
+        if not parts:
+            continue
+        try:
+            w = float(parts[0])
+        except ValueError:
+            raise ValueError(f"{path}:{lineno}: could not extract a wavelength from "
+                             f"{line.strip()!r}") from None
+        try:
+            v = float(parts[1])
+        except (IndexError, ValueError):
+            raise ValueError(f"{path}:{lineno}: could not extract a value from "
+                             f"{line.strip()!r}") from None
+        wl.append(w)
+        val.append(v)
+    wl_a, val_a = np.asarray(wl, np.float64), np.asarray(val, np.float64)
+    if wl_a.size < 2:
+        raise ValueError(f"{path}: a spectrum file needs at least two wavelength/value lines")
+    if np.any(np.diff(wl_a) <= 0):
+        raise ValueError(f"{path}: wavelengths must be strictly increasing")
+    return wl_a, val_a

@@ -1,0 +1,128 @@
+r"""``path``: unidirectional path tracing with next-event estimation and MIS.
+
+Estimator for the rendering equation along one path x₀ (camera), x₁, x₂, …:
+
+    L ≈ Σ_k  β_k [ w_bsdf Le(x_k)  +  w_em f(x_k) |cos θ| Le(y) / p_em(y) ]
+
+with throughput ``β_k = Π_{j<k} f |cos θ| / p_bsdf`` (divided by the Russian-roulette
+survival probabilities), one emitter sample ``y`` per non-delta vertex, and the power
+heuristic (Veach 1997, §9.2) combining the two ways each light path can be found:
+
+    w_em   = p_em²   / (p_em² + p_bsdf²)     at the emitter sample,
+    w_bsdf = p_bsdf² / (p_bsdf² + p_em²)     when a BSDF-sampled ray hits an emitter,
+
+both densities in solid angle, p_em including the uniform emitter-selection pmf. Delta
+lights and delta BSDF lobes can be found one way only and get weight 1.
+
+Parameters, with Mitsuba's meaning:
+- ``max_depth`` (default -1, unbounded): the longest path, in segments. 1 shows only
+  directly visible emitters, 2 adds direct illumination.
+- ``rr_depth`` (default 5): Russian roulette starts once this many surface vertices
+  have been reached; survival probability ``min(max(β) η², 0.95)``.
+- ``hide_emitters`` (default false): camera rays pass through emitting shapes, and a
+  directly seen environment is black.
+"""
+from __future__ import annotations
+
+from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.interaction import SurfaceInteraction
+
+from .common import mis_weight, parse_depth
+
+
+class PathIntegrator:
+    name = "path"
+
+    def __init__(self, max_depth: int = -1, rr_depth: int = 5, hide_emitters: bool = False):
+        self.max_depth = parse_depth("max_depth", max_depth, 0)
+        self.rr_depth = parse_depth("rr_depth", rr_depth, 1)
+        self.hide_emitters = bool(hide_emitters)
+
+    @dr.syntax
+    def sample(self, scene, sampler, ray, active=True):
+        """Radiance arriving along ``ray``; returns (L, valid)."""
+        if dr.hint(self.max_depth == 0, mode="scalar"):
+            return Array3f(0.0), Bool(False)
+        n = dr.width(ray.o)
+
+        # --------------------- Configure loop state ----------------------
+        throughput = dr.full(Array3f, 1.0, n)      # β: path weight so far
+        result = dr.zeros(Array3f, n)              # L: accumulated radiance
+        eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
+        depth = dr.zeros(UInt32, n)                # surface vertices reached
+        prev_si = dr.zeros(SurfaceInteraction, n)  # the vertex the ray left
+        prev_bsdf_pdf = dr.full(Float, 1.0, n)     # its BSDF-sampling density
+        prev_bsdf_delta = dr.full(Bool, True, n)   # ... a delta lobe (camera: yes)
+        valid_ray = dr.full(Bool, not self.hide_emitters, n)
+        active = dr.full(Bool, True, n) & Bool(active)
+
+        si = scene.ray_intersect(ray, active)
+        if dr.hint(self.hide_emitters, mode="scalar"):
+            si = skip_area_emitters(scene, ray, si)
+
+        while dr.hint(active, label="path"):
+            # ---------------------- Direct emission ----------------------
+            # The ray from prev_si found an emitter (or escaped to the environment):
+            # weigh it against the chance that emitter sampling at prev_si found it.
+            em_pdf = scene.pdf_emitter_direction(prev_si, si, active & ~prev_bsdf_delta)
+            em_pdf = dr.select(prev_bsdf_delta, 0.0, em_pdf)
+            mis_bsdf = mis_weight(prev_bsdf_pdf, em_pdf)
+            Le = scene.eval_emitter(si, active & (prev_bsdf_pdf > 0))
+            result = dr.fma(throughput, Le * mis_bsdf, result)
+
+            # Continue tracing the path at this point?
+            active_next = active & (depth + 1 < self.max_depth) & si.valid
+
+            # ---------------------- Emitter sampling ----------------------
+            active_em = active_next & scene.bsdfs.has_smooth(si.shape, si.wi, active_next)
+            ds, em_weight = scene.sample_emitter_direction(si, sampler.next_2d(), True,
+                                                           active_em)
+            active_em &= ds.pdf != 0
+            wo = si.to_local(ds.d)
+
+            # ------------------ BSDF evaluation and sampling ------------------
+            bsdf_val, bsdf_pdf = scene.bsdfs.eval_pdf(si.shape, si.wi, wo, active_em)
+            u1 = sampler.next_1d()
+            u2 = sampler.next_2d()
+            bs, bsdf_weight = scene.bsdfs.sample(si.shape, si.wi, u1, u2, active_next)
+
+            # Emitter-sample contribution, MIS-weighted against BSDF sampling.
+            mis_em = dr.select(ds.delta, 1.0, mis_weight(ds.pdf, bsdf_pdf))
+            result = dr.select(active_em, dr.fma(throughput, bsdf_val * em_weight * mis_em,
+                                                 result), result)
+
+            # ---------------- Update loop variables ----------------
+            ray = si.spawn_ray(si.to_world(bs.wo))
+            throughput *= bsdf_weight
+            eta *= bs.eta
+            valid_ray |= active & si.valid
+            prev_si = SurfaceInteraction(si.valid, si.t, si.p, si.n, si.sh_frame, si.wi,
+                                         si.shape)
+            prev_bsdf_pdf = bs.pdf
+            prev_bsdf_delta = bs.delta
+
+            # -------------------- Stopping criterion --------------------
+            depth = dr.select(si.valid, depth + 1, depth)
+            throughput_max = dr.max(throughput)
+            rr_prob = dr.minimum(throughput_max * eta * eta, 0.95)
+            rr_active = depth >= self.rr_depth
+            rr_continue = sampler.next_1d() < rr_prob
+            throughput = dr.select(rr_active, throughput / rr_prob, throughput)
+            active = active_next & (~rr_active | rr_continue) & (throughput_max != 0)
+
+            # -------------------- Next interaction --------------------
+            si = scene.ray_intersect(ray, active)
+
+        return dr.select(valid_ray, result, 0.0), valid_ray
+
+
+@dr.syntax
+def skip_area_emitters(scene, ray, si):
+    """For ``hide_emitters``: continue camera rays through emitting shapes, so they
+    show what lies behind them (Mitsuba's ``Integrator::skip_area_emitters``)."""
+    skip = scene.emitters.is_emitter(si)
+    while dr.hint(skip, label="skip_area_emitters"):
+        ray = si.spawn_ray(ray.d)
+        si = scene.ray_intersect(ray, skip)
+        skip = scene.emitters.is_emitter(si)
+    return si
