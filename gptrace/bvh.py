@@ -40,8 +40,10 @@ from gptrace.backend import Array3f, Array4f, Bool, Float, UInt32, dr
 BARY_EPS = 1e-6
 #: Traversal stack entries per ray; the build keeps the tree depth below this.
 STACK_SIZE = 64
-#: Below this depth the build splits at the median (depth <= this + log2(n) <= 60).
-_SAH_DEPTH = 32
+#: Tree depth bound (binary levels). Nodes that could not otherwise finish within it
+#: are split at the median; 4-wide traversal then needs at most 3 * 42 / 2 = 63 stack
+#: entries.
+_MAX_DEPTH = 42
 _LEAF_BIT = 0x80000000
 _COUNT_SHIFT = 27
 _FIRST_MASK = (1 << _COUNT_SHIFT) - 1
@@ -98,28 +100,26 @@ def build_bvh(
         best_cost = np.full(n_seg, np.inf)
         best_axis = np.zeros(n_seg, dtype=np.int64)
         best_nl = counts // 2
-        do_sah = depth < _SAH_DEPTH
-        if do_sah:
-            # Bins of all nodes of the level in one flat array: node k owns
-            # nb[k] = min(n_bins, count) bins from boff[k]. Segmented prefix minima
-            # come from one global scan after offsetting node k by k * big, which
-            # keeps every node's values apart from its neighbours'.
-            nb = np.minimum(counts, n_bins)
-            boff = np.zeros(n_seg, dtype=np.int64)
-            np.cumsum(nb[:-1], out=boff[1:])
-            n_tot = int(nb.sum())
-            segb = np.repeat(np.arange(n_seg), nb)
-            off = (segb * big)[:, None]
-            cnt_b = counts[segb]
-            no_cut = np.zeros(n_tot, dtype=bool)
-            no_cut[boff + nb - 1] = True  # no split after a node's last bin
-        else:
-            node_box = np.minimum.reduceat(box[ords[0]], starts, axis=0)
-        for a in range(3 if do_sah else 0):
+        # Bins of all nodes of the level in one flat array: node k owns
+        # nb[k] = min(n_bins, count) bins from boff[k]. Segmented prefix minima
+        # come from one global scan after offsetting node k by k * big, which
+        # keeps every node's values apart from its neighbours'.
+        nb = np.minimum(counts, n_bins)
+        boff = np.zeros(n_seg, dtype=np.int64)
+        np.cumsum(nb[:-1], out=boff[1:])
+        n_tot = int(nb.sum())
+        segb = np.repeat(np.arange(n_seg), nb)
+        off = (segb * big)[:, None]
+        cnt_b = counts[segb]
+        no_cut = np.zeros(n_tot, dtype=bool)
+        no_cut[boff + nb - 1] = True  # no split after a node's last bin
+        exts = []
+        for a in range(3):
             o = ords[a]
             ca = cen_t[a][o]
             cmin = ca[starts]
             ext = ca[starts + counts - 1] - cmin
+            exts.append(ext)
             scale = np.zeros(n_seg, dtype=np.float32)
             np.divide(nb * (1 - 1e-6), ext, out=scale, where=ext > 0)
             b = ((ca - cmin[segid]) * scale[segid]).astype(np.int64)
@@ -152,6 +152,12 @@ def build_bvh(
             best_axis[k] = a
             best_nl[k] = n_l[pick]
 
+        # Median splits from here keep every leaf at depth <= _MAX_DEPTH.
+        forced = depth + np.ceil(np.log2(counts)) >= _MAX_DEPTH
+        if forced.any():
+            best_cost[forced] = np.inf
+            best_axis[forced] = np.argmax(np.stack(exts), axis=0)[forced]
+            best_nl[forced] = counts[forced] // 2
         area = np.maximum(_half_area(node_box).astype(np.float64), 1e-30)
         split_cost = cost_trav + cost_isect * best_cost / area
         is_leaf = (counts <= 1) | ((counts <= max_leaf) & (cost_isect * counts <= split_cost))
@@ -229,56 +235,78 @@ def build_bvh(
 
 
 def _layout(lo: np.ndarray, hi: np.ndarray, **build_kw):
-    """Build over triangle boxes; return ``(nodes (n_inner, 16), perm (N,), depth)``."""
+    """Build over triangle boxes; return ``(nodes (n_nodes, 32), perm (N,), depth)``.
+
+    The binary tree is collapsed to 4-wide nodes: a node's children are its binary
+    grandchildren (a leaf child stays as it is), so node depth halves.
+    """
     n_prim = len(lo)
     if n_prim <= 1:
-        # A root with one (or no) triangle in its left leaf and an empty right leaf.
-        node = np.zeros(16, dtype=np.float32)
+        node = np.full((8, 4), np.nan, dtype=np.float32)
+        refs = np.full(4, _LEAF_BIT, dtype=np.uint32)  # empty leaves
         if n_prim:
-            node[0:3], node[4:7] = lo[0], hi[0]
-        refs = np.array([_LEAF_BIT | (n_prim << _COUNT_SHIFT), _LEAF_BIT], dtype=np.uint32)
-        node[[3, 11]] = refs.view(np.float32)
-        return node[None, :], np.zeros(n_prim, dtype=np.int64), 1
+            node[0:3, 0], node[3:6, 0] = lo[0], hi[0]
+            refs[0] |= 1 << _COUNT_SHIFT
+        node[6] = refs.view(np.float32)
+        node[7] = 0.0
+        return node.reshape(1, 32), np.zeros(n_prim, dtype=np.int64), 1
 
     node_lo, node_hi, left, right, count, level_base, leaf_prims, leaf_offset = build_bvh(lo, hi, **build_kw)
     n_nodes = len(left)
     inner = left >= 0
     levels = [(int(level_base[k]), int(level_base[k + 1])) for k in range(len(level_base) - 1)]
-    size = np.zeros(n_nodes, dtype=np.int64)  # inner nodes in each subtree
+    size = np.zeros(n_nodes, dtype=np.int64)  # binary inner nodes in each subtree
     for b, e in reversed(levels):
         v = b + np.flatnonzero(inner[b:e])
         size[v] = 1 + size[left[v]] + size[right[v]]
-    pre = np.zeros(n_nodes, dtype=np.int64)  # depth-first index of inner nodes
+    pre = np.zeros(n_nodes, dtype=np.int64)  # binary depth-first index
     toff = np.zeros(n_nodes, dtype=np.int64)  # first triangle in BVH order
+    wide = np.zeros(n_nodes, dtype=bool)  # inner nodes that become 4-wide nodes
+    wide[0] = True
     for b, e in levels:
         v = b + np.flatnonzero(inner[b:e])
         pre[left[v]] = pre[v] + 1
         pre[right[v]] = pre[v] + 1 + size[left[v]]
         toff[left[v]] = toff[v]
         toff[right[v]] = toff[v] + count[left[v]]
+        wide[left[v]] = ~wide[v]
+        wide[right[v]] = ~wide[v]
+    wide &= inner
+    # Depth-first order of the 4-wide tree = binary depth-first order restricted to it.
+    by_pre = np.flatnonzero(inner)[np.argsort(pre[inner])]
+    idx4 = np.full(n_nodes, -1, dtype=np.int64)
+    idx4[by_pre[wide[by_pre]]] = np.arange(int(wide.sum()))
 
-    def ref(c):
-        leaf_ref = _LEAF_BIT | (count[c] << _COUNT_SHIFT) | toff[c]
-        return np.where(inner[c], pre[c], leaf_ref).astype(np.uint32)
-
-    v = np.flatnonzero(inner)
-    nodes = np.zeros((len(v), 16), dtype=np.float32)
-    row = pre[v]
-    for off, c in ((0, left[v]), (8, right[v])):
-        nodes[row, off:off + 3] = node_lo[c]
-        nodes[row, off + 4:off + 7] = node_hi[c]
-        nodes[row, off + 3] = ref(c).view(np.float32)
+    v = np.flatnonzero(wide)
+    slots = np.full((len(v), 4), -1, dtype=np.int64)
+    for half, c in enumerate((left[v], right[v])):
+        ci = inner[c]
+        slots[:, 2 * half] = np.where(ci, left[np.maximum(c, 0)], c)
+        slots[:, 2 * half + 1] = np.where(ci, right[np.maximum(c, 0)], -1)
+    # Pack each node's used slots to the front (a leaf child leaves a gap).
+    slots = np.take_along_axis(slots, np.argsort(slots < 0, axis=1, kind="stable"), axis=1)
+    used = slots >= 0
+    c = np.maximum(slots, 0)
+    leaf_ref = _LEAF_BIT | (count[c] << _COUNT_SHIFT) | toff[c]
+    refs = np.where(inner[c], idx4[c], leaf_ref)
+    refs = np.where(used, refs, _LEAF_BIT).astype(np.uint32)
+    nodes = np.zeros((len(v), 8, 4), dtype=np.float32)
+    row = idx4[v]
+    # Unused slots get NaN boxes: the slab test never reports a hit for them.
+    nodes[row, 0:3] = np.where(used[:, None, :], node_lo[c].transpose(0, 2, 1), np.nan)
+    nodes[row, 3:6] = np.where(used[:, None, :], node_hi[c].transpose(0, 2, 1), np.nan)
+    nodes[row, 6] = refs.view(np.float32)
     leaves = np.flatnonzero(~inner)
     perm = np.empty(n_prim, dtype=np.int64)
     perm[np.arange(n_prim) + np.repeat(toff[leaves] - leaf_offset[leaves], count[leaves])] = leaf_prims
-    return nodes, perm, len(levels)
+    return nodes.reshape(-1, 32), perm, len(levels)
 
 
 def _safe_rcp(d: Array3f) -> Array3f:
     return Array3f([dr.rcp(dr.select(dr.abs(c) < _DIR_EPS, dr.copysign(_DIR_EPS, c), c)) for c in d])
 
 
-def _slab(lo: Array4f, hi: Array4f, o: Array3f, inv_d: Array3f, t_max: Float):
+def _slab(lo: Array3f, hi: Array3f, o: Array3f, inv_d: Array3f, t_max: Float):
     """(hit, t_near) of a box; every term is finite for finite ``o``, so no NaN."""
     t0x = (lo.x - o.x) * inv_d.x
     t1x = (hi.x - o.x) * inv_d.x
@@ -317,16 +345,30 @@ def _width(*args) -> int:
     return max(dr.width(a) for a in args)
 
 
+def _sort2(ka, ra, kb, rb):
+    swap = kb < ka
+    return (dr.select(swap, kb, ka), dr.select(swap, rb, ra),
+            dr.select(swap, ka, kb), dr.select(swap, ra, rb))
+
+
 @dr.syntax
 def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
               any_hit: bool):
-    """Near-first stack traversal; returns (found, t, BVH triangle index, u, v)."""
+    """Near-first stack traversal; returns (found, t, BVH triangle index, u, v).
+
+    Each iteration visits one 4-wide node: all four child boxes are tested, the
+    triangles of leaf children that were hit are tested at once, and the inner
+    children that were hit are sorted by entry distance: the nearest is visited
+    next, the others are pushed (farthest first) with their entry distance. Pops
+    skip entries that start beyond the closest hit found since they were pushed.
+    """
     n = _width(o, d, tmax, active)
     inv_d = _safe_rcp(d)
     stop_on_hit = Bool(any_hit)
     # Every loop variable starts at the full width (a width-1 literal next to local
     # memory breaks kernel assembly).
     stack = dr.alloc_local(UInt32, STACK_SIZE)
+    stack_t = dr.alloc_local(Float, STACK_SIZE)
     cur = dr.zeros(UInt32, n)
     sp = dr.zeros(UInt32, n)
     t_best = dr.zeros(Float, n) + tmax
@@ -336,27 +378,24 @@ def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, ac
     found = dr.zeros(Bool, n)
     alive = (dr.zeros(Bool, n) | active) & (t_best > 0.0)
     while alive:
-        is_leaf = (cur & _LEAF_BIT) != 0
-        pop = dr.zeros(Bool, n)
-        if ~is_leaf:
-            k = cur * 4
-            a = dr.gather(Array4f, nodes, k)
-            b = dr.gather(Array4f, nodes, k + 1)
-            c = dr.gather(Array4f, nodes, k + 2)
-            e = dr.gather(Array4f, nodes, k + 3)
-            hit_l, tn_l = _slab(a, b, o, inv_d, t_best)
-            hit_r, tn_r = _slab(c, e, o, inv_d, t_best)
-            ref_l = dr.reinterpret_array(UInt32, a.w)
-            ref_r = dr.reinterpret_array(UInt32, c.w)
-            both = hit_l & hit_r
-            l_first = tn_l <= tn_r
-            stack.write(dr.select(l_first, ref_r, ref_l), sp, both)
-            sp = dr.select(both, sp + 1, sp)
-            cur = dr.select(both & ~l_first, ref_r, dr.select(hit_l, ref_l, ref_r))
-            pop = ~(hit_l | hit_r)
-        else:
-            j = cur & _FIRST_MASK
-            end = j + ((cur >> _COUNT_SHIFT) & 0xF)
+        k = cur * 8
+        lo_x = dr.gather(Array4f, nodes, k)
+        lo_y = dr.gather(Array4f, nodes, k + 1)
+        lo_z = dr.gather(Array4f, nodes, k + 2)
+        hi_x = dr.gather(Array4f, nodes, k + 3)
+        hi_y = dr.gather(Array4f, nodes, k + 4)
+        hi_z = dr.gather(Array4f, nodes, k + 5)
+        refs_f = dr.gather(Array4f, nodes, k + 6)
+        keys = []
+        refs = []
+        for slot in range(4):
+            hit_s, tn_s = _slab(Array3f(lo_x[slot], lo_y[slot], lo_z[slot]),
+                                Array3f(hi_x[slot], hi_y[slot], hi_z[slot]), o, inv_d, t_best)
+            ref_s = dr.reinterpret_array(UInt32, refs_f[slot])
+            leaf_s = (ref_s & _LEAF_BIT) != 0
+            # Leaf children: test their triangles now.
+            j = ref_s & _FIRST_MASK
+            end = dr.select(hit_s & leaf_s, j + ((ref_s >> _COUNT_SHIFT) & 0xF), j)
             while (j < end) & ~(found & stop_on_hit):
                 h, tt, uu, vv = _triangle(tris, j, o, d, t_best, True)
                 t_best = dr.select(h, tt, t_best)
@@ -365,12 +404,30 @@ def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, ac
                 tri = dr.select(h, j, tri)
                 found |= h
                 j += 1
-            pop = dr.full(Bool, True, n)
-        empty = sp == 0
-        alive &= ~(pop & empty) & ~(found & stop_on_hit)
-        take = pop & ~empty
-        sp = dr.select(take, sp - 1, sp)
-        cur = dr.select(take, stack.read(sp, take), cur)
+            keys.append(dr.select(hit_s & ~leaf_s, tn_s, dr.inf))
+            refs.append(ref_s)
+        # Sorting network: keys ascending, misses (inf) last.
+        keys[0], refs[0], keys[1], refs[1] = _sort2(keys[0], refs[0], keys[1], refs[1])
+        keys[2], refs[2], keys[3], refs[3] = _sort2(keys[2], refs[2], keys[3], refs[3])
+        keys[0], refs[0], keys[2], refs[2] = _sort2(keys[0], refs[0], keys[2], refs[2])
+        keys[1], refs[1], keys[3], refs[3] = _sort2(keys[1], refs[1], keys[3], refs[3])
+        keys[1], refs[1], keys[2], refs[2] = _sort2(keys[1], refs[1], keys[2], refs[2])
+        for slot in (3, 2, 1):
+            push = keys[slot] < dr.inf
+            stack.write(refs[slot], sp, push)
+            stack_t.write(keys[slot], sp, push)
+            sp = dr.select(push, sp + 1, sp)
+        alive &= ~(found & stop_on_hit)
+        descend = keys[0] < dr.inf
+        cur = dr.select(descend, refs[0], cur)
+        pop = alive & ~descend
+        while pop:
+            empty = sp == 0
+            alive &= ~empty
+            pop &= ~empty
+            sp = dr.select(pop, sp - 1, sp)
+            cur = dr.select(pop, stack.read(sp, pop), cur)
+            pop &= stack_t.read(sp, pop) > t_best
     return found, t_best, tri, u_best, v_best
 
 

@@ -1,4 +1,4 @@
-"""The ``hdrfilm`` film: filtered splatting with weight normalisation, as Mitsuba does.
+"""The ``hdrfilm`` film: filtered reconstruction with weight normalisation, as Mitsuba does.
 
 Pixel (i, j) has its centre at (i + 0.5, j + 0.5) in film coordinates (x right, y down,
 origin at the top-left corner). A sample at film position ``p`` adds ``w L`` and ``w`` to
@@ -30,36 +30,51 @@ class Film:
     def size(self):
         return self.width, self.height
 
-    def new_buffer(self) -> Float:
-        return dr.zeros(Float, self.width * self.height * CHANNELS)
+    def accumulate(self, pos: Array2f, L: Array3f, spp: int) -> Float:
+        """Filtered sums of one pass, as an (H*W*4,) buffer of (Σ w L, Σ w) per pixel.
 
-    def splat(self, buffer: Float, pos: Array2f, L: Array3f, active=True) -> None:
-        """Accumulate samples ``L`` taken at film positions ``pos`` into ``buffer``."""
+        Lane ``i`` holds sample ``i % spp`` of pixel ``i // spp``. Instead of scattering
+        each sample to its neighbours (floating-point atomics add in a run-dependent
+        order), every pixel gathers the samples of the neighbouring pixels that can reach
+        it, one neighbour offset at a time, and sums them with a block reduction: the
+        same seed then gives a bit-identical image."""
         W, H = self.width, self.height
         f = self.rfilter
+        L = Array3f(L)
+        dr.eval(pos, L)
         if isinstance(f, BoxFilter):
-            ix, iy = Int32(dr.floor(pos.x)), Int32(dr.floor(pos.y))
-            ok = active & (ix >= 0) & (iy >= 0) & (ix < W) & (iy < H)
-            base = UInt32(iy * W + ix) * CHANNELS
-            for c, value in enumerate((L.x, L.y, L.z, Float(1.0))):
-                dr.scatter_reduce(dr.ReduceOp.Add, buffer, value, base + c, ok)
-            return
+            # Every sample lies inside its own pixel, with weight 1.
+            rgb = [dr.block_sum(c, spp) for c in (L.x, L.y, L.z)]
+            w = dr.full(Float, float(spp), W * H)
+            return self._interleave(rgb + [w])
+        # A sample of pixel q can reach pixel p if |q + u - (p + 0.5)| <= r, u in [0, 1).
         r = f.radius
-        # Pixels whose centres lie within the radius: ceil(p - 0.5 - r) .. floor(p - 0.5 + r).
-        x0 = Int32(dr.ceil(pos.x - 0.5 - r))
-        y0 = Int32(dr.ceil(pos.y - 0.5 - r))
-        count = int(math.ceil(2 * r))
-        wx = [f.eval(Float(x0 + k) + 0.5 - pos.x) for k in range(count + 1)]
-        wy = [f.eval(Float(y0 + k) + 0.5 - pos.y) for k in range(count + 1)]
-        for ky in range(count + 1):
-            py = y0 + ky
-            for kx in range(count + 1):
-                px = x0 + kx
-                w = wx[kx] * wy[ky]
-                ok = active & (px >= 0) & (py >= 0) & (px < W) & (py < H) & (w > 0)
-                base = UInt32(py * W + px) * CHANNELS
-                for c, value in enumerate((L.x * w, L.y * w, L.z * w, w)):
-                    dr.scatter_reduce(dr.ReduceOp.Add, buffer, value, base + c, ok)
+        offsets = range(math.ceil(-0.5 - r), math.ceil(0.5 + r))
+        pixel = dr.arange(UInt32, W * H * spp) // dr.opaque(UInt32, spp)
+        px, py = Int32(pixel % W), Int32(pixel // W)
+        sample = dr.arange(UInt32, W * H * spp) % dr.opaque(UInt32, spp)
+        sums = [dr.zeros(Float, W * H) for _ in range(CHANNELS)]
+        for dy in offsets:
+            for dx in offsets:
+                qx, qy = px + dx, py + dy
+                ok = (qx >= 0) & (qy >= 0) & (qx < W) & (qy < H)
+                lane = (UInt32(qy) * W + UInt32(qx)) * dr.opaque(UInt32, spp) + sample
+                p = dr.gather(Array2f, pos, lane, ok)
+                v = dr.gather(Array3f, L, lane, ok)
+                w = f.eval(Float(px) + 0.5 - p.x) * f.eval(Float(py) + 0.5 - p.y)
+                w = dr.select(ok, w, 0.0)
+                for c, value in enumerate((v.x * w, v.y * w, v.z * w, w)):
+                    sums[c] += dr.block_sum(value, spp)
+        return self._interleave(sums)
+
+    @staticmethod
+    def _interleave(channels: list) -> Float:
+        n = dr.width(channels[0])
+        out = dr.zeros(Float, n * CHANNELS)
+        idx = dr.arange(UInt32, n) * CHANNELS
+        for c, value in enumerate(channels):
+            dr.scatter(out, value, idx + c)
+        return out
 
     def develop(self, buffer: np.ndarray) -> np.ndarray:
         """Normalised (H, W, 3) image from an accumulated (H*W*4,) buffer."""

@@ -190,9 +190,13 @@ class Geometry:
     def intersect(self, ray: Ray, active=True) -> SurfaceInteraction:
         """Closest hit along ``ray`` within (0, ray.maxt)."""
         active = Bool(active)
-        hit, t, prim, b1, b2 = self.bvh.intersect(ray.o, ray.d, ray.maxt, active)
-        t = dr.select(hit, t, dr.inf)
-        shape = dr.gather(UInt32, self.tri_shape, prim, hit)
+        if self.n_triangles > 0:
+            hit, t, prim, b1, b2 = self.bvh.intersect(ray.o, ray.d, ray.maxt, active)
+            t = dr.select(hit, t, dr.inf)
+            shape = dr.gather(UInt32, self.tri_shape, prim, hit)
+        else:
+            hit, t, prim = Bool(False), Float(dr.inf), UInt32(0)
+            b1, b2, shape = Float(0.0), Float(0.0), UInt32(0)
         is_tri = Bool(hit)
         for k in self.analytic:
             tk = self._analytic_t(k, ray, dr.minimum(t, ray.maxt))
@@ -206,7 +210,9 @@ class Geometry:
     def occluded(self, ray: Ray, active=True) -> Bool:
         """Whether anything lies along ``ray`` within (0, ray.maxt)."""
         active = Bool(active)
-        blocked = self.bvh.occluded(ray.o, ray.d, ray.maxt, active)
+        blocked = Bool(False)
+        if self.n_triangles > 0:
+            blocked = self.bvh.occluded(ray.o, ray.d, ray.maxt, active)
         for k in self.analytic:
             blocked |= active & dr.isfinite(self._analytic_t(k, ray, ray.maxt))
         return blocked

@@ -59,8 +59,7 @@ def render_pass(scene, seed: int, spp: int):
     pos = Array2f(x, y) + sampler.next_2d()
     ray = camera.sample_ray(Array2f(pos.x / W, pos.y / H))
     L, _ = scene.integrator.sample(scene, sampler, ray)
-    buffer = film.new_buffer()
-    film.splat(buffer, pos, L)
+    buffer = film.accumulate(pos, L, spp)
     dr.eval(buffer)
     return buffer
 

@@ -12,6 +12,7 @@ import numpy as np
 from gptrace.backend import Array2f, Array3f, Bool, Float, UInt32, dr
 from gptrace.frame import Frame
 from gptrace.geometry import SPHERE
+from gptrace.ray import RAY_EPSILON
 
 
 class AreaLight:
@@ -24,14 +25,20 @@ class AreaLight:
 
     @staticmethod
     def _cone(geometry, shape: UInt32, ref_p: Array3f, active: Bool):
-        """(centre, radius, cos θmax, outside) of a sphere as seen from ``ref_p``."""
+        """(centre, radius, sin² θmax, cos θmax, outside) of a sphere seen from ``ref_p``.
+
+        Points on the sphere itself count as inside for an inward-facing (flipped) sphere
+        and as outside otherwise, by a relative margin of RAY_EPSILON, as in Mitsuba:
+        the cone construction is meaningless there and area sampling takes over."""
         c = dr.gather(Array3f, geometry.sphere_center, shape, active)
         r = dr.gather(Float, geometry.sphere_radius, shape, active)
+        flip = dr.gather(Float, geometry.flip, shape, active)
         dc2 = dr.squared_norm(c - ref_p)
-        outside = dc2 > r * r
+        r_adj = r * (1.0 - flip * RAY_EPSILON)  # flip is -1 for flipped normals
+        outside = dc2 > r_adj * r_adj
         sin2_max = r * r / dc2
         cos_max = dr.safe_sqrt(1.0 - sin2_max)
-        return c, r, cos_max, outside & (cos_max < 1.0)
+        return c, r, sin2_max, cos_max, outside & (sin2_max < 1.0)
 
     @staticmethod
     def sample_direction(geometry, shape: UInt32, ref_p: Array3f, u: Array2f, active: Bool):
@@ -42,13 +49,17 @@ class AreaLight:
         pdf = pdf_a * dist2 / dr.abs(dr.dot(d, n) * dr.rsqrt(dist2))
         if SPHERE in geometry.kind:
             is_sphere = active & _is_kind(geometry, shape, SPHERE, active)
-            c, r, cos_max, cone = AreaLight._cone(geometry, shape, ref_p, is_sphere)
+            c, r, sin2_max, cos_max, cone = AreaLight._cone(geometry, shape, ref_p, is_sphere)
             cone &= is_sphere
             # Uniform direction in the cone, then the point it meets on the sphere, found
-            # from the angle alpha at the centre (pbrt-v3, Sphere::Sample(ref, u)).
+            # from the angle alpha at the centre (pbrt-v3, Sphere::Sample(ref, u)). For
+            # cones narrower than 1.5° sin² θ is expanded to first order, which avoids the
+            # cancellation in 1 - cos² θ (as Mitsuba does).
             dc = dr.norm(c - ref_p)
-            cos_theta = (1.0 - u.x) + u.x * cos_max
-            sin2_theta = dr.maximum(1.0 - cos_theta * cos_theta, 0.0)
+            sin2_theta = dr.select(sin2_max > 0.00068523,
+                                   1.0 - dr.square(dr.fma(cos_max - 1.0, u.x, 1.0)),
+                                   sin2_max * u.x)
+            cos_theta = dr.safe_sqrt(1.0 - sin2_theta)
             inv_sin_max = dc / r
             cos_alpha = sin2_theta * inv_sin_max + cos_theta * dr.safe_sqrt(
                 1.0 - sin2_theta * inv_sin_max * inv_sin_max)
@@ -74,7 +85,7 @@ class AreaLight:
         pdf = pdf_a * dist2 / dr.abs(dr.dot(d, n) * dr.rsqrt(dist2))
         if SPHERE in geometry.kind:
             is_sphere = active & _is_kind(geometry, shape, SPHERE, active)
-            _, _, cos_max, cone = AreaLight._cone(geometry, shape, ref_p, is_sphere)
+            _, _, _, cos_max, cone = AreaLight._cone(geometry, shape, ref_p, is_sphere)
             cone &= is_sphere
             pdf = dr.select(cone, dr.rcp(2.0 * dr.pi * (1.0 - cos_max)), pdf)
         return dr.select(active & dr.isfinite(pdf), pdf, 0.0)

@@ -1,0 +1,123 @@
+"""End-to-end renders: analytic expectations, determinism, and agreement with Mitsuba."""
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+from gptrace.loader import load, load_dict
+from gptrace.render import plan_passes, render
+from gptrace.scenes import default_scene_path
+from gptrace.validation.stats import welch_t, t_sf2
+
+
+def closed_sphere(max_depth, rr_depth=5):
+    """Camera inside a sphere that emits radiance 1 inwards and reflects with albedo 0.5:
+    a path of N segments sees Σ_{k<N} 0.5^k (Mitsuba's max_depth test scene)."""
+    return {
+        "type": "scene",
+        "integrator": {"type": "path", "max_depth": max_depth, "rr_depth": rr_depth},
+        "sensor": {"type": "perspective", "fov": 60,
+                   "film": {"type": "hdrfilm", "width": 8, "height": 8,
+                            "rfilter": {"type": "box"}},
+                   "sampler": {"type": "independent", "sample_count": 64}},
+        "sphere": {"type": "sphere", "radius": 2.0, "flip_normals": True,
+                   "bsdf": {"type": "diffuse", "reflectance": {"type": "rgb", "value": 0.5}},
+                   "emitter": {"type": "area", "radiance": {"type": "rgb", "value": 1.0}}},
+    }
+
+
+@pytest.mark.parametrize("max_depth,expected", [(1, 1.0), (2, 1.5), (3, 1.75), (-1, 2.0)])
+def test01_max_depth_counts_segments(max_depth, expected):
+    img = render(load_dict(closed_sphere(max_depth))).image
+    assert abs(img.mean() - expected) < 0.01 * expected
+
+
+def test02_rr_depth_keeps_expectation():
+    img = render(load_dict(closed_sphere(-1, rr_depth=1)), spp=256).image
+    assert abs(img.mean() - 2.0) < 0.02
+
+
+def test03_white_furnace_convex_object():
+    """A diffuse sphere of albedo a under a uniform environment of radiance 1 has radiance
+    exactly a everywhere (no interreflection on a convex shape); the background is 1."""
+    scene = {
+        "type": "scene",
+        "sensor": {"type": "perspective", "fov": 30,
+                   "to_world": np.array([[-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 5],
+                                         [0, 0, 0, 1.0]]),
+                   "film": {"type": "hdrfilm", "width": 16, "height": 16,
+                            "rfilter": {"type": "box"}}},
+        "env": {"type": "constant", "radiance": {"type": "rgb", "value": 1.0}},
+        "ball": {"type": "sphere", "bsdf": {"type": "diffuse",
+                                             "reflectance": {"type": "rgb", "value": 0.7}}},
+    }
+    img = render(load_dict(scene), spp=256).image[..., 0]
+    assert abs(img[8, 8] - 0.7) < 0.03 and abs(img[0, 0] - 1.0) < 1e-6
+    scene["integrator"] = {"type": "path", "hide_emitters": True}
+    img = render(load_dict(scene), spp=16).image[..., 0]
+    assert img[0, 0] == 0.0 and img[8, 8] > 0.5
+
+
+def test04_same_seed_bit_identical_new_seed_independent():
+    scene = load(None, res=16, spp=8)
+    a, b, c = (render(scene, seed=s).image for s in (5, 5, 6))
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+def test05_passes_bounded_and_complete():
+    assert plan_passes(100, 100, 64, max_lanes=100 * 100 * 16) == [16] * 4
+    assert sum(plan_passes(7, 5, 13, max_lanes=35 * 4)) == 13
+    assert max(plan_passes(7, 5, 13, max_lanes=35 * 4)) <= 4
+    r = render(load(None, res=8, spp=10), max_lanes=64 * 3)
+    assert r.spp == 10 and r.passes >= 4 and np.all(np.isfinite(r.stderr))
+
+
+def test06_cornell_box_mean_agrees_with_mitsuba(mi):
+    """The image mean of the built-in Cornell box lies within the Monte Carlo confidence
+    interval of Mitsuba's, from independent replicates on both sides."""
+    res, spp, reps = 48, 32, 6
+    scene = load(None, res=res)
+    scene.film.rfilter = __import__("gptrace.filters").filters.BoxFilter()
+    ours = [render(scene, spp=spp, seed=s).image.mean(axis=(0, 1)) for s in range(reps)]
+    ref_scene = mi.cornell_box()
+    ref_scene["sensor"]["film"].update(width=res, height=res, rfilter={"type": "box"})
+    ref = mi.load_dict(ref_scene)
+    theirs = [np.array(mi.render(ref, spp=spp, seed=s)).mean(axis=(0, 1)) for s in range(reps)]
+    ours, theirs = np.array(ours), np.array(theirs)
+    t, dof = welch_t(ours.mean(0), ours.var(0, ddof=1), reps,
+                     theirs.mean(0), theirs.var(0, ddof=1), reps)
+    p = min(t_sf2(float(ti), float(di)) for ti, di in zip(t, dof))
+    assert p * 3 > 1e-3, (ours.mean(0), theirs.mean(0), t)
+
+
+def test07_renderer_never_imports_mitsuba():
+    code = textwrap.dedent("""
+        import sys, gptrace
+        from gptrace.loader import load
+        from gptrace.render import render
+        render(load(None, res=8, spp=4))
+        assert "mitsuba" not in sys.modules, "mitsuba was imported"
+        print("ok")
+    """)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0 and "ok" in out.stdout, out.stderr
+
+
+def test08_mitsuba_dict_equals_builtin_xml(mi):
+    """``mitsuba.cornell_box()`` (with Mitsuba's own Transform objects) and the shipped XML
+    describe the same scene: camera, film, geometry, materials and emitters agree."""
+    a = load_dict(mi.cornell_box())
+    b = load(default_scene_path())
+    assert np.allclose(a.camera.to_world, b.camera.to_world, atol=1e-6)
+    assert (a.camera.fov_x, a.film.size, a.sampler.sample_count) == \
+        (b.camera.fov_x, b.film.size, b.sampler.sample_count)
+    assert a.integrator.max_depth == b.integrator.max_depth == 8
+    assert len(a.geometry.shapes) == len(b.geometry.shapes) == 8
+    for sa, sb in zip(a.geometry.shapes, b.geometry.shapes):
+        assert np.allclose(sa.positions, sb.positions, atol=1e-6)
+    for ma, mb in zip(a.bsdfs.materials, b.bsdfs.materials):
+        assert np.allclose(ma.reflectance, mb.reflectance)
+    assert np.allclose(a.emitters.emitters[0].radiance, b.emitters.emitters[0].radiance)
