@@ -461,10 +461,50 @@ def _shape(d, ctx, key) -> tuple[ShapeDesc, dict | None, dict | None]:
 
 # ---------------------------------------------------------------------------------------
 
+VALUE_TYPES = {"rgb", "spectrum", "ref", "d65"}
+
+
+def _category_of(d: dict) -> str | None:
+    cat = d.get("__tag__")
+    if cat in SUPPORTED or cat == "texture":
+        return cat
+    t = d.get("type")
+    if t in CATEGORY:
+        return CATEGORY[t]
+    for c, names in KNOWN_ELSEWHERE.items():
+        if t in names.split():
+            return c
+    return cat
+
+
+def unsupported_plugins(scene: dict, source: str = "<dict>") -> list[str]:
+    """Every plugin in ``scene`` (recursively) that gptrace cannot build, as
+    "<where>: <category> '<type>'" strings, so one error can name them all."""
+    found = []
+
+    def visit(d: dict, key: str):
+        t = d.get("type")
+        if t not in VALUE_TYPES and t != "scene":
+            cat = _category_of(d)
+            if cat not in SUPPORTED or t not in SUPPORTED[cat]:
+                found.append(f"{_where(d, f'{source}: {key!r}')}: {cat or 'plugin'} '{t}'")
+        for k, v in d.items():
+            if isinstance(v, dict) and "type" in v and not k.startswith("__"):
+                visit(v, k)
+
+    visit(scene, "scene")
+    return found
+
+
 def load_dict(scene: dict, source: str = "<dict>") -> Scene:
     """A :class:`Scene` from a Mitsuba-style scene dict (what ``mitsuba.load_dict`` takes)."""
     if not isinstance(scene, dict) or scene.get("type") != "scene":
         raise SceneError(f"{source}: expected a dict with type 'scene'")
+    missing = unsupported_plugins(scene, source)
+    if missing:
+        raise SceneError(f"{source}: the scene uses plugin(s) gptrace does not support yet:\n  "
+                         + "\n  ".join(missing) + "\ngptrace supports: " + "; ".join(
+                             f"{c} {', '.join(ts)}" for c, ts in SUPPORTED.items()))
     ctx = _Context(scene, source)
     camera = film = sampler = integrator = None
     shapes, materials, emitters = [], [], []

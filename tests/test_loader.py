@@ -1,0 +1,128 @@
+"""Scene loading: Mitsuba's defaults and parameters, and clear errors for bad input."""
+import numpy as np
+import pytest
+
+from gptrace.errors import SceneError
+from gptrace.loader import SUPPORTED, load, load_dict, load_file
+
+
+def xml_scene(body: str, tmp_path, name="scene.xml"):
+    p = tmp_path / name
+    p.write_text(f'<scene version="3.0.0">\n{body}\n</scene>\n')
+    return p
+
+
+BOX = """
+<sensor type="perspective"><float name="fov" value="40"/>
+  <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/>
+  <rfilter type="box"/></film></sensor>
+"""
+
+
+def test01_unsupported_plugin_names_file_line_and_plugin(tmp_path):
+    p = xml_scene(BOX + '<shape type="sphere">\n<bsdf type="plastic"/>\n</shape>', tmp_path)
+    with pytest.raises(SceneError) as e:
+        load_file(p)
+    msg = str(e.value)
+    assert f'{p}:7 <bsdf type="plastic">' in msg and "bsdf 'plastic'" in msg
+
+
+def test02_unknown_parameter_is_an_error_not_ignored(tmp_path):
+    p = xml_scene(BOX + '<shape type="sphere"><float name="radus" value="2"/></shape>', tmp_path)
+    with pytest.raises(SceneError, match=r"unsupported parameter\(s\) 'radus'"):
+        load_file(p)
+
+
+def test03_missing_mesh_file(tmp_path):
+    p = xml_scene(BOX + '<shape type="obj"><string name="filename" value="nope.obj"/></shape>',
+                  tmp_path)
+    with pytest.raises(SceneError, match="nope.obj"):
+        load_file(p)
+
+
+@pytest.mark.parametrize("body,pattern", [
+    ('<shape type="sphere"><float name="radius" value="-1"/></shape>', "radius must be positive"),
+    ('<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="1.5"/></bsdf>'
+     '</shape>', r"reflectance and must lie in \[0, 1\]"),
+    ('<integrator type="path"><integer name="max_depth" value="-3"/></integrator>', "max_depth"),
+    ('<integrator type="path"><integer name="rr_depth" value="0"/></integrator>', "rr_depth"),
+    ('<emitter type="point"><rgb name="intensity" value="-1"/></emitter>', "non-negative"),
+    ('<emitter type="constant"/><emitter type="constant"/>', "only one environment"),
+])
+def test04_impossible_parameters(tmp_path, body, pattern):
+    with pytest.raises(SceneError, match=pattern):
+        load_file(xml_scene(BOX + body, tmp_path))
+
+
+def test05_broken_xml_names_the_file(tmp_path):
+    p = tmp_path / "broken.xml"
+    p.write_text('<scene version="3.0.0"><shape type="sphere">\n</scene>')
+    with pytest.raises(SceneError, match="broken.xml"):
+        load_file(p)
+    with pytest.raises(SceneError, match="not found"):
+        load_file(tmp_path / "absent.xml")
+
+
+def test06_mitsuba_defaults():
+    s = load_dict({"type": "scene", "ball": {"type": "sphere"}})
+    assert s.film.size == (768, 576) and s.film.rfilter.name == "gaussian"
+    assert s.sampler.sample_count == 4
+    assert s.integrator.max_depth == 2 ** 32 - 1 and s.integrator.rr_depth == 5
+    assert np.allclose(s.bsdfs.materials[0].reflectance, 0.5)   # default BSDF
+    assert abs(s.camera.fov_x - 38.1848) < 1e-3                  # 50 mm on 36 x 24 mm
+
+
+def test07_parameter_overrides(tmp_path):
+    p = xml_scene('<default name="res" value="4"/>' + BOX.replace(
+        'name="width" value="8"', 'name="width" value="$res"'), tmp_path)
+    assert load_file(p).film.width == 4
+    assert load_file(p, res=6).film.width == 6
+    assert load(None, res=10, spp=3).film.size == (10, 10)
+
+
+def test08_shared_scenes_load_or_name_what_is_missing(shared_scenes):
+    ok = {"mi-cbox/scenes/cbox/cbox.xml": {},
+          "bitterli-cornell-box/scenes/cornell-box/scene.xml": {"integrator": "path"}}
+    missing = {"mi-tut-teapot/scenes/simple.xml": ["integrator 'direct'"],
+               "mi-matpreview/scenes/matpreview/matpreview.xml":
+                   ["emitter 'envmap'", "bsdf 'plastic'", "texture 'checkerboard'"],
+               "mi-docs-veach-mis/docs/scenes/integrator_direct_both.xml":
+                   ["integrator 'direct'", "bsdf 'roughplastic'"]}
+    for rel, params in ok.items():
+        assert load_file(shared_scenes / rel, **params).geometry.n_triangles > 0
+    for rel, names in missing.items():
+        with pytest.warns(UserWarning) if "veach" in rel else _nullcontext():
+            with pytest.raises(SceneError) as e:
+                load_file(shared_scenes / rel)
+        for n in names:
+            assert n in str(e.value)
+
+
+def test09_shared_scene_parameters_match_mitsuba(mi, shared_scenes):
+    for rel, params in {"mi-cbox/scenes/cbox/cbox.xml": {},
+                        "bitterli-cornell-box/scenes/cornell-box/scene.xml":
+                            {"integrator": "path", "resx": 64, "resy": 48}}.items():
+        ours = load_file(shared_scenes / rel, **params)
+        ref = mi.load_file(str(shared_scenes / rel), **params)
+        sensor = ref.sensors()[0]
+        assert tuple(sensor.film().size()) == ours.film.size
+        assert np.isclose(mi.traverse(sensor)["x_fov"][0], ours.camera.fov_x, rtol=1e-5)
+        assert sensor.sampler().sample_count() == ours.sampler.sample_count
+        m = np.array(sensor.world_transform().matrix).reshape(4, 4)
+        assert np.allclose(m, ours.camera.to_world, atol=1e-5)
+        area = sum(float(s.surface_area()[0]) for s in ref.shapes())
+        assert np.isclose(area, ours.geometry.area.sum(), rtol=1e-4)
+        assert len(ref.emitters()) == ours.emitters.count
+
+
+class _nullcontext:
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *a):
+        return False
+
+
+def test10_every_supported_plugin_has_a_category():
+    assert set(SUPPORTED) == {"integrator", "sensor", "film", "rfilter", "sampler", "shape",
+                              "bsdf", "emitter"}
