@@ -302,6 +302,20 @@ def _layout(lo: np.ndarray, hi: np.ndarray, **build_kw):
     return nodes.reshape(-1, 32), perm, len(levels)
 
 
+def _aligned(a: np.ndarray) -> np.ndarray:
+    """Flat float32 copy of ``a`` on a 64-byte boundary.
+
+    Dr.Jit adopts host memory as it is, and packet gathers (aligned vector loads)
+    silently fall back to one gather per component on an unaligned buffer.
+    """
+    a = np.ascontiguousarray(a, dtype=np.float32).reshape(-1)
+    raw = np.empty(a.size + 16, dtype=np.float32)
+    start = (-raw.ctypes.data % 64) // 4
+    out = raw[start:start + a.size]
+    out[:] = a
+    return out
+
+
 def _safe_rcp(d: Array3f) -> Array3f:
     return Array3f([dr.rcp(dr.select(dr.abs(c) < _DIR_EPS, dr.copysign(_DIR_EPS, c), c)) for c in d])
 
@@ -449,8 +463,8 @@ class BVH:
             buf[:, 0, :3] = t[:, 0]
             buf[:, 1, :3] = t[:, 1] - t[:, 0]
             buf[:, 2, :3] = t[:, 2] - t[:, 0]
-        self.nodes = Float(nodes.reshape(-1))
-        self.tris = Float(buf.reshape(-1))
+        self.nodes = Float(_aligned(nodes))
+        self.tris = Float(_aligned(buf))
         self.perm = UInt32(np.append(perm, 0).astype(np.uint32))
         dr.make_opaque(self.nodes, self.tris, self.perm)
 
