@@ -17,6 +17,11 @@ _EPS = 1e-15
 _TINY = 1e-300
 
 
+def _nonzero(x: float) -> float:
+    """Lentz's guard: keep continued-fraction terms away from an exact zero."""
+    return _TINY if abs(x) < _TINY else x
+
+
 def _gamma_series(a: float, x: float) -> float:
     """P(a, x) by its power series; converges fast for x < a + 1."""
     term = total = 1.0 / a
@@ -39,11 +44,8 @@ def _gamma_cf(a: float, x: float) -> float:
     for i in range(1, 100000):
         an = -i * (i - a)
         b += 2.0
-        d = an * d + b
-        d = _TINY if abs(d) < _TINY else d
-        c = b + an / c
-        c = _TINY if abs(c) < _TINY else c
-        d = 1.0 / d
+        d = 1.0 / _nonzero(an * d + b)
+        c = _nonzero(b + an / c)
         delta = d * c
         h *= delta
         if abs(delta - 1.0) < _EPS:
@@ -67,25 +69,17 @@ def chi2_sf(x: float, dof: float) -> float:
 
 def _beta_cf(a: float, b: float, x: float) -> float:
     qab, qap, qam = a + b, a + 1.0, a - 1.0
-    c, d = 1.0, 1.0 - qab * x / qap
-    d = _TINY if abs(d) < _TINY else d
-    d = 1.0 / d
+    c, d = 1.0, 1.0 / _nonzero(1.0 - qab * x / qap)
     h = d
     for m in range(1, 100000):
         m2 = 2 * m
-        aa = m * (b - m) * x / ((qam + m2) * (a + m2))
-        d = 1.0 + aa * d
-        d = _TINY if abs(d) < _TINY else d
-        c = 1.0 + aa / c
-        c = _TINY if abs(c) < _TINY else c
-        d = 1.0 / d
+        aa = m * (b - m) * x / ((qam + m2) * (a + m2))    # even step
+        d = 1.0 / _nonzero(1.0 + aa * d)
+        c = _nonzero(1.0 + aa / c)
         h *= d * c
-        aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))
-        d = 1.0 + aa * d
-        d = _TINY if abs(d) < _TINY else d
-        c = 1.0 + aa / c
-        c = _TINY if abs(c) < _TINY else c
-        d = 1.0 / d
+        aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))  # odd step
+        d = 1.0 / _nonzero(1.0 + aa * d)
+        c = _nonzero(1.0 + aa / c)
         delta = d * c
         h *= delta
         if abs(delta - 1.0) < _EPS:
