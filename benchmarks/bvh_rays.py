@@ -3,7 +3,7 @@
 Mesh: a cube-sphere with a bumpy radial displacement (~100k triangles; ``--big`` adds
 a ~1M-triangle one). Rays: coherent pinhole-camera rays and incoherent rays with
 random origins and directions inside the mesh bounds. Compile time is excluded (one
-warm-up call per query); each time is the best of ``--repeat`` runs.
+warm-up call per query); each time is the best of ``--repeat`` interleaved runs.
 
     python benchmarks/bvh_rays.py [--rays 1048576] [--big] [--repeat 5]
 """
@@ -47,11 +47,11 @@ def bumpy_sphere(n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def camera_rays(n_rays: int) -> tuple[np.ndarray, np.ndarray]:
-    """Pinhole camera at distance 3 looking at the origin, 60 degree field of view."""
+    """Pinhole camera at distance 3 looking at the origin, 40 degree field of view."""
     side = int(np.sqrt(n_rays))
     h = n_rays // side
     y, x = np.meshgrid(np.linspace(-1, 1, h), np.linspace(-1, 1, side), indexing="ij")
-    f = np.tan(np.radians(30.0))
+    f = np.tan(np.radians(20.0))
     d = np.stack([x.ravel() * f, y.ravel() * f, -np.ones(side * h)], -1)
     d /= np.linalg.norm(d, axis=1, keepdims=True)
     o = np.tile([0.3, 0.2, 3.0], (len(d), 1))
@@ -66,14 +66,17 @@ def random_rays(n_rays: int, lo, hi, seed: int = 7) -> tuple[np.ndarray, np.ndar
     return o.astype(np.float32), d.astype(np.float32)
 
 
-def best_time(fn, repeat: int) -> float:
-    fn()  # warm-up: compiles (or loads from the kernel cache)
-    times = []
+def best_times(fns, repeat: int) -> list[float]:
+    """Best wall time of each function; runs are interleaved so load changes hit all."""
+    for fn in fns:
+        fn()  # warm-up: compiles (or loads from the kernel cache)
+    times = [[] for _ in fns]
     for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+        for fn, ts in zip(fns, times):
+            t0 = time.perf_counter()
+            fn()
+            ts.append(time.perf_counter() - t0)
+    return [min(ts) for ts in times]
 
 
 def run(n_grid: int, n_rays: int, repeat: int, mi) -> None:
@@ -82,7 +85,7 @@ def run(n_grid: int, n_rays: int, repeat: int, mi) -> None:
     bvh = BVH.from_mesh(pos, faces)
     t_build = time.perf_counter() - t0
     print(f"mesh: {len(faces)} triangles; gptrace BVH build {t_build:.2f} s "
-          f"({bvh.n_nodes} inner nodes, depth {bvh.depth})")
+          f"({bvh.n_nodes} 4-wide nodes, binary depth {bvh.depth})")
 
     mesh = mi.Mesh("bumpy", len(pos), len(faces), has_vertex_normals=False)
     params = mi.traverse(mesh)
@@ -120,9 +123,7 @@ def run(n_grid: int, n_rays: int, repeat: int, mi) -> None:
             dr.eval(out["m"])
             dr.sync_thread()
 
-        t_g = best_time(ours, repeat)
-        t_si = best_time(theirs_si, repeat)
-        t_pi = best_time(theirs_pi, repeat)
+        t_g, t_si, t_pi = best_times([ours, theirs_si, theirs_pi], repeat)
         hit_g = np.asarray(out["g"][0])
         hit_m = np.asarray(out["m"].is_valid())
         t_gv, t_mv = np.asarray(out["g"][1]), np.asarray(out["m"].t)
@@ -142,7 +143,10 @@ def main() -> None:
     ap.add_argument("--rays", type=int, default=1 << 20)
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--big", action="store_true", help="also run the ~1M-triangle mesh")
+    ap.add_argument("--threads", type=int, default=0, help="Dr.Jit threads (0: its default)")
     args = ap.parse_args()
+    if args.threads:
+        dr.set_thread_count(args.threads)
     import mitsuba as mi
 
     mi.set_variant("llvm_ad_rgb")

@@ -110,11 +110,20 @@ __all__ = [
 
 
 def device_array(dtype, values):
-    """A device array of type ``dtype`` holding ``values`` (anything numpy can read),
-    made opaque: its contents are data, never code, so new scenes reuse compiled kernels."""
+    """A device array of type ``dtype`` holding ``values`` (anything numpy can read).
+
+    The data are copied to a 64-byte aligned host buffer first: Dr.Jit adopts host memory
+    as it is, and its packet gathers (aligned vector loads, e.g. ``dr.gather(Array4f, ...)``)
+    silently fall back to one gather per component on unaligned memory. The result is
+    opaque: its contents are data, never code, so new scenes reuse compiled kernels."""
     import numpy as np
 
     np_type = {Float: np.float32, UInt32: np.uint32, Int32: np.int32}[dtype]
-    out = dtype(np.ascontiguousarray(np.asarray(values, dtype=np_type).ravel()))
+    a = np.ascontiguousarray(np.asarray(values, dtype=np_type).ravel())
+    raw = np.empty(a.size + 16, dtype=np_type)
+    start = (-raw.ctypes.data % 64) // raw.itemsize
+    aligned = raw[start:start + a.size]
+    aligned[:] = a
+    out = dtype(aligned)
     dr.make_opaque(out)
     return out

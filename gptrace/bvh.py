@@ -1,39 +1,48 @@
 """Triangle BVH: binned-SAH build on the host (numpy), closest/any-hit traversal in Dr.Jit.
 
 Build
-    Binary BVH split by the surface area heuristic (SAH, MacDonald & Booth 1990) evaluated
-    over ``n_bins`` equal-width bins of the centroid bounds on each axis (binned SAH,
-    Wald 2007, "On fast construction of SAH-based bounding volume hierarchies").
-    The build is breadth-first: every node of one tree level is binned and split in the
-    same numpy calls. Primitives stay pre-sorted by centroid on each of the three axes
-    inside every node, so bins are contiguous runs (bin bounds by ``reduceat``) and a
-    split is a stable partition. Nodes whose centroids all coincide, and every node
-    below depth ``_SAH_DEPTH``, are split at the median instead, which bounds the depth
-    (and so the traversal stack) for any input.
+    A binary BVH split by the surface area heuristic (SAH, MacDonald & Booth 1990),
+    evaluated at the boundaries of up to ``n_bins`` equal-width bins over each node's
+    centroid bounds on each axis (binned SAH, Wald 2007, "On fast construction of
+    SAH-based bounding volume hierarchies"). The build is breadth-first: all nodes of
+    one tree level are binned and split by the same numpy calls (nodes of at most
+    ``_SMALL`` primitives are swept over every split position). Primitives stay sorted
+    by centroid on each axis inside every node, so a bin is a contiguous run and a split
+    is a stable partition. A node whose centroids all coincide is split at the median,
+    and so is every node that could otherwise end deeper than ``_MAX_DEPTH`` levels;
+    this bounds the traversal stack for any input. The binary tree is then collapsed
+    into 4-wide nodes (a node's children are its binary grandchildren; a leaf child is
+    kept as it is), which halves the number of dependent node fetches per ray.
 
-Device layout (flat ``Float`` buffers, read with ``Array4f`` packet gathers)
-    ``nodes``: 16 floats per inner node, depth-first order, root at index 0::
+Device layout (flat ``Float`` buffers on 64-byte boundaries, read by ``Array4f``
+packet gathers)
+    ``nodes``: 32 floats per 4-wide node, depth-first order, root at
+    index 0, as eight rows of four (one column per child slot)::
 
-        [L.lo.xyz, ref(L), L.hi.xyz, 0, R.lo.xyz, ref(R), R.hi.xyz, 0]
+        [lo.x[4], lo.y[4], lo.z[4], hi.x[4], hi.y[4], hi.z[4], ref[4], 0[4]]
 
-    ``ref`` is a ``UInt32`` bit-cast into the float slot: an inner child's node
-    index, or for a leaf ``0x80000000 | count << 27 | first`` (``count`` <= 15
-    triangles starting at ``first``). The root is always an inner node; with fewer
-    than two triangles its unused children are empty leaves.
-    ``tris``: 12 floats per triangle, in BVH order: ``[p0, 0, p1 - p0, 0, p2 - p0, 0]``.
+    ``ref`` is a ``UInt32`` bit-cast into the float slot: an inner child's node index,
+    or for a leaf ``0x80000000 | count << 27 | first`` (``count`` <= 15 triangles from
+    ``first``). Unused slots hold NaN boxes, which the slab test never reports as hit
+    (``dr.minimum``/``dr.maximum`` propagate NaN), and an empty leaf.
+    ``tris``: 12 floats per triangle, in BVH order::
+
+        [p0.xyz, n.x, e1.xyz, n.y, e2.xyz, n.z]   e1 = p1 - p0, e2 = p2 - p0, n = e1 x e2
+
     ``perm``: ``UInt32``, BVH triangle order -> input face index.
 
 Queries
-    Hits count for ``0 < t < tmax``. Barycentrics ``(u, v)`` give the hit point
-    ``(1 - u - v) * p0 + u * p1 + v * p2`` of the input face ``prim``. The triangle test
-    is Moller-Trumbore (1997) with the inside test widened by ``BARY_EPS`` so that rays
-    through a shared edge or vertex hit at least one of the triangles sharing it.
+    Hits count for ``0 < t < tmax``. ``prim`` is the input face index, and the
+    barycentrics ``(u, v)`` give the hit point ``(1 - u - v) * p0 + u * p1 + v * p2``.
+    The triangle test is Moller-Trumbore (1997), written with the stored normal, and
+    its inside test is widened by ``BARY_EPS`` (relative to the triangle) so that a ray
+    through a shared edge or vertex hits at least one of the triangles sharing it.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import Array3f, Array4f, Bool, Float, UInt32, dr
+from gptrace.backend import Array3f, Array4f, Bool, Float, UInt32, device_array, dr
 
 #: Slack on the barycentric inside test (relative to the triangle): closes the
 #: rounding gaps along shared edges of a mesh.
@@ -44,6 +53,8 @@ STACK_SIZE = 64
 #: are split at the median; 4-wide traversal then needs at most 3 * 42 / 2 = 63 stack
 #: entries.
 _MAX_DEPTH = 42
+#: Nodes with at most this many primitives are swept exactly instead of binned.
+_SMALL = 8
 _LEAF_BIT = 0x80000000
 _COUNT_SHIFT = 27
 _FIRST_MASK = (1 << _COUNT_SHIFT) - 1
@@ -55,6 +66,27 @@ def _half_area(box: np.ndarray) -> np.ndarray:
     """Half the surface area of ``[lo, -hi]`` boxes (..., 6)."""
     e = -(box[..., 3:] + box[..., :3])
     return e[..., 0] * e[..., 1] + e[..., 1] * e[..., 2] + e[..., 2] * e[..., 0]
+
+
+def _sweep_small(box, order, start, count):
+    """SAH over every split of nodes of at most ``_SMALL`` primitives.
+
+    Returns (cost, n_left, node box) per node; ``box`` rows are ``[lo, -hi]``.
+    """
+    j = np.arange(_SMALL)
+    idx = start[None, :] + np.minimum(j[:, None], count[None, :] - 1)
+    # (_SMALL, nodes, 6), each node padded with repeats of its last primitive.
+    pre = np.take(box, order[idx], axis=0).astype(np.float64)
+    suf = pre.copy()
+    for q in range(1, _SMALL):
+        np.minimum(pre[q - 1], pre[q], out=pre[q])
+        np.minimum(suf[_SMALL - q], suf[_SMALL - q - 1], out=suf[_SMALL - q - 1])
+    n_l = j[:-1, None] + 1
+    with np.errstate(invalid="ignore", over="ignore"):
+        cost = _half_area(pre[:-1]) * n_l + _half_area(suf[1:]) * (count[None, :] - n_l)
+    cost[n_l >= count[None, :]] = np.inf
+    k = np.argmin(cost, axis=0)
+    return cost[k, np.arange(len(k))], k + 1, pre[-1]
 
 
 def build_bvh(
@@ -78,6 +110,7 @@ def build_bvh(
     n_prim = len(lo)
     # [lo, -hi]: one min-reduction serves both corners.
     box = np.ascontiguousarray(np.concatenate([lo, -hi], axis=1))
+    box_t = np.ascontiguousarray(box.T, dtype=np.float64)
     cen = (lo + hi) * 0.5
     cen_t = [np.ascontiguousarray(cen[:, a]) for a in range(3)]
     ords = [np.argsort(cen_t[a], kind="stable").astype(np.int32) for a in range(3)]
@@ -97,60 +130,78 @@ def build_bvh(
         m = int(counts.sum())
         segid = np.repeat(np.arange(n_seg, dtype=np.int32), counts)
 
-        best_cost = np.full(n_seg, np.inf)
-        best_axis = np.zeros(n_seg, dtype=np.int64)
-        best_nl = counts // 2
-        # Bins of all nodes of the level in one flat array: node k owns
-        # nb[k] = min(n_bins, count) bins from boff[k]. Segmented prefix minima
-        # come from one global scan after offsetting node k by k * big, which
-        # keeps every node's values apart from its neighbours'.
-        nb = np.minimum(counts, n_bins)
-        boff = np.zeros(n_seg, dtype=np.int64)
+        # Nodes with more than _SMALL primitives are binned. The bins of all of
+        # them form one flat array: node k owns nb[k] = min(n_bins, count) bins
+        # from boff[k]. Segmented prefix minima come from one global scan after
+        # offsetting node k by k * big, which keeps every node's values apart from
+        # its neighbours'. Smaller nodes are swept over every split position.
+        sm = np.flatnonzero(counts <= _SMALL)
+        bg = np.flatnonzero(counts > _SMALL)
+        cnt_g = counts[bg]
+        start_g = np.zeros(len(bg), dtype=np.int64)
+        np.cumsum(cnt_g[:-1], out=start_g[1:])
+        m_g = int(cnt_g.sum())
+        seg_g = np.repeat(np.arange(len(bg), dtype=np.int32), cnt_g)
+        el_g = np.repeat(starts[bg] - start_g, cnt_g) + np.arange(m_g)  # level positions
+        nb = np.minimum(cnt_g, n_bins)
+        boff = np.zeros(len(bg), dtype=np.int64)
         np.cumsum(nb[:-1], out=boff[1:])
         n_tot = int(nb.sum())
-        segb = np.repeat(np.arange(n_seg), nb)
-        off = (segb * big)[:, None]
-        cnt_b = counts[segb]
+        segb = np.repeat(np.arange(len(bg)), nb)
+        off = segb * big
+        cnt_b = cnt_g[segb]
         no_cut = np.zeros(n_tot, dtype=bool)
         no_cut[boff + nb - 1] = True  # no split after a node's last bin
-        exts = []
-        for a in range(3):
-            o = ords[a]
-            ca = cen_t[a][o]
-            cmin = ca[starts]
-            ext = ca[starts + counts - 1] - cmin
-            exts.append(ext)
-            scale = np.zeros(n_seg, dtype=np.float32)
-            np.divide(nb * (1 - 1e-6), ext, out=scale, where=ext > 0)
-            b = ((ca - cmin[segid]) * scale[segid]).astype(np.int64)
-            np.minimum(b, nb[segid] - 1, out=b)
-            key = boff[segid] + b  # non-decreasing: bins are runs of the sorted order
-            rs = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
-            rk = key[rs]
-            bcnt = np.zeros(n_tot, dtype=np.int64)
-            bcnt[rk] = np.diff(np.append(rs, m))
-            bbox = np.full((n_tot, 6), np.inf)
-            bbox[rk] = np.minimum.reduceat(box[o], rs, axis=0)
+
+        def sah_axis(a):
+            ca_all = cen_t[a][ords[a]]
+            ext = ca_all[starts + counts - 1] - ca_all[starts]
+            seg_min = np.full(n_seg, np.inf)
+            nl = counts // 2
+            node_box = np.empty((n_seg, 6))
+            if len(sm):
+                seg_min[sm], nl[sm], node_box[sm] = _sweep_small(box, ords[a], starts[sm], counts[sm])
+            if not len(bg):
+                return seg_min, nl, ext, node_box
+            o = ords[a][el_g]
+            ca = ca_all[el_g]
+            cmin = ca[start_g]
+            scale = np.zeros(len(bg), dtype=np.float32)
+            np.divide(nb * (1 - 1e-6), ext[bg], out=scale, where=ext[bg] > 0)
+            b = ((ca - cmin[seg_g]) * scale[seg_g]).astype(np.int64)
+            np.minimum(b, nb[seg_g] - 1, out=b)
+            key = boff[seg_g] + b
+            bcnt = np.bincount(key, minlength=n_tot)
+            b_t = np.take(box_t, o, axis=1)
+            bbox = np.full((6, n_tot), np.inf)
+            for c in range(6):  # one 1-D scatter-min per coordinate: numpy's fast path
+                np.minimum.at(bbox[c], key, b_t[c])
             # Split after bin p: left = the node's bins up to p, right = the rest.
-            l_box = np.minimum.accumulate(bbox - off, axis=0) + off
-            r_box = np.minimum.accumulate((bbox + off)[::-1], axis=0)[::-1] - off
-            if a == 0:
-                node_box = l_box[boff + nb - 1]
-            n_l = np.cumsum(bcnt) - starts[segb]
+            l_box = np.minimum.accumulate(bbox - off, axis=1) + off
+            r_box = np.minimum.accumulate((bbox + off)[:, ::-1], axis=1)[:, ::-1] - off
+            n_l = np.cumsum(bcnt) - start_g[segb]
             cost = np.full(n_tot, np.inf)
             with np.errstate(invalid="ignore", over="ignore"):
-                cost[:-1] = (_half_area(l_box[:-1]) * n_l[:-1]
-                             + _half_area(r_box[1:]) * (cnt_b[:-1] - n_l[:-1]))
+                cost[:-1] = (_half_area(l_box[:, :-1].T) * n_l[:-1]
+                             + _half_area(r_box[:, 1:].T) * (cnt_b[:-1] - n_l[:-1]))
             cost[no_cut | (n_l == 0) | (n_l == cnt_b)] = np.inf
-            seg_min = np.minimum.reduceat(cost, boff)
-            better = seg_min < best_cost
-            pick = np.flatnonzero(better[segb] & (cost == seg_min[segb]))
+            g_min = np.minimum.reduceat(cost, boff)
+            pick = np.flatnonzero((cost == g_min[segb]) & np.isfinite(cost))
             sb = segb[pick]
             pick = pick[np.concatenate(([True], sb[1:] != sb[:-1]))[:len(pick)]]
-            k = segb[pick]
-            best_cost[k] = seg_min[k]
-            best_axis[k] = a
-            best_nl[k] = n_l[pick]
+            nl_g = cnt_g // 2
+            nl_g[segb[pick]] = n_l[pick]
+            seg_min[bg], nl[bg], node_box[bg] = g_min, nl_g, l_box[:, boff + nb - 1].T
+            return seg_min, nl, ext, node_box
+
+        res = [sah_axis(a) for a in range(3)]
+        node_box = res[0][3]
+        costs = np.stack([r[0] for r in res])
+        best_axis = np.argmin(costs, axis=0)
+        cols = np.arange(n_seg)
+        best_cost = costs[best_axis, cols]
+        best_nl = np.stack([r[1] for r in res])[best_axis, cols]
+        exts = [r[2] for r in res]
 
         # Median splits from here keep every leaf at depth <= _MAX_DEPTH.
         forced = depth + np.ceil(np.log2(counts)) >= _MAX_DEPTH
@@ -193,7 +244,8 @@ def build_bvh(
         seg_k = segid[keep]
         rank_k = rank[keep]
         m_new = int(new_counts.sum())
-        for a in range(3):
+
+        def partition(a):
             o = ords[a][keep]
             g = go_left[o]
             cl = np.cumsum(g, dtype=np.int64)
@@ -205,7 +257,9 @@ def build_bvh(
             pos = start_k + np.where(g, lefts_before, best_nl[seg_k] + rank_k - lefts_before)
             new = np.empty(m_new, dtype=np.int32)
             new[pos] = o
-            ords[a] = new
+            return new
+
+        ords = [partition(a) for a in range(3)]
         nl_s = best_nl[split]
         counts = np.stack([nl_s, counts[split] - nl_s], axis=1).reshape(-1)
         level_base.append(next_base)
@@ -235,23 +289,27 @@ def build_bvh(
 
 
 def _layout(lo: np.ndarray, hi: np.ndarray, **build_kw):
-    """Build over triangle boxes; return ``(nodes (n_nodes, 32), perm (N,), depth)``.
+    """Build over triangle boxes: ``(nodes (n_nodes, 32), perm (N,), binary tree depth)``.
 
     The binary tree is collapsed to 4-wide nodes: a node's children are its binary
     grandchildren (a leaf child stays as it is), so node depth halves.
     """
     n_prim = len(lo)
-    if n_prim <= 1:
+    built = build_bvh(lo, hi, **build_kw) if n_prim else None
+    if built is None or built[2][0] < 0:
+        # No inner node (0 triangles, or a single leaf): one node whose first slot
+        # holds all triangles; the other slots stay empty.
         node = np.full((8, 4), np.nan, dtype=np.float32)
-        refs = np.full(4, _LEAF_BIT, dtype=np.uint32)  # empty leaves
+        refs = np.full(4, _LEAF_BIT, dtype=np.uint32)
         if n_prim:
-            node[0:3, 0], node[3:6, 0] = lo[0], hi[0]
-            refs[0] |= 1 << _COUNT_SHIFT
+            node[0:3, 0], node[3:6, 0] = lo.min(axis=0), hi.max(axis=0)
+            refs[0] |= n_prim << _COUNT_SHIFT
         node[6] = refs.view(np.float32)
         node[7] = 0.0
-        return node.reshape(1, 32), np.zeros(n_prim, dtype=np.int64), 1
+        perm = built[6] if n_prim else np.zeros(0, dtype=np.int64)
+        return node.reshape(1, 32), perm, 0
 
-    node_lo, node_hi, left, right, count, level_base, leaf_prims, leaf_offset = build_bvh(lo, hi, **build_kw)
+    node_lo, node_hi, left, right, count, level_base, leaf_prims, leaf_offset = built
     n_nodes = len(left)
     inner = left >= 0
     levels = [(int(level_base[k]), int(level_base[k + 1])) for k in range(len(level_base) - 1)]
@@ -299,21 +357,7 @@ def _layout(lo: np.ndarray, hi: np.ndarray, **build_kw):
     leaves = np.flatnonzero(~inner)
     perm = np.empty(n_prim, dtype=np.int64)
     perm[np.arange(n_prim) + np.repeat(toff[leaves] - leaf_offset[leaves], count[leaves])] = leaf_prims
-    return nodes.reshape(-1, 32), perm, len(levels)
-
-
-def _aligned(a: np.ndarray) -> np.ndarray:
-    """Flat float32 copy of ``a`` on a 64-byte boundary.
-
-    Dr.Jit adopts host memory as it is, and packet gathers (aligned vector loads)
-    silently fall back to one gather per component on an unaligned buffer.
-    """
-    a = np.ascontiguousarray(a, dtype=np.float32).reshape(-1)
-    raw = np.empty(a.size + 16, dtype=np.float32)
-    start = (-raw.ctypes.data % 64) // 4
-    out = raw[start:start + a.size]
-    out[:] = a
-    return out
+    return nodes.reshape(-1, 32), perm, len(levels) - 1
 
 
 def _safe_rcp(d: Array3f) -> Array3f:
@@ -321,7 +365,11 @@ def _safe_rcp(d: Array3f) -> Array3f:
 
 
 def _slab(lo: Array3f, hi: Array3f, o: Array3f, inv_d: Array3f, t_max: Float):
-    """(hit, t_near) of a box; every term is finite for finite ``o``, so no NaN."""
+    """(hit, t_near) of a box.
+
+    With the clamped reciprocal every term is finite for a finite ray and box, so
+    min/max see no NaN; an unused slot's NaN box propagates through them to a miss.
+    """
     t0x = (lo.x - o.x) * inv_d.x
     t1x = (hi.x - o.x) * inv_d.x
     t0y = (lo.y - o.y) * inv_d.y
@@ -337,19 +385,18 @@ def _slab(lo: Array3f, hi: Array3f, o: Array3f, inv_d: Array3f, t_max: Float):
 
 
 def _triangle(tris: Float, idx: UInt32, o: Array3f, d: Array3f, t_max: Float, active: Bool):
-    """Moller-Trumbore: (hit, t, u, v) of BVH triangle ``idx``; NaN compares false."""
-    p0 = dr.gather(Array4f, tris, idx * 3, active)
-    e1 = dr.gather(Array4f, tris, idx * 3 + 1, active)
-    e2 = dr.gather(Array4f, tris, idx * 3 + 2, active)
-    p0, e1, e2 = Array3f(p0.x, p0.y, p0.z), Array3f(e1.x, e1.y, e1.z), Array3f(e2.x, e2.y, e2.z)
-    pv = dr.cross(d, e2)
-    det = dr.dot(e1, pv)
+    """Moller-Trumbore with the stored normal: (hit, t, u, v); NaN compares false."""
+    a = dr.gather(Array4f, tris, idx * 3, active)
+    b = dr.gather(Array4f, tris, idx * 3 + 1, active)
+    c = dr.gather(Array4f, tris, idx * 3 + 2, active)
+    e1, e2, nrm = Array3f(b.x, b.y, b.z), Array3f(c.x, c.y, c.z), Array3f(a.w, b.w, c.w)
+    s = o - Array3f(a.x, a.y, a.z)
+    sd = dr.cross(s, d)
+    det = -dr.dot(d, nrm)
     inv_det = dr.rcp(det)
-    s = o - p0
-    u = dr.dot(s, pv) * inv_det
-    q = dr.cross(s, e1)
-    v = dr.dot(d, q) * inv_det
-    t = dr.dot(e2, q) * inv_det
+    u = dr.dot(e2, sd) * inv_det
+    v = -dr.dot(e1, sd) * inv_det
+    t = dr.dot(s, nrm) * inv_det
     hit = (active & (det != 0.0) & (u >= -BARY_EPS) & (v >= -BARY_EPS)
            & (u + v <= 1.0 + BARY_EPS) & (t > 0.0) & (t < t_max))
     return hit, t, u, v
@@ -360,9 +407,36 @@ def _width(*args) -> int:
 
 
 def _sort2(ka, ra, kb, rb):
+    """Compare-exchange of (key, ref) pairs: the smaller key first."""
     swap = kb < ka
     return (dr.select(swap, kb, ka), dr.select(swap, rb, ra),
             dr.select(swap, ka, kb), dr.select(swap, ra, rb))
+
+
+def _next_leaf(j, end, pending, refs):
+    """Where ``[j, end)`` is used up, move on to the lowest pending leaf slot."""
+    nxt = (j >= end) & (pending != 0)
+    s = dr.tzcnt(pending)
+    ref = dr.select(s == 0, refs[0], dr.select(s == 1, refs[1], dr.select(s == 2, refs[2], refs[3])))
+    first = ref & _FIRST_MASK
+    j = dr.select(nxt, first, j)
+    end = dr.select(nxt, first + ((ref >> _COUNT_SHIFT) & 0xF), end)
+    pending = dr.select(nxt, pending & (pending - 1), pending)
+    return j, end, pending
+
+
+def _push(stack, stack_t, keys, refs, sp):
+    """Push children 3, 2, 1 (the hit ones, farthest first); returns the new ``sp``.
+
+    A plain function: inside the ``@dr.syntax`` conditional, the Python loop counter
+    would count as conditional state and be rejected for changing value.
+    """
+    for slot in (3, 2, 1):
+        push = keys[slot] < dr.inf
+        stack.write(refs[slot], sp, push)
+        stack_t.write(keys[slot], sp, push)
+        sp = dr.select(push, sp + 1, sp)
+    return sp
 
 
 @dr.syntax
@@ -402,35 +476,38 @@ def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, ac
         refs_f = dr.gather(Array4f, nodes, k + 6)
         keys = []
         refs = []
+        pending = dr.zeros(UInt32, n)  # bit s: leaf child s was hit
         for slot in range(4):
             hit_s, tn_s = _slab(Array3f(lo_x[slot], lo_y[slot], lo_z[slot]),
                                 Array3f(hi_x[slot], hi_y[slot], hi_z[slot]), o, inv_d, t_best)
             ref_s = dr.reinterpret_array(UInt32, refs_f[slot])
             leaf_s = (ref_s & _LEAF_BIT) != 0
-            # Leaf children: test their triangles now.
-            j = ref_s & _FIRST_MASK
-            end = dr.select(hit_s & leaf_s, j + ((ref_s >> _COUNT_SHIFT) & 0xF), j)
-            while (j < end) & ~(found & stop_on_hit):
-                h, tt, uu, vv = _triangle(tris, j, o, d, t_best, True)
-                t_best = dr.select(h, tt, t_best)
-                u_best = dr.select(h, uu, u_best)
-                v_best = dr.select(h, vv, v_best)
-                tri = dr.select(h, j, tri)
-                found |= h
-                j += 1
+            pending |= dr.select(hit_s & leaf_s, 1 << slot, 0)
             keys.append(dr.select(hit_s & ~leaf_s, tn_s, dr.inf))
             refs.append(ref_s)
+        # Triangles of all hit leaf children in one loop, one triangle per lane and
+        # step, so lanes hitting different leaves do not wait for each other.
+        j = dr.zeros(UInt32, n)
+        end = dr.zeros(UInt32, n)
+        while ((j < end) | (pending != 0)) & ~(found & stop_on_hit):
+            j, end, pending = _next_leaf(j, end, pending, refs)
+            h, tt, uu, vv = _triangle(tris, j, o, d, t_best, j < end)
+            t_best = dr.select(h, tt, t_best)
+            u_best = dr.select(h, uu, u_best)
+            v_best = dr.select(h, vv, v_best)
+            tri = dr.select(h, j, tri)
+            found |= h
+            j += 1
         # Sorting network: keys ascending, misses (inf) last.
         keys[0], refs[0], keys[1], refs[1] = _sort2(keys[0], refs[0], keys[1], refs[1])
         keys[2], refs[2], keys[3], refs[3] = _sort2(keys[2], refs[2], keys[3], refs[3])
         keys[0], refs[0], keys[2], refs[2] = _sort2(keys[0], refs[0], keys[2], refs[2])
         keys[1], refs[1], keys[3], refs[3] = _sort2(keys[1], refs[1], keys[3], refs[3])
         keys[1], refs[1], keys[2], refs[2] = _sort2(keys[1], refs[1], keys[2], refs[2])
-        for slot in (3, 2, 1):
-            push = keys[slot] < dr.inf
-            stack.write(refs[slot], sp, push)
-            stack_t.write(keys[slot], sp, push)
-            sp = dr.select(push, sp + 1, sp)
+        # Pushes sit behind a branch: most visits descend into a single child.
+        push_any = keys[1] < dr.inf
+        if push_any:
+            sp = _push(stack, stack_t, keys, refs, sp)
         alive &= ~(found & stop_on_hit)
         descend = keys[0] < dr.inf
         cur = dr.select(descend, refs[0], cur)
@@ -446,7 +523,14 @@ def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, ac
 
 
 class BVH:
-    """Triangle BVH; see the module docstring for layout and conventions."""
+    """Triangle BVH; see the module docstring for layout and conventions.
+
+    Build parameters: ``n_bins`` SAH bins per axis, ``max_leaf`` (<= 15) the largest
+    leaf the SAH may choose, ``cost_trav``/``cost_isect`` the SAH's node-visit and
+    triangle-test costs. Attributes: ``n_tris``, ``n_nodes`` (4-wide nodes),
+    ``depth`` (of the binary tree), and the device buffers ``nodes``, ``tris``,
+    ``perm``.
+    """
 
     def __init__(self, vertices: np.ndarray, n_bins: int = 32, max_leaf: int = 4,
                  cost_trav: float = 1.0, cost_isect: float = 1.0):
@@ -463,10 +547,11 @@ class BVH:
             buf[:, 0, :3] = t[:, 0]
             buf[:, 1, :3] = t[:, 1] - t[:, 0]
             buf[:, 2, :3] = t[:, 2] - t[:, 0]
-        self.nodes = Float(_aligned(nodes))
-        self.tris = Float(_aligned(buf))
-        self.perm = UInt32(np.append(perm, 0).astype(np.uint32))
-        dr.make_opaque(self.nodes, self.tris, self.perm)
+            t64 = t.astype(np.float64)
+            buf[:, :, 3] = np.cross(t64[:, 1] - t64[:, 0], t64[:, 2] - t64[:, 0])
+        self.nodes = device_array(Float, nodes)
+        self.tris = device_array(Float, buf)
+        self.perm = device_array(UInt32, np.append(perm, 0))
 
     @classmethod
     def from_mesh(cls, positions: np.ndarray, faces: np.ndarray, **kw) -> "BVH":

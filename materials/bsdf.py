@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import device_array, Array3f, Bool, Float, Int32, UInt32, dr
+from gptrace.backend import Array3f, Bool, Float, Int32, UInt32, device_array, dr
 
 from .bsdf_sample import BSDFSample
 from .diffuse import Diffuse

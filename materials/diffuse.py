@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import device_array, Array3f, Bool, Float, UInt32, dr
+from gptrace.backend import Array3f, Bool, Float, UInt32, device_array, dr
 from .bsdf_sample import BSDFSample
 from gptrace.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from gptrace.backend import device_array, Array2f, Array3f, Bool, Float, Int32, UInt32, dr
+from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
 from gptrace.interaction import SurfaceInteraction
 from gptrace.warp import square_to_uniform_sphere, square_to_uniform_sphere_pdf
 

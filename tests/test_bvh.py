@@ -1,0 +1,302 @@
+"""BVH build and traversal against a numpy brute force."""
+import numpy as np
+import pytest
+
+from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.bvh import BARY_EPS, BVH, _MAX_DEPTH
+
+INF = np.float32(np.inf)
+
+
+def to3(a: np.ndarray) -> Array3f:
+    a = np.asarray(a, dtype=np.float32)
+    return Array3f(*(Float(np.ascontiguousarray(a[:, i])) for i in range(3)))
+
+
+def from3(v: Array3f) -> np.ndarray:
+    return np.stack([np.asarray(c) for c in v], axis=1)
+
+
+def brute(tri: np.ndarray, o: np.ndarray, d: np.ndarray, tmax: np.ndarray, all_t=False):
+    """Closest hit per ray (float64 Moller-Trumbore, same inside slack): hit, t, prim, u, v.
+
+    With ``all_t``, also the (rays, triangles) hit distances (inf for a miss).
+    """
+    tri = tri.astype(np.float64)
+    o, d = o.astype(np.float64), d.astype(np.float64)
+    p0, e1, e2 = tri[:, 0], tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
+    with np.errstate(all="ignore"):
+        pv = np.cross(d[:, None], e2[None])
+        det = (e1[None] * pv).sum(-1)
+        inv = 1.0 / det
+        s = o[:, None] - p0[None]
+        u = (s * pv).sum(-1) * inv
+        q = np.cross(s, e1[None])
+        v = (d[:, None] * q).sum(-1) * inv
+        t = (e2[None] * q).sum(-1) * inv
+        ok = ((det != 0) & (u >= -BARY_EPS) & (v >= -BARY_EPS) & (u + v <= 1 + BARY_EPS)
+              & (t > 0) & (t < tmax[:, None]))
+    t = np.where(ok, t, np.inf)
+    t_all = t
+    i = np.argmin(t, axis=1) if len(tri) else np.zeros(len(o), dtype=np.int64)
+    r = np.arange(len(o))
+    hit = ok.any(axis=1)
+    if not len(tri):
+        return hit, tmax, i, np.zeros(len(o)), np.zeros(len(o))
+    out = hit, np.where(hit, t[r, i], tmax), i, u[r, i], v[r, i]
+    return out + (t_all,) if all_t else out
+
+
+def query(bvh: BVH, o, d, tmax):
+    hit, t, prim, u, v = bvh.intersect(to3(o), to3(d), Float(tmax))
+    occ = bvh.occluded(to3(o), to3(d), Float(tmax))
+    dr.eval(hit, t, prim, u, v, occ)
+    return (np.asarray(hit), np.asarray(t), np.asarray(prim), np.asarray(u),
+            np.asarray(v), np.asarray(occ))
+
+
+def compare(tri, o, d, tmax, bvh=None, min_agree=0.999):
+    bvh = bvh or BVH(tri)
+    hit, t, prim, u, v, occ = query(bvh, o, d, tmax)
+    bh, bt, bp, bu, bv, bt_all = brute(tri, o, d, tmax, all_t=True)
+    assert np.all(np.isfinite(t[hit]))
+    assert (hit == bh).mean() >= min_agree
+    assert np.array_equal(occ, hit), "any hit must agree with closest-hit existence"
+    both = hit & bh
+    assert np.allclose(t[both], bt[both], rtol=2e-4, atol=1e-5)
+    same = both & (prim == bp)
+    # A different prim is only acceptable as a tie in t (overlapping triangles).
+    tie = np.isclose(bt_all[np.arange(len(o)), np.minimum(prim, len(tri) - 1)], bt, rtol=1e-5)
+    assert (same | (both & tie)).sum() >= 0.999 * both.sum()
+    assert np.allclose(u[same], bu[same], atol=2e-4) and np.allclose(v[same], bv[same], atol=2e-4)
+    # The hit point from (prim, u, v) lies on the ray at t.
+    p = (1 - u - v)[:, None] * tri[prim, 0] + u[:, None] * tri[prim, 1] + v[:, None] * tri[prim, 2]
+    assert np.allclose(p[hit], (o + t[:, None] * d)[hit], atol=1e-3)
+    assert np.all(t[hit] < tmax[hit]) and np.all(t[hit] > 0)
+    return hit
+
+
+def random_rays(rng, n, lo, hi):
+    o = rng.uniform(lo, hi, (n, 3)).astype(np.float32)
+    d = rng.normal(size=(n, 3))
+    d = (d / np.linalg.norm(d, axis=1, keepdims=True)).astype(np.float32)
+    return o, d
+
+
+def cube_sphere(n: int, bumpy: bool = False):
+    """Closed cube-sphere mesh, n x n quads per face: (positions, faces)."""
+    g = np.linspace(-1.0, 1.0, n + 1)
+    a, b = np.meshgrid(g, g, indexing="ij")
+    one = np.ones_like(a)
+    quad = np.arange((n + 1) ** 2).reshape(n + 1, n + 1)
+    q00, q10, q01, q11 = quad[:-1, :-1], quad[1:, :-1], quad[:-1, 1:], quad[1:, 1:]
+    t = np.stack([np.stack([q00, q10, q11], -1), np.stack([q00, q11, q01], -1)]).reshape(-1, 3)
+    pos, idx = [], []
+    for k, (x, y, z) in enumerate([(one, a, b), (-one, b, a), (b, one, a), (a, -one, b),
+                                   (a, b, one), (b, a, -one)]):
+        pos.append(np.stack([x, y, z], -1).reshape(-1, 3))
+        idx.append(t + k * (n + 1) ** 2)
+    pos, idx = np.concatenate(pos), np.concatenate(idx)
+    _, first, inv = np.unique(np.round(pos * n * 4).astype(np.int64), axis=0,
+                              return_index=True, return_inverse=True)
+    pos, idx = pos[first], inv.reshape(-1)[idx]
+    if bumpy:
+        r = pos / np.linalg.norm(pos, axis=1, keepdims=True)
+        pos = r * (1 + 0.1 * np.sin(5 * r[:, :1]) * np.cos(4 * r[:, 1:2]))
+    return pos.astype(np.float32), idx
+
+
+def test_random_soup_matches_brute_force():
+    rng = np.random.default_rng(1)
+    c = rng.uniform(-1, 1, (400, 1, 3))
+    tri = (c + rng.normal(0, 0.15, (400, 3, 3))).astype(np.float32)
+    o, d = random_rays(rng, 4000, -1.5, 1.5)
+    tmax = np.where(rng.random(4000) < 0.5, INF, rng.uniform(0.1, 2.0, 4000)).astype(np.float32)
+    hit = compare(tri, o, d, tmax)
+    assert 0.2 < hit.mean() < 0.95
+
+
+def test_closed_mesh_outside_and_inside():
+    pos, faces = cube_sphere(6, bumpy=True)
+    tri = pos[faces]
+    rng = np.random.default_rng(2)
+    bvh = BVH.from_mesh(pos, faces)
+    o, d = random_rays(rng, 3000, -2.0, 2.0)
+    compare(tri, o, d, np.full(3000, INF), bvh)
+    # From inside a closed surface every ray hits, whatever its direction.
+    o_in, d_in = random_rays(rng, 3000, -0.5, 0.5)
+    hit = compare(tri, o_in, d_in, np.full(3000, INF), bvh, min_agree=1.0)
+    assert hit.all()
+
+
+def test_axis_aligned_and_degenerate_directions():
+    pos, faces = cube_sphere(3)
+    bvh = BVH.from_mesh(pos, faces)
+    axes = np.concatenate([np.eye(3), -np.eye(3)]).astype(np.float32)
+    o = np.tile(np.array([[0.1, -0.2, 0.3]], np.float32), (6, 1))
+    hit, t, *_ = query(bvh, o, axes, np.full(6, INF))
+    assert hit.all() and np.all(np.isfinite(t))
+    # A zero direction hits nothing and yields no NaN.
+    hit, t, _, u, v, occ = query(bvh, o[:1], np.zeros((1, 3), np.float32), np.full(1, INF))
+    assert not hit.any() and not occ.any() and not np.isnan(u).any()
+    # Axis-parallel rays between the planes of an axis-aligned quad's slab.
+    sq = np.array([[[0, 0, 0], [1, 0, 0], [1, 1, 0]], [[0, 0, 0], [1, 1, 0], [0, 1, 0]]], np.float32)
+    o = np.array([[0.3, 0.6, 1.0], [0.3, 0.6, -1.0], [2.0, 0.5, 0.0]], np.float32)
+    d = np.array([[0, 0, -1], [0, 0, 1], [-1, 0, 0]], np.float32)
+    hit, t, *_ = query(BVH(sq), o, d, np.full(3, INF))
+    assert hit[:2].all() and np.allclose(t[:2], 1.0) and not hit[2]
+
+
+def test_empty_and_single_triangle():
+    rng = np.random.default_rng(3)
+    o, d = random_rays(rng, 100, -1, 1)
+    hit, t, prim, u, v, occ = query(BVH(np.zeros((0, 3, 3))), o, d, np.full(100, 5.0, np.float32))
+    assert not hit.any() and not occ.any() and np.all(t == 5.0)
+    one = np.array([[[-1, -1, 0], [1, -1, 0], [0, 1, 0]]], np.float32)
+    o = np.array([[0, 0, 1], [0, 0, -1], [3, 0, 1]], np.float32)
+    d = np.array([[0, 0, -1], [0, 0, 1], [0, 0, -1]], np.float32)
+    hit, t, prim, u, v, occ = query(BVH(one), o, d, np.full(3, INF))
+    assert hit.tolist() == [True, True, False] and np.allclose(t[:2], 1.0)
+    assert np.allclose(u[:2], 0.25) and np.allclose(v[:2], 0.5)
+
+
+def test_degenerate_input_builds():
+    rng = np.random.default_rng(4)
+    base = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], np.float32)
+    same = np.repeat(base[None], 300, axis=0)  # identical centroids
+    flat = np.repeat(rng.uniform(-1, 1, (200, 1, 3)), 3, axis=1)  # zero-area points
+    line = np.stack([rng.uniform(-1, 1, (200, 3))] * 2 + [rng.uniform(-1, 1, (200, 3))], 1)
+    tri = np.concatenate([same, flat, line]).astype(np.float32)
+    bvh = BVH(tri)
+    assert bvh.depth <= _MAX_DEPTH
+    o = np.array([[0.2, 0.2, 1.0]], np.float32)
+    hit, t, prim, *_ = query(bvh, o, np.array([[0, 0, -1]], np.float32), np.full(1, INF))
+    assert hit[0] and np.isclose(t[0], 1.0) and prim[0] < 300
+    o, d = random_rays(rng, 2000, -1.2, 1.2)
+    compare(tri, o, d, np.full(2000, INF), bvh, min_agree=0.995)
+
+
+def test_skewed_sizes_bound_the_depth():
+    # Nested triangles with geometric sizes push SAH towards a deep, one-sided tree.
+    k = np.arange(3000)
+    s = (1.004 ** k)[:, None, None]
+    base = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], np.float64)
+    tri = (base[None] * s + np.array([0, 0, 1e-3])[None, None] * k[:, None, None]).astype(np.float32)
+    bvh = BVH(tri)
+    assert bvh.depth <= _MAX_DEPTH
+    rng = np.random.default_rng(5)
+    o = rng.uniform(0, 20, (1000, 3)).astype(np.float32)
+    o[:, 2] = 10.0
+    d = np.tile(np.array([[0, 0, -1]], np.float32), (1000, 1))
+    compare(tri, o, d, np.full(1000, INF), bvh)
+
+
+def test_shared_edges_and_vertices_do_not_leak():
+    """Rays through the edges and corners of a closed cube mesh always hit it."""
+    pos, faces = cube_sphere(2)  # the unit cube [-1, 1]^3, 48 triangles, no bumps
+    bvh = BVH.from_mesh(pos, faces)
+    edges = np.unique(np.sort(np.stack([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+                              .reshape(-1, 2), axis=1), axis=0)
+    targets = np.concatenate([pos, 0.5 * (pos[edges[:, 0]] + pos[edges[:, 1]])])
+    rng = np.random.default_rng(6)
+    n_rep = 200
+    tgt = np.repeat(targets, n_rep, axis=0)
+    for origins in (rng.normal(size=(len(tgt), 3)) * 3.0, rng.uniform(-0.9, 0.9, (len(tgt), 3))):
+        outside = np.abs(origins).max(axis=1) > 1.05
+        inside = np.abs(origins).max(axis=1) < 0.95
+        keep = outside | inside
+        o = origins[keep].astype(np.float32)
+        d = tgt[keep] - o
+        d = (d / np.linalg.norm(d, axis=1, keepdims=True)).astype(np.float32)
+        hit, t, *_ = query(bvh, o, d, np.full(len(o), INF))
+        assert hit.all(), f"{(~hit).sum()} of {len(o)} rays leaked through an edge or vertex"
+
+
+@dr.syntax
+def _bounce(bvh: BVH, normals: Float, o: Array3f, d: Array3f, n_bounce: UInt32, light: Array3f):
+    """Specular bounces inside a closed mesh with a shadow query per bounce."""
+    n = dr.width(o)
+    i = dr.zeros(UInt32, n)
+    code = dr.zeros(UInt32, n)
+    lit = dr.zeros(UInt32, n)
+    alive = dr.full(Bool, True, n)
+    while alive & (i < n_bounce):
+        hit, t, prim, u, v = bvh.intersect(o, d, dr.zeros(Float, n) + dr.inf, alive)
+        alive &= hit
+        nrm = dr.gather(Array3f, normals, prim, alive)
+        p = o + t * d
+        d = dr.select(alive, d - 2.0 * dr.dot(d, nrm) * nrm, d)
+        o = dr.select(alive, p - 1e-4 * nrm, o)  # inward: the light is inside
+        if alive:
+            to_l = light - o
+            occ = bvh.occluded(o, dr.normalize(to_l), dr.norm(to_l))
+            lit += dr.select(occ, 0, 1)
+        code = dr.select(alive, code * 31 + prim + 1, code)
+        i += 1
+    return code, lit, o
+
+
+def test_intersect_inside_caller_loop():
+    pos, faces = cube_sphere(4, bumpy=True)
+    tri = pos[faces].astype(np.float64)
+    nrm = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+    nrm *= np.sign((nrm * tri.mean(1)).sum(1))[:, None]  # outward
+    bvh = BVH.from_mesh(pos, faces)
+    normals = Float(nrm.astype(np.float32).ravel())
+    rng = np.random.default_rng(7)
+    o0, d0 = random_rays(rng, 2000, -0.3, 0.3)
+    light = Array3f(0.05, 0.1, -0.05)
+    n_bounce = dr.opaque(UInt32, 4)
+    code, lit, o_end = _bounce(bvh, normals, to3(o0), to3(d0), n_bounce, light)
+    dr.eval(code, lit, o_end)
+
+    # The same bounces, one evaluated top-level query at a time.
+    o, d = to3(o0), to3(d0)
+    ref_code = np.zeros(2000, np.int64)
+    ref_lit = np.zeros(2000, np.int64)
+    alive = np.ones(2000, bool)
+    for _ in range(4):
+        hit, t, prim, u, v = bvh.intersect(o, d, Float(np.full(2000, INF)), Bool(alive))
+        dr.eval(hit, t, prim)
+        hit, t, prim = np.asarray(hit), np.asarray(t), np.asarray(prim)
+        alive &= hit
+        on, dn = from3(o).astype(np.float64), from3(d).astype(np.float64)
+        nn = nrm[prim]
+        p = on + t[:, None] * dn
+        dn = np.where(alive[:, None], dn - 2 * (dn * nn).sum(1, keepdims=True) * nn, dn)
+        on = np.where(alive[:, None], p - 1e-4 * nn, on)
+        to_l = np.array([0.05, 0.1, -0.05]) - on
+        dist = np.linalg.norm(to_l, axis=1)
+        occ = np.asarray(bvh.occluded(to3(on), to3(to_l / dist[:, None]), Float(dist.astype(np.float32))))
+        ref_lit += alive & ~occ
+        ref_code = np.where(alive, (ref_code * 31 + prim + 1) % 2**32, ref_code)
+        o, d = to3(on), to3(dn)
+    # Bounce chains are chaotic, so float rounding may split a few of them.
+    assert (np.asarray(code) == ref_code).mean() > 0.98
+    assert (np.asarray(lit) == ref_lit).mean() > 0.98
+    assert np.asarray(lit).sum() > 0
+
+
+def test_perm_maps_to_input_faces():
+    pos, faces = cube_sphere(5, bumpy=True)
+    tri = pos[faces]
+    bvh = BVH.from_mesh(pos, faces)
+    perm = np.asarray(bvh.perm)[:len(faces)]
+    assert np.array_equal(np.sort(perm), np.arange(len(faces)))
+    # Rays at each face's centroid along its normal hit that face.
+    c = tri.mean(axis=1)
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    n /= np.linalg.norm(n, axis=1, keepdims=True)
+    o = (c + 1e-2 * n).astype(np.float32)
+    hit, t, prim, *_ = query(bvh, o, (-n).astype(np.float32), np.full(len(c), INF))
+    assert hit.all() and (prim == np.arange(len(c))).mean() > 0.99
+
+
+@pytest.mark.parametrize("n_bins", [4, 32])
+def test_bins_and_leaf_sizes(n_bins):
+    rng = np.random.default_rng(8)
+    tri = (rng.uniform(-1, 1, (600, 1, 3)) + rng.normal(0, 0.1, (600, 3, 3))).astype(np.float32)
+    o, d = random_rays(rng, 1500, -1.2, 1.2)
+    for max_leaf in (1, 8):
+        compare(tri, o, d, np.full(1500, INF), BVH(tri, n_bins=n_bins, max_leaf=max_leaf))
