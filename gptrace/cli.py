@@ -113,6 +113,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--no-png", action="store_true", help="do not write the PNG preview")
     r.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     r.set_defaults(func=cmd_render)
+    from gptrace.validation.cli import add_validate_parser
+    add_validate_parser(sub)
 
     return parser
 

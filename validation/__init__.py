@@ -1,0 +1,10 @@
+"""Cross-validation of gptrace against Mitsuba 3, and the statistics it rests on.
+
+- ``harness``: render K independent passes of a scene per renderer.
+- ``compare``: block-wise Welch tests with Holm's correction plus an image-mean test.
+- ``run.validate``: both together for one scene; ``suite``: the validation scenes.
+- ``report``: JSON, EXR, PNG and HTML output; ``cli``: ``gptrace validate``.
+- ``analytic``: closed-form checks (furnaces, a plane under a point light).
+- ``calibrate``: measured false-rejection rates and power.
+- ``stats``: distributions and tests in plain numpy.
+"""

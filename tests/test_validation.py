@@ -1,0 +1,195 @@
+"""The validation harness: its statistics, the suite's coverage, the quick suite against
+Mitsuba, the closed-form checks, its power against wrong renderers, and the CLI."""
+import json
+
+import numpy as np
+import pytest
+
+from gptrace.validation import analytic, compare, suite
+
+
+# --------------------------------------------------------------------------------------
+# Statistics on synthetic data (no rendering)
+# --------------------------------------------------------------------------------------
+
+def _synthetic(rng, K=16, H=32, W=32, shift=0.0, scale=1.0):
+    base = 1.0 + np.linspace(0, 1, H * W * 3).reshape(H, W, 3)
+    noise = rng.gamma(2.0, 0.5, size=(K, H, W, 3))  # skewed, like pass images
+    return (base * (noise + shift)) * scale
+
+
+def test_block_edges_cover_the_image():
+    assert compare.block_edges(32, 8).tolist() == [0, 8, 16, 24, 32]
+    assert compare.block_edges(30, 8).tolist() == [0, 8, 16, 30]
+    assert compare.block_edges(5, 8).tolist() == [0, 5]
+
+
+def test_block_means_average_pixels_per_pass():
+    img = np.arange(2 * 4 * 4 * 3, dtype=float).reshape(2, 4, 4, 3)
+    bm = compare.block_means(img, 2)
+    assert bm.shape == (2, 2, 2, 3)
+    np.testing.assert_allclose(bm[1, 0, 1], img[1, 0:2, 2:4].mean(axis=(0, 1)))
+
+
+def test_false_rejection_rate_on_synthetic_null():
+    """Same distribution on both sides: the scene p-value is (close to) uniform, so the
+    rejection rate at α stays near α (at most twice it)."""
+    rng = np.random.default_rng(1)
+    ps = [compare.compare(_synthetic(rng), _synthetic(rng)).p_value for _ in range(300)]
+    for a in (0.05, 0.1, 0.2):
+        assert np.mean(np.asarray(ps) <= a) <= 2 * a + 0.03, a
+
+
+def test_detects_a_two_percent_scale_and_reports_it():
+    rng = np.random.default_rng(2)
+    a, b = _synthetic(rng, K=32, scale=1.02), _synthetic(rng, K=32)
+    c = compare.compare(a, b)
+    assert not c.passed and c.p_value < 1e-3
+    assert abs(c.rel_diff - 0.02) < c.rel_ci99 + 0.005
+    assert c.summary()["tests"] == 48 and c.t_map.shape == (4, 4, 3)
+    json.dumps(c.summary()), json.dumps(c.maps())
+
+
+def test_zero_spread_blocks_compare_exactly_up_to_float32():
+    const = np.ones((8, 16, 16, 3))
+    assert compare.compare(const, const * (1 + 1e-7)).passed
+    assert not compare.compare(const, const * (1 + 1e-4)).passed
+
+
+def test_one_sample_against_known_expectation():
+    rng = np.random.default_rng(3)
+    imgs = 2.0 + rng.normal(0, 0.1, size=(16, 8, 8, 3))
+    assert compare.one_sample(imgs, 2.0)[0]
+    assert not compare.one_sample(imgs, 2.05)[0]
+
+
+# --------------------------------------------------------------------------------------
+# The suite
+# --------------------------------------------------------------------------------------
+
+def test_every_supported_plugin_is_covered():
+    from gptrace.loader import SUPPORTED
+    covered = set().union(*(e.covers for e in suite.SUITE if not e.scene.startswith("../")))
+    missing = {t for ts in SUPPORTED.values() for t in ts} - covered
+    assert not missing, f"plugins no validation scene covers: {sorted(missing)}"
+
+
+@pytest.mark.parametrize("entry", [e for e in suite.SUITE if e.available],
+                         ids=lambda e: e.name)
+def test_entry_contains_what_it_claims(entry):
+    assert set(entry.covers) <= suite.plugins_in(entry)
+
+
+def test_generated_meshes_are_up_to_date(tmp_path, monkeypatch):
+    import importlib.util
+    from gptrace.scenes import HERE
+    spec = importlib.util.spec_from_file_location("make_meshes", HERE / "validation" / "make_meshes.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    monkeypatch.setattr(mod, "OUT", tmp_path)
+    mod.main()
+    for f in tmp_path.iterdir():
+        assert f.read_bytes() == (HERE / "validation" / "meshes" / f.name).read_bytes(), f.name
+
+
+def test_mitsuba_reads_the_serialized_meshes(mi):
+    from gptrace.scenes import HERE
+    from gptrace.serialized import read_serialized
+    for name, index in (("icosphere.serialized", 0), ("prism.serialized", 0),
+                        ("prism.serialized", 1)):
+        path = str(HERE / "validation" / "meshes" / name)
+        m = mi.load_dict({"type": "serialized", "filename": path, "shape_index": index})
+        ours = read_serialized(path, index)
+        assert m.vertex_count() == len(ours.positions) and m.face_count() == len(ours.faces)
+        np.testing.assert_allclose(np.asarray(m.vertex_positions_buffer()).reshape(-1, 3),
+                                   ours.positions, rtol=1e-6)
+
+
+@pytest.mark.parametrize("entry", suite.SUITE, ids=lambda e: e.name)
+def test_quick_suite_against_mitsuba(entry, mi):
+    if not entry.available:
+        pytest.skip(f"scene file not available: {entry.scene}")
+    v = suite.run_entry(entry, "quick")
+    if entry.known_issue:
+        if not v.passed:
+            pytest.xfail(entry.known_issue)
+    assert v.passed, (f"{entry.name}: p={v.comparison.p_value:.3g}, rel.diff "
+                      f"{v.comparison.rel_diff:+.3%} ± {v.comparison.rel_ci99:.3%}, "
+                      f"max|t| {v.comparison.max_abs_t:.2f} at {v.comparison.max_t_where}")
+
+
+# --------------------------------------------------------------------------------------
+# Closed-form checks
+# --------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("integrator", [name for name, _ in analytic.INTEGRATORS])
+@pytest.mark.parametrize("check", list(analytic.CHECKS))
+def test_closed_form(check, integrator):
+    r = analytic.run_check(check, integrator)
+    assert r["passed"], r
+
+
+# --------------------------------------------------------------------------------------
+# Power: wrong renderers are rejected, differently correct ones pass
+# --------------------------------------------------------------------------------------
+
+def _power_cases():
+    from tests.biased import VARIANTS
+    return [(k, v[1]) for k, v in VARIANTS.items() if v[1] != "measure"]
+
+
+@pytest.mark.parametrize("variant,expectation", _power_cases(), ids=lambda x: str(x))
+def test_power_quick(variant, expectation, mi):
+    from tests.biased import POWER_SCENE, VARIANTS
+    from gptrace.validation.harness import make_side
+    from gptrace.validation.run import validate
+    e = suite.BY_NAME[POWER_SCENE]
+    s = e.settings("quick")
+    side = make_side("gptrace", str(e.path), s["params"], None, s["res"])
+    side.scene.integrator = VARIANTS[variant][0](side.scene.integrator)
+    ref = make_side("mitsuba", str(e.path), s["params"], None, s["res"])
+    v = validate(str(e.path), sides=(side, ref), spp=s["spp"], passes=s["passes"], seed=7)
+    c = v.comparison
+    msg = f"{variant}: p={c.p_value:.3g} rel.diff {c.rel_diff:+.3%} ± {c.rel_ci99:.3%}"
+    assert v.passed == (expectation == "pass"), msg
+
+
+# --------------------------------------------------------------------------------------
+# Command line
+# --------------------------------------------------------------------------------------
+
+def test_cli_validate_one_scene_writes_the_report(tmp_path, mi):
+    from gptrace.cli import main
+    out = tmp_path / "report"
+    rc = main(["validate", "max-depth-2", "--quick", "--passes", "8", "--spp", "8",
+               "-o", str(out)])
+    assert rc == 0
+    scene = out / "max-depth-2"
+    rec = json.loads((scene / "result.json").read_text())
+    for key in ("rel_diff", "rel_ci99", "max_abs_t", "max_t_where", "rejected_blocks",
+                "p_value", "passed"):
+        assert key in rec
+    for f in ("a-gptrace.exr", "b-mitsuba.exr", "a-mean.png", "b-mean.png",
+              "difference.png", "t-map.png", "report.html"):
+        assert (scene / f).is_file(), f
+    from gptrace.image_io import read_exr
+    assert set(read_exr(scene / "a-gptrace.exr")) >= {"R", "G", "B", "stderr.R"}
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["scenes"][0]["name"] == "max-depth-2"
+
+
+def test_cli_validate_scene_file_with_integrator(tmp_path, mi):
+    from gptrace.cli import main
+    from gptrace.scenes import HERE
+    rc = main(["validate", str(HERE / "validation" / "rect-light.xml"), "--quick",
+               "--passes", "8", "--spp", "8", "--integrator",
+               '{"type": "path", "max_depth": 2}', "-o", str(tmp_path)])
+    assert rc == 0
+    rec = json.loads((tmp_path / "rect-light" / "result.json").read_text())
+    assert rec["settings"]["integrator"] == {"type": "path", "max_depth": 2}
+
+
+def test_cli_list(capsys):
+    from gptrace.cli import main
+    assert main(["validate", "--list"]) == 0
+    assert "cbox" in capsys.readouterr().out

@@ -1,0 +1,125 @@
+"""``gptrace validate``: cross-validate gptrace against Mitsuba 3 on one scene or the suite."""
+from __future__ import annotations
+
+import json
+import sys
+
+from .compare import DEFAULT_ALPHA, DEFAULT_BLOCK
+
+HELP = "test that gptrace agrees with Mitsuba 3 in expectation (one scene or the suite)"
+DESCRIPTION = """\
+Render a scene K times in gptrace and in Mitsuba 3 (llvm_ad_rgb) with distinct seeds and
+test, block by block (Welch's t, Holm over blocks and channels) and on the whole-image
+mean, whether the two agree in expectation. Without SCENE, runs the validation suite.
+Writes a JSON record, EXRs of both means with standard errors, PNGs and an HTML report;
+exits 1 if any scene fails (scenes with a known issue excepted)."""
+
+
+def _integrator(text):
+    """A type name or a JSON plugin dict."""
+    if text is None:
+        return None
+    text = text.strip()
+    if text.startswith("{"):
+        try:
+            return json.loads(text)
+        except json.JSONDecodeError as e:
+            raise SystemExit(f"gptrace validate: error: --integrator is not valid JSON ({e})")
+    return text
+
+
+def add_validate_parser(subparsers):
+    """Add the ``validate`` subcommand to the ``gptrace`` command's subparsers."""
+    v = subparsers.add_parser("validate", help=HELP, description=DESCRIPTION)
+    v.add_argument("scene", nargs="?", default=None,
+                   help="scene XML file, built-in scene name, or suite scene name "
+                        "(default: the whole suite)")
+    v.add_argument("--suite", nargs="+", metavar="NAME", default=None,
+                   help="run only these suite scenes")
+    v.add_argument("--list", action="store_true", help="list the suite's scenes and exit")
+    mode = v.add_mutually_exclusive_group()
+    mode.add_argument("--quick", action="store_true",
+                      help="small settings for CI (default for a single scene file)")
+    mode.add_argument("--full", action="store_true", help="the full settings (suite default)")
+    v.add_argument("--ref-scene", default=None,
+                   help="a different scene file for the Mitsuba side (default: the same)")
+    v.add_argument("--integrator", default=None, metavar="SPEC",
+                   help='integrator for both sides: a type name or a JSON dict such as '
+                        '\'{"type": "path", "max_depth": 3}\' (default: the scene\'s own)')
+    v.add_argument("--ref-integrator", default=None, metavar="SPEC",
+                   help="integrator for the Mitsuba side (default: as --integrator)")
+    v.add_argument("-D", dest="define", action="append", metavar="NAME=VALUE",
+                   help="set a scene parameter declared with <default> (repeatable)")
+    v.add_argument("--res", type=int, default=None, help="film width and height")
+    v.add_argument("--spp", type=int, default=None, help="samples per pixel of each pass")
+    v.add_argument("--passes", type=int, default=None, help="passes per renderer (K)")
+    v.add_argument("--block", type=int, default=None,
+                   help=f"block size in pixels (default {DEFAULT_BLOCK})")
+    v.add_argument("--alpha", type=float, default=DEFAULT_ALPHA,
+                   help=f"family-wise error rate per scene (default {DEFAULT_ALPHA})")
+    v.add_argument("--seed", type=int, default=0, help="first pass seed (default 0)")
+    v.add_argument("-o", "--output", default="validation-report",
+                   help="output folder (default: ./validation-report)")
+    v.set_defaults(func=cmd_validate)
+    return v
+
+
+def cmd_validate(args) -> int:
+    from gptrace.cli import _parse_defines
+    from . import report, suite
+
+    if args.list:
+        for e in suite.SUITE:
+            state = "" if e.available else "  (file missing: skipped)"
+            print(f"{e.name:24s} {e.scene}  covers {', '.join(sorted(set(e.covers)))}{state}")
+        return 0
+    log = lambda s: print(s, file=sys.stderr)  # noqa: E731
+    overrides = {"res": args.res, "spp": args.spp, "passes": args.passes, "block": args.block}
+    integ, ref_integ = _integrator(args.integrator), _integrator(args.ref_integrator)
+    ref_integ = "same" if ref_integ is None else ref_integ
+    params = _parse_defines(args.define)
+    in_suite = args.scene in suite.BY_NAME
+    if args.scene is None or in_suite:
+        if params or args.ref_scene:
+            raise SystemExit("gptrace validate: error: -D and --ref-scene need a scene file")
+        mode = "quick" if args.quick else "full"
+        names = [args.scene] if in_suite else args.suite
+        try:
+            records = suite.run_suite(mode, names, args.output, args.alpha, args.seed, log=log,
+                                      integrator=integ, ref_integrator=ref_integ, **overrides)
+        except KeyError as e:
+            raise SystemExit(f"gptrace validate: error: {e.args[0]}")
+        ok = suite.suite_passed(records)
+        log(f"{'PASS' if ok else 'FAIL'}: {sum(1 for r in records if r.get('passed'))} passed, "
+            f"{sum(1 for r in records if 'passed' in r and not r['passed'])} failed, "
+            f"{sum(1 for r in records if 'skipped' in r)} skipped -> {args.output}/index.html")
+        return 0 if ok else 1
+
+    from gptrace.errors import SceneError
+    from .run import validate
+    s = dict(suite.QUICK if not args.full else suite.FULL)
+    s.update({k: v for k, v in overrides.items() if v is not None})
+    try:
+        v = validate(args.scene, integrator=integ, ref_integrator=ref_integ,
+                     ref_scene=args.ref_scene, params=params, res=s["res"] if args.res or
+                     _has_res(args.scene) else None, spp=s["spp"], passes=s["passes"],
+                     block=s.get("block") or DEFAULT_BLOCK, alpha=args.alpha, seed=args.seed)
+    except (SceneError, FileNotFoundError, ValueError) as e:
+        print(f"gptrace validate: error: {e}", file=sys.stderr)
+        return 2
+    rec = report.write_scene(v, args.output)
+    report.write_index([rec], args.output, {"mode": "full" if args.full else "quick"})
+    log(f"{v.name}: {'PASS' if v.passed else 'FAIL'}  p={rec['p_value']:.3g}  rel.diff "
+        f"{rec['rel_diff']:+.3%} ± {rec['rel_ci99']:.3%} (99% CI)  max|t| {rec['max_abs_t']:.2f}"
+        f"  rejected blocks {rec['rejected_blocks']} -> {args.output}/{rec['dir']}/report.html")
+    return 0 if v.passed else 1
+
+
+def _has_res(scene) -> bool:
+    """Whether ``scene`` declares a film-size parameter (so the mode's res applies)."""
+    from .harness import RES_PARAMS, declared_params, resolve_scene
+    try:
+        src = resolve_scene(scene)
+    except (FileNotFoundError, TypeError):
+        return False
+    return isinstance(src, str) and bool(declared_params(src) & set(RES_PARAMS))

@@ -1,0 +1,196 @@
+"""The validation suite: small scenes that each exercise one thing gptrace supports, plus
+real scenes by other authors, each with quick (CI) and full settings.
+
+Scene paths are relative to ``scenes/validation/`` unless they start with ``../``, in
+which case they are relative to the repository root (the real scenes live outside the
+repository, in ``../shared/scenes/``; entries whose file is missing are skipped).
+``covers`` lists the plugins an entry is there to test; :func:`plugins_in` reads what a
+scene really contains, and the tests check that the claims hold and that every plugin in
+``gptrace.loader.SUPPORTED`` is covered.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .compare import DEFAULT_ALPHA, DEFAULT_BLOCK
+
+from gptrace.scenes import HERE as _BUILTIN
+
+REPO = Path(__file__).resolve().parents[1]
+SCENES = _BUILTIN / "validation"  # package data of gptrace.scenes
+
+QUICK = {"res": 32, "spp": 32, "passes": 16}
+FULL = {"res": 64, "spp": 64, "passes": 32}
+
+
+@dataclass
+class Entry:
+    name: str
+    scene: str                      # file, see the module docstring
+    covers: list
+    params: dict = field(default_factory=dict)
+    quick: dict = field(default_factory=dict)   # overrides of QUICK
+    full: dict = field(default_factory=dict)    # overrides of FULL
+    integrator: object = None       # both sides; None: the scene's own
+    block: int = DEFAULT_BLOCK
+    known_issue: str | None = None  # a renderer disagreement found and not yet fixed
+
+    @property
+    def path(self) -> Path:
+        if self.scene.startswith("builtin:"):
+            from gptrace import scenes
+            return scenes.path(self.scene[len("builtin:"):])
+        if self.scene.startswith("../"):
+            return (REPO / self.scene).resolve()
+        return SCENES / self.scene
+
+    @property
+    def available(self) -> bool:
+        return self.path.is_file()
+
+    def settings(self, mode: str) -> dict:
+        """res, spp, passes and the ``$name`` parameters for ``mode`` ('quick'/'full')."""
+        base = dict(QUICK if mode == "quick" else FULL)
+        base.update(self.quick if mode == "quick" else self.full)
+        params = dict(self.params)
+        params.update(base.pop("params", {}))
+        base["params"] = params
+        return base
+
+
+_CORE = ["path", "perspective", "hdrfilm", "independent", "diffuse"]
+_FOV = {"width": 48, "height": 32, "res": None}
+_FOV_FULL = {"width": 96, "height": 64, "res": None}
+
+SUITE: list[Entry] = [
+    Entry("cbox", "cbox.xml", _CORE + ["rectangle", "cube", "area", "box"]),
+    Entry("builtin-cornell-box", "builtin:cornell-box", _CORE + ["rectangle", "cube", "area", "gaussian"]),
+    Entry("sphere-light", "sphere-light.xml", _CORE + ["sphere", "disk", "area", "rectangle", "box"]),
+    Entry("point-light", "point-light.xml", _CORE + ["point", "sphere", "cube"]),
+    Entry("constant-env", "constant-env.xml", _CORE + ["constant", "sphere", "disk", "area"]),
+    Entry("hide-emitters", "constant-env.xml", _CORE + ["constant", "area"],
+          params={"hide_emitters": "true"}),
+    Entry("twosided", "twosided.xml", _CORE + ["twosided", "rectangle", "area"]),
+    Entry("mesh-obj", "mesh-obj.xml", _CORE + ["obj"]),
+    Entry("mesh-ply", "mesh-ply.xml", _CORE + ["ply"]),
+    Entry("mesh-serialized", "mesh-serialized.xml", _CORE + ["serialized"]),
+] + [
+    Entry(f"max-depth-{d if d > 0 else 'unbounded'}", "rect-light.xml",
+          _CORE + ["rectangle", "cube", "area"], params={"max_depth": d})
+    for d in (1, 2, 3, -1)
+] + [
+    Entry(f"filter-{f}", "filters.xml", _CORE + [f, "sphere", "rectangle", "area"],
+          params={"filter": f})
+    for f in ("box", "tent", "gaussian")
+] + [
+    Entry(f"fov-{a}", "fov.xml", _CORE + ["cube", "sphere"], params={"fov_axis": a},
+          quick=dict(_FOV), full=dict(_FOV_FULL))
+    for a in ("x", "y", "diagonal", "smaller", "larger")
+] + [
+    Entry("emitter-default-bsdf", "emitter-default-bsdf.xml",
+          _CORE + ["sphere", "rectangle", "cube", "area", "constant"],
+          known_issue="Mitsuba 3.9.1 gives an emitter shape without a BSDF a diffuse BSDF of "
+                      "reflectance 0 (mi.traverse: bsdf.reflectance.value = 0); gptrace gives "
+                      "it reflectance 0.5, so its area lights reflect light and Mitsuba's do not"),
+    Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
+          _CORE + ["obj", "area", "gaussian"]),
+    Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",
+          _CORE + ["twosided", "rectangle", "cube", "area", "tent"],
+          params={"integrator": "path"}),
+]
+BY_NAME = {e.name: e for e in SUITE}
+
+
+def plugins_in(entry: Entry, mode: str = "quick") -> set[str]:
+    """The plugin types the scene of ``entry`` uses (parsed by gptrace's XML reader),
+    with the defaults the loader fills in (path, perspective, hdrfilm, independent,
+    gaussian, diffuse)."""
+    from gptrace.loader import CATEGORY
+    from gptrace.scene_xml import load_xml
+    from .harness import scene_params
+    s = entry.settings(mode)
+    d = load_xml(str(entry.path), **scene_params(str(entry.path), s["params"], s["res"]))
+    found = set()
+
+    def visit(x):
+        if isinstance(x, dict):
+            t = x.get("type")
+            if t in CATEGORY:
+                found.add(t)
+            for k, v in x.items():
+                if not k.startswith("__"):
+                    visit(v)
+
+    visit(d)
+    sensors = [v for v in d.values() if isinstance(v, dict) and v.get("type") == "perspective"]
+    found |= {"perspective", "independent", "hdrfilm"}
+    if not any(isinstance(v, dict) and v.get("type") in CATEGORY
+               and CATEGORY[v["type"]] == "integrator" for v in d.values()):
+        found.add("path")
+    if sensors and "rfilter" not in sensors[0].get("film", {}):
+        found.add("gaussian")
+    return found
+
+
+def selected(names=None) -> list[Entry]:
+    """Entries by name (all when ``names`` is empty); unknown names raise KeyError."""
+    if not names:
+        return list(SUITE)
+    missing = [n for n in names if n not in BY_NAME]
+    if missing:
+        raise KeyError(f"unknown suite scene(s) {', '.join(missing)}; "
+                       f"known: {', '.join(BY_NAME)}")
+    return [BY_NAME[n] for n in names]
+
+
+def run_entry(entry: Entry, mode: str = "quick", alpha: float = DEFAULT_ALPHA, seed: int = 0,
+              integrator=None, ref_integrator="same", **overrides):
+    """Validate one entry (gptrace against Mitsuba); ``overrides`` replace settings
+    (res, spp, passes, block)."""
+    from .run import validate
+    s = entry.settings(mode)
+    s.update({k: v for k, v in overrides.items() if v is not None})
+    return validate(str(entry.path), integrator=integrator if integrator is not None
+                    else entry.integrator, ref_integrator=ref_integrator,
+                    params=s["params"], res=s["res"], spp=s["spp"], passes=s["passes"],
+                    block=s.get("block", entry.block), alpha=alpha, seed=seed,
+                    name=entry.name)
+
+
+def suite_passed(records: list[dict]) -> bool:
+    """Whether every validated entry without a known issue passed."""
+    return all(r.get("passed", True) or r.get("known_issue") for r in records)
+
+
+def run_suite(mode: str = "quick", names=None, outdir=None, alpha: float = DEFAULT_ALPHA,
+              seed: int = 0, log=None, **overrides) -> list[dict]:
+    """Validate every selected entry; returns their records (skipped entries included,
+    with a ``skipped`` reason). With ``outdir``, writes each scene's report and the
+    suite's ``summary.json`` / ``index.html``."""
+    from . import report
+    records = []
+    t0 = time.perf_counter()
+    for e in selected(names):
+        if not e.available:
+            rec = {"name": e.name, "skipped": f"scene file not found: {e.scene}"}
+            records.append(rec)
+            if log:
+                log(f"{e.name:24s} skipped ({rec['skipped']})")
+            continue
+        v = run_entry(e, mode, alpha, seed, **overrides)
+        rec = report.write_scene(v, outdir) if outdir else v.record()
+        if e.known_issue:
+            rec["known_issue"] = e.known_issue
+        records.append(rec)
+        if log:
+            verdict = "pass" if v.passed else ("FAIL (known issue)" if e.known_issue else "FAIL")
+            log(f"{e.name:24s} {verdict}  p={rec['p_value']:.3g}  "
+                f"rel.diff {rec['rel_diff']:+.3%} ± {rec['rel_ci99']:.3%}  "
+                f"max|t| {rec['max_abs_t']:.2f}  rejected {rec['rejected_blocks']}  "
+                f"{v.seconds:.1f} s")
+    if outdir:
+        report.write_index(records, outdir, {"mode": mode, "alpha": alpha, "seed": seed,
+                                             "seconds": time.perf_counter() - t0})
+    return records
