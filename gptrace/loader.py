@@ -509,7 +509,7 @@ def load_dict(scene: dict, source: str = "<dict>") -> Scene:
     camera = film = sampler = integrator = None
     shapes, materials, emitters = [], [], []
     fronts, backs, shape_emitter = [], [], []
-    default_bsdf = None
+    default_bsdf = {}  # reflectance -> material id
     for key, value in scene.items():
         if key in ("type", "id") or key.startswith("__"):
             continue
@@ -535,12 +535,14 @@ def load_dict(scene: dict, source: str = "<dict>") -> Scene:
         elif cat == "shape":
             desc, bsdf, emitter = _shape(value, ctx, key)
             if bsdf is None:
-                # Mitsuba's default BSDF: diffuse with reflectance 0.5.
-                if default_bsdf is None:
+                # Mitsuba's default BSDF (src/render/shape.cpp): diffuse with reflectance
+                # 0.5, or 0 on a shape that carries an emitter (a light does not reflect).
+                rho = 0.0 if emitter is not None else 0.5
+                if rho not in default_bsdf:
                     from gptrace.materials.diffuse import Diffuse
-                    materials.append(Diffuse(0.5))
-                    default_bsdf = len(materials) - 1
-                front, back = default_bsdf, -1
+                    materials.append(Diffuse(rho))
+                    default_bsdf[rho] = len(materials) - 1
+                front, back = default_bsdf[rho], -1
             else:
                 front, back = _bsdf(bsdf[0], ctx, bsdf[1], materials)
             shape_emitter.append(-1)

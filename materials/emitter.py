@@ -99,7 +99,9 @@ class EmitterTable:
 
         Returns (DirectionSample, Le / pdf); the weight is 0 where the sample is invalid.
         Visibility is not tested here (see ``Scene.sample_emitter_direction``)."""
-        active = Bool(active) & (self.count > 0)
+        if self.count == 0:  # no emitters: nothing to sample
+            return dr.zeros(DirectionSample, dr.width(ref.p)), Array3f(0.0)
+        active = Bool(active)
         n = self.count
         idx = dr.minimum(UInt32(u.x * float(n)), n - 1)
         u = Array2f(u.x * float(n) - Float(idx), u.y)  # reuse the sample (Mitsuba)

@@ -72,6 +72,17 @@ def test06_mitsuba_defaults():
     assert abs(s.camera.fov_x - 38.1848) < 1e-3                  # 50 mm on 36 x 24 mm
 
 
+def test06b_emitter_shapes_default_to_a_black_bsdf(mi):
+    """Mitsuba gives a shape without a BSDF diffuse 0.5, but 0 when it carries an emitter."""
+    s = load_dict({"type": "scene", "lamp": {"type": "sphere", "emitter": {"type": "area"}},
+                   "ball": {"type": "sphere", "center": [3, 0, 0]}})
+    front = np.array(s.bsdfs.front)
+    rho = [s.bsdfs.materials[i].reflectance[0] for i in front]
+    ref = [mi.traverse(mi.load_dict(d))["bsdf.reflectance.value"][0] for d in
+           ({"type": "sphere", "emitter": {"type": "area"}}, {"type": "sphere"})]
+    assert rho == ref == [0.0, 0.5]
+
+
 def test07_parameter_overrides(tmp_path):
     p = xml_scene('<default name="res" value="4"/>' + BOX.replace(
         'name="width" value="8"', 'name="width" value="$res"'), tmp_path)

@@ -90,10 +90,7 @@ SUITE: list[Entry] = [
     for a in ("x", "y", "diagonal", "smaller", "larger")
 ] + [
     Entry("emitter-default-bsdf", "emitter-default-bsdf.xml",
-          _CORE + ["sphere", "rectangle", "cube", "area", "constant"],
-          known_issue="Mitsuba 3.9.1 gives an emitter shape without a BSDF a diffuse BSDF of "
-                      "reflectance 0 (mi.traverse: bsdf.reflectance.value = 0); gptrace gives "
-                      "it reflectance 0.5, so its area lights reflect light and Mitsuba's do not"),
+          _CORE + ["sphere", "rectangle", "cube", "area", "constant"]),
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
     Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",
