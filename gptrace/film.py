@@ -53,7 +53,9 @@ class Film:
         pixel = dr.arange(UInt32, W * H * spp) // dr.opaque(UInt32, spp)
         px, py = Int32(pixel % W), Int32(pixel // W)
         sample = dr.arange(UInt32, W * H * spp) % dr.opaque(UInt32, spp)
-        sums = [dr.zeros(Float, W * H) for _ in range(CHANNELS)]
+        # Per lane (pixel p, sample s): the contributions of sample s of every neighbour
+        # of p, in a fixed order, in one kernel; then one block sum per channel.
+        acc = [dr.zeros(Float, W * H * spp) for _ in range(CHANNELS)]
         for dy in offsets:
             for dx in offsets:
                 qx, qy = px + dx, py + dy
@@ -64,7 +66,9 @@ class Film:
                 w = f.eval(Float(px) + 0.5 - p.x) * f.eval(Float(py) + 0.5 - p.y)
                 w = dr.select(ok, w, 0.0)
                 for c, value in enumerate((v.x * w, v.y * w, v.z * w, w)):
-                    sums[c] += dr.block_sum(value, spp)
+                    acc[c] += value
+        dr.eval(acc)
+        sums = [dr.block_sum(a, spp) for a in acc]
         return self._interleave(sums)
 
     @staticmethod
