@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import tempfile
 import time
 
 DESCRIPTION = """\
@@ -75,6 +76,14 @@ def cmd_render(args) -> int:
         print(f"gptrace: error: --spp must be >= 1 (got {spp})", file=sys.stderr)
         return 2
     out = args.output or os.path.splitext(os.path.basename(str(path)))[0] + ".exr"
+    if not out.lower().endswith(".exr"):
+        print(f"gptrace: error: -o {out}: the output is an OpenEXR file and must end in .exr "
+              "(the PNG preview is written beside it)", file=sys.stderr)
+        return 2
+    if not os.path.isdir(os.path.dirname(os.path.abspath(out))):
+        print(f"gptrace: error: -o {out}: folder {os.path.dirname(os.path.abspath(out))} "
+              "does not exist", file=sys.stderr)
+        return 2
     W, H = scene.film.size
     if not args.quiet:
         print(f"{path}: {W}x{H}, {spp} spp, loaded in {load_s:.2f} s", file=sys.stderr)
@@ -82,7 +91,15 @@ def cmd_render(args) -> int:
     result = render(scene, spp=spp, seed=args.seed, progress=progress)
     if progress is not None:
         progress.close()
-    written = save_render(out, result.image, result.stderr, png=not args.no_png)
+    try:
+        written = save_render(out, result.image, result.stderr, png=not args.no_png)
+    except OSError as e:
+        # Keep the render: write it where it can be written, and say so.
+        fallback = os.path.join(tempfile.gettempdir(), os.path.basename(out))
+        written = save_render(fallback, result.image, result.stderr, png=not args.no_png)
+        print(f"gptrace: error: could not write {out} ({e}); the render was saved to "
+              f"{', '.join(written)}", file=sys.stderr)
+        return 1
     if not args.quiet:
         note = " (interrupted: wrote what was rendered)" if result.interrupted else ""
         print(f"{result.spp} spp in {result.passes} passes, {result.seconds:.2f} s"

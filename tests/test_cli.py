@@ -42,6 +42,10 @@ def test03_bad_scene_is_a_clear_error(tmp_path):
     assert not (tmp_path / "x.exr").exists()
     r = run_cli("render", "-D", "oops")
     assert r.returncode != 0 and "name=value" in r.stderr
+    r = run_cli("render", "-o", str(tmp_path / "missing" / "x.exr"))
+    assert r.returncode == 2 and "does not exist" in r.stderr
+    r = run_cli("render", "-o", str(tmp_path / "x.png"))
+    assert r.returncode == 2 and ".exr" in r.stderr
 
 
 def test04_interrupt_stops_after_the_pass_and_keeps_the_result():
