@@ -15,6 +15,15 @@ from .ray import Ray, spawn_ray, spawn_ray_to
 
 
 @dataclass
+class Interaction:
+    """A point on a surface, as a later path vertex needs it: position and normal."""
+
+    p: Array3f = field(default_factory=Array3f)
+    n: Array3f = field(default_factory=Array3f)
+    DRJIT_STRUCT = {"p": Array3f, "n": Array3f}
+
+
+@dataclass
 class SurfaceInteraction:
     valid: Bool = field(default_factory=Bool)      # the ray hit a surface
     t: Float = field(default_factory=Float)         # distance along the ray

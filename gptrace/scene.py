@@ -11,7 +11,7 @@ from .backend import Array2f, Array3f, Bool, Float, UInt32, dr
 from .camera import PerspectiveCamera
 from .film import Film
 from .geometry import Geometry
-from .interaction import SurfaceInteraction
+from .interaction import Interaction, SurfaceInteraction
 from .ray import Ray
 from .samplers import IndependentSampler
 
@@ -39,7 +39,7 @@ class Scene:
     def eval_emitter(self, si: SurfaceInteraction, active=True) -> Array3f:
         return self.emitters.eval(si, active)
 
-    def pdf_emitter_direction(self, ref: SurfaceInteraction, si: SurfaceInteraction,
+    def pdf_emitter_direction(self, ref: Interaction, si: SurfaceInteraction,
                               active=True) -> Float:
         return self.emitters.pdf_direction(ref, si, active)
 

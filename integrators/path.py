@@ -25,7 +25,7 @@ Parameters, with Mitsuba's meaning:
 from __future__ import annotations
 
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
-from gptrace.interaction import SurfaceInteraction
+from gptrace.interaction import Interaction
 
 from .common import mis_weight, parse_depth
 
@@ -50,7 +50,7 @@ class PathIntegrator:
         result = dr.zeros(Array3f, n)              # L: accumulated radiance
         eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
         depth = dr.zeros(UInt32, n)                # surface vertices reached
-        prev_si = dr.zeros(SurfaceInteraction, n)  # the vertex the ray left
+        prev_si = dr.zeros(Interaction, n)         # the vertex the ray left
         prev_bsdf_pdf = dr.full(Float, 1.0, n)     # its BSDF-sampling density
         prev_bsdf_delta = dr.full(Bool, True, n)   # ... a delta lobe (camera: yes)
         valid_ray = dr.full(Bool, not self.hide_emitters, n)
@@ -96,8 +96,7 @@ class PathIntegrator:
             throughput *= bsdf_weight
             eta *= bs.eta
             valid_ray |= active & si.valid
-            prev_si = SurfaceInteraction(si.valid, si.t, si.p, si.n, si.sh_frame, si.wi,
-                                         si.shape)
+            prev_si = Interaction(si.p, si.n)
             prev_bsdf_pdf = bs.pdf
             prev_bsdf_delta = bs.delta
 

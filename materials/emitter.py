@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
-from gptrace.interaction import SurfaceInteraction
+from gptrace.interaction import Interaction, SurfaceInteraction
 from gptrace.warp import square_to_uniform_sphere, square_to_uniform_sphere_pdf
 
 from .area import AreaLight
@@ -78,7 +78,7 @@ class EmitterTable:
             return Bool(False)
         return si.valid & (dr.gather(Int32, self.shape_emitter, si.shape, si.valid) >= 0)
 
-    def pdf_direction(self, ref: SurfaceInteraction, si: SurfaceInteraction,
+    def pdf_direction(self, ref: Interaction, si: SurfaceInteraction,
                       active=True) -> Float:
         """Density (pmf × solid angle) with which emitter sampling at ``ref`` would have
         produced the emitter point ``si`` (or the escaped direction, for the
