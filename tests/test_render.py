@@ -67,6 +67,15 @@ def test04_same_seed_bit_identical_new_seed_independent():
     assert not np.array_equal(a, c)
 
 
+def test04b_distinct_seeds_are_uncorrelated():
+    """Differences of independent renders are uncorrelated: corr(a - b, c - d) has mean 0
+    and standard deviation 1/sqrt(pixels) when the four seeds give independent images."""
+    scene = load(None, res=48, spp=4)
+    a, b, c, d = (render(scene, seed=s, min_passes=1).image[..., 1].ravel() for s in range(4))
+    r = np.corrcoef(a - b, c - d)[0, 1]
+    assert abs(r) < 4 / np.sqrt(a.size)
+
+
 def test05_passes_bounded_and_complete():
     assert plan_passes(100, 100, 64, max_lanes=100 * 100 * 16) == [16] * 4
     assert sum(plan_passes(7, 5, 13, max_lanes=35 * 4)) == 13
