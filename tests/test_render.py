@@ -68,11 +68,14 @@ def test04_same_seed_bit_identical_new_seed_independent():
 
 
 def test04b_distinct_seeds_are_uncorrelated():
-    """Differences of independent renders are uncorrelated: corr(a - b, c - d) has mean 0
-    and standard deviation 1/sqrt(pixels) when the four seeds give independent images."""
+    """Differences of independent renders are uncorrelated: the rank correlation of
+    a - b and c - d has mean 0 and standard deviation about 1/sqrt(pixels) when the four
+    seeds give independent images. (Ranks, because a few partly covered pixels at the
+    light's edge have most of the variance and would dominate a Pearson correlation.)"""
     scene = load(None, res=48, spp=4)
     a, b, c, d = (render(scene, seed=s, min_passes=1).image[..., 1].ravel() for s in range(4))
-    r = np.corrcoef(a - b, c - d)[0, 1]
+    rank = lambda x: np.argsort(np.argsort(x))
+    r = np.corrcoef(rank(a - b), rank(c - d))[0, 1]
     assert abs(r) < 4 / np.sqrt(a.size)
 
 
