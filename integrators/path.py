@@ -101,6 +101,9 @@ class PathIntegrator:
             prev_bsdf_delta = bs.delta
 
             # -------------------- Stopping criterion --------------------
+            # Russian roulette: survive with probability q and divide by it, which keeps
+            # the estimator unbiased. η² undoes the 1/η² radiance scaling of refraction,
+            # so q follows the path's importance rather than the units of its radiance.
             depth = dr.select(si.valid, depth + 1, depth)
             throughput_max = dr.max(throughput)
             rr_prob = dr.minimum(throughput_max * eta * eta, 0.95)
