@@ -34,19 +34,18 @@ packet gathers)
 Queries
     Hits count for ``0 < t < tmax``. ``prim`` is the input face index, and the
     barycentrics ``(u, v)`` give the hit point ``(1 - u - v) * p0 + u * p1 + v * p2``.
-    The triangle test is Moller-Trumbore (1997), written with the stored normal, and
-    its inside test is widened by ``BARY_EPS`` (relative to the triangle) so that a ray
-    through a shared edge or vertex hits at least one of the triangles sharing it.
+    The triangle test is ``gptrace.triangle.intersect_triangle`` (Moller-Trumbore with
+    the stored normal, edges widened by ``BARY_EPS`` so closed meshes do not leak).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from gptrace.backend import Array3f, Array4f, Bool, Float, UInt32, device_array, dr
+from gptrace.triangle import intersect_triangle
 
 #: Slack on the barycentric inside test (relative to the triangle): closes the
 #: rounding gaps along shared edges of a mesh.
-BARY_EPS = 1e-6
 #: Traversal stack entries per ray; the build keeps the tree depth below this.
 STACK_SIZE = 64
 #: Tree depth bound (binary levels). Nodes that could not otherwise finish within it
@@ -385,21 +384,13 @@ def _slab(lo: Array3f, hi: Array3f, o: Array3f, inv_d: Array3f, t_max: Float):
 
 
 def _triangle(tris: Float, idx: UInt32, o: Array3f, d: Array3f, t_max: Float, active: Bool):
-    """Moller-Trumbore with the stored normal: (hit, t, u, v); NaN compares false."""
+    """The stored triangle ``idx`` against the ray: (hit, t, u, v)."""
     a = dr.gather(Array4f, tris, idx * 3, active)
     b = dr.gather(Array4f, tris, idx * 3 + 1, active)
     c = dr.gather(Array4f, tris, idx * 3 + 2, active)
-    e1, e2, nrm = Array3f(b.x, b.y, b.z), Array3f(c.x, c.y, c.z), Array3f(a.w, b.w, c.w)
-    s = o - Array3f(a.x, a.y, a.z)
-    sd = dr.cross(s, d)
-    det = -dr.dot(d, nrm)
-    inv_det = dr.rcp(det)
-    u = dr.dot(e2, sd) * inv_det
-    v = -dr.dot(e1, sd) * inv_det
-    t = dr.dot(s, nrm) * inv_det
-    hit = (active & (det != 0.0) & (u >= -BARY_EPS) & (v >= -BARY_EPS)
-           & (u + v <= 1.0 + BARY_EPS) & (t > 0.0) & (t < t_max))
-    return hit, t, u, v
+    return intersect_triangle(Array3f(a.x, a.y, a.z), Array3f(b.x, b.y, b.z),
+                              Array3f(c.x, c.y, c.z), Array3f(a.w, b.w, c.w), o, d, t_max,
+                              active)
 
 
 def _width(*args) -> int:

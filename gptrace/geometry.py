@@ -2,7 +2,8 @@
 
 Shapes come in two families. Triangle meshes (``obj``, ``ply``, ``serialized``,
 ``rectangle``, ``cube``) are merged into one vertex/face buffer in world space and
-indexed by one BVH (``gptrace.bvh``). Analytic shapes (``sphere``, ``disk``) are few in
+indexed by one BVH (``gptrace.bvh``), or, for at most ``unrolled.MAX_TRIANGLES``
+triangles, tested all at once with their data compiled in (``gptrace.unrolled``). Analytic shapes (``sphere``, ``disk``) are few in
 practice and are tested one by one against every ray.
 
 Conventions (Mitsuba's, ``src/shapes``):
@@ -20,6 +21,7 @@ import numpy as np
 
 from .backend import Array2f, Array3f, Array3u, Array4f, Bool, Float, UInt32, device_array, dr
 from .bvh import BVH
+from .unrolled import MAX_TRIANGLES, UnrolledTriangles
 from .frame import Frame
 from .interaction import SurfaceInteraction
 from .ray import Ray
@@ -106,7 +108,9 @@ class Geometry:
         N = np.concatenate(nrm) if nrm else np.zeros((0, 3))
         F = np.concatenate(faces) if faces else np.zeros((0, 3), dtype=np.int64)
         self.n_triangles = len(F)
-        self.bvh = BVH(P[F].astype(np.float32) if len(F) else np.zeros((0, 3, 3), np.float32))
+        # Few triangles: test them all with their data compiled in; else a BVH.
+        tris = P[F].astype(np.float32) if len(F) else np.zeros((0, 3, 3), np.float32)
+        self.bvh = UnrolledTriangles(tris) if len(F) <= MAX_TRIANGLES else BVH(tris)
         self.positions = _f(P)
         self.normals = _f(N)
         self.faces = _u(F)

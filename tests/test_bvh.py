@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
-from gptrace.bvh import BARY_EPS, BVH, _MAX_DEPTH
+from gptrace.bvh import BVH, _MAX_DEPTH
+from gptrace.triangle import BARY_EPS
 
 INF = np.float32(np.inf)
 
