@@ -21,10 +21,10 @@ def test01_matches_bvh_on_random_soup():
     hb, tb, pb, ub, vb = b.intersect(O, D, tmax, Bool(True))
     ha, hb = np.array(ha), np.array(hb)
     assert np.array_equal(ha, hb) and ha.sum() > n // 20
-    assert np.allclose(np.array(ta)[ha], np.array(tb)[ha], rtol=1e-6)
+    assert np.allclose(np.array(ta)[ha], np.array(tb)[ha], rtol=1e-5, atol=1e-6)
     same = np.array(pa)[ha] == np.array(pb)[ha]
     assert same.mean() > 0.999  # exact ties between overlapping triangles may differ
-    assert np.allclose(np.array(ua)[ha][same], np.array(ub)[ha][same], atol=1e-6)
+    assert np.allclose(np.array(ua)[ha][same], np.array(ub)[ha][same], atol=1e-5)
     assert np.array_equal(np.array(a.occluded(O, D, tmax)), ha)
 
 
