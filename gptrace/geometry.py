@@ -4,7 +4,7 @@ Shapes come in two families. Triangle meshes (``obj``, ``ply``, ``serialized``,
 ``rectangle``, ``cube``) are merged into one vertex/face buffer in world space and
 indexed by one BVH (``gptrace.bvh``), or, for at most ``unrolled.MAX_TRIANGLES``
 triangles, tested all at once with their data compiled in (``gptrace.unrolled``). Analytic shapes (``sphere``, ``disk``) are few in
-practice and are tested one by one against every ray.
+practice and are tested one by one against every ray, their parameters compiled in.
 
 Conventions (Mitsuba's, ``src/shapes``):
 - mesh geometric normal: ``normalize(cross(p1 - p0, p2 - p0))`` (winding order); shading
@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .backend import Array2f, Array3f, Array3u, Array4f, Bool, Float, UInt32, device_array, dr
+from .backend import Array2f, Array3f, Array3u, Bool, Float, UInt32, device_array, dr
 from .bvh import BVH
 from .unrolled import MAX_TRIANGLES, UnrolledTriangles
 from .frame import Frame
@@ -138,22 +138,28 @@ class Geometry:
         self.analytic = [k for k, s in enumerate(shapes) if s.kind in (SPHERE, DISK)]
         self.sphere_center = _f([s.center for s in shapes])
         self.sphere_radius = _f([s.radius for s in shapes])
-        # Disks: rows of to_world and of its inverse (3x4 each), and the world normal.
-        tw, tl, dn = [], [], []
-        for s in shapes:
-            m = np.asarray(s.to_world, dtype=np.float64)
-            tw.append(m[:3, :4])
-            tl.append(np.linalg.inv(m)[:3, :4] if s.kind == DISK else np.zeros((3, 4)))
-            nz = np.linalg.inv(m[:3, :3]).T @ np.array([0.0, 0.0, 1.0]) if s.kind == DISK \
-                else np.zeros(3)
-            dn.append(nz / max(np.linalg.norm(nz), 1e-300))
-        self.disk_to_world = _f(tw)
-        self.disk_to_object = _f(tl)
-        self.disk_normal = _f(dn)
 
     # ---------------------------------------------------------------------------------
     # Intersection
     # ---------------------------------------------------------------------------------
+
+    # Parameters of analytic shape k, as kernel literals: the loops over analytic shapes
+    # are unrolled at trace time, so constants cost no memory gathers (as in unrolled.py).
+    def _center(self, k: int) -> Array3f:
+        return Array3f(*[float(np.float32(x)) for x in self.shapes[k].center])
+
+    def _radius(self, k: int) -> float:
+        return float(np.float32(self.shapes[k].radius))
+
+    def _disk_rows(self, k: int, inverse: bool) -> list:
+        m = np.asarray(self.shapes[k].to_world, dtype=np.float64)
+        m = np.linalg.inv(m) if inverse else m
+        return [[float(np.float32(x)) for x in m[i]] for i in range(3)]
+
+    def _disk_normal(self, k: int) -> Array3f:
+        m = np.asarray(self.shapes[k].to_world, dtype=np.float64)
+        nz = np.linalg.inv(m[:3, :3]).T @ np.array([0.0, 0.0, 1.0])
+        return Array3f(*[float(np.float32(x)) for x in nz / np.linalg.norm(nz)])
 
     def _sphere_t(self, k: int, ray: Ray, maxt: Float) -> Float:
         """Nearest root in (0, maxt) of |o + t d - c| = r, or inf.
@@ -162,8 +168,7 @@ class Geometry:
         not from b² - 4ac, which cancels catastrophically for distant spheres (Haines et
         al., "Precision Improvements for Ray/Sphere Intersection", Ray Tracing Gems 2019,
         ch. 7)."""
-        c = _gather3(self.sphere_center, UInt32(k))
-        r = dr.gather(Float, self.sphere_radius, UInt32(k))
+        c, r = self._center(k), self._radius(k)
         f = ray.o - c
         b = dr.dot(f, ray.d)                   # half of the linear coefficient (|d| = 1)
         perp = f - b * ray.d
@@ -179,9 +184,9 @@ class Geometry:
         return dr.select(ok, t, dr.inf)
 
     def _disk_t(self, k: int, ray: Ray, maxt: Float) -> Float:
-        rows = [dr.gather(Array4f, self.disk_to_object, UInt32(3 * k + i)) for i in range(3)]
-        o = Array3f(*[r.x * ray.o.x + r.y * ray.o.y + r.z * ray.o.z + r.w for r in rows])
-        d = Array3f(*[r.x * ray.d.x + r.y * ray.d.y + r.z * ray.d.z for r in rows])
+        rows = self._disk_rows(k, inverse=True)
+        o = Array3f(*[r[0] * ray.o.x + r[1] * ray.o.y + r[2] * ray.o.z + r[3] for r in rows])
+        d = Array3f(*[r[0] * ray.d.x + r[1] * ray.d.y + r[2] * ray.d.z for r in rows])
         t = -o.z / d.z
         x, y = dr.fma(d.x, t, o.x), dr.fma(d.y, t, o.y)
         ok = (t > 0) & (t < maxt) & (x * x + y * y <= 1.0) & dr.isfinite(t)
@@ -245,12 +250,11 @@ class Geometry:
         for k in self.analytic:
             here = valid & ~is_tri & (shape == k)
             if self.kind[k] == SPHERE:
-                c = _gather3(self.sphere_center, UInt32(k))
-                r = dr.gather(Float, self.sphere_radius, UInt32(k))
+                c, r = self._center(k), self._radius(k)
                 nk = dr.normalize(p - c)
                 pk = dr.fma(nk, r, c)               # re-projected onto the sphere
             else:
-                nk = _gather3(self.disk_normal, UInt32(k))
+                nk = self._disk_normal(k)
                 pk = p
             p = dr.select(here, pk, p)
             n = dr.select(here, nk, n)
@@ -313,16 +317,13 @@ class Geometry:
         for k in self.analytic:
             here = active & (shape == k)
             if self.kind[k] == SPHERE:
-                c = _gather3(self.sphere_center, UInt32(k))
-                r = dr.gather(Float, self.sphere_radius, UInt32(k))
                 nk = square_to_uniform_sphere(u)
-                pk = dr.fma(nk, r, c)
+                pk = dr.fma(nk, self._radius(k), self._center(k))
             else:
                 q = square_to_uniform_disk_concentric(u)
-                rows = [dr.gather(Array4f, self.disk_to_world, UInt32(3 * k + i))
-                        for i in range(3)]
-                pk = Array3f(*[r_.x * q.x + r_.y * q.y + r_.w for r_ in rows])
-                nk = _gather3(self.disk_normal, UInt32(k))
+                rows = self._disk_rows(k, inverse=False)
+                pk = Array3f(*[r_[0] * q.x + r_[1] * q.y + r_[3] for r_ in rows])
+                nk = self._disk_normal(k)
             p = dr.select(here, pk, p)
             n = dr.select(here, nk, n)
         n = n * dr.gather(Float, self.flip, shape, active)
