@@ -3,8 +3,9 @@
 Shapes come in two families. Triangle meshes (``obj``, ``ply``, ``serialized``,
 ``rectangle``, ``cube``) are merged into one vertex/face buffer in world space and
 indexed by one BVH (``gptrace.bvh``), or, for at most ``unrolled.MAX_TRIANGLES``
-triangles, tested all at once with their data compiled in (``gptrace.unrolled``). Analytic shapes (``sphere``, ``disk``) are few in
-practice and are tested one by one against every ray, their parameters compiled in.
+triangles, tested all at once with their data compiled in (``gptrace.unrolled``).
+Analytic shapes (``sphere``, ``disk``) are few in practice and are tested one by one
+against every ray, their parameters compiled in.
 
 Conventions (Mitsuba's, ``src/shapes``):
 - mesh geometric normal: ``normalize(cross(p1 - p0, p2 - p0))`` (winding order); shading
