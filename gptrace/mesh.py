@@ -12,6 +12,7 @@ and ``ps.n`` in ``Mesh::sample_position``. :func:`finalize` only records the fla
 """
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -40,6 +41,16 @@ class MeshData:
     @property
     def face_count(self) -> int:
         return int(self.faces.shape[0])
+
+
+def read_bytes(path, fmt: str) -> bytes:
+    """The whole of a mesh file; an unreadable one raises ``OSError`` naming the format
+    and the file."""
+    try:
+        with open(path, "rb") as f:
+            return f.read()
+    except OSError as e:
+        raise OSError(f"{fmt} file {os.fspath(path)!r}: {e.strerror or e}") from e
 
 
 def _unit_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:

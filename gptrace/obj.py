@@ -23,7 +23,7 @@ import os
 
 import numpy as np
 
-from .mesh import MeshData
+from .mesh import MeshData, read_bytes
 
 #: Mitsuba's default for the ``obj`` shape's ``flip_tex_coords`` property.
 FLIP_TEX_COORDS_DEFAULT = True
@@ -46,11 +46,7 @@ def read_obj(path: str | os.PathLike) -> MeshData:
     stored, not normalized). Raises ``OSError`` if unreadable, ``ValueError`` naming the file
     and line on malformed content."""
     path = os.fspath(path)
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except OSError as e:
-        raise OSError(f"OBJ file {path!r}: {e.strerror or e}") from e
+    data = read_bytes(path, "OBJ")
     text = data.decode("utf-8", errors="replace")
 
     positions: list[list[float]] = []

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .mesh import MeshData
+from .mesh import MeshData, read_bytes
 
 #: Mitsuba's default for the ``ply`` shape's ``flip_tex_coords`` property.
 FLIP_TEX_COORDS_DEFAULT = False
@@ -305,11 +305,7 @@ def read_ply(path: str | os.PathLike) -> MeshData:
     stored). Raises ``OSError`` if unreadable, ``ValueError`` naming the file on malformed
     content."""
     path = os.fspath(path)
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except OSError as e:
-        raise OSError(f"PLY file {path!r}: {e.strerror or e}") from e
+    data = read_bytes(path, "PLY")
     fmt, elements, body = _parse_header(path, data)
     by_name = {el.name: el for el in elements}
     if "vertex" not in by_name:

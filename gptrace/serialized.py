@@ -21,7 +21,7 @@ import zlib
 
 import numpy as np
 
-from .mesh import MeshData
+from .mesh import MeshData, read_bytes
 
 MAGIC = 0x041C
 HAS_NORMALS = 0x0001
@@ -68,11 +68,7 @@ def read_serialized(path: str | os.PathLike, shape_index: int = 0) -> MeshData:
     path = os.fspath(path)
     if shape_index < 0:
         raise ValueError(f"{path}: shape index must be nonnegative, got {shape_index}")
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except OSError as e:
-        raise OSError(f"serialized file {path!r}: {e.strerror or e}") from e
+    data = read_bytes(path, "serialized")
     where = f"{path} (mesh {shape_index})"
     if len(data) < 4:
         raise ValueError(f"{path}: file too short to be a serialized mesh")
