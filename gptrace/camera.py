@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from .backend import Array2f, Array3f, Float, dr
+from .backend import Array2f, Array3f, dr
 from .ray import Ray
 
 FOV_AXES = ("x", "y", "diagonal", "smaller", "larger")

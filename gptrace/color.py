@@ -14,12 +14,6 @@ def srgb_encode(linear: np.ndarray) -> np.ndarray:
     return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
 
 
-def srgb_decode(encoded: np.ndarray) -> np.ndarray:
-    """Inverse of :func:`srgb_encode`."""
-    y = np.asarray(encoded, dtype=np.float64)
-    return np.where(y <= 0.04045, y / 12.92, np.power((y + 0.055) / 1.055, 2.4))
-
-
 def luminance(rgb: np.ndarray) -> np.ndarray:
     """Relative luminance Y of linear Rec. 709 RGB (ITU-R BT.709 coefficients)."""
     rgb = np.asarray(rgb, dtype=np.float64)

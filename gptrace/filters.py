@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 
-from .backend import Float, dr
+from .backend import dr
 
 
 class BoxFilter:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .backend import Array3f, Float, dr
+from .backend import Array3f, dr
 
 
 def coordinate_system(n: Array3f) -> tuple[Array3f, Array3f]:
@@ -46,6 +46,3 @@ class Frame:
     def to_world(self, v: Array3f) -> Array3f:
         return self.s * v.x + self.t * v.y + self.n * v.z
 
-
-def cos_theta(w: Array3f) -> Float:
-    return w.z

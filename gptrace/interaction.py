@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .backend import Array3f, Bool, Float, UInt32, dr
+from .backend import Array3f, Bool, Float, UInt32
 from .frame import Frame
 from .ray import Ray, spawn_ray, spawn_ray_to
 
@@ -47,6 +47,3 @@ class SurfaceInteraction:
     def spawn_ray_to(self, target: Array3f) -> Ray:
         return spawn_ray_to(self.p, self.n, target)
 
-
-def zero_interaction(width: int) -> SurfaceInteraction:
-    return dr.zeros(SurfaceInteraction, width)

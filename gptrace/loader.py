@@ -264,9 +264,9 @@ def _film(d, ctx, key):
         else:
             raise p.error(f"unexpected nested plugin '{child.get('type')}'")
     p.finish()
-    film = Film(width, height, rfilter if rfilter is not None else GaussianFilter())
-    film.component_format = comp
-    return film
+    # pixel_format and component_format only shape Mitsuba's output file; gptrace checks
+    # them and always writes RGB float32 EXR with standard errors.
+    return Film(width, height, rfilter if rfilter is not None else GaussianFilter())
 
 
 def _sampler(d, ctx, key):

@@ -5,9 +5,9 @@ Mitsuba's ``Scene`` so that integrators read the same in both renderers.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
-from .backend import Array2f, Array3f, Bool, Float, UInt32, dr
+from .backend import Array2f, Array3f, Bool, Float, dr
 from .camera import PerspectiveCamera
 from .film import Film
 from .geometry import Geometry
@@ -26,7 +26,6 @@ class Scene:
     bsdfs: object          # gptrace.materials.bsdf.BSDFTable
     emitters: object       # gptrace.materials.emitter.EmitterTable
     source: str = "<dict>"
-    shape_names: list = field(default_factory=list)
 
     # --- geometry ----------------------------------------------------------------------
     def ray_intersect(self, ray: Ray, active=True) -> SurfaceInteraction:
@@ -53,11 +52,3 @@ class Scene:
             blocked = self.ray_test(ref.spawn_ray_to(ds.p), active)
             weight = dr.select(blocked, 0.0, weight)
         return ds, weight
-
-    @property
-    def has_emitters(self) -> bool:
-        return self.emitters.count > 0
-
-    @property
-    def has_environment(self) -> bool:
-        return self.emitters.env >= 0

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import Array2f, Array3f, PCG32, dr
+from gptrace.backend import Array2f, Array3f, PCG32
 from gptrace.validation.stats import chi2_test
 
 

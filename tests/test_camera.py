@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from gptrace.backend import Array2f, dr
+from gptrace.backend import Array2f
 from gptrace.camera import PerspectiveCamera, x_fov
 from gptrace.transform import look_at
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from gptrace.backend import Array2f, Array3f, Float, UInt32, dr
+from gptrace.backend import Array2f, Array3f, Float, UInt32
 from gptrace.loader import load_dict
 from gptrace.ray import Ray
 from gptrace.transform import rotate, scale, translate

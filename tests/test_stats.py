@@ -1,6 +1,4 @@
 """The special functions and tests of validation.stats against tabulated values."""
-import math
-
 import numpy as np
 
 from gptrace.validation.stats import (betainc, chi2_sf, chi2_test, holm_reject, normal_sf2,

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from gptrace import warp
-from gptrace.backend import Array2f, Array3f, Float, dr
+from gptrace.backend import Array3f, dr
 
 from .chi2 import chi2_directions, chi2_planar, uniform_2d
 
