@@ -49,13 +49,15 @@ class ShapeDesc:
     # disks
     to_world: np.ndarray = field(default_factory=lambda: np.eye(4))
 
+    def triangle_areas(self) -> np.ndarray:
+        """Area of each triangle of a mesh."""
+        p, f = self.positions, self.faces
+        return 0.5 * np.linalg.norm(np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]]),
+                                    axis=1)
+
     def surface_area(self) -> float:
         if self.kind == MESH:
-            p, f = self.positions, self.faces
-            if len(f) == 0:
-                return 0.0
-            return float(0.5 * np.linalg.norm(
-                np.cross(p[f[:, 1]] - p[f[:, 0]], p[f[:, 2]] - p[f[:, 0]]), axis=1).sum())
+            return float(self.triangle_areas().sum())
         if self.kind == SPHERE:
             return 4.0 * np.pi * self.radius ** 2
         m = self.to_world
@@ -124,10 +126,7 @@ class Geometry:
         cdf = np.zeros(max(len(F), 1), dtype=np.float64)
         for k, s in enumerate(shapes):
             if s.kind == MESH and tri_count[k] > 0:
-                a = 0.5 * np.linalg.norm(np.cross(
-                    s.positions[s.faces[:, 1]] - s.positions[s.faces[:, 0]],
-                    s.positions[s.faces[:, 2]] - s.positions[s.faces[:, 0]]), axis=1)
-                c = np.cumsum(a)
+                c = np.cumsum(s.triangle_areas())
                 cdf[tri_offset[k]:tri_offset[k] + tri_count[k]] = c / c[-1]
         self.tri_cdf = _f(cdf)
         self.tri_offset = _u(tri_offset)
