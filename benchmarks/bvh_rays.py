@@ -16,7 +16,7 @@ import numpy as np
 
 import gptrace  # noqa: F401  (sets up the LLVM backend before mitsuba loads)
 from gptrace.backend import Array3f, Float, dr
-from gptrace.bvh import BVH
+from gptrace.accel import BVH
 
 
 def bumpy_sphere(n: int) -> tuple[np.ndarray, np.ndarray]:

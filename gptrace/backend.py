@@ -90,6 +90,7 @@ Float = _m.Float
 Int32 = _m.Int
 UInt32 = _m.UInt
 UInt64 = _m.UInt64
+Int64 = _m.Int64
 Bool = _m.Bool
 Array2f = _m.Array2f
 Array3f = _m.Array3f
@@ -103,7 +104,7 @@ TensorXf = _m.TensorXf
 JIT_BACKEND = dr.JitBackend.CUDA if NAME == "cuda" else dr.JitBackend.LLVM
 
 __all__ = [
-    "dr", "NAME", "JIT_BACKEND", "Float", "Int32", "UInt32", "UInt64", "Bool",
+    "dr", "NAME", "JIT_BACKEND", "Float", "Int32", "UInt32", "UInt64", "Int64", "Bool",
     "Array2f", "Array3f", "Array4f", "Array2i", "Array2u", "Array3u", "Matrix4f",
     "PCG32", "TensorXf", "find_libllvm",
 ]

@@ -24,14 +24,9 @@ def _parse_defines(items: list[str]) -> dict[str, str]:
 
 def _resolve_scene(scene: str | None):
     """A path for SCENE: an existing file, else the name of a built-in scene."""
-    from gptrace import scenes
-
-    if scene is None:
-        return scenes.default_scene_path()
-    if os.path.exists(scene) or scene.endswith(".xml") or os.sep in scene:
-        return scene
+    from gptrace.scenes import resolve
     try:
-        return scenes.path(scene)
+        return resolve(scene)
     except FileNotFoundError as e:
         raise SystemExit(f"gptrace: error: {e.args[0]}") from None
 

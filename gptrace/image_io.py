@@ -7,7 +7,7 @@ import zlib
 
 import numpy as np
 
-from .color import srgb_encode
+from .core.color import srgb_encode
 
 
 def write_exr(path, channels: dict[str, np.ndarray], half: bool = False) -> None:

@@ -6,9 +6,11 @@ ratio of the accumulated sums, the same estimator as one big render. Each pass's
 developed image is also kept as a per-pixel running sum and sum of squares (weighted by
 the pass's spp), from which the standard error of every pixel is estimated.
 
-Pixel ``i`` of a pass is lane ``i // spp_pass`` in row-major order (x = i % W, y = i // W,
-origin at the top-left); its film position is ``(x, y) + u`` with ``u`` the first 2D
-sample of the path.
+Lane ``i`` of a pass traces sample ``offset + i % spp_pass`` of pixel ``i // spp_pass``, in
+row-major order (x = pixel % W, y = pixel // W, origin at the top-left), where ``offset``
+counts the samples per pixel of the earlier passes; its film position is ``(x, y) + u``
+with ``u`` the first 2D sample of the path. The sampler is addressed by (seed, pixel,
+sample index), so the samples do not depend on how the render is split into passes.
 """
 from __future__ import annotations
 
@@ -47,14 +49,15 @@ def plan_passes(width: int, height: int, spp: int, max_lanes: int = DEFAULT_MAX_
     return [base + (1 if k < extra else 0) for k in range(passes)]
 
 
-def render_pass(scene, seed: int, spp: int):
-    """Trace ``spp`` paths per pixel with ``seed``; returns the film buffer (device)."""
+def render_pass(scene, seed: int, spp: int, sample_offset: int = 0):
+    """Trace samples ``sample_offset`` to ``sample_offset + spp - 1`` of every pixel with
+    ``seed``; returns the film buffer (device)."""
     film, camera, sampler = scene.film, scene.camera, scene.sampler
     W, H = film.width, film.height
     n = W * H * spp
-    sampler.seed(seed, n)
     idx = dr.arange(UInt32, n)
     pixel = idx // dr.opaque(UInt32, spp)
+    sampler.start(seed, pixel, idx % dr.opaque(UInt32, spp) + dr.opaque(UInt32, sample_offset))
     x, y = pixel % W, pixel // W
     pos = Array2f(x, y) + sampler.next_2d()
     ray = camera.sample_ray(Array2f(pos.x / W, pos.y / H))
@@ -94,10 +97,10 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
            progress=None, min_passes: int = 4) -> RenderResult:
     """Render ``scene`` progressively.
 
-    ``spp`` defaults to the scene sampler's ``sample_count``; pass ``k`` uses seed
-    ``seed * 2**16 + k`` hashed with the lane index, so distinct ``seed`` values give
-    independent images. ``progress(done_spp, total_spp, elapsed)`` is called after every
-    pass. Ctrl-C stops after the current pass; what was accumulated is returned."""
+    ``spp`` defaults to the scene sampler's ``sample_count``; every pass uses ``seed``,
+    and distinct ``seed`` values give independent images. ``progress(done_spp,
+    total_spp, elapsed)`` is called after every pass. Ctrl-C stops after the current
+    pass; what was accumulated is returned."""
     spp = int(spp if spp is not None else scene.sampler.sample_count)
     film = scene.film
     W, H = film.width, film.height
@@ -110,7 +113,7 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     interrupted = False
     with _StopAfterPass() as stop:
         for k, n in enumerate(plan):
-            buffer = np.asarray(render_pass(scene, (seed << 16) + k, n), dtype=np.float64)
+            buffer = np.asarray(render_pass(scene, seed, n, done), dtype=np.float64)
             total += buffer
             img = film.develop(buffer)
             m1 += n * img

@@ -8,31 +8,27 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .backend import Array2f, Array3f, Bool, Float, dr
-from .camera import PerspectiveCamera
-from .film import Film
-from .geometry import Geometry
-from .interaction import Interaction, SurfaceInteraction
-from .ray import Ray
-from .samplers import IndependentSampler
+from .core.interaction import Interaction, SurfaceInteraction
+from .core.ray import Ray
 
 
 @dataclass
 class Scene:
-    camera: PerspectiveCamera
-    film: Film
-    sampler: IndependentSampler
-    integrator: object
-    geometry: Geometry
+    camera: object         # a sensor plugin (gptrace.sensors)
+    film: object           # its film (gptrace.films)
+    sampler: object        # its sampler (gptrace.samplers)
+    integrator: object     # an integrator plugin (gptrace.integrators)
+    shapes: object         # gptrace.shapes.group.ShapeGroup
     bsdfs: object          # gptrace.materials.bsdf.BSDFTable
-    emitters: object       # gptrace.materials.emitter.EmitterTable
+    emitters: object       # gptrace.lights.emitter.EmitterTable
     source: str = "<dict>"
 
     # --- geometry ----------------------------------------------------------------------
     def ray_intersect(self, ray: Ray, active=True) -> SurfaceInteraction:
-        return self.geometry.intersect(ray, active)
+        return self.shapes.intersect(ray, active)
 
     def ray_test(self, ray: Ray, active=True) -> Bool:
-        return self.geometry.occluded(ray, active)
+        return self.shapes.occluded(ray, active)
 
     # --- emitters ----------------------------------------------------------------------
     def eval_emitter(self, si: SurfaceInteraction, active=True) -> Array3f:
@@ -42,7 +38,7 @@ class Scene:
                               active=True) -> Float:
         return self.emitters.pdf_direction(ref, si, active)
 
-    def sample_emitter_direction(self, ref: SurfaceInteraction, u: Array2f,
+    def sample_emitter_direction(self, ref: Interaction, u: Array2f,
                                  test_visibility: bool = True, active=True):
         """(DirectionSample, Le/pdf), the weight zeroed if a shadow ray from ``ref`` to
         the sampled point is blocked."""

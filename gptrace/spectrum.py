@@ -188,34 +188,36 @@ def unsupported_spectrum(plugin: str) -> ValueError:
                       "property with wavelength:value pairs, an rgb, or a float")
 
 
-def parse_spectrum_string(text: str):
+def parse_spectrum_string(text: str, number=float):
     """Parse a ``<spectrum value="...">`` attribute.
 
     Returns a float for a single number (a constant spectrum), else ``(wavelengths, values)``
     float64 arrays from ``"w1:v1, w2:v2, ..."`` pairs (separated by spaces and/or commas),
-    following ``Properties::Spectrum(std::string_view)``.
+    following ``Properties::Spectrum(std::string_view)``. ``number`` converts one number and
+    raises ``ValueError`` on a bad one. Raises ``ValueError`` naming the offending entry.
     """
-    tokens = [t for t in text.replace(",", " ").split() if t]
-    if len(tokens) == 1 and ":" not in tokens[0]:
+    def num(s: str, what: str) -> float:
         try:
-            return float(tokens[0])
+            return number(s)
         except ValueError:
-            raise ValueError(f"could not parse uniform spectrum value {tokens[0]!r}") from None
+            raise ValueError(f'could not parse {what} "{s}"') from None
+
+    tokens = text.replace(",", " ").split()
+    if len(tokens) == 1 and ":" not in tokens[0]:
+        return num(tokens[0], "spectrum value")
     wl, val = [], []
     for tok in tokens:
         pair = tok.split(":")
         if len(pair) != 2:
-            raise ValueError(f"invalid spectrum value {tok!r} (expected wavelength:value pairs)")
-        try:
-            wl.append(float(pair[0]))
-            val.append(float(pair[1]))
-        except ValueError:
-            raise ValueError(f"could not parse wavelength:value pair {tok!r}") from None
-    wl_a, val_a = np.asarray(wl), np.asarray(val)
+            raise ValueError(f'invalid spectrum entry "{tok}" (expected wavelength:value)')
+        wl.append(num(pair[0], "wavelength"))
+        val.append(num(pair[1], "spectrum value"))
+    wl_a, val_a = np.asarray(wl, np.float64), np.asarray(val, np.float64)
     if wl_a.size < 2:
-        raise ValueError("spectrum must have at least two entries")
-    if np.any(np.diff(wl_a) <= 0):
-        raise ValueError("spectrum wavelengths must be specified in increasing order")
+        raise ValueError("a sampled spectrum needs at least two wavelength:value pairs")
+    # Not np.diff: inf - inf is nan, which would let equal infinite wavelengths through.
+    if np.any(wl_a[1:] <= wl_a[:-1]):
+        raise ValueError("spectrum wavelengths must increase strictly")
     return wl_a, val_a
 
 

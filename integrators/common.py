@@ -1,9 +1,20 @@
-"""Pieces shared by the integrators."""
+"""The integrator interface and the pieces the integrators share."""
 from __future__ import annotations
 
 from gptrace.backend import Float, dr
+from gptrace.plugin import Plugin
 
 UINT32_MAX = 2 ** 32 - 1
+
+
+class Integrator(Plugin):
+    """An integrator: ``sample(scene, sampler, ray)`` estimates the radiance along each
+    ray and returns ``(L, valid)``."""
+
+    kind = "integrator"
+
+    def sample(self, scene, sampler, ray, active=True):
+        raise NotImplementedError
 
 
 def mis_weight(pdf_a: Float, pdf_b: Float) -> Float:
@@ -14,12 +25,24 @@ def mis_weight(pdf_a: Float, pdf_b: Float) -> Float:
     return dr.select(dr.isfinite(w), w, 0.0)
 
 
-def parse_depth(name: str, value, minimum: int) -> int:
+def balance_weight(pdf_a: Float, pdf_b: Float) -> Float:
+    """Balance heuristic (Veach 1997, eq. 9.4): ``w_a = p_a / (p_a + p_b)``; 0 where it is
+    not finite."""
+    w = pdf_a / (pdf_a + pdf_b)
+    return dr.select(dr.isfinite(w), w, 0.0)
+
+
+#: The MIS heuristics by name, for integrators' ``mis`` parameter.
+HEURISTICS = {"power": mis_weight, "balance": balance_weight}
+
+
+def parse_depth(props, name: str, default: int, minimum: int) -> int:
     """Mitsuba's depth parameters: -1 means unbounded (stored as 2³² - 1)."""
-    value = int(value)
+    value = props.int(name, default)
     if value == -1 and name == "max_depth":
         return UINT32_MAX
     if value < minimum:
-        raise ValueError(f"{name} must be -1 (unbounded) or >= {minimum} (got {value})"
-                         if name == "max_depth" else f"{name} must be >= {minimum} (got {value})")
+        raise props.error(f"{name} must be -1 (unbounded) or >= {minimum} (got {value})"
+                          if name == "max_depth" else
+                          f"{name} must be >= {minimum} (got {value})")
     return value

@@ -21,22 +21,28 @@ Parameters, with Mitsuba's meaning:
   have been reached; survival probability ``min(max(β) η², 0.95)``.
 - ``hide_emitters`` (default false): camera rays pass through emitting shapes, and a
   directly seen environment is black.
+- ``mis`` (default ``power``): the heuristic, ``power`` or ``balance`` (Veach 1997, eq.
+  9.4, ``w = p / (p_em + p_bsdf)``), so that the two can be compared.
 """
 from __future__ import annotations
 
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
-from gptrace.interaction import Interaction
+from gptrace.core.interaction import Interaction
+from gptrace.registry import register
 
-from .common import mis_weight, parse_depth
+from .common import HEURISTICS, Integrator, parse_depth
 
 
-class PathIntegrator:
-    name = "path"
-
-    def __init__(self, max_depth: int = -1, rr_depth: int = 5, hide_emitters: bool = False):
-        self.max_depth = parse_depth("max_depth", max_depth, 0)
-        self.rr_depth = parse_depth("rr_depth", rr_depth, 1)
-        self.hide_emitters = bool(hide_emitters)
+@register("integrator", "path")
+class PathIntegrator(Integrator):
+    def __init__(self, props):
+        self.max_depth = parse_depth(props, "max_depth", -1, 0)
+        self.rr_depth = parse_depth(props, "rr_depth", 5, 1)
+        self.hide_emitters = props.bool("hide_emitters", False)
+        mis = props.string("mis", "power")
+        if mis not in HEURISTICS:
+            raise props.error(f"mis '{mis}' is not one of {', '.join(HEURISTICS)}")
+        self.mis_weight = HEURISTICS[mis]
 
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
@@ -66,7 +72,7 @@ class PathIntegrator:
             # weigh it against the chance that emitter sampling at prev_si found it.
             em_pdf = scene.pdf_emitter_direction(prev_si, si, active & ~prev_bsdf_delta)
             em_pdf = dr.select(prev_bsdf_delta, 0.0, em_pdf)
-            mis_bsdf = mis_weight(prev_bsdf_pdf, em_pdf)
+            mis_bsdf = self.mis_weight(prev_bsdf_pdf, em_pdf)
             Le = scene.eval_emitter(si, active & (prev_bsdf_pdf > 0))
             result = dr.fma(throughput, Le * mis_bsdf, result)
 
@@ -74,20 +80,20 @@ class PathIntegrator:
             active_next = active & (depth + 1 < self.max_depth) & si.valid
 
             # ---------------------- Emitter sampling ----------------------
-            active_em = active_next & scene.bsdfs.has_smooth(si.shape, si.wi, active_next)
+            active_em = active_next & scene.bsdfs.has_smooth(si, active_next)
             ds, em_weight = scene.sample_emitter_direction(si, sampler.next_2d(), True,
                                                            active_em)
             active_em &= ds.pdf != 0
             wo = si.to_local(ds.d)
 
             # ------------------ BSDF evaluation and sampling ------------------
-            bsdf_val, bsdf_pdf = scene.bsdfs.eval_pdf(si.shape, si.wi, wo, active_em)
+            bsdf_val, bsdf_pdf = scene.bsdfs.eval_pdf(si, wo, active_em)
             u1 = sampler.next_1d()
             u2 = sampler.next_2d()
-            bs, bsdf_weight = scene.bsdfs.sample(si.shape, si.wi, u1, u2, active_next)
+            bs, bsdf_weight = scene.bsdfs.sample(si, u1, u2, active_next)
 
             # Emitter-sample contribution, MIS-weighted against BSDF sampling.
-            mis_em = dr.select(ds.delta, 1.0, mis_weight(ds.pdf, bsdf_pdf))
+            mis_em = dr.select(ds.delta, 1.0, self.mis_weight(ds.pdf, bsdf_pdf))
             result = dr.select(active_em, dr.fma(throughput, bsdf_val * em_weight * mis_em,
                                                  result), result)
 

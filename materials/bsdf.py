@@ -1,95 +1,125 @@
-"""The BSDF interface and the per-lane dispatch over a scene's materials.
+"""The BSDF interface, and the per-lane dispatch over a scene's BSDFs.
 
-Directions are local to the shading frame (normal = +z) and point away from the surface:
-``wi`` towards where the light goes (the camera side), ``wo`` towards where it comes from.
-As in Mitsuba, ``eval`` returns the BSDF times the foreshortening, ``f(wi, wo) |cos θo|``,
-and ``sample`` returns ``wo`` with the weight ``f |cos θo| / pdf``.
+Conventions (stated once, for every BSDF): directions are local to the shading frame
+(normal = +z) and point away from the surface: ``si.wi`` towards where the light goes
+(the camera side), ``wo`` towards where it comes from. As in Mitsuba, ``eval`` returns
+the BSDF times the foreshortening, ``f(wi, wo) |cos θo|``, and ``sample`` returns ``wo``
+with the weight ``f |cos θo| / pdf``.
 
-A shape binds a *front* material and a *back* material (``-1`` for none: one-sided). Hits
-on the back side (``wi.z < 0``) of a shape with a back material are evaluated with the
-back material after mirroring both directions through the tangent plane (``twosided``).
+A shape binds a *front* BSDF and a *back* BSDF (none: one-sided). Hits on the back side
+(``wi.z < 0``) of a shape with a back BSDF are evaluated with it after mirroring both
+directions through the tangent plane (``twosided``, :meth:`BSDF.sides`).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass, field, replace
+
 import numpy as np
 
-from gptrace.backend import Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.plugin import Plugin, PluginTable
 
-from .bsdf_sample import BSDFSample
-from .diffuse import Diffuse
 
-# Material types, in dispatch order.
-TYPES = [Diffuse]
+@dataclass
+class BSDFSample:
+    wo: Array3f = field(default_factory=Array3f)  # sampled direction (local)
+    pdf: Float = field(default_factory=Float)     # its density (solid angle); 1 for a delta lobe
+    delta: Bool = field(default_factory=Bool)     # from a delta lobe (no NEE, no MIS at the next emitter hit)
+    eta: Float = field(default_factory=Float)     # relative IOR along wo (1 for reflection)
+    DRJIT_STRUCT = {"wo": Array3f, "pdf": Float, "delta": Bool, "eta": Float}
+
+
+class BSDF(Plugin):
+    """A BSDF plugin. Subclasses implement :meth:`eval_pdf` and :meth:`sample`."""
+
+    kind = "bsdf"
+    #: Whether the BSDF has a non-delta lobe, where emitter sampling is worthwhile.
+    smooth = True
+
+    def eval_pdf(self, si, wo: Array3f, active=True) -> tuple[Array3f, Float]:
+        """(``f(si.wi, wo) |cos θo|``, the density with which :meth:`sample` draws ``wo``)."""
+        raise NotImplementedError
+
+    def sample(self, si, u1: Float, u2: Array2f, active=True) -> tuple[BSDFSample, Array3f]:
+        """(a direction ``wo`` drawn from ``si.wi``, its weight ``f |cos θo| / pdf``)."""
+        raise NotImplementedError
+
+    def eval(self, si, wo: Array3f, active=True) -> Array3f:
+        return self.eval_pdf(si, wo, active)[0]
+
+    def pdf(self, si, wo: Array3f, active=True) -> Float:
+        return self.eval_pdf(si, wo, active)[1]
+
+    def sides(self) -> tuple["BSDF", "BSDF | None"]:
+        """(front, back) as bound to a shape: a plain BSDF is one-sided."""
+        return self, None
 
 
 class BSDFTable:
-    """All materials of a scene; ``materials`` is a list of plugin objects (e.g. ``Diffuse``)."""
+    """The BSDFs of a scene and which of them each shape uses on each side."""
 
-    def __init__(self, materials: list, shape_front: list[int], shape_back: list[int]):
-        self.materials = materials
-        self.type_of = np.array([TYPES.index(type(m)) for m in materials], dtype=np.uint32)
-        self.present = sorted(set(self.type_of.tolist()))
-        self.mat_type = device_array(UInt32, self.type_of if len(materials) else np.zeros(1))
-        self.params = {t: TYPES[t].pack([m for m in materials if isinstance(m, TYPES[t])])
-                       for t in self.present}
-        # Index of each material among the materials of its own type.
-        slot = np.zeros(max(len(materials), 1), dtype=np.uint32)
-        for t in self.present:
-            slot[self.type_of == t] = np.arange(int((self.type_of == t).sum()))
-        self.slot = device_array(UInt32, slot)
-        self.front = device_array(Int32, np.asarray(shape_front or [0], dtype=np.int32))
-        self.back = device_array(Int32, np.asarray(shape_back or [-1], dtype=np.int32))
+    def __init__(self, bsdfs: list[BSDF], shape_bsdf: list[BSDF]):
+        leaves, front, back = [], [], []
 
-    def _side(self, shape: UInt32, wi: Array3f, active: Bool):
-        """(material id, z sign) for a hit on ``shape`` seen from local direction ``wi``."""
-        front = dr.gather(Int32, self.front, shape, active)
-        back = dr.gather(Int32, self.back, shape, active)
-        use_back = (wi.z < 0) & (back >= 0)
-        mat = dr.select(use_back, back, front)
-        sign = dr.select(use_back, -1.0, 1.0)
-        return UInt32(dr.maximum(mat, 0)), sign
+        def index(b: BSDF | None) -> int:
+            if b is None:
+                return -1
+            for k, other in enumerate(leaves):
+                if other is b:
+                    return k
+            leaves.append(b)
+            return len(leaves) - 1
+
+        for b in bsdfs:
+            for side in b.sides():
+                index(side)
+        for b in shape_bsdf:
+            f, bk = b.sides()
+            front.append(index(f))
+            back.append(index(bk))
+        self.bsdfs = leaves
+        self.table = PluginTable(leaves)
+        self.front = device_array(Int32, np.asarray(front or [0], np.int32))
+        self.back = device_array(Int32, np.asarray(back or [-1], np.int32))
+        self.any_back = any(b >= 0 for b in back)
+
+    def _side(self, si, active):
+        """(BSDF index, z sign) for the side of the hit shape that ``si.wi`` sees."""
+        front = dr.gather(Int32, self.front, si.shape, active)
+        if not self.any_back:
+            return UInt32(front), Float(1.0)
+        back = dr.gather(Int32, self.back, si.shape, active)
+        use_back = (si.wi.z < 0) & (back >= 0)
+        return UInt32(dr.select(use_back, back, front)), dr.select(use_back, -1.0, 1.0)
 
     @staticmethod
     def _mirror(w: Array3f, sign: Float) -> Array3f:
         return Array3f(w.x, w.y, w.z * sign)
 
-    def eval_pdf(self, shape: UInt32, wi: Array3f, wo: Array3f, active=True):
-        """(f |cos θo|, pdf) for the material bound to ``shape``."""
-        active = Bool(active)
-        mat, sign = self._side(shape, wi, active)
-        wi_, wo_ = self._mirror(wi, sign), self._mirror(wo, sign)
-        value, pdf = Array3f(0.0), Float(0.0)
-        for t in self.present:
-            here = active & (dr.gather(UInt32, self.mat_type, mat, active) == t)
-            slot = dr.gather(UInt32, self.slot, mat, here)
-            v, p = TYPES[t].eval_pdf(self.params[t], slot, wi_, wo_, here)
-            value = dr.select(here, v, value)
-            pdf = dr.select(here, p, pdf)
-        return value, pdf
+    def eval_pdf(self, si, wo: Array3f, active=True):
+        """(f |cos θo|, pdf) of the BSDF on the side of the hit shape ``si.wi`` sees."""
+        active = Bool(active) & si.valid
+        index, sign = self._side(si, active)
+        si_side = replace(si, wi=self._mirror(si.wi, sign))
+        wo_side = self._mirror(wo, sign)
+        return self.table.dispatch(index, active,
+                                   lambda b, here: b.eval_pdf(si_side, wo_side, here),
+                                   (Array3f(0.0), Float(0.0)))
 
-    def sample(self, shape: UInt32, wi: Array3f, u1: Float, u2, active=True):
-        """(BSDFSample, weight) for the material bound to ``shape``."""
-        active = Bool(active)
-        mat, sign = self._side(shape, wi, active)
-        wi_ = self._mirror(wi, sign)
-        bs = dr.zeros(BSDFSample, dr.width(wi))
-        weight = Array3f(0.0)
-        for t in self.present:
-            here = active & (dr.gather(UInt32, self.mat_type, mat, active) == t)
-            slot = dr.gather(UInt32, self.slot, mat, here)
-            bs_t, w_t = TYPES[t].sample(self.params[t], slot, wi_, u1, u2, here)
-            bs = dr.select(here, bs_t, bs)
-            weight = dr.select(here, w_t, weight)
+    def sample(self, si, u1: Float, u2: Array2f, active=True):
+        """(BSDFSample, weight) of the BSDF on the side of the hit shape ``si.wi`` sees."""
+        active = Bool(active) & si.valid
+        index, sign = self._side(si, active)
+        si_side = replace(si, wi=self._mirror(si.wi, sign))
+        bs, weight = self.table.dispatch(index, active,
+                                         lambda b, here: b.sample(si_side, u1, u2, here),
+                                         (dr.zeros(BSDFSample), Array3f(0.0)))
         bs.wo = self._mirror(bs.wo, sign)
         return bs, weight
 
-    def has_smooth(self, shape: UInt32, wi: Array3f, active=True) -> Bool:
-        """Whether the bound material has a non-delta lobe (then the integrator samples
-        emitters there)."""
-        active = Bool(active)
-        mat, _ = self._side(shape, wi, active)
-        smooth = Bool(False)
-        for t in self.present:
-            here = dr.gather(UInt32, self.mat_type, mat, active) == t
-            smooth |= here & TYPES[t].smooth
-        return smooth
+    def has_smooth(self, si, active=True) -> Bool:
+        """Whether the BSDF seen at ``si`` has a non-delta lobe (then the integrator
+        samples emitters there)."""
+        active = Bool(active) & si.valid
+        index, _ = self._side(si, active)
+        return self.table.dispatch(index, active, lambda b, here: Bool(b.smooth), Bool(False))

@@ -1,46 +1,35 @@
 """``diffuse``: the Lambertian BRDF ``f = ρ / π``, one-sided (black from behind).
 
 Sampling is cosine-weighted (pdf ``cos θo / π``), so the sample weight is exactly ``ρ``.
+``reflectance`` (default 0.5) is a texture.
 """
 from __future__ import annotations
 
-import numpy as np
+from gptrace.backend import Bool, Float, dr
+from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
+from gptrace.registry import register
 
-from gptrace.backend import Array3f, Bool, Float, UInt32, device_array, dr
-from .bsdf_sample import BSDFSample
-from gptrace.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
+from .bsdf import BSDF, BSDFSample
 
 
-class Diffuse:
-    name = "diffuse"
-    smooth = True
+@register("bsdf", "diffuse")
+class Diffuse(BSDF):
+    PARAMS = {"reflectance": "texture"}
 
-    def __init__(self, reflectance=(0.5, 0.5, 0.5)):
-        rho = np.broadcast_to(np.asarray(reflectance, dtype=np.float64), (3,)).copy()
-        if np.any(rho < 0) or np.any(rho > 1):
-            raise ValueError(f"diffuse: reflectance must lie in [0, 1] (got {rho.tolist()})")
-        self.reflectance = rho
+    def __init__(self, props):
+        self.reflectance = props.texture("reflectance", 0.5, "reflectance")
 
-    @staticmethod
-    def pack(materials: list["Diffuse"]) -> Float:
-        return device_array(Float, np.array([m.reflectance for m in materials],
-                                         dtype=np.float32).ravel())
-
-    @staticmethod
-    def eval_pdf(params: Float, slot: UInt32, wi: Array3f, wo: Array3f, active: Bool):
-        ok = active & (wi.z > 0) & (wo.z > 0)
-        rho = dr.gather(Array3f, params, slot, ok)
+    def eval_pdf(self, si, wo, active=True):
+        ok = Bool(active) & (si.wi.z > 0) & (wo.z > 0)
+        rho = self.reflectance.eval(si, ok)
         value = dr.select(ok, rho * (wo.z / dr.pi), 0.0)
         pdf = dr.select(ok, square_to_cosine_hemisphere_pdf(wo), 0.0)
         return value, pdf
 
-    @staticmethod
-    def sample(params: Float, slot: UInt32, wi: Array3f, u1: Float, u2, active: Bool):
-        ok = active & (wi.z > 0)
+    def sample(self, si, u1, u2, active=True):
         wo = square_to_cosine_hemisphere(u2)
         pdf = square_to_cosine_hemisphere_pdf(wo)
-        ok &= pdf > 0
-        rho = dr.gather(Array3f, params, slot, ok)
-        bs = BSDFSample(wo=wo, pdf=dr.select(ok, pdf, 0.0), delta=Bool(False),
-                        eta=Float(1.0))
+        ok = Bool(active) & (si.wi.z > 0) & (pdf > 0)
+        rho = self.reflectance.eval(si, ok)
+        bs = BSDFSample(wo=wo, pdf=dr.select(ok, pdf, 0.0), delta=Bool(False), eta=Float(1.0))
         return bs, dr.select(ok, rho, 0.0)

@@ -1,131 +1,115 @@
-"""Deliberately wrong (and differently correct) gptrace integrators, to measure the power
+"""Deliberately wrong (and differently correct) gptrace renderers, to measure the power
 of the validation test. Test code only: none of this belongs in the product.
 
-:class:`VariantPath` is ``integrators/path.py``'s loop with switches, each off by default
-(then it is the product's estimator). :data:`VARIANTS` maps a name to
-``(factory(scene integrator) -> integrator, expectation)``.
+Every variant runs the product's own ``path`` integrator, unchanged: the wrong ones wrap
+a plugin table of the scene it renders (the BSDFs or the emitters) or change one of the
+integrator's parameters, so the "unchanged product passes" control tests the product
+itself. :data:`VARIANTS` maps a name to ``(factory(scene integrator) -> integrator,
+expectation)``.
 
 ``python -m tests.biased [--full] [--trials N] [-o FILE]`` measures the rejection rates.
 """
 from __future__ import annotations
 
 import argparse
+import copy
+import dataclasses
 import json
 import sys
 
 import gptrace  # noqa: F401  (before mitsuba)
-from gptrace.backend import Array3f, Bool, Float, UInt32, dr
-from gptrace.integrators.common import mis_weight
-from gptrace.integrators.path import PathIntegrator, skip_area_emitters
-from gptrace.interaction import SurfaceInteraction
+from gptrace.backend import dr
+from gptrace.integrators.common import balance_weight
 
 
-def balance_weight(pdf_a, pdf_b):
-    """Balance heuristic ``p_a / (p_a + p_b)`` (Veach 1997, eq. 9.4); 0 if not finite."""
-    w = pdf_a / (pdf_a + pdf_b)
-    return dr.select(dr.isfinite(w), w, 0.0)
+class Wrapped:
+    """A plugin table that forwards everything it does not override to ``inner``."""
+
+    def __init__(self, inner):
+        self.inner = inner
+
+    def __getattr__(self, name):
+        return getattr(self.inner, name)
 
 
-class VariantPath(PathIntegrator):
-    """The path integrator with optional changes:
+class ScaledEmitterDensity(Wrapped):
+    """Emitter sampling reports its density ``c_sample`` times too high (its weight
+    ``Le / pdf`` follows), and the density of emitters hit by BSDF-sampled rays is
+    ``c_hit`` times too high (0: BSDF hits are not weighed against emitter sampling)."""
 
-    - ``mis="balance"``: the balance instead of the power heuristic (correct);
-    - ``nee=False``: BSDF sampling only, emitters found by chance get weight 1 (correct);
-    - ``hit_pdf_scale``: the emitter pdf used to weigh BSDF-sampled hits is scaled, so the
-      two MIS weights of a light path no longer sum to one (wrong);
-    - ``light_pdf_scale``: the emitter sampling density is off by this factor everywhere
-      (the NEE weight Le/pdf and both MIS weights) (wrong);
-    - ``drop_cosine``: NEE forgets the cosine at the shading point (wrong);
-    - ``depth_offset=-1``: paths stop one bounce early (wrong);
-    - ``albedo_shape``/``albedo_scale``: shape ``albedo_shape``'s BSDF is scaled (wrong).
-    """
+    def __init__(self, inner, c_sample=1.0, c_hit=1.0):
+        super().__init__(inner)
+        self.c_sample, self.c_hit = c_sample, c_hit
 
-    def __init__(self, base: PathIntegrator, mis="power", nee=True, hit_pdf_scale=1.0,
-                 light_pdf_scale=1.0, drop_cosine=False, depth_offset=0, albedo_shape=-1,
-                 albedo_scale=1.0):
-        super().__init__(-1, base.rr_depth, base.hide_emitters)
-        self.max_depth = base.max_depth + depth_offset if depth_offset else base.max_depth
-        self.mis, self.nee = mis, nee
-        self.hit_pdf_scale, self.light_pdf_scale = hit_pdf_scale, light_pdf_scale
-        self.drop_cosine = drop_cosine
-        self.albedo_shape, self.albedo_scale = albedo_shape, albedo_scale
+    def sample_direction(self, ref, u, active=True):
+        ds, weight = self.inner.sample_direction(ref, u, active)
+        ds.pdf = ds.pdf * self.c_sample
+        return ds, weight / self.c_sample
 
-    def weight(self, a, b):
-        return balance_weight(a, b) if self.mis == "balance" else mis_weight(a, b)
+    def pdf_direction(self, ref, si, active=True):
+        return self.inner.pdf_direction(ref, si, active) * self.c_hit
 
-    def albedo(self, si):
-        if self.albedo_shape < 0:
-            return Float(1.0)
-        return dr.select(si.shape == self.albedo_shape, self.albedo_scale, 1.0)
 
-    @dr.syntax
+class NoEmitterSampling(Wrapped):
+    """No emitter samples: emitters are found by BSDF sampling alone, with weight 1."""
+
+    def sample_direction(self, ref, u, active=True):
+        ds, weight = self.inner.sample_direction(ref, u, active)
+        ds.pdf = dr.zeros(type(ds.pdf), dr.width(ds.pdf))
+        return ds, weight * 0.0
+
+    def pdf_direction(self, ref, si, active=True):
+        return self.inner.pdf_direction(ref, si, active) * 0.0
+
+
+class DroppedCosine(Wrapped):
+    """BSDF evaluation (used by emitter sampling) forgets the cosine ``|cos θo|``."""
+
+    def eval_pdf(self, si, wo, active=True):
+        value, pdf = self.inner.eval_pdf(si, wo, active)
+        return value / dr.maximum(dr.abs(wo.z), 1e-4), pdf
+
+
+class ScaledAlbedo(Wrapped):
+    """The BSDF of shape ``shape`` reflects ``scale`` times what it should."""
+
+    def __init__(self, inner, shape: int, scale: float):
+        super().__init__(inner)
+        self.shape, self.scale = shape, scale
+
+    def _factor(self, si):
+        return dr.select(si.shape == self.shape, self.scale, 1.0)
+
+    def eval_pdf(self, si, wo, active=True):
+        value, pdf = self.inner.eval_pdf(si, wo, active)
+        return value * self._factor(si), pdf
+
+    def sample(self, si, u1, u2, active=True):
+        bs, weight = self.inner.sample(si, u1, u2, active)
+        return bs, weight * self._factor(si)
+
+
+class OnWrappedScene:
+    """The integrator ``base``, run on the scene with its tables wrapped."""
+
+    def __init__(self, base, bsdfs=None, emitters=None):
+        self.base, self.wrap_bsdfs, self.wrap_emitters = base, bsdfs, emitters
+
     def sample(self, scene, sampler, ray, active=True):
-        if dr.hint(self.max_depth == 0, mode="scalar"):
-            return Array3f(0.0), Bool(False)
-        n = dr.width(ray.o)
-        c_light = self.light_pdf_scale
-        throughput = dr.full(Array3f, 1.0, n)
-        result = dr.zeros(Array3f, n)
-        eta = dr.full(Float, 1.0, n)
-        depth = dr.zeros(UInt32, n)
-        prev_si = dr.zeros(SurfaceInteraction, n)
-        prev_bsdf_pdf = dr.full(Float, 1.0, n)
-        prev_bsdf_delta = dr.full(Bool, True, n)
-        valid_ray = dr.full(Bool, not self.hide_emitters, n)
-        active = dr.full(Bool, True, n) & Bool(active)
+        changes = {}
+        if self.wrap_bsdfs is not None:
+            changes["bsdfs"] = self.wrap_bsdfs(scene.bsdfs)
+        if self.wrap_emitters is not None:
+            changes["emitters"] = self.wrap_emitters(scene.emitters)
+        return self.base.sample(dataclasses.replace(scene, **changes), sampler, ray, active)
 
-        si = scene.ray_intersect(ray, active)
-        if dr.hint(self.hide_emitters, mode="scalar"):
-            si = skip_area_emitters(scene, ray, si)
 
-        while dr.hint(active, label="variant_path"):
-            em_pdf = scene.pdf_emitter_direction(prev_si, si, active & ~prev_bsdf_delta)
-            em_pdf = dr.select(prev_bsdf_delta | (not self.nee), 0.0,
-                               em_pdf * (c_light * self.hit_pdf_scale))
-            mis_bsdf = self.weight(prev_bsdf_pdf, em_pdf)
-            Le = scene.eval_emitter(si, active & (prev_bsdf_pdf > 0))
-            result = dr.fma(throughput, Le * mis_bsdf, result)
-
-            active_next = active & (depth + 1 < self.max_depth) & si.valid
-
-            active_em = active_next & scene.bsdfs.has_smooth(si.shape, si.wi, active_next)
-            active_em &= Bool(self.nee)
-            ds, em_weight = scene.sample_emitter_direction(si, sampler.next_2d(), True,
-                                                           active_em)
-            active_em &= ds.pdf != 0
-            wo = si.to_local(ds.d)
-            bsdf_val, bsdf_pdf = scene.bsdfs.eval_pdf(si.shape, si.wi, wo, active_em)
-            if dr.hint(self.drop_cosine, mode="scalar"):
-                bsdf_val = bsdf_val / dr.maximum(dr.abs(wo.z), 1e-4)
-            bsdf_val *= self.albedo(si)
-            u1 = sampler.next_1d()
-            u2 = sampler.next_2d()
-            bs, bsdf_weight = scene.bsdfs.sample(si.shape, si.wi, u1, u2, active_next)
-
-            mis_em = dr.select(ds.delta, 1.0, self.weight(ds.pdf * c_light, bsdf_pdf))
-            result = dr.select(active_em, dr.fma(throughput, bsdf_val * em_weight *
-                                                 (mis_em / c_light), result), result)
-
-            ray = si.spawn_ray(si.to_world(bs.wo))
-            throughput *= bsdf_weight * self.albedo(si)
-            eta *= bs.eta
-            valid_ray |= active & si.valid
-            prev_si = SurfaceInteraction(si.valid, si.t, si.p, si.n, si.sh_frame, si.wi,
-                                         si.shape)
-            prev_bsdf_pdf = bs.pdf
-            prev_bsdf_delta = bs.delta
-
-            depth = dr.select(si.valid, depth + 1, depth)
-            throughput_max = dr.max(throughput)
-            rr_prob = dr.minimum(throughput_max * eta * eta, 0.95)
-            rr_active = depth >= self.rr_depth
-            rr_continue = sampler.next_1d() < rr_prob
-            throughput = dr.select(rr_active, throughput / rr_prob, throughput)
-            active = active_next & (~rr_active | rr_continue) & (throughput_max != 0)
-
-            si = scene.ray_intersect(ray, active)
-
-        return dr.select(valid_ray, result, 0.0), valid_ray
+def with_params(base, **params):
+    """A copy of the integrator ``base`` with some attributes changed."""
+    integrator = copy.copy(base)
+    for name, value in params.items():
+        setattr(integrator, name, value)
+    return integrator
 
 
 class Scaled:
@@ -151,15 +135,19 @@ VARIANTS = {
     "scale+0.5%": (lambda b: Scaled(b, 0.005), "measure"),
     "scale+1%": (lambda b: Scaled(b, 0.01), "reject"),
     "scale+2%": (lambda b: Scaled(b, 0.02), "reject"),
-    "floor-albedo+2%": (lambda b: VariantPath(b, albedo_shape=FLOOR, albedo_scale=1.02), "reject"),
-    "mis-bsdf-hits-unweighted": (lambda b: VariantPath(b, hit_pdf_scale=0.0), "reject"),
-    "mis-hit-pdf-x0.5": (lambda b: VariantPath(b, hit_pdf_scale=0.5), "measure"),
-    "missing-cosine": (lambda b: VariantPath(b, drop_cosine=True), "reject"),
-    "light-pdf-x1.05": (lambda b: VariantPath(b, light_pdf_scale=1.05), "reject"),
-    "one-bounce-early": (lambda b: VariantPath(b, depth_offset=-1), "reject"),
-    "balance-heuristic": (lambda b: VariantPath(b, mis="balance"), "pass"),
-    "bsdf-sampling-only": (lambda b: VariantPath(b, nee=False), "pass"),
-    "copy-of-path": (lambda b: VariantPath(b), "pass"),
+    "floor-albedo+2%": (lambda b: OnWrappedScene(
+        b, bsdfs=lambda t: ScaledAlbedo(t, FLOOR, 1.02)), "reject"),
+    "mis-bsdf-hits-unweighted": (lambda b: OnWrappedScene(
+        b, emitters=lambda t: ScaledEmitterDensity(t, c_hit=0.0)), "reject"),
+    "mis-hit-pdf-x0.5": (lambda b: OnWrappedScene(
+        b, emitters=lambda t: ScaledEmitterDensity(t, c_hit=0.5)), "measure"),
+    "missing-cosine": (lambda b: OnWrappedScene(b, bsdfs=DroppedCosine), "reject"),
+    "light-pdf-x1.05": (lambda b: OnWrappedScene(
+        b, emitters=lambda t: ScaledEmitterDensity(t, c_sample=1.05, c_hit=1.05)), "reject"),
+    "one-bounce-early": (lambda b: with_params(b, max_depth=b.max_depth - 1), "reject"),
+    "balance-heuristic": (lambda b: with_params(b, mis_weight=balance_weight), "pass"),
+    "bsdf-sampling-only": (lambda b: OnWrappedScene(b, emitters=NoEmitterSampling), "pass"),
+    "unchanged-product": (lambda b: b, "pass"),
 }
 
 

@@ -1,8 +1,13 @@
 """χ² goodness-of-fit of a 2D warp against its density (test helper).
 
 Directions are histogrammed in (φ, cos θ), in which the solid-angle measure is uniform
-(dω = dφ d cos θ); planar warps directly in their bounding box. Expected counts come from
-integrating the density over each cell on a finer midpoint grid.
+(dω = dφ d cos θ), optionally in a rotated frame and over a band of cos θ; planar warps
+directly in their bounding box. Expected counts come from integrating the density over
+each cell on a finer grid of sub-cell points.
+
+A sampler may fail (a direction with pdf 0, given here as a row of NaNs): failed samples
+count in the total N but fall in no cell, so the density they are compared with may
+integrate to less than 1.
 """
 from __future__ import annotations
 
@@ -17,7 +22,10 @@ def uniform_2d(n: int, seed: int = 1) -> Array2f:
     return Array2f(rng.next_float32(), rng.next_float32())
 
 
-def _run(points: np.ndarray, pdf_grid, bounds, res, sub: int = 12):
+def histograms(points: np.ndarray, pdf_grid, bounds, res, sub: int = 12, total=None):
+    """(observed, expected) counts on a ``res`` grid over ``bounds`` of ``points`` (M, 2),
+    ``total`` (default M) samples having been drawn; ``pdf_grid(X, Y)`` is the density on
+    arrays of cell coordinates."""
     (x0, x1), (y0, y1) = bounds
     H, _, _ = np.histogram2d(points[:, 0], points[:, 1], bins=res, range=bounds)
     # Sub-cell points off-centre, so none falls exactly on a domain edge like x + y = 1.
@@ -25,22 +33,49 @@ def _run(points: np.ndarray, pdf_grid, bounds, res, sub: int = 12):
     fy = y0 + (np.arange(res[1] * sub) + 1 / 3) * (y1 - y0) / (res[1] * sub)
     X, Y = np.meshgrid(fx, fy, indexing="ij")
     dens = pdf_grid(X, Y) * ((x1 - x0) * (y1 - y0) / (res[0] * res[1] * sub * sub))
-    expected = dens.reshape(res[0], sub, res[1], sub).sum(axis=(1, 3)) * len(points)
-    return chi2_test(H, expected)
+    n = len(points) if total is None else total
+    expected = dens.reshape(res[0], sub, res[1], sub).sum(axis=(1, 3)) * n
+    return H, expected
+
+
+def direction_histograms(d: np.ndarray, pdf, res=(24, 12), frame=None, cos_range=(-1.0, 1.0),
+                         sub: int = 12):
+    """(observed, expected, outside) for unit directions ``d`` (N, 3) against
+    ``pdf(Array3f) -> Float`` (solid angle).
+
+    ``frame`` (3x3, its rows the local x, y, z axes) is the frame the directions are
+    histogrammed in (default: the world frame); ``cos_range`` the band of local cos θ the
+    grid covers. ``outside`` counts the samples that fell outside that band."""
+    R = np.eye(3) if frame is None else np.asarray(frame, np.float64)
+    ok = np.all(np.isfinite(d), axis=1)
+    local = np.asarray(d, np.float64)[ok] @ R.T
+    pts = np.stack([np.arctan2(local[:, 1], local[:, 0]), np.clip(local[:, 2], -1, 1)], axis=1)
+    lo, hi = cos_range
+    outside = int(np.sum((pts[:, 1] < lo) | (pts[:, 1] > hi)))
+
+    def grid(phi, cos_t):
+        sin_t = np.sqrt(np.maximum(1 - cos_t ** 2, 0))
+        v = np.stack([np.cos(phi) * sin_t, np.sin(phi) * sin_t, cos_t], axis=-1).reshape(-1, 3)
+        w = v @ R  # local to world
+        return np.asarray(pdf(Array3f(*w.T))).reshape(phi.shape)
+
+    H, E = histograms(pts, grid, ((-np.pi, np.pi), (lo, hi)), res, sub, total=len(d))
+    return H, E, outside
+
+
+def chi2_direction_points(d: np.ndarray, pdf, res=(24, 12), frame=None,
+                          cos_range=(-1.0, 1.0)) -> float:
+    """p-value of sampled unit directions ``d`` (N, 3; NaN rows: failed samples) against
+    ``pdf(Array3f) -> Float``; 0 if any sample falls outside the histogrammed band."""
+    H, E, outside = direction_histograms(d, pdf, res, frame, cos_range)
+    return 0.0 if outside else chi2_test(H, E)[2]
 
 
 def chi2_directions(sample, pdf, n: int = 200_000, res=(24, 12), seed: int = 1):
     """p-value of ``sample(u) -> Array3f`` against ``pdf(Array3f) -> Float`` (solid angle)."""
     w = sample(uniform_2d(n, seed))
     d = np.stack([np.asarray(c) for c in (w.x, w.y, w.z)], axis=1)
-    pts = np.stack([np.arctan2(d[:, 1], d[:, 0]), np.clip(d[:, 2], -1, 1)], axis=1)
-
-    def grid(phi, cos_t):
-        sin_t = np.sqrt(np.maximum(1 - cos_t ** 2, 0))
-        v = Array3f(np.ravel(np.cos(phi) * sin_t), np.ravel(np.sin(phi) * sin_t), np.ravel(cos_t))
-        return np.asarray(pdf(v)).reshape(phi.shape)
-
-    return _run(pts, grid, ((-np.pi, np.pi), (-1.0, 1.0)), res)[2]
+    return chi2_direction_points(d, pdf, res)
 
 
 def chi2_planar(sample, pdf, bounds, n: int = 200_000, res=(20, 20), seed: int = 1):
@@ -51,4 +86,4 @@ def chi2_planar(sample, pdf, bounds, n: int = 200_000, res=(20, 20), seed: int =
     def grid(x, y):
         return np.asarray(pdf(Array2f(np.ravel(x), np.ravel(y)))).reshape(x.shape)
 
-    return _run(pts, grid, bounds, res)[2]
+    return chi2_test(*histograms(pts, grid, bounds, res))[2]

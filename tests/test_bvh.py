@@ -3,8 +3,9 @@ import numpy as np
 import pytest
 
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
-from gptrace.bvh import BVH, _MAX_DEPTH
-from gptrace.triangle import BARY_EPS
+from gptrace.accel import BVH
+from gptrace.accel.bvh_build import _MAX_DEPTH, sah_cost
+from gptrace.accel.triangle import BARY_EPS
 
 INF = np.float32(np.inf)
 
@@ -301,3 +302,34 @@ def test_bins_and_leaf_sizes(n_bins):
     o, d = random_rays(rng, 1500, -1.2, 1.2)
     for max_leaf in (1, 8):
         compare(tri, o, d, np.full(1500, INF), BVH(tri, n_bins=n_bins, max_leaf=max_leaf))
+
+
+def median_tree(lo: np.ndarray, hi: np.ndarray, max_leaf: int = 4):
+    """Object-median splits on the widest centroid axis: ``sah_cost``'s arrays."""
+    rows = []
+
+    def node(ids):
+        k = len(rows)
+        rows.append(None)
+        left = -1
+        if len(ids) > max_leaf:
+            c = lo[ids] + hi[ids]
+            ids = ids[np.argsort(c[:, np.argmax(np.ptp(c, axis=0))], kind="stable")]
+            left = node(ids[:len(ids) // 2])
+            node(ids[len(ids) // 2:])
+        rows[k] = (lo[ids].min(axis=0), hi[ids].max(axis=0), left, len(ids))
+        return k
+
+    node(np.arange(len(lo)))
+    return [np.array(col) for col in zip(*rows)]
+
+
+def test_sah_cost_below_median_split():
+    # Clusters of small triangles: SAH cuts the empty space between them, medians do not.
+    rng = np.random.default_rng(9)
+    tri = rng.uniform(-1, 1, (20, 1, 1, 3)) + rng.normal(0, 0.02, (20, 100, 3, 3))
+    tri = tri.reshape(-1, 3, 3).astype(np.float32)
+    median = sah_cost(*median_tree(tri.min(axis=1), tri.max(axis=1)))
+    assert BVH(tri).sah_cost < 0.5 * median
+    assert BVH(tri[:1]).sah_cost == 1.0  # a single leaf: one triangle test
+    assert BVH(np.zeros((0, 3, 3))).sah_cost == 0.0

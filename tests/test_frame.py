@@ -2,10 +2,10 @@
 import numpy as np
 
 from gptrace.backend import Array3f, dr
-from gptrace.frame import Frame
+from gptrace.core.frame import Frame
 
 from .chi2 import uniform_2d
-from gptrace.warp import square_to_uniform_sphere
+from gptrace.core.warp import square_to_uniform_sphere
 
 
 def test01_orthonormal_right_handed():

@@ -4,8 +4,8 @@ import pytest
 
 from gptrace.backend import Array2f, Array3f, Float, UInt32
 from gptrace.loader import load_dict
-from gptrace.ray import Ray
-from gptrace.transform import rotate, scale, translate
+from gptrace.core.ray import Ray
+from gptrace.core.transform import rotate, scale, translate
 
 SHAPES = {
     "ball": {"type": "sphere", "center": [0.3, -0.2, 0.1], "radius": 0.7},
@@ -91,7 +91,7 @@ def test04_area_sampling_is_uniform_and_on_the_surface(scenes):
     """E[1/pdf] over uniform area samples equals the surface area; points lie on the shape
     and normals match the intersection normals there."""
     ours, _ = scenes
-    g = ours.geometry
+    g = ours.shapes
     n = 200_000
     rng = np.random.default_rng(5)
     for k, shape in enumerate(g.shapes):

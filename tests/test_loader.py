@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from gptrace.errors import SceneError
-from gptrace.loader import SUPPORTED, load, load_dict, load_file
+from gptrace import registry
+from gptrace.loader import load, load_dict, load_file, load_plugin
 
 
 def xml_scene(body: str, tmp_path, name="scene.xml"):
@@ -68,7 +69,7 @@ def test06_mitsuba_defaults():
     assert s.film.size == (768, 576) and s.film.rfilter.name == "gaussian"
     assert s.sampler.sample_count == 4
     assert s.integrator.max_depth == 2 ** 32 - 1 and s.integrator.rr_depth == 5
-    assert np.allclose(s.bsdfs.materials[0].reflectance, 0.5)   # default BSDF
+    assert np.allclose(s.bsdfs.bsdfs[0].reflectance.constant, 0.5)   # default BSDF
     assert abs(s.camera.fov_x - 38.1848) < 1e-3                  # 50 mm on 36 x 24 mm
 
 
@@ -77,7 +78,7 @@ def test06b_emitter_shapes_default_to_a_black_bsdf(mi):
     s = load_dict({"type": "scene", "lamp": {"type": "sphere", "emitter": {"type": "area"}},
                    "ball": {"type": "sphere", "center": [3, 0, 0]}})
     front = np.array(s.bsdfs.front)
-    rho = [s.bsdfs.materials[i].reflectance[0] for i in front]
+    rho = [s.bsdfs.bsdfs[i].reflectance.constant[0] for i in front]
     ref = [mi.traverse(mi.load_dict(d))["bsdf.reflectance.value"][0] for d in
            ({"type": "sphere", "emitter": {"type": "area"}}, {"type": "sphere"})]
     assert rho == ref == [0.0, 0.5]
@@ -100,11 +101,10 @@ def test08_shared_scenes_load_or_name_what_is_missing(shared_scenes):
                "mi-docs-veach-mis/docs/scenes/integrator_direct_both.xml":
                    ["integrator 'direct'", "bsdf 'roughplastic'"]}
     for rel, params in ok.items():
-        assert load_file(shared_scenes / rel, **params).geometry.n_triangles > 0
+        assert load_file(shared_scenes / rel, **params).shapes.n_triangles > 0
     for rel, names in missing.items():
-        with pytest.warns(UserWarning) if "veach" in rel else _nullcontext():
-            with pytest.raises(SceneError) as e:
-                load_file(shared_scenes / rel)
+        with pytest.raises(SceneError) as e:
+            load_file(shared_scenes / rel)
         for n in names:
             assert n in str(e.value)
 
@@ -122,18 +122,68 @@ def test09_shared_scene_parameters_match_mitsuba(mi, shared_scenes):
         m = np.array(sensor.world_transform().matrix).reshape(4, 4)
         assert np.allclose(m, ours.camera.to_world, atol=1e-5)
         area = sum(float(s.surface_area()[0]) for s in ref.shapes())
-        assert np.isclose(area, ours.geometry.area.sum(), rtol=1e-4)
+        assert np.isclose(area, ours.shapes.area.sum(), rtol=1e-4)
         assert len(ref.emitters()) == ours.emitters.count
 
 
-class _nullcontext:
-    def __enter__(self):
-        return self
+def test10_registry_names_every_plugin_once():
+    """Every registered plugin sits under the kind it declares, with the name it was
+    registered as; kinds are Mitsuba's."""
+    supported = registry.supported()
+    assert set(supported) == set(registry.KINDS)
+    for kind, names in supported.items():
+        for name in names:
+            cls = registry.plugin_class(kind, name)
+            assert (cls.kind, cls.name) == (kind, name)
+    assert {"path", "perspective", "hdrfilm", "independent", "sphere", "obj", "diffuse",
+            "twosided", "area", "point", "constant", "gaussian"} <= \
+        {n for names in supported.values() for n in names}
 
-    def __exit__(self, *a):
-        return False
+
+def test11_unknown_plugin_is_named_not_replaced():
+    """An unregistered type is an error naming it, never another plugin's code."""
+    with pytest.raises(SceneError, match=r"'t': plugin 'torus'"):
+        load_dict({"type": "scene", "t": {"type": "torus"}})
+    with pytest.raises(SceneError, match=r"unsupported bsdf plugin 'velvet'"):
+        load_plugin({"type": "velvet"}, "bsdf")
 
 
-def test10_every_supported_plugin_has_a_category():
-    assert set(SUPPORTED) == {"integrator", "sensor", "film", "rfilter", "sampler", "shape",
-                              "bsdf", "emitter"}
+def test12_d65_with_color_is_that_color(mi):
+    """``<spectrum type="d65">`` with a nested ``color`` is that colour (times ``scale``),
+    as Mitsuba's RGB variants evaluate it."""
+    d = {"type": "d65", "color": {"type": "rgb", "value": [0.2, 0.5, 0.9]}, "scale": 2.0}
+    ours = load_plugin({"type": "point", "intensity": d})
+    ref = mi.traverse(mi.load_dict({"type": "point", "intensity": d}))
+    ref_value = [v for k, v in ref.items() if k.startswith("intensity")][0]
+    assert np.allclose(ours.intensity.constant, [0.4, 1.0, 1.8])
+    assert np.allclose(ours.intensity.constant, np.array(ref_value).ravel(), rtol=1e-6)
+
+
+def test13_scene_of_only_an_environment_renders_it():
+    """No shapes, only a constant environment: every pixel is the environment."""
+    from gptrace.render import render
+    s = load_dict({"type": "scene", "env": {"type": "constant", "radiance": 0.7},
+                   "sensor": {"type": "perspective",
+                              "film": {"type": "hdrfilm", "width": 4, "height": 3}}})
+    image = render(s, spp=2).image
+    assert np.allclose(image, 0.7, rtol=1e-6)
+
+
+AREA_BY_REF = """<shape type="rectangle"><ref id="lamp"/></shape>
+<emitter type="area" id="lamp"><rgb name="radiance" value="2, 3, 4"/></emitter>
+<shape type="sphere"><ref id="lamp"/><point name="center" x="3" y="0" z="0"/></shape>"""
+
+
+def test14_area_emitter_declared_at_top_level_and_referenced(tmp_path):
+    """Mitsuba's documentation declares an area emitter with an id and references it
+    from shapes, even before the declaration; each shape then emits it."""
+    s = load_file(xml_scene(AREA_BY_REF, tmp_path))
+    assert s.emitters.count == 2
+    assert [e.shape for e in s.emitters.emitters] == [0, 1]
+    for e in s.emitters.emitters:
+        assert np.allclose(e.radiance.constant, [2, 3, 4])
+    unused = AREA_BY_REF.replace('<shape type="rectangle"><ref id="lamp"/></shape>', "") \
+        .replace('<ref id="lamp"/><point', '<point')
+    with pytest.raises(SceneError, match=r"area emitter 'lamp' is not attached to any shape"):
+        load_file(xml_scene(unused, tmp_path))
+

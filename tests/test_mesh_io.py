@@ -10,11 +10,12 @@ import numpy as np
 import pytest
 
 import gptrace  # noqa: F401  (sets up the LLVM library path before mitsuba loads)
-from gptrace.mesh import (MeshData, cube_mesh, finalize, recompute_vertex_normals,
-                          rectangle_mesh)
-from gptrace.obj import read_obj
-from gptrace.ply import read_ply
-from gptrace.serialized import mesh_count, read_serialized
+from gptrace.readers.mesh import MeshData, finalize, recompute_vertex_normals
+from gptrace.shapes.cube import cube_mesh
+from gptrace.shapes.rectangle import rectangle_mesh
+from gptrace.readers.obj import read_obj
+from gptrace.readers.ply import read_ply
+from gptrace.readers.serialized import mesh_count, read_serialized
 
 mi = pytest.importorskip("mitsuba")
 mi.set_variant("llvm_ad_rgb")

@@ -6,7 +6,7 @@ import textwrap
 import numpy as np
 import pytest
 
-from gptrace.loader import load, load_dict
+from gptrace.loader import load, load_dict, load_plugin
 from gptrace.render import plan_passes, render
 from gptrace.scenes import default_scene_path
 from gptrace.validation.stats import welch_t, t_sf2
@@ -92,7 +92,7 @@ def test06_cornell_box_mean_agrees_with_mitsuba(mi):
     interval of Mitsuba's, from independent replicates on both sides."""
     res, spp, reps = 48, 32, 6
     scene = load(None, res=res)
-    scene.film.rfilter = __import__("gptrace.filters").filters.BoxFilter()
+    scene.film.rfilter = load_plugin({"type": "box"})
     ours = [render(scene, spp=spp, seed=s).image.mean(axis=(0, 1)) for s in range(reps)]
     ref_scene = mi.cornell_box()
     ref_scene["sensor"]["film"].update(width=res, height=res, rfilter={"type": "box"})
@@ -127,9 +127,10 @@ def test08_mitsuba_dict_equals_builtin_xml(mi):
     assert (a.camera.fov_x, a.film.size, a.sampler.sample_count) == \
         (b.camera.fov_x, b.film.size, b.sampler.sample_count)
     assert a.integrator.max_depth == b.integrator.max_depth == 8
-    assert len(a.geometry.shapes) == len(b.geometry.shapes) == 8
-    for sa, sb in zip(a.geometry.shapes, b.geometry.shapes):
-        assert np.allclose(sa.positions, sb.positions, atol=1e-6)
-    for ma, mb in zip(a.bsdfs.materials, b.bsdfs.materials):
-        assert np.allclose(ma.reflectance, mb.reflectance)
-    assert np.allclose(a.emitters.emitters[0].radiance, b.emitters.emitters[0].radiance)
+    assert len(a.shapes.shapes) == len(b.shapes.shapes) == 8
+    for sa, sb in zip(a.shapes.shapes, b.shapes.shapes):
+        assert np.allclose(sa.data.positions, sb.data.positions, atol=1e-6)
+    for ma, mb in zip(a.bsdfs.bsdfs, b.bsdfs.bsdfs):
+        assert np.allclose(ma.reflectance.constant, mb.reflectance.constant)
+    assert np.allclose(a.emitters.emitters[0].radiance.constant,
+                       b.emitters.emitters[0].radiance.constant)

@@ -1,4 +1,4 @@
-"""Tests of gptrace.scene_xml: features and errors on small XML strings, then the
+"""Tests of gptrace.readers.xml: features and errors on small XML strings, then the
 real scenes in ../shared/scenes compared with Mitsuba 3's own parsing."""
 import math
 import os
@@ -8,8 +8,8 @@ import warnings
 import numpy as np
 import pytest
 
-from gptrace.scene_xml import SceneError, load_xml, load_xml_string
-from gptrace.transform import Transform
+from gptrace.core.transform import Transform
+from gptrace.readers.xml import SceneError, load_xml, load_xml_string
 
 SCENES = pathlib.Path(__file__).resolve().parents[1].parent / "shared" / "scenes"
 
@@ -285,6 +285,18 @@ def test13_errors_in_files(tmp_path):
     (tmp_path / "loop.xml").write_text(scene('<include filename="loop.xml"/>'))
     with pytest.raises(SceneError, match="nested deeper"):
         load_xml(tmp_path / "loop.xml")
+
+
+def test13b_bad_spectrum_names_file_and_line(tmp_path):
+    bad = tmp_path / "spectrum.xml"
+    bad.write_text(scene('<bsdf type="diffuse">\n'
+                         '  <spectrum name="reflectance" value="400:0.5, 500"/>\n</bsdf>'))
+    with pytest.raises(SceneError) as ei:
+        load_xml(bad)
+    e = ei.value
+    assert (e.file, e.line, e.element) == (str(bad), 3, '<spectrum name="reflectance">')
+    assert str(e) == (f'{bad}:3: <spectrum name="reflectance">: '
+                      'invalid spectrum entry "500" (expected wavelength:value)')
 
 
 def test14_unused_and_bad_params():

@@ -1,11 +1,11 @@
-"""Tests of gptrace.transform: algebraic identities, then agreement with Mitsuba 3."""
+"""Tests of gptrace.core.transform: algebraic identities, then agreement with Mitsuba 3."""
 import math
 
 import numpy as np
 import pytest
 
-from gptrace import transform as T
-from gptrace.transform import Transform
+from gptrace.core import transform as T
+from gptrace.core.transform import Transform
 
 RNG = np.random.default_rng(1234)
 

@@ -2,8 +2,7 @@
 import numpy as np
 
 from gptrace.backend import Array3f, Bool, Float, dr
-from gptrace.bvh import BVH
-from gptrace.unrolled import MAX_TRIANGLES, UnrolledTriangles
+from gptrace.accel import BVH, MAX_TRIANGLES, UnrolledTriangles
 
 
 def test01_matches_bvh_on_random_soup():

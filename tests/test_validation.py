@@ -68,9 +68,9 @@ def test_one_sample_against_known_expectation():
 # --------------------------------------------------------------------------------------
 
 def test_every_supported_plugin_is_covered():
-    from gptrace.loader import SUPPORTED
+    from gptrace import registry
     covered = set().union(*(e.covers for e in suite.SUITE if not e.scene.startswith("../")))
-    missing = {t for ts in SUPPORTED.values() for t in ts} - covered
+    missing = {t for ts in registry.supported().values() for t in ts} - covered
     assert not missing, f"plugins no validation scene covers: {sorted(missing)}"
 
 
@@ -94,7 +94,7 @@ def test_generated_meshes_are_up_to_date(tmp_path, monkeypatch):
 
 def test_mitsuba_reads_the_serialized_meshes(mi):
     from gptrace.scenes import HERE
-    from gptrace.serialized import read_serialized
+    from gptrace.readers.serialized import read_serialized
     for name, index in (("icosphere.serialized", 0), ("prism.serialized", 0),
                         ("prism.serialized", 1)):
         path = str(HERE / "validation" / "meshes" / name)

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from gptrace import warp
+from gptrace.core import warp
 from gptrace.backend import Array3f, dr
 
 from .chi2 import chi2_directions, chi2_planar, uniform_2d

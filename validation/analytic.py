@@ -21,15 +21,15 @@ import math
 
 import numpy as np
 
-from gptrace.transform import look_at, scale
+from gptrace.core.transform import look_at, scale
 
 from .compare import DEFAULT_ALPHA, one_sample
 from .harness import GptraceSide, render_passes
 
 
 def _path(max_depth=-1):
-    from gptrace.integrators.path import PathIntegrator
-    return PathIntegrator(max_depth=max_depth)
+    from gptrace.loader import load_plugin
+    return load_plugin({"type": "path", "max_depth": max_depth})
 
 
 #: (name, factory(max_depth) -> gptrace integrator) of every integrator to check.

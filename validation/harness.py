@@ -15,7 +15,6 @@ Scenes are given as an XML path, a Mitsuba-style dict, or a name: a built-in sce
 from __future__ import annotations
 
 import copy
-import os
 import re
 import time
 from dataclasses import dataclass, field
@@ -31,21 +30,9 @@ RES_PARAMS = ("res", "resx", "resy", "width", "height")
 
 
 def resolve_scene(scene):
-    """An XML path (str) or a dict for ``scene``: a dict, an existing file, a built-in
-    scene name, or ``validation/<name>`` for a scene of the validation suite."""
-    if isinstance(scene, dict):
-        return scene
-    if isinstance(scene, os.PathLike):
-        scene = os.fspath(scene)
-    if not isinstance(scene, str):
-        raise TypeError(f"scene must be a path, a name or a dict (got {type(scene).__name__})")
-    if os.path.isfile(scene):
-        return scene
-    from gptrace import scenes
-    try:
-        return str(scenes.path(scene))
-    except FileNotFoundError:
-        raise FileNotFoundError(f"no scene file or built-in scene {scene!r}") from None
+    """An XML path (str) or a dict for ``scene`` (``gptrace.scenes.resolve``)."""
+    from gptrace.scenes import resolve
+    return resolve(scene)
 
 
 def declared_params(path: str) -> set[str]:

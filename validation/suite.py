@@ -6,7 +6,7 @@ which case they are relative to the repository root (the real scenes live outsid
 repository, in ``../shared/scenes/``; entries whose file is missing are skipped).
 ``covers`` lists the plugins an entry is there to test; :func:`plugins_in` reads what a
 scene really contains, and the tests check that the claims hold and that every plugin in
-``gptrace.loader.SUPPORTED`` is covered.
+the plugin registry is covered.
 """
 from __future__ import annotations
 
@@ -104,8 +104,8 @@ def plugins_in(entry: Entry, mode: str = "quick") -> set[str]:
     """The plugin types the scene of ``entry`` uses (parsed by gptrace's XML reader),
     with the defaults the loader fills in (path, perspective, hdrfilm, independent,
     gaussian, diffuse)."""
-    from gptrace.loader import CATEGORY
-    from gptrace.scene_xml import load_xml
+    from gptrace import registry
+    from gptrace.readers.xml import load_xml
     from .harness import scene_params
     s = entry.settings(mode)
     d = load_xml(str(entry.path), **scene_params(str(entry.path), s["params"], s["res"]))
@@ -114,7 +114,7 @@ def plugins_in(entry: Entry, mode: str = "quick") -> set[str]:
     def visit(x):
         if isinstance(x, dict):
             t = x.get("type")
-            if t in CATEGORY:
+            if isinstance(t, str) and registry.kind_of(t) is not None:
                 found.add(t)
             for k, v in x.items():
                 if not k.startswith("__"):
@@ -123,8 +123,8 @@ def plugins_in(entry: Entry, mode: str = "quick") -> set[str]:
     visit(d)
     sensors = [v for v in d.values() if isinstance(v, dict) and v.get("type") == "perspective"]
     found |= {"perspective", "independent", "hdrfilm"}
-    if not any(isinstance(v, dict) and v.get("type") in CATEGORY
-               and CATEGORY[v["type"]] == "integrator" for v in d.values()):
+    if not any(isinstance(v, dict) and registry.kind_of(v.get("type")) == "integrator"
+               for v in d.values()):
         found.add("path")
     if sensors and "rfilter" not in sensors[0].get("film", {}):
         found.add("gaussian")

@@ -1,0 +1,171 @@
+"""Closest- and any-hit traversal of the 4-wide BVH (``bvh_layout``) in Dr.Jit.
+
+Hits count for ``0 < t < tmax``. The triangle test is ``triangle.intersect_triangle``
+(Moller-Trumbore with the stored normal, edges widened by ``BARY_EPS`` so closed
+meshes do not leak).
+"""
+from __future__ import annotations
+
+from ..backend import Array3f, Array4f, Bool, Float, UInt32, dr
+from .bvh_layout import _COUNT_SHIFT, _FIRST_MASK, _LEAF_BIT
+from .triangle import intersect_triangle
+
+#: Traversal stack entries per ray; the build keeps the tree depth below this
+#: (``bvh_build._MAX_DEPTH``).
+STACK_SIZE = 64
+#: |d| below this is replaced by +-this in the slab test's reciprocal (no 0 * inf = NaN).
+_DIR_EPS = 1e-20
+
+
+def _safe_rcp(d: Array3f) -> Array3f:
+    return Array3f([dr.rcp(dr.select(dr.abs(c) < _DIR_EPS, dr.copysign(_DIR_EPS, c), c)) for c in d])
+
+
+def _slab(lo: Array3f, hi: Array3f, o: Array3f, inv_d: Array3f, t_max: Float):
+    """(hit, t_near) of a box.
+
+    With the clamped reciprocal every term is finite for a finite ray and box, so
+    min/max see no NaN; an unused slot's NaN box propagates through them to a miss.
+    """
+    t0x = (lo.x - o.x) * inv_d.x
+    t1x = (hi.x - o.x) * inv_d.x
+    t0y = (lo.y - o.y) * inv_d.y
+    t1y = (hi.y - o.y) * inv_d.y
+    t0z = (lo.z - o.z) * inv_d.z
+    t1z = (hi.z - o.z) * inv_d.z
+    t_near = dr.maximum(dr.maximum(dr.minimum(t0x, t1x), dr.minimum(t0y, t1y)),
+                        dr.maximum(dr.minimum(t0z, t1z), 0.0))
+    t_far = dr.minimum(dr.minimum(dr.maximum(t0x, t1x), dr.maximum(t0y, t1y)),
+                       dr.minimum(dr.maximum(t0z, t1z), t_max))
+    # Widen the far end by a few ulps (Ize 2013) so rounding never culls a grazing hit.
+    return t_near <= t_far * (1.0 + 4.0 * 2.0 ** -24), t_near
+
+
+def _triangle(tris: Float, idx: UInt32, o: Array3f, d: Array3f, t_max: Float, active: Bool):
+    """The stored triangle ``idx`` against the ray: (hit, t, u, v)."""
+    a = dr.gather(Array4f, tris, idx * 3, active)
+    b = dr.gather(Array4f, tris, idx * 3 + 1, active)
+    c = dr.gather(Array4f, tris, idx * 3 + 2, active)
+    return intersect_triangle(Array3f(a.x, a.y, a.z), Array3f(b.x, b.y, b.z),
+                              Array3f(c.x, c.y, c.z), Array3f(a.w, b.w, c.w), o, d, t_max,
+                              active)
+
+
+def _width(*args) -> int:
+    return max(dr.width(a) for a in args)
+
+
+def _sort2(ka, ra, kb, rb):
+    """Compare-exchange of (key, ref) pairs: the smaller key first."""
+    swap = kb < ka
+    return (dr.select(swap, kb, ka), dr.select(swap, rb, ra),
+            dr.select(swap, ka, kb), dr.select(swap, ra, rb))
+
+
+def _next_leaf(j, end, pending, refs):
+    """Where ``[j, end)`` is used up, move on to the lowest pending leaf slot."""
+    nxt = (j >= end) & (pending != 0)
+    s = dr.tzcnt(pending)
+    ref = dr.select(s == 0, refs[0], dr.select(s == 1, refs[1], dr.select(s == 2, refs[2], refs[3])))
+    first = ref & _FIRST_MASK
+    j = dr.select(nxt, first, j)
+    end = dr.select(nxt, first + ((ref >> _COUNT_SHIFT) & 0xF), end)
+    pending = dr.select(nxt, pending & (pending - 1), pending)
+    return j, end, pending
+
+
+def _push(stack, stack_t, keys, refs, sp):
+    """Push children 3, 2, 1 (the hit ones, farthest first); returns the new ``sp``.
+
+    A plain function: inside the ``@dr.syntax`` conditional, the Python loop counter
+    would count as conditional state and be rejected for changing value.
+    """
+    for slot in (3, 2, 1):
+        push = keys[slot] < dr.inf
+        stack.write(refs[slot], sp, push)
+        stack_t.write(keys[slot], sp, push)
+        sp = dr.select(push, sp + 1, sp)
+    return sp
+
+
+@dr.syntax
+def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
+              any_hit: bool):
+    """Near-first stack traversal; returns (found, t, BVH triangle index, u, v).
+
+    Each iteration visits one 4-wide node: all four child boxes are tested, the
+    triangles of leaf children that were hit are tested at once, and the inner
+    children that were hit are sorted by entry distance: the nearest is visited
+    next, the others are pushed (farthest first) with their entry distance. Pops
+    skip entries that start beyond the closest hit found since they were pushed.
+    """
+    n = _width(o, d, tmax, active)
+    inv_d = _safe_rcp(d)
+    stop_on_hit = Bool(any_hit)
+    # Every loop variable starts at the full width (a width-1 literal next to local
+    # memory breaks kernel assembly).
+    stack = dr.alloc_local(UInt32, STACK_SIZE)
+    stack_t = dr.alloc_local(Float, STACK_SIZE)
+    cur = dr.zeros(UInt32, n)
+    sp = dr.zeros(UInt32, n)
+    t_best = dr.zeros(Float, n) + tmax
+    tri = dr.zeros(UInt32, n)
+    u_best = dr.zeros(Float, n)
+    v_best = dr.zeros(Float, n)
+    found = dr.zeros(Bool, n)
+    alive = (dr.zeros(Bool, n) | active) & (t_best > 0.0)
+    while alive:
+        k = cur * 8
+        lo_x = dr.gather(Array4f, nodes, k)
+        lo_y = dr.gather(Array4f, nodes, k + 1)
+        lo_z = dr.gather(Array4f, nodes, k + 2)
+        hi_x = dr.gather(Array4f, nodes, k + 3)
+        hi_y = dr.gather(Array4f, nodes, k + 4)
+        hi_z = dr.gather(Array4f, nodes, k + 5)
+        refs_f = dr.gather(Array4f, nodes, k + 6)
+        keys = []
+        refs = []
+        pending = dr.zeros(UInt32, n)  # bit s: leaf child s was hit
+        for slot in range(4):
+            hit_s, tn_s = _slab(Array3f(lo_x[slot], lo_y[slot], lo_z[slot]),
+                                Array3f(hi_x[slot], hi_y[slot], hi_z[slot]), o, inv_d, t_best)
+            ref_s = dr.reinterpret_array(UInt32, refs_f[slot])
+            leaf_s = (ref_s & _LEAF_BIT) != 0
+            pending |= dr.select(hit_s & leaf_s, 1 << slot, 0)
+            keys.append(dr.select(hit_s & ~leaf_s, tn_s, dr.inf))
+            refs.append(ref_s)
+        # Triangles of all hit leaf children in one loop, one triangle per lane and
+        # step, so lanes hitting different leaves do not wait for each other.
+        j = dr.zeros(UInt32, n)
+        end = dr.zeros(UInt32, n)
+        while ((j < end) | (pending != 0)) & ~(found & stop_on_hit):
+            j, end, pending = _next_leaf(j, end, pending, refs)
+            h, tt, uu, vv = _triangle(tris, j, o, d, t_best, j < end)
+            t_best = dr.select(h, tt, t_best)
+            u_best = dr.select(h, uu, u_best)
+            v_best = dr.select(h, vv, v_best)
+            tri = dr.select(h, j, tri)
+            found |= h
+            j += 1
+        # Sorting network: keys ascending, misses (inf) last.
+        keys[0], refs[0], keys[1], refs[1] = _sort2(keys[0], refs[0], keys[1], refs[1])
+        keys[2], refs[2], keys[3], refs[3] = _sort2(keys[2], refs[2], keys[3], refs[3])
+        keys[0], refs[0], keys[2], refs[2] = _sort2(keys[0], refs[0], keys[2], refs[2])
+        keys[1], refs[1], keys[3], refs[3] = _sort2(keys[1], refs[1], keys[3], refs[3])
+        keys[1], refs[1], keys[2], refs[2] = _sort2(keys[1], refs[1], keys[2], refs[2])
+        # Pushes sit behind a branch: most visits descend into a single child.
+        push_any = keys[1] < dr.inf
+        if push_any:
+            sp = _push(stack, stack_t, keys, refs, sp)
+        alive &= ~(found & stop_on_hit)
+        descend = keys[0] < dr.inf
+        cur = dr.select(descend, refs[0], cur)
+        pop = alive & ~descend
+        while pop:
+            empty = sp == 0
+            alive &= ~empty
+            pop &= ~empty
+            sp = dr.select(pop, sp - 1, sp)
+            cur = dr.select(pop, stack.read(sp, pop), cur)
+            pop &= stack_t.read(sp, pop) > t_best
+    return found, t_best, tri, u_best, v_best

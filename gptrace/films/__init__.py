@@ -1,0 +1,1 @@
+"""Films: where the samples of a render are reconstructed into pixels."""

@@ -1,0 +1,1 @@
+"""Emitters: area lights on shapes, delta lights and the environment."""

@@ -1,0 +1,43 @@
+"""``constant``: an environment of uniform radiance ``radiance`` in every direction.
+
+Sampled uniformly over the sphere of directions (pdf ``1 / 4π``); the sampled emitter
+point lies at twice the scene's bounding radius, beyond all geometry.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gptrace.backend import Bool, dr
+from gptrace.core.warp import square_to_uniform_sphere, square_to_uniform_sphere_pdf
+from gptrace.registry import register
+
+from .emitter import Emitter, direction_sample
+
+
+@register("emitter", "constant")
+class ConstantLight(Emitter):
+    environment = True
+    PARAMS = {"radiance": "texture"}
+
+    def __init__(self, props):
+        self.radiance = props.texture("radiance", 1.0, "emission")
+        self.bsphere_radius = 1.0
+
+    def set_scene(self, bbox):
+        lo, hi = bbox
+        r = float(np.linalg.norm(hi - lo) / 2) if np.all(hi >= lo) else 1.0
+        self.bsphere_radius = max(r, 1e-3)
+
+    def eval(self, si, active=True):
+        miss = Bool(active) & ~si.valid
+        return dr.select(miss, self.radiance.eval(si, miss), 0.0)
+
+    def sample_direction(self, ref, u, active=True):
+        d = square_to_uniform_sphere(u)
+        pdf = square_to_uniform_sphere_pdf(d)
+        ds = direction_sample(ref.p, dr.fma(d, 2.0 * self.bsphere_radius, ref.p), pdf, False)
+        Le = self.radiance.eval(None, active)
+        return ds, dr.select(Bool(active), Le / pdf, 0.0)
+
+    def pdf_direction(self, ref, si, active=True):
+        return dr.select(Bool(active) & ~si.valid, square_to_uniform_sphere_pdf(si.wi), 0.0)

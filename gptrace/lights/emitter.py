@@ -1,0 +1,135 @@
+"""The emitter interface, and the per-lane dispatch over a scene's emitters.
+
+Conventions: an emitter's ``sample_direction(ref, u)`` draws a point ``p`` to light the
+reference point ``ref`` and returns its density per solid angle at ``ref`` (1 for delta
+lights) with the weight ``Le / pdf``; ``pdf_direction(ref, si)`` is that density for the
+emitter point ``si`` a ray from ``ref`` found; ``eval(si)`` is the radiance arriving along
+the ray that produced ``si`` (for the environment: the ray that escaped).
+
+The table selects emitters uniformly, ``pmf = 1 / N`` over all N emitters including the
+environment, as Mitsuba does (not proportional to power). Every density the table
+returns is the product of that pmf and the emitter's own density, so integrators can put
+it straight into a MIS weight.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.core.interaction import Interaction, SurfaceInteraction
+from gptrace.plugin import Plugin, PluginTable
+
+
+@dataclass
+class DirectionSample:
+    p: Array3f = field(default_factory=Array3f)   # sampled point on the emitter
+    d: Array3f = field(default_factory=Array3f)   # unit direction from the reference point towards p
+    dist: Float = field(default_factory=Float)    # distance to p
+    pdf: Float = field(default_factory=Float)     # density per solid angle (1 for delta lights)
+    delta: Bool = field(default_factory=Bool)     # sampled from a delta light (its MIS weight is 1)
+    DRJIT_STRUCT = {"p": Array3f, "d": Array3f, "dist": Float, "pdf": Float, "delta": Bool}
+
+
+def direction_sample(ref_p: Array3f, p: Array3f, pdf: Float, delta: bool) -> DirectionSample:
+    d = p - ref_p
+    dist = dr.norm(d)
+    return DirectionSample(p=p, d=d / dist, dist=dist, pdf=pdf, delta=Bool(delta))
+
+
+class Emitter(Plugin):
+    """An emitter plugin."""
+
+    kind = "emitter"
+    #: A delta light (point, spot, directional): reached only by emitter sampling.
+    delta = False
+    #: An environment: lights rays that escape the scene.
+    environment = False
+    #: Lives on a shape, which :meth:`attach` gives it.
+    on_shape = False
+
+    def attach(self, shape_index: int, shapes) -> None:
+        """Place the emitter on scene shape ``shape_index`` (area lights)."""
+        raise ValueError(f"emitter '{self.name}' cannot be attached to a shape (use 'area')")
+
+    def set_scene(self, bbox: tuple[np.ndarray, np.ndarray]) -> None:
+        """Told the scene's bounds once the scene is assembled (Mitsuba's ``set_scene``)."""
+
+    def eval(self, si: SurfaceInteraction, active=True) -> Array3f:
+        raise NotImplementedError
+
+    def sample_direction(self, ref: Interaction, u: Array2f, active=True):
+        """(DirectionSample, Le / pdf); visibility is not tested here."""
+        raise NotImplementedError
+
+    def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
+        raise NotImplementedError
+
+
+class EmitterTable:
+    """The emitters of a scene, the shape each area emitter sits on, and the environment."""
+
+    def __init__(self, emitters: list[Emitter], shape_emitter: list[int]):
+        self.emitters = emitters
+        self.table = PluginTable(emitters)
+        self.count = len(emitters)
+        envs = [i for i, e in enumerate(emitters) if e.environment]
+        if len(envs) > 1:
+            raise ValueError("a scene can hold only one environment emitter")
+        self.env = envs[0] if envs else -1
+        self.on_shapes = any(e.on_shape for e in emitters)
+        self.shape_emitter = device_array(Int32, np.array(shape_emitter or [-1], np.int32))
+        self.pmf = 1.0 / self.count if self.count else 0.0
+
+    def _index(self, si: SurfaceInteraction, active) -> UInt32:
+        """The emitter a ray found: the hit shape's, or the environment's for a miss;
+        an index past the table where there is none."""
+        none = UInt32(self.count)
+        index = dr.full(UInt32, self.env if self.env >= 0 else self.count, dr.width(si.valid))
+        if self.on_shapes:
+            em = dr.gather(Int32, self.shape_emitter, si.shape, active & si.valid)
+            index = dr.select(si.valid, dr.select(em >= 0, UInt32(em), none), index)
+        else:
+            index = dr.select(si.valid, none, index)
+        return index
+
+    def eval(self, si: SurfaceInteraction, active=True) -> Array3f:
+        """Radiance arriving along the ray that produced ``si``."""
+        active = Bool(active)
+        return self.table.dispatch(self._index(si, active), active,
+                                   lambda e, here: e.eval(si, here), Array3f(0.0))
+
+    def is_emitter(self, si: SurfaceInteraction) -> Bool:
+        """Whether the hit shape carries an area emitter."""
+        if not self.on_shapes:
+            return dr.zeros(Bool, dr.width(si.valid))
+        return si.valid & (dr.gather(Int32, self.shape_emitter, si.shape, si.valid) >= 0)
+
+    def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
+        """Density (pmf × solid angle) with which emitter sampling at ``ref`` would have
+        produced the emitter point ``si`` (or the escaped direction)."""
+        active = Bool(active)
+        pdf = self.table.dispatch(self._index(si, active), active,
+                                  lambda e, here: e.pdf_direction(ref, si, here), Float(0.0))
+        return pdf * self.pmf
+
+    def sample_direction(self, ref: Interaction, u: Array2f, active=True):
+        """Pick an emitter uniformly, then a direction towards it.
+
+        Returns (DirectionSample with pmf × density, Le / (pmf × density)); the weight is
+        0 where the sample is invalid. Visibility is not tested here."""
+        width = dr.width(ref.p)
+        if self.count == 0:  # no emitters: nothing to sample
+            return dr.zeros(DirectionSample, width), dr.zeros(Array3f, width)
+        active = Bool(active)
+        n = self.count
+        index = dr.minimum(UInt32(u.x * float(n)), n - 1)
+        u = Array2f(u.x * float(n) - Float(index), u.y)  # reuse the sample (Mitsuba)
+        ds, weight = self.table.dispatch(index, active,
+                                         lambda e, here: e.sample_direction(ref, u, here),
+                                         (dr.zeros(DirectionSample, width),
+                                          dr.zeros(Array3f, width)))
+        ds.pdf = ds.pdf * self.pmf
+        ok = active & (ds.pdf > 0)
+        return ds, dr.select(ok, weight / self.pmf, 0.0)

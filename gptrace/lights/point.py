@@ -1,0 +1,38 @@
+"""``point``: an isotropic point light of radiant intensity ``intensity`` (W/sr), at
+``position`` or at the origin of ``to_world``.
+
+A delta light: it is reached only by emitter sampling, never by a BSDF-sampled ray, and
+its irradiance at distance ``d`` is ``I / d²``.
+"""
+from __future__ import annotations
+
+from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.plugin import vector
+from gptrace.registry import register
+
+from .emitter import Emitter, direction_sample
+
+
+@register("emitter", "point")
+class PointLight(Emitter):
+    delta = True
+    PARAMS = {"intensity": "texture", "position": "vector"}
+
+    def __init__(self, props):
+        if props.has("position") and props.has("to_world"):
+            raise props.error("give either 'position' or 'to_world', not both")
+        self.position = props.vector("position") if props.has("position") \
+            else props.transform("to_world")[:3, 3]
+        self.intensity = props.texture("intensity", 1.0, "emission")
+
+    def eval(self, si, active=True):
+        return Array3f(0.0)  # a delta light is never hit
+
+    def sample_direction(self, ref, u, active=True):
+        p = dr.zeros(Array3f, dr.width(ref.p)) + vector(self.position)
+        ds = direction_sample(ref.p, p, Float(1.0), delta=True)
+        I = self.intensity.eval(None, active)
+        return ds, dr.select(Bool(active), I / dr.square(ds.dist), 0.0)  # I / d²
+
+    def pdf_direction(self, ref, si, active=True):
+        return Float(0.0)

@@ -1,0 +1,159 @@
+"""The plugin base class and the per-lane dispatch over a scene's plugin instances.
+
+A wavefront lane holds one path, so lanes of one kernel meet different materials and
+emitters. :class:`PluginTable` runs each plugin's own kernel on the lanes that use it:
+
+- instances are grouped by class and :meth:`Plugin.static_key` (what changes the code);
+- a group of one instance runs with that instance itself, its parameters compiled into
+  the kernel as literals;
+- a larger group runs a *view*: a copy of the first instance in which every parameter
+  the class declares in :attr:`Plugin.PARAMS` is replaced by its per-lane value,
+  gathered from a buffer that packs the parameter of every instance of the group.
+
+An instance index outside the table selects no group, so it yields the default value
+(zero), never another plugin's result.
+"""
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+
+from .backend import Array3f, Bool, Float, UInt32, device_array, dr
+
+
+class Plugin:
+    """A scene object built from Mitsuba properties (see :mod:`gptrace.registry`)."""
+
+    kind: str = ""
+    name: str = ""
+    #: Per-instance parameters gathered per lane: attribute name -> ``"texture"``,
+    #: ``"float"``, ``"vector"`` (3 floats) or ``"index"`` (an unsigned integer).
+    PARAMS: dict[str, str] = {}
+
+    def static_key(self) -> tuple:
+        """What, beyond the class, selects this instance's code; instances with equal
+        keys share one kernel (their :attr:`PARAMS` are gathered per lane)."""
+        return ()
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}('{self.name}')"
+
+
+def vector(v) -> Array3f:
+    """A 3-vector parameter as a kernel value: a gathered ``Array3f`` as it is, a host
+    value as a literal."""
+    if isinstance(v, Array3f):
+        return v
+    return Array3f(*[float(np.float32(x)) for x in np.asarray(v, np.float64).reshape(3)])
+
+
+class GatheredTexture:
+    """A texture parameter of a group, per lane: constants gathered from one buffer,
+    varying textures evaluated on the lanes of their own instance."""
+
+    def __init__(self, values: Float, slot: UInt32, varying: list):
+        self.values, self.slot, self.varying = values, slot, varying
+
+    def eval(self, si, active=True) -> Array3f:
+        active = Bool(active)
+        value = dr.gather(Array3f, self.values, self.slot, active)
+        for k, texture in self.varying:
+            here = active & (self.slot == k)
+            value = dr.select(here, texture.eval(si, here), value)
+        return value
+
+    def eval_1(self, si, active=True) -> Float:
+        return self.eval(si, active).x
+
+
+class _Group:
+    def __init__(self, instances: list):
+        self.instances = instances
+        self.proto = instances[0]
+        self.buffers = {}
+        if len(instances) == 1:
+            return
+        for attr, what in type(self.proto).PARAMS.items():
+            values = [getattr(p, attr) for p in instances]
+            if what == "texture":
+                rgb = [np.zeros(3) if t.constant is None else t.constant for t in values]
+                varying = [(k, t) for k, t in enumerate(values) if t.constant is None]
+                self.buffers[attr] = (what, device_array(Float, np.ravel(rgb)), varying)
+            elif what == "float":
+                self.buffers[attr] = (what, device_array(Float, values), None)
+            elif what == "vector":
+                self.buffers[attr] = (what, device_array(Float, np.ravel(values)), None)
+            elif what == "index":
+                self.buffers[attr] = (what, device_array(UInt32, values), None)
+            else:
+                raise ValueError(f"{type(self.proto).__name__}.PARAMS['{attr}']: "
+                                 f"unknown parameter type {what!r}")
+
+    def view(self, slot: UInt32, active: Bool):
+        if len(self.instances) == 1:
+            return self.proto
+        view = copy.copy(self.proto)
+        for attr, (what, buf, varying) in self.buffers.items():
+            if what == "texture":
+                value = GatheredTexture(buf, slot, varying)
+            elif what == "float":
+                value = dr.gather(Float, buf, slot, active)
+            elif what == "vector":
+                value = dr.gather(Array3f, buf, slot, active)
+            else:
+                value = dr.gather(UInt32, buf, slot, active)
+            setattr(view, attr, value)
+        return view
+
+
+def select(mask: Bool, a, b):
+    """``dr.select`` over tuples of results as well as Dr.Jit arrays and structs."""
+    if isinstance(a, tuple):
+        return tuple(select(mask, x, y) for x, y in zip(a, b))
+    return dr.select(mask, a, b)
+
+
+class PluginTable:
+    """The instances of one plugin kind in a scene, addressed per lane by index."""
+
+    def __init__(self, instances: list):
+        self.instances = list(instances)
+        keys, members = [], []
+        group_of = np.zeros(max(len(self.instances), 1), np.uint32)
+        slot_of = np.zeros(max(len(self.instances), 1), np.uint32)
+        for i, p in enumerate(self.instances):
+            key = (type(p), p.static_key())
+            if key not in keys:
+                keys.append(key)
+                members.append([])
+            g = keys.index(key)
+            group_of[i], slot_of[i] = g, len(members[g])
+            members[g].append(p)
+        self.groups = [_Group(m) for m in members]
+        self._group_of = device_array(UInt32, group_of)
+        self._slot_of = device_array(UInt32, slot_of)
+
+    def __len__(self) -> int:
+        return len(self.instances)
+
+    def dispatch(self, index: UInt32, active, call, default):
+        """``call(plugin, active)`` on the lanes of each group, the plugin being the
+        group's instance or its per-lane view; lanes in no group get ``default``."""
+        active = Bool(active)
+        if len(self.groups) == 0:
+            return default
+        inside = active & (index < len(self.instances))
+        if len(self.groups) == 1 and len(self.instances) == 1:
+            return select(inside, call(self.groups[0].proto, inside), default)
+        group = dr.gather(UInt32, self._group_of, index, inside)
+        slot = dr.gather(UInt32, self._slot_of, index, inside)
+        result = default
+        for g, grp in enumerate(self.groups):
+            here = inside & (group == g) if len(self.groups) > 1 else inside
+            result = select(here, call(grp.view(slot, here), here), result)
+        return result
+
+    def any(self, predicate) -> bool:
+        """Whether ``predicate(instance)`` holds for some instance (a trace-time test)."""
+        return any(predicate(p) for p in self.instances)

@@ -1,0 +1,139 @@
+"""Triangle mesh data and the load-time processing Mitsuba 3 applies to every mesh shape.
+
+Readers (``obj``, ``ply``, ``serialized``) return a :class:`MeshData` in object space, with
+normals and texture coordinates exactly as stored in the file. :func:`finalize` then applies
+the shape's properties the way Mitsuba's loaders do (``src/shapes/obj.cpp``, ``ply.cpp``,
+``serialized.cpp``, ``src/render/mesh.cpp``).
+
+``flip_normals`` is *not* applied to the data: Mitsuba keeps the stored normals and negates
+``si.n`` and the shading normal at intersection time (``Mesh::compute_surface_interaction``)
+and ``ps.n`` in ``Mesh::sample_position``. :func:`finalize` only records the flag in
+:attr:`MeshData.flip_normals`; the intersection and sampling code must honour it.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ..core.transform import Transform
+
+
+@dataclass
+class MeshData:
+    """An indexed triangle mesh.
+
+    ``positions`` (V, 3) float64; ``faces`` (F, 3) integer vertex indices, counter-clockwise
+    winding gives the geometric normal ``cross(p1 - p0, p2 - p0)``; ``normals`` (V, 3) or
+    None; ``uvs`` (V, 2) or None; ``flip_normals``: the shape's flag, to be applied at
+    intersection time (see the module docstring).
+    """
+
+    positions: np.ndarray
+    faces: np.ndarray
+    normals: np.ndarray | None = None
+    uvs: np.ndarray | None = None
+    flip_normals: bool = False
+
+    @property
+    def vertex_count(self) -> int:
+        return int(self.positions.shape[0])
+
+    @property
+    def face_count(self) -> int:
+        return int(self.faces.shape[0])
+
+
+def read_bytes(path, fmt: str) -> bytes:
+    """The whole of a mesh file; an unreadable one raises ``OSError`` naming the format
+    and the file."""
+    try:
+        with open(path, "rb") as f:
+            return f.read()
+    except OSError as e:
+        raise OSError(f"{fmt} file {os.fspath(path)!r}: {e.strerror or e}") from e
+
+
+def _unit_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Angle between unit vectors, row-wise, in the numerically robust form of Mitsuba's
+    ``unit_angle`` (``include/mitsuba/core/vector.h``)."""
+    dot = np.einsum("ij,ij->i", a, b)
+    d_minus = np.linalg.norm(a - b, axis=1)
+    d_plus = np.linalg.norm(a + b, axis=1)
+    return np.where(dot >= 0, 2.0 * np.arcsin(np.minimum(d_minus * 0.5, 1.0)),
+                    np.pi - 2.0 * np.arcsin(np.minimum(d_plus * 0.5, 1.0)))
+
+
+def recompute_vertex_normals(positions: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Angle-weighted vertex normals (V, 3) float64, as ``Mesh::recompute_vertex_normals``.
+
+    Each face adds its unit normal ``normalize(cross(p1 - p0, p2 - p0))`` times its interior
+    angle at the vertex (Thürmer and Wüthrich, "Computing Vertex Normals from Polygonal
+    Facets", JGT 1998). Faces with a zero cross product are skipped; a vertex whose sum is
+    zero (degenerate or unreferenced) gets ``(1, 0, 0)``, as Mitsuba does.
+    """
+    p = np.asarray(positions, np.float64)
+    f = np.asarray(faces, np.int64)
+    out = np.zeros_like(p)
+    if f.size:
+        v0, v1, v2 = p[f[:, 0]], p[f[:, 1]], p[f[:, 2]]
+        n = np.cross(v1 - v0, v2 - v0)
+        len2 = np.einsum("ij,ij->i", n, n)
+        ok = len2 > 0
+        f, v0, v1, v2, n = f[ok], v0[ok], v1[ok], v2[ok], n[ok]
+        n = n / np.sqrt(len2[ok])[:, None]
+        verts = (v0, v1, v2)
+        for i in range(3):
+            e0 = verts[(i + 1) % 3] - verts[i]
+            e1 = verts[(i + 2) % 3] - verts[i]
+            with np.errstate(invalid="ignore", divide="ignore"):
+                e0 = e0 / np.linalg.norm(e0, axis=1, keepdims=True)
+                e1 = e1 / np.linalg.norm(e1, axis=1, keepdims=True)
+            angle = np.nan_to_num(_unit_angle(e0, e1))
+            np.add.at(out, f[:, i], n * angle[:, None])
+    length = np.linalg.norm(out, axis=1)
+    bad = length == 0
+    out[~bad] /= length[~bad, None]
+    out[bad] = (1.0, 0.0, 0.0)
+    return out
+
+
+def transform_points(m: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """Affine transform of points (N, 3) by a 4x4 matrix (no projective divide, as Mitsuba's
+    ``transform_affine``)."""
+    m = np.asarray(m, np.float64)
+    return p @ m[:3, :3].T + m[:3, 3]
+
+
+def finalize(mesh: MeshData, to_world: np.ndarray | None = None, face_normals: bool = False,
+             flip_normals: bool = False, flip_tex_coords: bool = False) -> MeshData:
+    """World-space mesh with Mitsuba's load-time semantics; returns a new :class:`MeshData`.
+
+    In Mitsuba's order: positions go through ``to_world``; stored normals through its inverse
+    transpose, then are normalized; ``flip_tex_coords`` maps ``v -> 1 - v``;
+    ``face_normals=True`` drops vertex normals (faceted shading from the winding normal);
+    otherwise a mesh without stored normals gets :func:`recompute_vertex_normals` computed on
+    the *transformed* positions (so a non-uniform scale changes the angle weights).
+    ``flip_normals`` is only recorded, not applied (see the module docstring). The format
+    defaults differ: ``flip_tex_coords`` is true for OBJ and false for PLY; ``serialized``
+    has no such property.
+    """
+    m = np.eye(4) if to_world is None else np.asarray(to_world, np.float64).reshape(4, 4)
+    positions = transform_points(m, np.asarray(mesh.positions, np.float64))
+    faces = np.asarray(mesh.faces)
+    if face_normals:
+        normals = None
+    elif mesh.normals is not None:
+        normals = Transform(m).transform_normals(np.asarray(mesh.normals, np.float64))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            normals = normals / np.linalg.norm(normals, axis=1, keepdims=True)
+    else:
+        normals = recompute_vertex_normals(positions, faces)
+    uvs = None
+    if mesh.uvs is not None:
+        uvs = np.array(mesh.uvs, np.float64, copy=True)
+        if flip_tex_coords:
+            uvs[:, 1] = 1.0 - uvs[:, 1]
+    return replace(mesh, positions=positions, faces=faces, normals=normals, uvs=uvs,
+                   flip_normals=bool(flip_normals))

@@ -1,0 +1,106 @@
+"""The plugin registry: every scene object gptrace can build, by kind and Mitsuba name.
+
+A plugin declares itself where it is defined::
+
+    @register("bsdf", "diffuse")
+    class Diffuse(BSDF):
+        def __init__(self, props): ...
+
+and builds itself from the scene's :class:`~gptrace.properties.Properties`. The list of
+supported plugins, the loader's builders and the per-lane dispatch tables all derive
+from this registry, so adding a plugin is one new file in the package of its kind:
+the packages in :data:`PACKAGES` are imported, module by module, on the first lookup.
+"""
+from __future__ import annotations
+
+import importlib
+import pkgutil
+
+#: Plugin kinds, in the order Mitsuba's documentation lists them.
+KINDS = ("integrator", "sensor", "film", "rfilter", "sampler", "shape", "bsdf", "texture",
+         "emitter")
+
+#: The packages whose modules define plugins.
+PACKAGES = ("gptrace.integrators", "gptrace.sensors", "gptrace.films", "gptrace.filters",
+            "gptrace.samplers", "gptrace.shapes", "gptrace.materials", "gptrace.lights")
+
+#: Mitsuba plugins gptrace does not implement yet, by kind: named in errors as such.
+MITSUBA_ONLY = {
+    "integrator": "direct volpath volpathmis aov depth moment ptracer prb stokes",
+    "bsdf": "conductor roughconductor dielectric roughdielectric thindielectric plastic "
+            "roughplastic principled principledthin blendbsdf mask null bumpmap normalmap "
+            "measured pplastic polarizer hair coating",
+    "emitter": "envmap spot directional projector directionalarea",
+    "shape": "cylinder sdfgrid bsplinecurve linearcurve ellipsoids instance shapegroup",
+    "sensor": "thinlens orthographic radiancemeter irradiancemeter distant batch",
+    "sampler": "stratified multijitter orthogonal ldsampler",
+    "rfilter": "mitchell catmullrom lanczos",
+    "texture": "bitmap checkerboard mesh_attribute volume",
+}
+
+_plugins: dict[str, dict[str, type]] = {kind: {} for kind in KINDS}
+_loaded = False
+
+
+def register(kind: str, name: str):
+    """Class decorator: make ``cls`` the ``kind`` plugin called ``name`` (as in Mitsuba's
+    scene files). Sets ``cls.kind`` and ``cls.name``."""
+    if kind not in KINDS:
+        raise ValueError(f"unknown plugin kind {kind!r} (one of {', '.join(KINDS)})")
+
+    def decorate(cls):
+        other = _plugins[kind].get(name)
+        if other is not None and other.__qualname__ != cls.__qualname__:
+            raise ValueError(f"{kind} plugin '{name}' is defined twice: "
+                             f"{other.__module__}.{other.__qualname__} and "
+                             f"{cls.__module__}.{cls.__qualname__}")
+        cls.kind, cls.name = kind, name
+        _plugins[kind][name] = cls
+        return cls
+
+    return decorate
+
+
+def _load() -> None:
+    global _loaded
+    if _loaded:
+        return
+    _loaded = True
+    for package in PACKAGES:
+        pkg = importlib.import_module(package)
+        for info in pkgutil.iter_modules(pkg.__path__):
+            importlib.import_module(f"{package}.{info.name}")
+
+
+def plugin_class(kind: str, name: str) -> type | None:
+    """The class registered as ``kind`` plugin ``name``, or None."""
+    _load()
+    return _plugins[kind].get(name)
+
+
+def names(kind: str) -> list[str]:
+    """The names of the registered ``kind`` plugins, sorted."""
+    _load()
+    return sorted(_plugins[kind])
+
+
+def supported() -> dict[str, list[str]]:
+    """Every registered plugin name, by kind."""
+    return {kind: names(kind) for kind in KINDS}
+
+
+def kind_of(name: str) -> str | None:
+    """The kind of plugin ``name``, for names that appear without context; Mitsuba
+    plugins gptrace does not implement count too (so errors can name their kind)."""
+    _load()
+    for kind in KINDS:
+        if name in _plugins[kind]:
+            return kind
+    for kind, others in MITSUBA_ONLY.items():
+        if name in others.split():
+            return kind
+    return None
+
+
+def is_mitsuba_only(kind: str, name: str) -> bool:
+    return name in MITSUBA_ONLY.get(kind, "").split()

@@ -1,0 +1,37 @@
+"""The sampler interface.
+
+A sampler produces the uniform numbers of one path, addressed as pbrt-v4's
+``StartPixelSample`` does: by the pixel, the sample's index within that pixel (across all
+passes of a render) and the dimension, the count of numbers the path has drawn so far.
+:meth:`Sampler.start` is called once per pass with per-lane pixels and sample indices;
+``next_1d``/``next_2d`` then advance the dimension. The same (seed, pixel, sample index,
+dimension) always gives the same number, whatever the pass plan; different seeds give
+independent streams.
+"""
+from __future__ import annotations
+
+from gptrace.backend import Array2f, Float, UInt32
+from gptrace.plugin import Plugin
+
+
+class Sampler(Plugin):
+    kind = "sampler"
+
+    def __init__(self, props=None):
+        if props is None:  # a bare instance, as Dr.Jit makes when it copies loop state
+            return
+        self.sample_count = props.int("sample_count", 4)
+        if self.sample_count < 1:
+            raise props.error(f"sample_count must be >= 1 (got {self.sample_count})")
+        self.base_seed = props.int("seed", 0)
+
+    def start(self, seed: int, pixel: UInt32, sample_index: UInt32, dimension: int = 0) -> None:
+        """Begin the paths of one pass: lane ``i`` is sample ``sample_index[i]`` of pixel
+        ``pixel[i]`` (a linear index), at ``dimension``."""
+        raise NotImplementedError
+
+    def next_1d(self) -> Float:
+        raise NotImplementedError
+
+    def next_2d(self) -> Array2f:
+        raise NotImplementedError

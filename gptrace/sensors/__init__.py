@@ -1,0 +1,1 @@
+"""Sensors: cameras that turn film positions into rays."""

@@ -1,0 +1,1 @@
+"""Shapes: triangle meshes (one merged, accelerated set) and analytic shapes."""

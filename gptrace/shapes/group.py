@@ -1,0 +1,134 @@
+"""All shapes of a scene on the device: ray intersection, and sampling by shape index.
+
+Meshes are one merged, accelerated :class:`~gptrace.shapes.mesh.MeshSet`; analytic
+shapes are few in practice, so each is tested against every ray by its own kernel, its
+parameters compiled in (the loop over them is unrolled at trace time).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gptrace.backend import Array2f, Array3f, Bool, Float, UInt32, device_array, dr
+from gptrace.core.frame import Frame
+from gptrace.core.interaction import SurfaceInteraction, shading_frame
+
+from .mesh import MeshSet
+from .shape import Shape, area_to_solid_angle
+
+_WORLD = Frame(Array3f(1.0, 0.0, 0.0), Array3f(0.0, 1.0, 0.0), Array3f(0.0, 0.0, 1.0))
+
+
+class ShapeGroup:
+    def __init__(self, shapes: list[Shape]):
+        self.shapes = shapes
+        mesh_ids = [k for k, s in enumerate(shapes) if s.is_mesh]
+        self.meshes = MeshSet([shapes[k] for k in mesh_ids], mesh_ids, len(shapes))
+        self.n_triangles = self.meshes.n_triangles
+        self.analytic = [k for k, s in enumerate(shapes) if not s.is_mesh]
+        self.is_mesh = device_array(UInt32, [s.is_mesh for s in shapes] or [0])
+        self.area = np.array([s.surface_area() for s in shapes] or [0.0])
+        self.inv_area = device_array(Float, np.where(self.area > 0, 1.0 / np.maximum(
+            self.area, 1e-300), 0.0))
+
+    def bbox(self) -> tuple[np.ndarray, np.ndarray]:
+        lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+        for s in self.shapes:
+            a, b = s.bbox()
+            lo, hi = np.minimum(lo, a), np.maximum(hi, b)
+        return lo, hi
+
+    # --- intersection ----------------------------------------------------------------
+    def intersect(self, ray, active=True) -> SurfaceInteraction:
+        """Closest hit along ``ray`` within (0, ray.maxt)."""
+        active = Bool(active)
+        width = dr.width(ray.o)
+        t = dr.full(Float, dr.inf, width)
+        shape, prim = dr.zeros(UInt32, width), dr.zeros(UInt32, width)
+        b1, b2 = dr.zeros(Float, width), dr.zeros(Float, width)
+        on_mesh = dr.zeros(Bool, width)
+        if self.n_triangles > 0:
+            on_mesh, t, prim, b1, b2, shape = self.meshes.intersect(ray, active)
+        for k in self.analytic:
+            tk = self.shapes[k].ray_t(ray, dr.minimum(t, ray.maxt))
+            closer = active & (tk < t)
+            t = dr.select(closer, tk, t)
+            shape = dr.select(closer, k, shape)
+            on_mesh &= ~closer
+        valid = active & dr.isfinite(t)
+        t = dr.select(valid, t, dr.inf)
+        ts = dr.select(valid, t, 0.0)
+        f = dict(p=ray(ts), n=Array3f(0.0, 0.0, 1.0), sh_n=Array3f(0.0, 0.0, 1.0),
+                 uv=Array2f(0.0), dp_du=Array3f(0.0), dp_dv=Array3f(0.0))
+        if self.n_triangles > 0:
+            here = valid & on_mesh
+            fm = self.meshes.surface(shape, prim, b1, b2, here)
+            f = {key: dr.select(here, fm[key], f[key]) for key in f}
+        for k in self.analytic:
+            here = valid & ~on_mesh & (shape == k)
+            fk = self.shapes[k].surface(ray, ts, here)
+            f = {key: dr.select(here, fk[key], f[key]) for key in f}
+        frame = shading_frame(f["sh_n"], f["dp_du"])
+        frame = dr.select(valid, frame, _WORLD)
+        return SurfaceInteraction(valid=valid, t=t, p=f["p"], n=f["n"], sh_frame=frame,
+                                  uv=f["uv"], dp_du=f["dp_du"], dp_dv=f["dp_dv"],
+                                  wi=frame.to_local(-ray.d), shape=dr.select(valid, shape, 0),
+                                  prim=dr.select(valid & on_mesh, prim, 0))
+
+    def occluded(self, ray, active=True) -> Bool:
+        """Whether anything lies along ``ray`` within (0, ray.maxt)."""
+        active = Bool(active)
+        blocked = dr.zeros(Bool, dr.width(ray.o))
+        if self.n_triangles > 0:
+            blocked = self.meshes.occluded(ray, active)
+        for k in self.analytic:
+            blocked |= active & dr.isfinite(self.shapes[k].ray_t(ray, ray.maxt))
+        return blocked
+
+    # --- sampling (for area emitters) ------------------------------------------------
+    def sample_position(self, shape: UInt32, u: Array2f, active=True):
+        """(p, n, pdf per area) of a point uniformly distributed on shape ``shape``."""
+        active = Bool(active)
+        p, n, pdf = Array3f(0.0), Array3f(0.0, 0.0, 1.0), Float(0.0)
+        if self.n_triangles > 0:
+            here = active & (dr.gather(UInt32, self.is_mesh, shape, active) != 0)
+            pm, nm = self.meshes.sample_position(shape, u, here)
+            p, n = dr.select(here, pm, p), dr.select(here, nm, n)
+            pdf = dr.select(here, dr.gather(Float, self.inv_area, shape, here), pdf)
+        for k in self.analytic:
+            here = active & (shape == k)
+            pk, nk, pdf_k = self.shapes[k].sample_position(u, here)
+            p, n, pdf = dr.select(here, pk, p), dr.select(here, nk, n), dr.select(here, pdf_k, pdf)
+        return p, n, pdf
+
+    def sample_direction(self, shape: UInt32, ref_p: Array3f, u: Array2f, active=True):
+        """(p, n, pdf per solid angle at ``ref_p``) of a point on shape ``shape`` (per
+        lane), as that shape samples it."""
+        active = Bool(active)
+        p, n, pdf = Array3f(0.0), Array3f(0.0, 0.0, 1.0), Float(0.0)
+        if self.n_triangles > 0:
+            here = active & (dr.gather(UInt32, self.is_mesh, shape, active) != 0)
+            pm, nm = self.meshes.sample_position(shape, u, here)
+            pdf_a = dr.gather(Float, self.inv_area, shape, here)
+            p, n = dr.select(here, pm, p), dr.select(here, nm, n)
+            pdf = dr.select(here, area_to_solid_angle(pdf_a, ref_p, pm, nm), pdf)
+        for k in self.analytic:
+            here = active & (shape == k)
+            pk, nk, pdf_k = self.shapes[k].sample_direction(ref_p, u, here)
+            p, n, pdf = dr.select(here, pk, p), dr.select(here, nk, n), dr.select(here, pdf_k, pdf)
+        return p, n, pdf
+
+    def pdf_direction(self, shape: UInt32, ref_p: Array3f, si: SurfaceInteraction, active=True):
+        """The density per solid angle with which :meth:`sample_direction` from ``ref_p``
+        yields the point of ``si`` on shape ``shape``. As Mitsuba, the conversion uses
+        the shading normal."""
+        active = Bool(active)
+        n = si.sh_frame.n
+        pdf = Float(0.0)
+        if self.n_triangles > 0:
+            here = active & (dr.gather(UInt32, self.is_mesh, shape, active) != 0)
+            pdf_a = dr.gather(Float, self.inv_area, shape, here)
+            pdf = dr.select(here, area_to_solid_angle(pdf_a, ref_p, si.p, n), pdf)
+        for k in self.analytic:
+            here = active & (shape == k)
+            pdf = dr.select(here, self.shapes[k].pdf_direction(ref_p, si.p, n, here), pdf)
+        return pdf

@@ -1,0 +1,99 @@
+"""The shape interface.
+
+A shape owns its intersection, its surface interaction (point, normals, uv, ∂p/∂u,
+∂p/∂v) and its sampling. Triangle meshes (:class:`~gptrace.shapes.mesh.Mesh`) are merged
+into one accelerated set; every other shape is *analytic*: its kernels are traced once
+per instance, with the instance's parameters as literals, and tested against every ray.
+
+``flip_normals`` is applied by the shape itself, to the geometric and shading normals of
+its interactions and to the normals of its position samples.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gptrace import registry
+from gptrace.backend import Array2f, Array3f, Float, dr
+from gptrace.plugin import Plugin
+
+
+def area_to_solid_angle(pdf_area: Float, ref_p: Array3f, p: Array3f, n: Array3f) -> Float:
+    """Density per solid angle at ``ref_p`` of a point density per area at ``p`` (normal
+    ``n``): ``pdf_Ω = pdf_A d² / |cos θ|`` (pbrt-v4 eq. 4.9); 0 where it is not finite."""
+    d = p - ref_p
+    dist2 = dr.squared_norm(d)
+    pdf = pdf_area * dist2 / dr.abs(dr.dot(d, n) * dr.rsqrt(dist2))
+    return dr.select(dr.isfinite(pdf), pdf, 0.0)
+
+
+class Shape(Plugin):
+    """A shape plugin: common properties, and the kernels analytic shapes implement."""
+
+    kind = "shape"
+    is_mesh = False
+
+    def __init__(self, props):
+        self.flip_normals = props.bool("flip_normals", False)
+        self.bsdf = None      # its BSDF dict entry, built by the loader
+        self.emitter = None   # its emitter dict entry, built by the loader
+        for key, child in props.children():
+            kind = registry.kind_of(child.get("type"))
+            if kind == "bsdf":
+                self.bsdf = (key, child)
+            elif kind == "emitter":
+                self.emitter = (key, child)
+            else:
+                raise props.error(f"unexpected nested plugin '{child.get('type')}'")
+
+    @property
+    def flip(self) -> float:
+        return -1.0 if self.flip_normals else 1.0
+
+    # --- host side -------------------------------------------------------------------
+    def bbox(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper) corners of an axis-aligned box around the shape."""
+        raise NotImplementedError
+
+    def surface_area(self) -> float:
+        raise NotImplementedError
+
+    # --- kernels of analytic shapes --------------------------------------------------
+    def ray_t(self, ray, maxt: Float) -> Float:
+        """Distance to the nearest hit in (0, maxt), or inf."""
+        raise NotImplementedError
+
+    def surface(self, ray, t: Float, active) -> dict:
+        """The interaction at ``ray(t)``: a dict of ``p``, ``n``, ``sh_n``, ``uv``,
+        ``dp_du``, ``dp_dv`` (normals flipped as the shape says)."""
+        raise NotImplementedError
+
+    def sample_position(self, u: Array2f, active) -> tuple[Array3f, Array3f, Float]:
+        """(p, n, pdf per area): a point uniformly distributed on the surface."""
+        raise NotImplementedError
+
+    def sample_direction(self, ref_p: Array3f, u: Array2f, active):
+        """(p, n, pdf per solid angle at ``ref_p``) of a point on the shape; by default
+        a uniform point by area (Mitsuba's ``Shape::sample_direction``)."""
+        p, n, pdf_a = self.sample_position(u, active)
+        return p, n, area_to_solid_angle(pdf_a, ref_p, p, n)
+
+    def pdf_direction(self, ref_p: Array3f, p: Array3f, n: Array3f, active) -> Float:
+        """The density per solid angle with which :meth:`sample_direction` from
+        ``ref_p`` yields the point ``p`` (normal ``n``)."""
+        return area_to_solid_angle(Float(1.0 / self.surface_area()), ref_p, p, n)
+
+
+def literal3(v) -> Array3f:
+    """A 3-vector as a kernel literal, rounded to float32 once on the host."""
+    return Array3f(*[float(np.float32(x)) for x in np.asarray(v, np.float64).reshape(3)])
+
+
+def literal_rows(m: np.ndarray) -> list[list[float]]:
+    """The first three rows of a 4x4 matrix as float32-rounded Python floats."""
+    return [[float(np.float32(x)) for x in np.asarray(m, np.float64)[i]] for i in range(3)]
+
+
+def apply_rows(rows, v: Array3f, w: float) -> Array3f:
+    """``M (v, w)``: a point (``w = 1``) or vector (``w = 0``) through literal rows."""
+    return Array3f(*[r[0] * v.x + r[1] * v.y + r[2] * v.z + r[3] * w for r in rows])
+
