@@ -89,24 +89,17 @@ else:
 Float = _m.Float
 Int32 = _m.Int
 UInt32 = _m.UInt
-UInt64 = _m.UInt64
 Int64 = _m.Int64
 Bool = _m.Bool
 Array2f = _m.Array2f
 Array3f = _m.Array3f
 Array4f = _m.Array4f
-Array2i = _m.Array2i
-Array2u = _m.Array2u
 Array3u = _m.Array3u
-Matrix4f = _m.Matrix4f
 PCG32 = _m.PCG32
-TensorXf = _m.TensorXf
-JIT_BACKEND = dr.JitBackend.CUDA if NAME == "cuda" else dr.JitBackend.LLVM
 
 __all__ = [
-    "dr", "NAME", "JIT_BACKEND", "Float", "Int32", "UInt32", "UInt64", "Int64", "Bool",
-    "Array2f", "Array3f", "Array4f", "Array2i", "Array2u", "Array3u", "Matrix4f",
-    "PCG32", "TensorXf", "find_libllvm",
+    "dr", "NAME", "Float", "Int32", "UInt32", "Int64", "Bool", "Array2f", "Array3f",
+    "Array4f", "Array3u", "PCG32", "device_array",
 ]
 
 

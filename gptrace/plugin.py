@@ -64,7 +64,13 @@ class GatheredTexture:
         return value
 
     def eval_1(self, si, active=True) -> Float:
-        return self.eval(si, active).x
+        active = Bool(active)
+        value = dr.gather(Array3f, self.values, self.slot, active)
+        value = (value.x + value.y + value.z) * (1.0 / 3.0)
+        for k, texture in self.varying:
+            here = active & (self.slot == k)
+            value = dr.select(here, texture.eval_1(si, here), value)
+        return value
 
 
 class _Group:

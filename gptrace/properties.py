@@ -13,7 +13,7 @@ import numpy as np
 from . import registry
 from .core.transform import Transform
 from .errors import SceneError
-from .spectrum import constant_spectrum_to_rgb, d65_to_rgb, read_spd, spectrum_to_rgb
+from .core.spectrum import constant_spectrum_to_rgb, d65_to_rgb, read_spd, spectrum_to_rgb
 
 #: Dict types that are values, not plugins.
 VALUE_TYPES = {"rgb", "spectrum", "ref", "d65"}
@@ -32,6 +32,7 @@ class SceneContext:
         self.source = source
         self.by_id = {}
         self.referenced = set()
+        self.built = {}  # id(dict) -> plugin, for the kinds that references share
         for k, v in root.items():
             if isinstance(v, dict) and "type" in v:
                 self.by_id[v.get("id", k)] = v
@@ -48,7 +49,7 @@ class SceneContext:
 
     def color(self, v, kind: str) -> np.ndarray:
         """Linear RGB (3,) of a float, a 3-list, an ``rgb``, a ``spectrum`` or a ``d65``
-        value (``kind``: 'reflectance' or 'emission', as in :mod:`gptrace.spectrum`)."""
+        value (``kind``: 'reflectance' or 'emission', as in :mod:`gptrace.core.spectrum`)."""
         if isinstance(v, dict):
             t = v.get("type")
             if t == "rgb":
@@ -79,9 +80,15 @@ class SceneContext:
             return a
         raise ValueError(f"expected a float, an rgb or a spectrum (got {v!r})")
 
+    #: Kinds whose instances every reference shares, as Mitsuba shares objects by id.
+    SHARED_KINDS = ("bsdf", "texture")
+
     def build(self, d: dict, kind: str, key: str):
         """The plugin of kind ``kind`` that dict ``d`` describes, built by its registered
-        class from :class:`Properties`; unread parameters are an error."""
+        class from :class:`Properties`; unread parameters are an error. BSDFs and
+        textures are built once per dict, and shared by everything that references it."""
+        if kind in self.SHARED_KINDS and id(d) in self.built:
+            return self.built[id(d)]
         props = Properties(d, kind, self, key)
         cls = registry.plugin_class(kind, props.type)
         if cls is None:
@@ -97,6 +104,8 @@ class SceneContext:
             raise props.error(str(e)) from None
         props.finish()
         obj.where = props.where
+        if kind in self.SHARED_KINDS:
+            self.built[id(d)] = obj
         return obj
 
 
@@ -181,7 +190,7 @@ class Properties:
 
     def color(self, name: str, default, kind: str) -> np.ndarray:
         """An RGB from a float, an rgb, a spectrum or a 3-list (``kind``: 'reflectance'
-        or 'emission', as in gptrace.spectrum)."""
+        or 'emission', as in gptrace.core.spectrum)."""
         v = self.raw(name, default)
         if isinstance(v, dict):
             v = self.ctx.resolve(v)

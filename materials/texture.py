@@ -27,8 +27,10 @@ class Texture(Plugin):
         raise NotImplementedError
 
     def eval_1(self, si, active=True) -> Float:
-        """The value at ``si`` of a single-channel texture (its first channel)."""
-        return self.eval(si, active).x
+        """A single value at ``si``, for parameters that take one: the average of the
+        channels, as Mitsuba's RGB variants define it for RGB textures."""
+        v = self.eval(si, active)
+        return (v.x + v.y + v.z) * (1.0 / 3.0)
 
     def mean(self) -> np.ndarray:
         """The average over the texture's domain (linear RGB)."""
@@ -47,7 +49,7 @@ class ConstantTexture(Texture):
         return Array3f(*[float(np.float32(c)) for c in self.constant])
 
     def eval_1(self, si, active=True) -> Float:
-        return Float(float(np.float32(self.constant[0])))
+        return Float(float(np.float32(self.constant.mean())))
 
     def mean(self) -> np.ndarray:
         return self.constant

@@ -97,7 +97,7 @@ def test08_shared_scenes_load_or_name_what_is_missing(shared_scenes):
           "bitterli-cornell-box/scenes/cornell-box/scene.xml": {"integrator": "path"}}
     missing = {"mi-tut-teapot/scenes/simple.xml": ["integrator 'direct'"],
                "mi-matpreview/scenes/matpreview/matpreview.xml":
-                   ["emitter 'envmap'", "bsdf 'plastic'", "texture 'checkerboard'"],
+                   ["emitter 'envmap'", "bsdf 'plastic'"],
                "mi-docs-veach-mis/docs/scenes/integrator_direct_both.xml":
                    ["integrator 'direct'", "bsdf 'roughplastic'"]}
     for rel, params in ok.items():

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import gptrace  # noqa: F401  (sets up the LLVM library path before mitsuba loads)
-from gptrace.spectrum import (XYZ_TO_SRGB, cie1931_table, cie1931_xyz, cie_d65,
+from gptrace.core.spectrum import (XYZ_TO_SRGB, cie1931_table, cie1931_xyz, cie_d65,
                               constant_spectrum_to_rgb, d65_to_rgb, parse_spectrum_string,
                               read_spd, spectrum_to_rgb, unsupported_spectrum)
 

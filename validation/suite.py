@@ -73,6 +73,8 @@ SUITE: list[Entry] = [
     Entry("hide-emitters", "constant-env.xml", _CORE + ["constant", "area"],
           params={"hide_emitters": "true"}),
     Entry("twosided", "twosided.xml", _CORE + ["twosided", "rectangle", "area"]),
+    Entry("checkerboard", "checkerboard.xml",
+          _CORE + ["checkerboard", "rectangle", "sphere", "cube", "area", "constant", "box"]),
     Entry("mesh-obj", "mesh-obj.xml", _CORE + ["obj"]),
     Entry("mesh-ply", "mesh-ply.xml", _CORE + ["ply"]),
     Entry("mesh-serialized", "mesh-serialized.xml", _CORE + ["serialized"]),

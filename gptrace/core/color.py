@@ -13,8 +13,3 @@ def srgb_encode(linear: np.ndarray) -> np.ndarray:
     x = np.clip(np.asarray(linear, dtype=np.float64), 0.0, 1.0)
     return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
 
-
-def luminance(rgb: np.ndarray) -> np.ndarray:
-    """Relative luminance Y of linear Rec. 709 RGB (ITU-R BT.709 coefficients)."""
-    rgb = np.asarray(rgb, dtype=np.float64)
-    return rgb[..., 0] * 0.212671 + rgb[..., 1] * 0.715160 + rgb[..., 2] * 0.072169

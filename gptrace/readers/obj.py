@@ -25,9 +25,6 @@ import numpy as np
 
 from .mesh import MeshData, read_bytes
 
-#: Mitsuba's default for the ``obj`` shape's ``flip_tex_coords`` property.
-FLIP_TEX_COORDS_DEFAULT = True
-
 
 def _floats(path: str, lineno: int, parts: list[str], count: int, what: str) -> list[float]:
     if len(parts) < count:

@@ -20,9 +20,6 @@ import numpy as np
 
 from .mesh import MeshData, read_bytes
 
-#: Mitsuba's default for the ``ply`` shape's ``flip_tex_coords`` property.
-FLIP_TEX_COORDS_DEFAULT = False
-
 _TYPES = {
     "char": "i1", "uchar": "u1", "short": "i2", "ushort": "u2", "int": "i4", "uint": "u4",
     "float": "f4", "double": "f8",

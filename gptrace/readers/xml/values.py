@@ -10,7 +10,7 @@ import numpy as np
 
 from ...core.transform import Transform, look_at, rotate, scale, translate
 from ...errors import SceneError
-from ...spectrum import parse_spectrum_string
+from ...core.spectrum import parse_spectrum_string
 from .tree import Node, SceneFile, check_attrs, fail
 
 _FLOAT_RE = re.compile(
