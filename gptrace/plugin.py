@@ -8,7 +8,11 @@ emitters. :class:`PluginTable` runs each plugin's own kernel on the lanes that u
   the kernel as literals;
 - a larger group runs a *view*: a copy of the first instance in which every parameter
   the class declares in :attr:`Plugin.PARAMS` is replaced by its per-lane value,
-  gathered from a buffer that packs the parameter of every instance of the group.
+  gathered from a buffer that packs the parameter of every instance of the group; a
+  nested plugin (a ``"plugin"`` parameter, such as the BSDFs a blend mixes) becomes a
+  :class:`LanePlugin` that dispatches each call over the instances' own nested plugins.
+
+Kernel methods take the lane mask as their last argument, ``active``.
 
 An instance index outside the table selects no group, so it yields the default value
 (zero), never another plugin's result.
@@ -28,7 +32,8 @@ class Plugin:
     kind: str = ""
     name: str = ""
     #: Per-instance parameters gathered per lane: attribute name -> ``"texture"``,
-    #: ``"float"``, ``"vector"`` (3 floats) or ``"index"`` (an unsigned integer).
+    #: ``"float"``, ``"vector"`` (3 floats), ``"index"`` (an unsigned integer) or
+    #: ``"plugin"`` (a nested plugin, dispatched per lane).
     PARAMS: dict[str, str] = {}
 
     def static_key(self) -> tuple:
@@ -73,6 +78,44 @@ class GatheredTexture:
         return value
 
 
+def zeros_like(x):
+    """Zeros of the type and width of a kernel result (an array, a struct or a tuple)."""
+    if isinstance(x, tuple):
+        return tuple(zeros_like(v) for v in x)
+    if isinstance(x, (bool, int, float)):
+        return type(x)(0)
+    return dr.zeros(type(x), dr.width(x))
+
+
+class LanePlugin:
+    """A nested plugin parameter of a group, per lane: each method call runs on every
+    lane with the nested plugin of that lane's instance. Plain attributes (trace-time
+    flags) must agree across the instances."""
+
+    def __init__(self, table: "PluginTable", index: UInt32):
+        self._table, self._index = table, index
+
+    def __getattr__(self, name):
+        values = [getattr(p, name) for p in self._table.instances]
+        if not callable(values[0]):
+            if any(v != values[0] for v in values[1:]):
+                raise TypeError(f"nested plugins differ in '{name}' ({values}); make it "
+                                "part of the outer plugin's static_key()")
+            return values[0]
+
+        def method(*args, **kwargs):
+            if "active" in kwargs:
+                active = kwargs.pop("active")
+            elif args and isinstance(args[-1], (Bool, bool)):
+                args, active = args[:-1], args[-1]
+            else:
+                active = True
+            return self._table.dispatch(
+                self._index, active, lambda p, here: getattr(p, name)(*args, here, **kwargs))
+
+        return method
+
+
 class _Group:
     def __init__(self, instances: list):
         self.instances = instances
@@ -92,6 +135,8 @@ class _Group:
                 self.buffers[attr] = (what, device_array(Float, np.ravel(values)), None)
             elif what == "index":
                 self.buffers[attr] = (what, device_array(UInt32, values), None)
+            elif what == "plugin":
+                self.buffers[attr] = (what, None, PluginTable(values))
             else:
                 raise ValueError(f"{type(self.proto).__name__}.PARAMS['{attr}']: "
                                  f"unknown parameter type {what!r}")
@@ -100,9 +145,11 @@ class _Group:
         if len(self.instances) == 1:
             return self.proto
         view = copy.copy(self.proto)
-        for attr, (what, buf, varying) in self.buffers.items():
+        for attr, (what, buf, extra) in self.buffers.items():
             if what == "texture":
-                value = GatheredTexture(buf, slot, varying)
+                value = GatheredTexture(buf, slot, extra)
+            elif what == "plugin":
+                value = LanePlugin(extra, slot)  # nested instance k of slot k
             elif what == "float":
                 value = dr.gather(Float, buf, slot, active)
             elif what == "vector":
@@ -143,21 +190,26 @@ class PluginTable:
     def __len__(self) -> int:
         return len(self.instances)
 
-    def dispatch(self, index: UInt32, active, call, default):
+    def dispatch(self, index: UInt32, active, call, default=None):
         """``call(plugin, active)`` on the lanes of each group, the plugin being the
-        group's instance or its per-lane view; lanes in no group get ``default``."""
+        group's instance or its per-lane view; lanes in no group get ``default``
+        (zeros of the result's type when None)."""
         active = Bool(active)
         if len(self.groups) == 0:
             return default
         inside = active & (index < len(self.instances))
         if len(self.groups) == 1 and len(self.instances) == 1:
-            return select(inside, call(self.groups[0].proto, inside), default)
+            result = call(self.groups[0].proto, inside)
+            return select(inside, result, zeros_like(result) if default is None else default)
         group = dr.gather(UInt32, self._group_of, index, inside)
         slot = dr.gather(UInt32, self._slot_of, index, inside)
         result = default
         for g, grp in enumerate(self.groups):
             here = inside & (group == g) if len(self.groups) > 1 else inside
-            result = select(here, call(grp.view(slot, here), here), result)
+            value = call(grp.view(slot, here), here)
+            if result is None:
+                result = zeros_like(value)
+            result = select(here, value, result)
         return result
 
     def any(self, predicate) -> bool:
