@@ -101,7 +101,7 @@ class PathIntegrator(Integrator):
             ray = si.spawn_ray(si.to_world(bs.wo))
             throughput *= bsdf_weight
             eta *= bs.eta
-            valid_ray |= active & si.valid
+            valid_ray |= active & si.valid & ~bs.null  # a null lobe shows what lies behind
             prev_si = Interaction(si.p, si.n)
             prev_bsdf_pdf = bs.pdf
             prev_bsdf_delta = bs.delta

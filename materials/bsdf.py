@@ -26,7 +26,8 @@ class BSDFSample:
     pdf: Float = field(default_factory=Float)     # its density (solid angle); 1 for a delta lobe
     delta: Bool = field(default_factory=Bool)     # from a delta lobe (no NEE, no MIS at the next emitter hit)
     eta: Float = field(default_factory=Float)     # relative IOR along wo (1 for reflection)
-    DRJIT_STRUCT = {"wo": Array3f, "pdf": Float, "delta": Bool, "eta": Float}
+    null: Bool = field(default_factory=Bool)      # passed straight through (null lobe: wo = -wi)
+    DRJIT_STRUCT = {"wo": Array3f, "pdf": Float, "delta": Bool, "eta": Float, "null": Bool}
 
 
 class BSDF(Plugin):

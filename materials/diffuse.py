@@ -31,5 +31,6 @@ class Diffuse(BSDF):
         pdf = square_to_cosine_hemisphere_pdf(wo)
         ok = Bool(active) & (si.wi.z > 0) & (pdf > 0)
         rho = self.reflectance.eval(si, ok)
-        bs = BSDFSample(wo=wo, pdf=dr.select(ok, pdf, 0.0), delta=Bool(False), eta=Float(1.0))
+        bs = BSDFSample(wo=wo, pdf=dr.select(ok, pdf, 0.0), delta=Bool(False), eta=Float(1.0),
+                        null=Bool(False))
         return bs, dr.select(ok, rho, 0.0)
