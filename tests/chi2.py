@@ -22,20 +22,39 @@ def uniform_2d(n: int, seed: int = 1) -> Array2f:
     return Array2f(rng.next_float32(), rng.next_float32())
 
 
-def histograms(points: np.ndarray, pdf_grid, bounds, res, sub: int = 12, total=None):
+def histograms(points: np.ndarray, pdf_grid, bounds, res, sub: int = 12, total=None,
+               refine: int = 4):
     """(observed, expected) counts on a ``res`` grid over ``bounds`` of ``points`` (M, 2),
     ``total`` (default M) samples having been drawn; ``pdf_grid(X, Y)`` is the density on
-    arrays of cell coordinates."""
+    arrays of cell coordinates.
+
+    Each cell's density is integrated on ``sub`` x ``sub`` points; cells across an edge
+    of the density's support (zero at some of their points and not at others), and empty
+    looking cells that hold samples, again on ``refine`` times as many points per axis:
+    a support edge that only grazes a cell would otherwise leave it no expectation."""
     (x0, x1), (y0, y1) = bounds
     H, _, _ = np.histogram2d(points[:, 0], points[:, 1], bins=res, range=bounds)
-    # Sub-cell points off-centre, so none falls exactly on a domain edge like x + y = 1.
-    fx = x0 + (np.arange(res[0] * sub) + 1 / 3) * (x1 - x0) / (res[0] * sub)
-    fy = y0 + (np.arange(res[1] * sub) + 1 / 3) * (y1 - y0) / (res[1] * sub)
-    X, Y = np.meshgrid(fx, fy, indexing="ij")
-    dens = pdf_grid(X, Y) * ((x1 - x0) * (y1 - y0) / (res[0] * res[1] * sub * sub))
     n = len(points) if total is None else total
-    expected = dens.reshape(res[0], sub, res[1], sub).sum(axis=(1, 3)) * n
-    return H, expected
+
+    def integrate(i, j, k):
+        """The mean density over cells (i, j) on k x k off-centre points (so that none
+        falls exactly on a domain edge like x + y = 1)."""
+        f = (np.arange(k) + 1 / 3) / k
+        X = x0 + (i[:, None, None] + f[None, :, None]) * (x1 - x0) / res[0]
+        Y = y0 + (j[:, None, None] + f[None, None, :]) * (y1 - y0) / res[1]
+        X, Y = np.broadcast_arrays(X, Y)
+        return pdf_grid(X, Y)
+
+    i, j = np.meshgrid(np.arange(res[0]), np.arange(res[1]), indexing="ij")
+    i, j = i.ravel(), j.ravel()
+    dens = integrate(i, j, sub)
+    mean = dens.mean(axis=(1, 2))
+    zero, nonzero = (dens == 0).any(axis=(1, 2)), (dens != 0).any(axis=(1, 2))
+    edge = (zero & nonzero) | (~nonzero & (H.ravel() > 0))
+    if refine > 1 and edge.any():
+        mean[edge] = integrate(i[edge], j[edge], sub * refine).mean(axis=(1, 2))
+    cell = (x1 - x0) * (y1 - y0) / (res[0] * res[1])
+    return H, (mean * cell * n).reshape(res)
 
 
 def direction_histograms(d: np.ndarray, pdf, res=(24, 12), frame=None, cos_range=(-1.0, 1.0),

@@ -1,7 +1,9 @@
 """``constant``: an environment of uniform radiance ``radiance`` in every direction.
 
 Sampled uniformly over the sphere of directions (pdf ``1 / 4π``); the sampled emitter
-point lies at twice the scene's bounding radius, beyond all geometry.
+point lies beyond all geometry, at twice the radius of the scene's bounding sphere, or
+of the sphere about its centre through the reference point where that point lies
+outside it (Mitsuba's ``src/emitters/constant.cpp``).
 """
 from __future__ import annotations
 
@@ -9,6 +11,7 @@ import numpy as np
 
 from gptrace.backend import Bool, dr
 from gptrace.core.warp import square_to_uniform_sphere, square_to_uniform_sphere_pdf
+from gptrace.plugin import vector
 from gptrace.registry import register
 
 from .emitter import Emitter, direction_sample
@@ -22,11 +25,14 @@ class ConstantLight(Emitter):
     def __init__(self, props):
         self.radiance = props.texture("radiance", 1.0, "emission")
         self.bsphere_radius = 1.0
+        self.bsphere_center = np.zeros(3)
 
     def set_scene(self, bbox):
         lo, hi = bbox
-        r = float(np.linalg.norm(hi - lo) / 2) if np.all(hi >= lo) else 1.0
+        valid = np.all(hi >= lo)
+        r = float(np.linalg.norm(hi - lo) / 2) if valid else 1.0
         self.bsphere_radius = max(r, 1e-3)
+        self.bsphere_center = (lo + hi) / 2 if valid else np.zeros(3)
 
     def eval(self, si, active=True):
         miss = Bool(active) & ~si.valid
@@ -35,7 +41,8 @@ class ConstantLight(Emitter):
     def sample_direction(self, ref, u, active=True):
         d = square_to_uniform_sphere(u)
         pdf = square_to_uniform_sphere_pdf(d)
-        ds = direction_sample(ref.p, dr.fma(d, 2.0 * self.bsphere_radius, ref.p), pdf, False)
+        radius = dr.maximum(self.bsphere_radius, dr.norm(ref.p - vector(self.bsphere_center)))
+        ds = direction_sample(ref.p, dr.fma(d, 2.0 * radius, ref.p), pdf, False)
         Le = self.radiance.eval(None, active)
         return ds, dr.select(Bool(active), Le / pdf, 0.0)
 

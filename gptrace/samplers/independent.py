@@ -38,7 +38,10 @@ class IndependentSampler(Sampler):
         s = dr.opaque(UInt32, (self.base_seed + int(seed)) & 0xFFFFFFFF)
         key, stream = sample_tea_32(s + dr.zeros(UInt32, dr.width(pixel)), pixel)
         state, seq = sample_tea_32(key ^ sample_index, stream)
-        self.rng = PCG32(dr.width(pixel), state, seq)
+        # seed() rather than the constructor, which would add each lane's position in the
+        # array to both words: the stream must not depend on where a sample sits.
+        self.rng = PCG32(dr.width(pixel))
+        self.rng.seed(state, seq)
         if dimension:
             self.rng += dr.opaque(Int64, dimension)  # skip ahead in O(log n) (Brown 1994)
 
