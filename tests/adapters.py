@@ -356,7 +356,7 @@ def assert_shape_sampling_matches(mi, ours, theirs, ref_p, seed: int = 3,
     n = len(ref_p)
     shape = theirs.shapes()[0]
     _, u = uniform(n, seed)
-    p, normal, pdf = ours.shapes.sample_direction(shape_index(n), array3(ref_p), u)
+    p, normal, _, pdf = ours.shapes.sample_direction(shape_index(n), array3(ref_p), u)
     dr.eval(p, normal, pdf)
     ref = mi_pdf_towards(mi, theirs, shape, ref_p, numpy3(p))
     assert ref.found.mean() >= min_found, f"only {ref.found.mean():.1%} of the samples found"

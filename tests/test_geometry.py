@@ -89,14 +89,15 @@ def test03_spawned_rays_do_not_self_intersect(scenes):
 
 def test04_area_sampling_is_uniform_and_on_the_surface(scenes):
     """E[1/pdf] over uniform area samples equals the surface area; points lie on the shape
-    and normals match the intersection normals there."""
+    and normals and uvs match what an intersection reports there (a textured emitter
+    shows the same texture to emitter sampling and to rays that hit it)."""
     ours, _ = scenes
     g = ours.shapes
     n = 200_000
     rng = np.random.default_rng(5)
     for k, shape in enumerate(g.shapes):
         u = rng.random((2, n))
-        p, nrm, pdf = g.sample_position(UInt32(np.full(n, k, np.uint32)), Array2f(*u))
+        p, nrm, uv, pdf = g.sample_position(UInt32(np.full(n, k, np.uint32)), Array2f(*u))
         assert np.allclose(np.array(pdf), 1.0 / g.area[k], rtol=1e-5)
         # Re-find each point by a short ray towards it along -normal.
         o = p + nrm * 1e-2
@@ -104,3 +105,7 @@ def test04_area_sampling_is_uniform_and_on_the_surface(scenes):
         hit = np.array(si.valid & (si.shape == k))
         assert hit.mean() > 0.995
         assert np.allclose(np.array(si.p).T[hit], np.array(p).T[hit], atol=1e-4)
+        duv = np.abs(np.array(si.uv).T[hit] - np.array(uv).T[hit])
+        duv = np.minimum(duv, 1.0 - duv)  # the sphere's and disk's angle wraps around
+        # A sphere's u is ill-conditioned at its poles, a disk's v at its centre.
+        assert np.mean(np.all(duv < 1e-3, axis=1)) > 0.999

@@ -36,12 +36,12 @@ class AreaLight(Emitter):
 
     def sample_direction(self, ref, u, active=True):
         active = Bool(active)
-        p, n, pdf = self.shapes.sample_direction(self.shape, ref.p, u, active)
+        p, n, uv, pdf = self.shapes.sample_direction(self.shape, ref.p, u, active)
         ds = direction_sample(ref.p, p, pdf, delta=False)
         front = dr.dot(ds.d, n) < 0  # one-sided: the light must face ref
+        # The radiance of the sampled point, as a ray hitting it there would see it.
         si = dr.zeros(SurfaceInteraction, dr.width(p))
-        si.p, si.valid = p, Bool(True)
-        # uv at sampled points is not known here; constant radiance does not need it.
+        si.p, si.uv, si.valid = p, uv, Bool(True)
         Le = self.radiance.eval(si, active)
         ok = active & front & (pdf > 0)
         return ds, dr.select(ok, Le / pdf, 0.0)

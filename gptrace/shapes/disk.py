@@ -47,22 +47,26 @@ class Disk(Shape):
         ok = (t > 0) & (t < maxt) & (x * x + y * y <= 1.0) & dr.isfinite(t)
         return dr.select(ok, t, dr.inf)
 
+    @staticmethod
+    def _uv(x: Array3f) -> Array2f:
+        v = dr.atan2(x.y, x.x) / (2.0 * dr.pi)
+        return Array2f(dr.sqrt(dr.fma(x.x, x.x, x.y * x.y)), dr.select(v < 0, v + 1.0, v))
+
     def surface(self, ray, t, active):
         p = ray(t)
         x = self._local(p)
-        r = dr.sqrt(dr.fma(x.x, x.x, x.y * x.y))
-        v = dr.atan2(x.y, x.x) / (2.0 * dr.pi)
-        v = dr.select(v < 0, v + 1.0, v)
+        uv = self._uv(x)
+        r = uv.x
         cos_phi = dr.select(r != 0, x.x / r, 1.0)
         sin_phi = dr.select(r != 0, x.y / r, 0.0)
         rows = literal_rows(self.to_world)
         n = literal3(self.normal) * self.flip
-        return dict(p=p, n=n, sh_n=n, uv=Array2f(r, v),
+        return dict(p=p, n=n, sh_n=n, uv=uv,
                     dp_du=apply_rows(rows, Array3f(cos_phi, sin_phi, 0.0), 0.0),
                     dp_dv=apply_rows(rows, Array3f(-x.y, x.x, 0.0), 0.0) * (2.0 * dr.pi))
 
     def sample_position(self, u, active):
         q = square_to_uniform_disk_concentric(u)
         p = apply_rows(literal_rows(self.to_world), Array3f(q.x, q.y, 0.0), 1.0)
-        return p, literal3(self.normal) * self.flip, \
+        return p, literal3(self.normal) * self.flip, self._uv(Array3f(q.x, q.y, 0.0)), \
             Float(float(np.float32(1.0 / self.surface_area())))

@@ -12,6 +12,8 @@ from gptrace.backend import Array2f, Array3f, Bool, Float, UInt32, device_array,
 from gptrace.core.frame import Frame
 from gptrace.core.interaction import SurfaceInteraction, shading_frame
 
+from gptrace.plugin import select
+
 from .mesh import MeshSet
 from .shape import Shape, area_to_solid_angle
 
@@ -86,36 +88,34 @@ class ShapeGroup:
 
     # --- sampling (for area emitters) ------------------------------------------------
     def sample_position(self, shape: UInt32, u: Array2f, active=True):
-        """(p, n, pdf per area) of a point uniformly distributed on shape ``shape``."""
+        """(p, n, uv, pdf per area) of a point uniformly distributed on shape ``shape``."""
         active = Bool(active)
-        p, n, pdf = Array3f(0.0), Array3f(0.0, 0.0, 1.0), Float(0.0)
+        result = (Array3f(0.0), Array3f(0.0, 0.0, 1.0), Array2f(0.0), Float(0.0))
         if self.n_triangles > 0:
             here = active & (dr.gather(UInt32, self.is_mesh, shape, active) != 0)
-            pm, nm = self.meshes.sample_position(shape, u, here)
-            p, n = dr.select(here, pm, p), dr.select(here, nm, n)
-            pdf = dr.select(here, dr.gather(Float, self.inv_area, shape, here), pdf)
+            pm, nm, uvm = self.meshes.sample_position(shape, u, here)
+            result = select(here, (pm, nm, uvm, dr.gather(Float, self.inv_area, shape, here)),
+                            result)
         for k in self.analytic:
             here = active & (shape == k)
-            pk, nk, pdf_k = self.shapes[k].sample_position(u, here)
-            p, n, pdf = dr.select(here, pk, p), dr.select(here, nk, n), dr.select(here, pdf_k, pdf)
-        return p, n, pdf
+            result = select(here, self.shapes[k].sample_position(u, here), result)
+        return result
 
     def sample_direction(self, shape: UInt32, ref_p: Array3f, u: Array2f, active=True):
-        """(p, n, pdf per solid angle at ``ref_p``) of a point on shape ``shape`` (per
-        lane), as that shape samples it."""
+        """(p, n, uv, pdf per solid angle at ``ref_p``) of a point on shape ``shape``
+        (per lane), as that shape samples it."""
         active = Bool(active)
-        p, n, pdf = Array3f(0.0), Array3f(0.0, 0.0, 1.0), Float(0.0)
+        result = (Array3f(0.0), Array3f(0.0, 0.0, 1.0), Array2f(0.0), Float(0.0))
         if self.n_triangles > 0:
             here = active & (dr.gather(UInt32, self.is_mesh, shape, active) != 0)
-            pm, nm = self.meshes.sample_position(shape, u, here)
+            pm, nm, uvm = self.meshes.sample_position(shape, u, here)
             pdf_a = dr.gather(Float, self.inv_area, shape, here)
-            p, n = dr.select(here, pm, p), dr.select(here, nm, n)
-            pdf = dr.select(here, area_to_solid_angle(pdf_a, ref_p, pm, nm), pdf)
+            result = select(here, (pm, nm, uvm, area_to_solid_angle(pdf_a, ref_p, pm, nm)),
+                            result)
         for k in self.analytic:
             here = active & (shape == k)
-            pk, nk, pdf_k = self.shapes[k].sample_direction(ref_p, u, here)
-            p, n, pdf = dr.select(here, pk, p), dr.select(here, nk, n), dr.select(here, pdf_k, pdf)
-        return p, n, pdf
+            result = select(here, self.shapes[k].sample_direction(ref_p, u, here), result)
+        return result
 
     def pdf_direction(self, shape: UInt32, ref_p: Array3f, si: SurfaceInteraction, active=True):
         """The density per solid angle with which :meth:`sample_direction` from ``ref_p``

@@ -199,8 +199,9 @@ class MeshSet:
         return dr.minimum(first, start + dr.maximum(count, 1) - 1)
 
     def sample_position(self, shape: UInt32, u: Array2f, active):
-        """(p, n): p uniform by area on mesh ``shape`` (pdf 1 / area), n its (flipped)
-        shading normal, the normal Mitsuba converts area densities with."""
+        """(p, n, uv): p uniform by area on mesh ``shape`` (pdf 1 / area), n its
+        (flipped) shading normal, the normal Mitsuba converts area densities with, and
+        its uv as an intersection would report it."""
         start = dr.gather(UInt32, self.tri_offset, shape, active)
         count = dr.gather(UInt32, self.tri_count, shape, active)
         prim = self._lower_bound(start, count, u.x, active)
@@ -213,4 +214,7 @@ class MeshSet:
         b0 = 1.0 - b.x - b.y
         ng = dr.normalize(dr.cross(p1 - p0, p2 - p0))
         n = self._interpolated_normal(shape, idx, b0, b.x, b.y, ng, active)
-        return p0 * b0 + p1 * b.x + p2 * b.y, n * dr.gather(Float, self.flip, shape, active)
+        textured = active & (dr.gather(UInt32, self.has_uvs, shape, active) != 0)
+        uv0, uv1, uv2 = [dr.gather(Array2f, self.uvs, i, textured) for i in (idx.x, idx.y, idx.z)]
+        uv = dr.select(textured, uv0 * b0 + uv1 * b.x + uv2 * b.y, b)
+        return p0 * b0 + p1 * b.x + p2 * b.y, n * dr.gather(Float, self.flip, shape, active), uv

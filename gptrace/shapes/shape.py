@@ -67,15 +67,16 @@ class Shape(Plugin):
         ``dp_du``, ``dp_dv`` (normals flipped as the shape says)."""
         raise NotImplementedError
 
-    def sample_position(self, u: Array2f, active) -> tuple[Array3f, Array3f, Float]:
-        """(p, n, pdf per area): a point uniformly distributed on the surface."""
+    def sample_position(self, u: Array2f, active) -> tuple[Array3f, Array3f, Array2f, Float]:
+        """(p, n, uv, pdf per area): a point uniformly distributed on the surface, with
+        the normal and the uv an intersection there would report."""
         raise NotImplementedError
 
     def sample_direction(self, ref_p: Array3f, u: Array2f, active):
-        """(p, n, pdf per solid angle at ``ref_p``) of a point on the shape; by default
-        a uniform point by area (Mitsuba's ``Shape::sample_direction``)."""
-        p, n, pdf_a = self.sample_position(u, active)
-        return p, n, area_to_solid_angle(pdf_a, ref_p, p, n)
+        """(p, n, uv, pdf per solid angle at ``ref_p``) of a point on the shape; by
+        default a uniform point by area (Mitsuba's ``Shape::sample_direction``)."""
+        p, n, uv, pdf_a = self.sample_position(u, active)
+        return p, n, uv, area_to_solid_angle(pdf_a, ref_p, p, n)
 
     def pdf_direction(self, ref_p: Array3f, p: Array3f, n: Array3f, active) -> Float:
         """The density per solid angle with which :meth:`sample_direction` from

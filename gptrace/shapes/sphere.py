@@ -77,15 +77,24 @@ class Sphere(Shape):
         ok = (disc >= 0) & (t > 0) & (t < maxt) & dr.isfinite(t)
         return dr.select(ok, t, dr.inf)
 
+    def _unit(self, outward: Array3f) -> Array3f:
+        """The point of the unit sphere, in the sphere's own frame, at world normal
+        ``outward``."""
+        to_object = np.eye(4)
+        to_object[:3, :3] = self.rotation.T
+        return apply_rows(literal_rows(to_object), outward, 0.0)
+
+    @staticmethod
+    def _uv(x: Array3f) -> Array2f:
+        phi = dr.atan2(x.y, x.x)
+        phi = dr.select(phi < 0, phi + 2.0 * dr.pi, phi)
+        return Array2f(phi / (2.0 * dr.pi), dr.safe_acos(x.z) / dr.pi)
+
     def surface(self, ray, t, active):
         c, r = self._c(), self._r()
         outward = dr.normalize(ray(t) - c)
-        to_object = np.eye(4)
-        to_object[:3, :3] = self.rotation.T
-        x = apply_rows(literal_rows(to_object), outward, 0.0)   # the point on the unit sphere
+        x = self._unit(outward)
         rd = dr.sqrt(dr.fma(x.x, x.x, x.y * x.y))
-        phi = dr.atan2(x.y, x.x)
-        phi = dr.select(phi < 0, phi + 2.0 * dr.pi, phi)
         cos_phi = dr.select(rd > 0, x.x / rd, 1.0)
         sin_phi = dr.select(rd > 0, x.y / rd, 0.0)
         rows = literal_rows(self.to_world)
@@ -94,13 +103,12 @@ class Sphere(Shape):
                                            Array3f(1.0, 0.0, 0.0)), 0.0) * dr.pi
         n = outward * self.flip
         # The point is re-projected onto the sphere, which removes most of its error.
-        return dict(p=dr.fma(outward, r, c), n=n, sh_n=n,
-                    uv=Array2f(phi / (2.0 * dr.pi), dr.safe_acos(x.z) / dr.pi),
+        return dict(p=dr.fma(outward, r, c), n=n, sh_n=n, uv=self._uv(x),
                     dp_du=dp_du, dp_dv=dp_dv)
 
     def sample_position(self, u, active):
         n = square_to_uniform_sphere(u)
-        return dr.fma(n, self._r(), self._c()), n * self.flip, \
+        return dr.fma(n, self._r(), self._c()), n * self.flip, self._uv(self._unit(n)), \
             Float(float(np.float32(1.0 / self.surface_area())))
 
     def _cone(self, ref_p: Array3f):
@@ -116,7 +124,7 @@ class Sphere(Shape):
         return sin2_max, dr.safe_sqrt(1.0 - sin2_max), (dc2 > r_adj * r_adj) & (sin2_max < 1.0)
 
     def sample_direction(self, ref_p, u, active):
-        p, n, pdf = super().sample_direction(ref_p, u, active)
+        p, n, uv, pdf = super().sample_direction(ref_p, u, active)
         c, r = self._c(), self._r()
         sin2_max, cos_max, cone = self._cone(ref_p)
         # Uniform direction in the cone, then the point it meets on the sphere, found
@@ -137,8 +145,9 @@ class Sphere(Shape):
             Array3f(co * sin_alpha, s * sin_alpha, cos_alpha))
         p = dr.select(cone, dr.fma(nc, r, c), p)
         n = dr.select(cone, nc * self.flip, n)
+        uv = dr.select(cone, self._uv(self._unit(nc)), uv)
         pdf = dr.select(cone, dr.rcp(2.0 * dr.pi * (1.0 - cos_max)), pdf)
-        return p, n, dr.select(dr.isfinite(pdf), pdf, 0.0)
+        return p, n, uv, dr.select(dr.isfinite(pdf), pdf, 0.0)
 
     def pdf_direction(self, ref_p, p, n, active):
         _, cos_max, cone = self._cone(ref_p)

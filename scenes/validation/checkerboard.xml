@@ -1,6 +1,9 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!-- Checkerboard textures on a floor (rectangle uvs, scaled by to_uv), a sphere (its
-     (phi, theta) uvs) and a cube (per-face uvs), reflectances that vary per lane. -->
+     (phi, theta) uvs) and a cube (per-face uvs), reflectances that vary per lane; the
+     lamp's radiance and a glowing disk are textured too (Mitsuba bounds a checkerboard's
+     colours to [0, 1] even there), so emitter sampling must see the texture at the points
+     it samples. -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
     <default name="res" value="32"/>
@@ -52,9 +55,27 @@
     </shape>
     <shape type="rectangle" id="lamp">
         <transform name="to_world">
-            <scale value="0.5"/><rotate x="1" angle="90"/><translate value="0.2, 2.2, -0.3"/>
+            <scale value="0.9"/><rotate x="1" angle="90"/><translate value="0.2, 2.2, -0.3"/>
         </transform>
-        <emitter type="area"><rgb name="radiance" value="8, 8, 8"/></emitter>
+        <emitter type="area">
+            <texture type="checkerboard" name="radiance">
+                <rgb name="color0" value="1, 0.9, 0.8"/>
+                <rgb name="color1" value="0.2, 0.3, 0.4"/>
+                <transform name="to_uv"><scale x="2" y="2"/></transform>
+            </texture>
+        </emitter>
+    </shape>
+    <shape type="disk" id="glow">
+        <transform name="to_world">
+            <scale value="0.4"/><rotate y="1" angle="-40"/><translate value="-1.4, 0.9, -0.8"/>
+        </transform>
+        <emitter type="area">
+            <texture type="checkerboard" name="radiance">
+                <float name="color0" value="1"/>
+                <float name="color1" value="0.1"/>
+                <transform name="to_uv"><scale x="3" y="4"/></transform>
+            </texture>
+        </emitter>
     </shape>
     <emitter type="constant"><rgb name="radiance" value="0.3, 0.3, 0.3"/></emitter>
 </scene>

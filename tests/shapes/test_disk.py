@@ -54,7 +54,7 @@ def test03_area_and_position_density(mi, scenes):
     # Mitsuba computes the area in float32: 1e-6 relative.
     assert shape.surface_area() == pytest.approx(theirs.shapes()[0].surface_area()[0], rel=1e-6)
     _, u = uniform(1000, 2)
-    p, n, pdf = shape.sample_position(u, True)
+    p, n, _, pdf = shape.sample_position(u, True)
     local = (numpy3(p) - m[:3, 3]) @ np.linalg.inv(m[:3, :3]).T
     assert np.all(np.abs(local[:, 2]) < 1e-6)  # on the plane, to float32 rounding
     assert np.all(np.hypot(local[:, 0], local[:, 1]) <= 1 + 1e-6)

@@ -65,7 +65,7 @@ def test03_area_and_position_density(mi, scenes):
     # Mitsuba computes the area in float32: 1e-6 relative.
     assert shape.surface_area() == pytest.approx(theirs.shapes()[0].surface_area()[0], rel=1e-6)
     _, u = uniform(1000, 2)
-    p, n, pdf = shape.sample_position(u, True)
+    p, n, _, pdf = shape.sample_position(u, True)
     p, n = numpy3(p), numpy3(n)
     assert np.allclose(np.linalg.norm(p - world_center(), axis=1), r, rtol=1e-6)
     outward = (p - world_center()) / r
