@@ -24,6 +24,9 @@ class ConstantLight(Emitter):
 
     def __init__(self, props):
         self.radiance = props.texture("radiance", 1.0, "emission")
+        if self.radiance.constant is None:
+            raise props.error("'radiance' must be uniform (a spectrum, an rgb or a number); "
+                              "for a textured environment use 'envmap'")
         self.bsphere_radius = 1.0
         self.bsphere_center = np.zeros(3)
 

@@ -24,6 +24,9 @@ class PointLight(Emitter):
         self.position = props.vector("position") if props.has("position") \
             else props.transform("to_world")[:3, 3]
         self.intensity = props.texture("intensity", 1.0, "emission")
+        if self.intensity.constant is None:
+            raise props.error("'intensity' must be uniform (a spectrum, an rgb or a number): "
+                              "a point light has no surface to map a texture on")
 
     def eval(self, si, active=True):
         return Array3f(0.0)  # a delta light is never hit

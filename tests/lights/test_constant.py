@@ -1,7 +1,9 @@
 """``constant``: the radiance of escaping rays, the uniform density 1 / 4π, its sampling
 (χ²), and Mitsuba's samples."""
 import numpy as np
+import pytest
 
+from gptrace.errors import SceneError
 from gptrace.lights.constant import ConstantLight
 from gptrace.loader import load_dict, load_plugin
 
@@ -63,3 +65,9 @@ def test04_samples_match_mitsuba(mi):
     # Mitsuba pads its bounding radius by a relative 1 + 9e-5 (its RayEpsilon).
     assert np.allclose(np.asarray(ds.dist), np.asarray(ds_ref.dist), rtol=2e-4)
     assert not np.any(np.asarray(ds.delta))
+
+
+def test05_textured_radiance_is_a_clear_error():
+    """A textured environment is an envmap, not a constant one."""
+    with pytest.raises(SceneError, match="'radiance' must be uniform"):
+        load_plugin({"type": "constant", "radiance": {"type": "checkerboard"}})

@@ -60,3 +60,9 @@ def test02_irradiance_and_mitsuba(mi, placement):
     assert np.asarray(si.valid).any()
     assert np.all(np.asarray(ours.emitters.pdf_direction(interaction_at(o), si)) == 0)
     assert np.all(numpy3(ours.eval_emitter(si)) == 0)
+
+
+def test03_textured_intensity_is_a_clear_error():
+    """A point light has no surface to map a texture on: say so at load time."""
+    with pytest.raises(SceneError, match="'intensity' must be uniform"):
+        load_plugin({"type": "point", "intensity": {"type": "checkerboard"}})
