@@ -21,11 +21,11 @@ BOX = """
 
 
 def test01_unsupported_plugin_names_file_line_and_plugin(tmp_path):
-    p = xml_scene(BOX + '<shape type="sphere">\n<bsdf type="plastic"/>\n</shape>', tmp_path)
+    p = xml_scene(BOX + '<shape type="sphere">\n<bsdf type="hair"/>\n</shape>', tmp_path)
     with pytest.raises(SceneError) as e:
         load_file(p)
     msg = str(e.value)
-    assert f'{p}:7 <bsdf type="plastic">' in msg and "bsdf 'plastic'" in msg
+    assert f'{p}:7 <bsdf type="hair">' in msg and "bsdf 'hair'" in msg
 
 
 def test02_unknown_parameter_is_an_error_not_ignored(tmp_path):
@@ -92,21 +92,32 @@ def test07_parameter_overrides(tmp_path):
     assert load(None, res=10, spp=3).film.size == (10, 10)
 
 
+SHARED = {"mi-cbox/scenes/cbox/cbox.xml": {},
+          "bitterli-cornell-box/scenes/cornell-box/scene.xml": {"integrator": "path"},
+          "mi-tut-teapot/scenes/simple.xml": {},
+          "mi-matpreview/scenes/matpreview/matpreview.xml": {},
+          "mi-docs-veach-mis/docs/scenes/integrator_direct_both.xml": {},
+          "mi-docs-normalmap/docs/scenes/bsdf_normalmap_with.xml": {},
+          "lajolla-blender-test/scenes/test/untitled.xml": {}}
+
+
 def test08_shared_scenes_load_or_name_what_is_missing(shared_scenes):
-    ok = {"mi-cbox/scenes/cbox/cbox.xml": {},
-          "bitterli-cornell-box/scenes/cornell-box/scene.xml": {"integrator": "path"}}
-    missing = {"mi-tut-teapot/scenes/simple.xml": ["integrator 'direct'"],
-               "mi-matpreview/scenes/matpreview/matpreview.xml":
-                   ["emitter 'envmap'", "bsdf 'plastic'"],
-               "mi-docs-veach-mis/docs/scenes/integrator_direct_both.xml":
-                   ["integrator 'direct'", "bsdf 'roughplastic'"]}
-    for rel, params in ok.items():
-        assert load_file(shared_scenes / rel, **params).shapes.n_triangles > 0
-    for rel, names in missing.items():
+    """Every shared real scene either loads, or fails naming exactly the plugins of its
+    file that the registry does not know (and nothing else)."""
+    from gptrace.loader import unsupported_plugins
+    from gptrace.readers.xml import load_xml
+    for rel, params in SHARED.items():
+        path = shared_scenes / rel
+        missing = unsupported_plugins(load_xml(str(path), **params), str(path))
+        if not missing:
+            assert load_file(path, **params).shapes.n_triangles > 0, rel
+            continue
         with pytest.raises(SceneError) as e:
-            load_file(shared_scenes / rel)
-        for n in names:
-            assert n in str(e.value)
+            load_file(path, **params)
+        listed = str(e.value).split("gptrace supports:")[0]
+        for m in missing:
+            assert m in listed, rel
+        assert listed.count("\n  ") == len(missing), rel
 
 
 def test09_shared_scene_parameters_match_mitsuba(mi, shared_scenes):

@@ -31,6 +31,7 @@ def test_block_means_average_pixels_per_pass():
     np.testing.assert_allclose(bm[1, 0, 1], img[1, 0:2, 2:4].mean(axis=(0, 1)))
 
 
+@pytest.mark.slow
 def test_false_rejection_rate_on_synthetic_null():
     """Same distribution on both sides: the scene p-value is (close to) uniform, so the
     rejection rate at α stays near α (at most twice it)."""
@@ -105,6 +106,7 @@ def test_mitsuba_reads_the_serialized_meshes(mi):
                                    ours.positions, rtol=1e-6)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("entry", suite.SUITE, ids=lambda e: e.name)
 def test_quick_suite_against_mitsuba(entry, mi):
     if not entry.available:
@@ -122,6 +124,7 @@ def test_quick_suite_against_mitsuba(entry, mi):
 # Closed-form checks
 # --------------------------------------------------------------------------------------
 
+@pytest.mark.slow
 @pytest.mark.parametrize("integrator", [name for name, _ in analytic.INTEGRATORS])
 @pytest.mark.parametrize("check", list(analytic.CHECKS))
 def test_closed_form(check, integrator):
@@ -138,6 +141,7 @@ def _power_cases():
     return [(k, v[1]) for k, v in VARIANTS.items() if v[1] != "measure"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("variant,expectation", _power_cases(), ids=lambda x: str(x))
 def test_power_quick(variant, expectation, mi):
     from tests.biased import POWER_SCENE, VARIANTS
