@@ -32,7 +32,8 @@ INV_SQRT_PI = 1.0 / math.sqrt(math.pi)
 def read_distribution(props, default_alpha: float = 0.1, anisotropic: bool = True):
     """``(distribution, alpha_u, alpha_v, sample_visible)`` from a BSDF's properties,
     with Mitsuba's rules: ``alpha`` or both of ``alpha_u``/``alpha_v``, never both
-    forms; the alphas may be textures (their first channel is used)."""
+    forms; the alphas may be textures (their channel average is used, as by Mitsuba's
+    eval_1)."""
     dist = props.string("distribution", BECKMANN).lower()
     if dist not in (BECKMANN, GGX):
         raise props.error(f"distribution '{dist}' is not 'beckmann' or 'ggx'")

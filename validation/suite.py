@@ -94,6 +94,14 @@ SUITE: list[Entry] = [
 ] + [
     Entry("emitter-default-bsdf", "emitter-default-bsdf.xml",
           _CORE + ["sphere", "rectangle", "cube", "area", "constant"]),
+    Entry("conductor", "conductor.xml",
+          _CORE + ["conductor", "checkerboard", "sphere", "rectangle", "area", "constant"]),
+] + [
+    Entry(f"roughconductor-{d}{'' if vis else '-all-normals'}", "roughconductor.xml",
+          _CORE + ["roughconductor", "checkerboard", "sphere", "rectangle", "area", "constant"],
+          params={"distribution": d, "sample_visible": "true" if vis else "false"})
+    for d, vis in (("beckmann", True), ("ggx", True), ("ggx", False))
+] + [
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
     Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",
