@@ -18,13 +18,14 @@ import pkgutil
 
 #: Plugin kinds, in the order Mitsuba's documentation lists them.
 KINDS = ("integrator", "sensor", "film", "rfilter", "sampler", "shape", "bsdf", "texture",
-         "emitter")
+         "emitter", "medium", "phase", "volume")
 
 #: The packages whose modules define plugins.
 PACKAGES = ("gptrace.integrators", "gptrace.sensors", "gptrace.films", "gptrace.filters",
             "gptrace.samplers", "gptrace.shapes", "gptrace.materials", "gptrace.lights")
 
-#: Mitsuba plugins gptrace does not implement yet, by kind: named in errors as such.
+#: Mitsuba's plugins by kind, so that errors can name the kind of one gptrace does not
+#: implement yet (registered plugins are found first).
 MITSUBA_ONLY = {
     "integrator": "direct volpath volpathmis aov depth moment ptracer prb stokes",
     "bsdf": "conductor roughconductor dielectric roughdielectric thindielectric plastic "
@@ -36,6 +37,9 @@ MITSUBA_ONLY = {
     "sampler": "stratified multijitter orthogonal ldsampler",
     "rfilter": "mitchell catmullrom lanczos",
     "texture": "bitmap checkerboard mesh_attribute volume",
+    "medium": "homogeneous heterogeneous",
+    "phase": "isotropic hg rayleigh sggx tabphase blendphase",
+    "volume": "constvolume gridvolume",
 }
 
 _plugins: dict[str, dict[str, type]] = {kind: {} for kind in KINDS}

@@ -32,8 +32,13 @@ def _path(max_depth=-1):
     return load_plugin({"type": "path", "max_depth": max_depth})
 
 
+def _volpath(max_depth=-1):
+    from gptrace.loader import load_plugin
+    return load_plugin({"type": "volpath", "max_depth": max_depth})
+
+
 #: (name, factory(max_depth) -> gptrace integrator) of every integrator to check.
-INTEGRATORS = [("path", _path)]
+INTEGRATORS = [("path", _path), ("volpath", _volpath)]
 
 
 def _sensor(origin, target, fov, res, up=(0, 1, 0)):

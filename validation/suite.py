@@ -64,6 +64,12 @@ _CORE = ["path", "perspective", "hdrfilm", "independent", "diffuse"]
 _FOV = {"width": 48, "height": 32, "res": None}
 _FOV_FULL = {"width": 96, "height": 64, "res": None}
 
+#: Mitsuba 3.9.1's ``direct`` gives each of its n emitter samples of a delta light (the
+#: scene's point light) weight 1 instead of 1/n, so with n > 1 it adds that light n
+#: times; gptrace averages the samples (integrators/direct.py, docs/validation.md).
+_DIRECT_DELTA = ("Mitsuba's direct adds a delta light once per emitter sample (weight 1, "
+                 "not 1/n): its image is too bright by (n - 1) times the point light's part")
+
 SUITE: list[Entry] = [
     Entry("cbox", "cbox.xml", _CORE + ["rectangle", "cube", "area", "box"]),
     Entry("builtin-cornell-box", "builtin:cornell-box", _CORE + ["rectangle", "cube", "area", "gaussian"]),
@@ -102,6 +108,28 @@ SUITE: list[Entry] = [
           params={"distribution": d, "sample_visible": "true" if vis else "false"})
     for d, vis in (("beckmann", True), ("ggx", True), ("ggx", False))
 ] + [
+    Entry("spot", "spot.xml", _CORE + ["spot", "checkerboard", "rectangle", "sphere", "cube"]),
+    Entry("directional", "directional.xml",
+          _CORE + ["directional", "constant", "area", "disk", "sphere", "cube", "rectangle"]),
+    *[Entry(name, "directional.xml",
+            ["volpath", "perspective", "hdrfilm", "independent", "diffuse", "directional",
+             "constant", "area", "disk", "sphere", "cube", "rectangle"],
+            params={"integrator": "volpath", **params})
+      for name, params in (("volpath", {"rr_depth": 1}),
+                           ("volpath-hide-emitters", {"hide_emitters": "true"}))],
+    *[Entry(name, "direct.xml",
+            ["direct", "perspective", "hdrfilm", "independent", "diffuse", "constant",
+             "point", "area", "rectangle", "sphere", "cube"],
+            params=params, integrator=integrator, known_issue=issue)
+      for name, params, integrator, issue in (
+          ("direct", {}, None, None),
+          ("direct-emitter-4-bsdf-1", {"emitter_samples": 4}, None, _DIRECT_DELTA),
+          ("direct-emitter-1-bsdf-4", {"bsdf_samples": 4}, None, None),
+          ("direct-bsdf-only", {"emitter_samples": 0}, None, None),
+          ("direct-emitter-only", {"bsdf_samples": 0}, None, None),
+          ("direct-hide-emitters", {"hide_emitters": "true"}, None, None),
+          ("direct-shading-samples-3", {}, {"type": "direct", "shading_samples": 3},
+           _DIRECT_DELTA))],
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
     Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",

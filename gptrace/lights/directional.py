@@ -1,0 +1,82 @@
+r"""``directional``: a distant light whose parallel rays all travel along one direction and
+deliver the irradiance ``irradiance`` (W/m², on a surface facing the beam).
+
+The direction of travel is ``direction``, or the local +z axis of ``to_world`` (not
+both; the default is +z). A delta light in direction: it is reached only by emitter
+sampling, with density 1 and weight ``E``. The point sampled for a shadow ray lies
+beyond everything, at ``p − 2R d`` with R the radius of the scene's bounding sphere, or
+the distance from its centre to ``p`` where that is larger (Mitsuba's
+``src/emitters/directional.cpp``; the radius is padded by a relative ``RayEpsilon``, and
+a scene without shapes has the sphere of radius ``RayEpsilon`` about the origin).
+
+As in Mitsuba, ``irradiance`` must be the same everywhere (the light has no surface to
+map a texture on). A ``to_world`` that scales the direction is an error: Mitsuba would
+use the scaled vector as a direction, which scales the light it delivers.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.core.ray import RAY_EPSILON
+from gptrace.plugin import vector
+from gptrace.registry import register
+
+from .emitter import DirectionSample, Emitter
+
+
+@register("emitter", "directional")
+class DirectionalLight(Emitter):
+    delta = True
+    PARAMS = {"irradiance": "texture", "direction": "vector"}
+
+    def __init__(self, props):
+        if props.has("direction") and props.has("to_world"):
+            raise props.error("give either 'direction' or 'to_world', not both")
+        if props.has("direction"):
+            d = props.vector("direction")
+            length = np.linalg.norm(d)
+            if not length > 0:
+                raise props.error(f"'direction' must not be zero (got {d.tolist()})")
+        else:
+            d = props.transform("to_world")[:3, 2]  # the image of local +z
+            length = np.linalg.norm(d)
+            if not abs(length - 1.0) < 1e-5:
+                raise props.error("'to_world' must not scale the light's direction (it "
+                                  f"maps +z to a vector of length {length:.6g})")
+        self.direction = d / length
+        self.irradiance = props.texture("irradiance", 1.0, "emission")
+        if self.irradiance.constant is None:
+            raise props.error("'irradiance' cannot be spatially varying")
+        # Until set_scene: the unit sphere, as in Mitsuba.
+        self.bsphere_center, self.bsphere_radius = np.zeros(3), 1.0
+
+    def set_scene(self, bbox):
+        lo, hi = bbox
+        if np.all(hi >= lo):
+            center = (lo + hi) / 2
+            radius = float(np.linalg.norm(hi - center))
+            self.bsphere_center = center
+            self.bsphere_radius = max(RAY_EPSILON, radius * (1.0 + RAY_EPSILON))
+        else:
+            self.bsphere_center, self.bsphere_radius = np.zeros(3), RAY_EPSILON
+
+    def eval(self, si, active=True):
+        return Array3f(0.0)  # a delta light is never hit
+
+    def sample_direction(self, ref, u, active=True):
+        width = dr.width(ref.p)
+        d = vector(self.direction)
+        # Far enough for a reference point outside the scene's bounds (on the sensor).
+        center = vector(self.bsphere_center)
+        radius = dr.maximum(self.bsphere_radius, dr.norm(ref.p - center))
+        dist = 2.0 * radius
+        # Built directly rather than from the point, so that d and dist are exact.
+        ds = DirectionSample(p=dr.fma(d, -dist, ref.p), d=dr.zeros(Array3f, width) - d,
+                             dist=dist, pdf=dr.full(Float, 1.0, width),
+                             delta=dr.full(Bool, True, width))
+        E = self.irradiance.eval(None, active)
+        return ds, dr.select(Bool(active), E, 0.0)
+
+    def pdf_direction(self, ref, si, active=True):
+        return Float(0.0)

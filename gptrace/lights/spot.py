@@ -1,0 +1,107 @@
+r"""``spot``: a point light at the origin of ``to_world`` that shines along its local +z
+axis with radiant intensity ``intensity`` (W/sr), cut off at ``cutoff_angle``.
+
+Mitsuba's ``src/emitters/spot.cpp``. Towards a direction at angle θ from the axis, with
+local coordinates (x, y, z), the intensity is ``I · falloff(θ) · T(uv)``:
+
+    falloff(θ) = 1                                      where cos θ ≥ cos(beam_width),
+                 (cutoff − θ) / (cutoff − beam_width)   else where cos θ > cos(cutoff),
+                 0                                      beyond the cutoff,
+
+linear in the angle (radians), and ``T`` the optional projected ``texture``, looked up at
+``uv = ½ + ½ (x, y) / (z tan(cutoff))`` so that the cutoff cone spans the unit square.
+The angles are given in degrees; ``beam_width`` defaults to ¾ ``cutoff_angle``. A
+``beam_width`` wider than the cutoff gives a hard edge at the cutoff (Mitsuba accepts it
+and computes the same).
+
+A delta light: it is reached only by emitter sampling, and the irradiance it delivers
+at distance ``d`` is ``I falloff T / d²``. As in Mitsuba, ``intensity`` must be the same
+everywhere and ``texture``, when given, must vary (a constant belongs in ``intensity``).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from gptrace.backend import Array2f, Array3f, Bool, Float, dr
+from gptrace.core.interaction import SurfaceInteraction
+from gptrace.materials.texture import ConstantTexture
+from gptrace.plugin import vector
+from gptrace.registry import register
+
+from .emitter import Emitter, direction_sample
+
+
+def f32(x: float) -> float:
+    """``x`` rounded to float32, as Mitsuba stores its scalar parameters."""
+    return float(np.float32(x))
+
+
+@register("emitter", "spot")
+class SpotLight(Emitter):
+    delta = True
+    PARAMS = {"intensity": "texture", "texture": "texture", "position": "vector",
+              "local_x": "vector", "local_y": "vector", "local_z": "vector",
+              "cutoff": "float", "cos_cutoff": "float", "cos_beam": "float",
+              "inv_transition": "float", "uv_factor": "float"}
+
+    def __init__(self, props):
+        to_world = props.transform("to_world")
+        self.position = to_world[:3, 3]
+        # Rows of the world-to-local linear map: a world vector v is (x·v, y·v, z·v).
+        self.local_x, self.local_y, self.local_z = np.linalg.inv(to_world[:3, :3])
+
+        self.intensity = props.texture("intensity", 1.0, "emission")
+        if self.intensity.constant is None:
+            raise props.error("'intensity' cannot be spatially varying; project a "
+                              "texture with the 'texture' parameter instead")
+        self.texture = ConstantTexture(1.0)
+        if props.has("texture"):
+            self.texture = props.texture("texture", 1.0, "emission")
+            if self.texture.constant is not None:
+                raise props.error("'texture' must be spatially varying (a texture plugin); "
+                                  "a constant belongs in 'intensity'")
+
+        cutoff_deg = props.float("cutoff_angle", 20.0)
+        beam_deg = props.float("beam_width", cutoff_deg * 3.0 / 4.0)
+        cutoff, beam = math.radians(f32(cutoff_deg)), math.radians(f32(beam_deg))
+        self.cutoff = f32(cutoff)
+        self.cos_cutoff, self.cos_beam = f32(math.cos(cutoff)), f32(math.cos(beam))
+        # Equal angles: the ramp is empty and never evaluated, its slope infinite.
+        self.inv_transition = f32(1.0 / (cutoff - beam)) if cutoff != beam else math.inf
+        self.uv_factor = f32(math.tan(cutoff))
+
+    def to_local(self, v: Array3f) -> Array3f:
+        return Array3f(dr.dot(vector(self.local_x), v), dr.dot(vector(self.local_y), v),
+                       dr.dot(vector(self.local_z), v))
+
+    def falloff(self, local: Array3f) -> Float:
+        """The falloff profile towards the local direction ``local`` (any length)."""
+        cos_theta = dr.normalize(local).z
+        ramp = (self.cutoff - dr.acos(cos_theta)) * self.inv_transition
+        inside = dr.select(cos_theta >= self.cos_beam, 1.0, ramp)
+        return dr.select(cos_theta > self.cos_cutoff, inside, 0.0)
+
+    def texture_uv(self, local: Array3f) -> Array2f:
+        """Where the projected texture is looked up for the local direction ``local``."""
+        scale = 0.5 / (local.z * self.uv_factor)
+        return Array2f(dr.fma(local.x, scale, 0.5), dr.fma(local.y, scale, 0.5))
+
+    def eval(self, si, active=True):
+        return Array3f(0.0)  # a delta light is never hit
+
+    def sample_direction(self, ref, u, active=True):
+        width = dr.width(ref.p)
+        p = dr.zeros(Array3f, width) + vector(self.position)
+        ds = direction_sample(ref.p, p, Float(1.0), delta=True)
+        local = self.to_local(-ds.d)
+        falloff = self.falloff(local)
+        lit = Bool(active) & (falloff > 0)  # outside the cone uv is meaningless
+        si = dr.zeros(SurfaceInteraction, width)
+        si.p, si.uv = p, self.texture_uv(local)
+        I = self.intensity.eval(si, lit) * self.texture.eval(si, lit)
+        return ds, dr.select(lit, I * falloff / dr.square(ds.dist), 0.0)
+
+    def pdf_direction(self, ref, si, active=True):
+        return Float(0.0)
