@@ -23,7 +23,7 @@ from gptrace.plugin import Plugin, PluginTable
 @dataclass
 class BSDFSample:
     wo: Array3f = field(default_factory=Array3f)  # sampled direction (local)
-    pdf: Float = field(default_factory=Float)     # its density (solid angle); 1 for a delta lobe
+    pdf: Float = field(default_factory=Float)     # its density (solid angle); of a delta lobe, its selection probability
     delta: Bool = field(default_factory=Bool)     # from a delta lobe (no NEE, no MIS at the next emitter hit)
     eta: Float = field(default_factory=Float)     # relative IOR along wo (1 for reflection)
     null: Bool = field(default_factory=Bool)      # passed straight through (null lobe: wo = -wi)

@@ -85,6 +85,13 @@ SUITE: list[Entry] = [
     Entry("mesh-obj", "mesh-obj.xml", _CORE + ["obj"]),
     Entry("mesh-ply", "mesh-ply.xml", _CORE + ["ply"]),
     Entry("mesh-serialized", "mesh-serialized.xml", _CORE + ["serialized"]),
+    *[Entry(glass, f"{glass}.xml", _CORE + [glass, "checkerboard", "sphere", "rectangle",
+                                            "area", "constant", "box"])
+      for glass in ("dielectric", "thindielectric")],
+    *[Entry(f"roughdielectric-{d}", "roughdielectric.xml",
+            _CORE + ["roughdielectric", "checkerboard", "sphere", "rectangle", "area",
+                     "constant", "box"], params={"distribution": d})
+      for d in ("beckmann", "ggx")],
 ] + [
     Entry(f"max-depth-{d if d > 0 else 'unbounded'}", "rect-light.xml",
           _CORE + ["rectangle", "cube", "area"], params={"max_depth": d})

@@ -1,0 +1,78 @@
+"""``dielectric``: a smooth interface between two dielectrics (glass, water), two delta lobes.
+
+Mitsuba's ``src/bsdfs/dielectric.cpp``. The relative index is ``eta = int_ior / ext_ior``
+(the normal points to the exterior). With ``F = fresnel(cos θi, eta)``
+(:mod:`materials.fresnel`, which inverts the index for light arriving from the interior,
+``wi.z < 0``), ``u1`` chooses
+
+- reflection ``wo = (-x, -y, z)`` when ``u1 <= F``: probability ``F``, weight
+  ``specular_reflectance``, ``bs.eta = 1``;
+- refraction by Snell's law otherwise: probability ``1 - F``, weight
+  ``specular_transmittance · eta_ti²`` and ``bs.eta = eta_it``. The factor ``eta_ti²`` is
+  radiance's change of solid angle across the interface (Veach 1997, §5.2), which
+  Mitsuba applies when tracing radiance.
+
+The sample's ``pdf`` is the chosen lobe's probability, as in Mitsuba. ``eval`` and ``pdf``
+are 0: no direction is hit by chance. :func:`read_interface` reads what the glass BSDFs
+share, :class:`SmoothInterface` is what the delta ones share.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.registry import register
+
+from .bsdf import BSDF, BSDFSample
+from .fresnel import fresnel, reflect, refract
+from .ior import dielectric_ior
+
+#: The parameters of a glass interface, gathered per lane.
+INTERFACE_PARAMS = {"eta": "float", "specular_reflectance": "texture",
+                    "specular_transmittance": "texture"}
+
+
+def read_interface(props, distinct: bool = False):
+    """``(eta, specular_reflectance, specular_transmittance)`` of a glass BSDF:
+    ``int_ior`` (default bk7) over ``ext_ior`` (default air), numbers or names, and the
+    two factors (textures, default 1). ``distinct``: the indices must differ (a rough
+    interface between equal indices has no half-vector for refraction)."""
+    int_ior = np.float32(dielectric_ior(props, "int_ior", "bk7"))
+    ext_ior = np.float32(dielectric_ior(props, "ext_ior", "air"))
+    if distinct and int_ior == ext_ior:
+        raise props.error(f"'int_ior' and 'ext_ior' must differ (both {float(int_ior):g})")
+    # The quotient in float32, as Mitsuba computes it from its float32 indices.
+    eta = float(np.float32(int_ior / ext_ior))
+    return (eta, props.texture("specular_reflectance", 1.0, "reflectance"),
+            props.texture("specular_transmittance", 1.0, "reflectance"))
+
+
+class SmoothInterface(BSDF):
+    """A glass interface of delta lobes only (``dielectric``, ``thindielectric``)."""
+
+    PARAMS = INTERFACE_PARAMS
+    smooth = False
+
+    def __init__(self, props):
+        self.eta, self.specular_reflectance, self.specular_transmittance = read_interface(props)
+
+    def eval_pdf(self, si, wo, active=True):
+        """(0, 0) on every lane: no direction is hit by chance."""
+        n = dr.width(si.wi)
+        return dr.zeros(Array3f, n), dr.zeros(Float, n)
+
+
+@register("bsdf", "dielectric")
+class Dielectric(SmoothInterface):
+    def sample(self, si, u1, u2, active=True):
+        active = Bool(active)
+        r, cos_t, eta_it, eta_ti = fresnel(si.wi.z, self.eta)
+        reflected = active & (u1 <= r)
+        refracted = active & ~reflected
+        weight = dr.select(reflected, self.specular_reflectance.eval(si, reflected),
+                           self.specular_transmittance.eval(si, refracted) * dr.square(eta_ti))
+        bs = BSDFSample(wo=dr.select(reflected, reflect(si.wi), refract(si.wi, cos_t, eta_ti)),
+                        pdf=dr.select(active, dr.select(reflected, r, 1.0 - r), 0.0),
+                        delta=Bool(True), eta=dr.select(reflected, 1.0, eta_it),
+                        null=Bool(False))
+        return bs, dr.select(active, weight, 0.0)
