@@ -63,7 +63,7 @@ class MicrofacetDistribution:
             raise ValueError(f"unknown microfacet distribution {kind!r}")
         self.kind = kind
         self.alpha_u = dr.maximum(Float(alpha_u), 1e-4)
-        self.alpha_v = dr.maximum(Float(alpha_u if alpha_v is None else alpha_v), 1e-4)
+        self.alpha_v = self.alpha_u if alpha_v is None else dr.maximum(Float(alpha_v), 1e-4)
         self.sample_visible = bool(sample_visible)
 
     def eval(self, m: Array3f) -> Float:

@@ -137,6 +137,13 @@ SUITE: list[Entry] = [
           ("direct-hide-emitters", {"hide_emitters": "true"}, None, None),
           ("direct-shading-samples-3", {}, {"type": "direct", "shading_samples": 3},
            _DIRECT_DELTA))],
+    Entry("plastic", "plastic.xml", ["path", "perspective", "hdrfilm", "independent", "plastic",
+                                     "checkerboard", "rectangle", "sphere", "area", "constant",
+                                     "box"]),
+    *[Entry(f"roughplastic-{d}{'-nonlinear' if nl else ''}", "roughplastic.xml",
+            _CORE + ["roughplastic", "rectangle", "sphere", "area", "constant", "box"],
+            params={"distribution": d, "nonlinear": "true" if nl else "false"})
+      for d, nl in (("beckmann", False), ("ggx", False), ("ggx", True))],
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
     Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",
