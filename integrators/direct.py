@@ -85,39 +85,45 @@ class DirectIntegrator(Integrator):
         result = dr.zeros(Array3f, n)             # L: accumulated radiance
         if dr.hint(not self.hide_emitters, mode="scalar"):
             result = scene.eval_emitter(si, active)
+        # A full-width variable, not a folded constant (all-delta lights give a literal
+        # 0), so the sampling loops below see an ordinary loop state.
+        result = dr.zeros(Array3f, n) + result
+        dr.make_opaque(result)
         active &= si.valid
         x = Interaction(si.p, si.n)               # the shading point, as emitters see it
 
         # ---------------------- Emitter sampling ----------------------
-        active_em = active & scene.bsdfs.has_smooth(si, active)
-        i = dr.zeros(UInt32, n)
-        while dr.hint(i < self.emitter_samples, label="direct_emitter_samples"):
-            ds, em_weight = scene.sample_emitter_direction(si, sampler.next_2d(), True,
-                                                           active_em)
-            here = active_em & (ds.pdf != 0)
-            bsdf_val, bsdf_pdf = scene.bsdfs.eval_pdf(si, si.to_local(ds.d), here)
-            mis_em = dr.select(ds.delta, 1.0,
-                               mis_weight(ds.pdf * self.frac_em, bsdf_pdf * self.frac_bsdf))
-            mis_em *= self.weight_em  # the 1/n_e of the emitter-sample average
-            result = dr.select(here, dr.fma(bsdf_val * em_weight, mis_em, result), result)
-            i += 1
+        if dr.hint(self.emitter_samples > 0, mode="scalar"):  # no loop of zero iterations
+            active_em = active & scene.bsdfs.has_smooth(si, active)
+            i = dr.zeros(UInt32, n)
+            while dr.hint(i < self.emitter_samples, label="direct_emitter_samples"):
+                ds, em_weight = scene.sample_emitter_direction(si, sampler.next_2d(), True,
+                                                               active_em)
+                here = active_em & (ds.pdf != 0)
+                bsdf_val, bsdf_pdf = scene.bsdfs.eval_pdf(si, si.to_local(ds.d), here)
+                mis_em = dr.select(ds.delta, 1.0,
+                                   mis_weight(ds.pdf * self.frac_em, bsdf_pdf * self.frac_bsdf))
+                mis_em = mis_em * self.weight_em  # the 1/n_e of the emitter-sample average
+                result = dr.select(here, dr.fma(bsdf_val * em_weight, mis_em, result), result)
+                i += 1
 
         # ---------------------- BSDF sampling ----------------------
-        j = dr.zeros(UInt32, n)
-        while dr.hint(j < self.bsdf_samples, label="direct_bsdf_samples"):
-            u1 = sampler.next_1d()
-            u2 = sampler.next_2d()
-            bs, bsdf_weight = scene.bsdfs.sample(si, u1, u2, active)
-            here = active & dr.any(bsdf_weight != 0)
-            si_bsdf = scene.ray_intersect(si.spawn_ray(si.to_world(bs.wo)), here)
-            # The ray found an emitter (or escaped to the environment): weigh it against
-            # the chance that emitter sampling at x found it.
-            Le = scene.eval_emitter(si_bsdf, here)
-            em_pdf = scene.pdf_emitter_direction(x, si_bsdf, here & ~bs.delta)
-            em_pdf = dr.select(bs.delta, 0.0, em_pdf)
-            mis_bsdf = mis_weight(bs.pdf * self.frac_bsdf, em_pdf * self.frac_em) \
-                * self.weight_bsdf
-            result = dr.select(here, dr.fma(bsdf_weight * Le, mis_bsdf, result), result)
-            j += 1
+        if dr.hint(self.bsdf_samples > 0, mode="scalar"):  # no loop of zero iterations
+            j = dr.zeros(UInt32, n)
+            while dr.hint(j < self.bsdf_samples, label="direct_bsdf_samples"):
+                u1 = sampler.next_1d()
+                u2 = sampler.next_2d()
+                bs, bsdf_weight = scene.bsdfs.sample(si, u1, u2, active)
+                here = active & dr.any(bsdf_weight != 0)
+                si_bsdf = scene.ray_intersect(si.spawn_ray(si.to_world(bs.wo)), here)
+                # The ray found an emitter (or escaped to the environment): weigh it against
+                # the chance that emitter sampling at x found it.
+                Le = scene.eval_emitter(si_bsdf, here)
+                em_pdf = scene.pdf_emitter_direction(x, si_bsdf, here & ~bs.delta)
+                em_pdf = dr.select(bs.delta, 0.0, em_pdf)
+                mis_bsdf = mis_weight(bs.pdf * self.frac_bsdf, em_pdf * self.frac_em) \
+                    * self.weight_bsdf
+                result = dr.select(here, dr.fma(bsdf_weight * Le, mis_bsdf, result), result)
+                j += 1
 
         return result, valid

@@ -55,12 +55,11 @@ def test02_closed_forms(check, counts):
     is all the light: a convex sphere in a uniform environment (its albedo), the inside
     of an emitting sphere (1 + albedo), a plane under a point light (ρ/π I cos θ / d²).
     Each combination of sample counts estimates them without bias, but for the point
-    light, which each of the n_e emitter samples adds in full (test04) and BSDF samples
-    cannot find."""
+    light without emitter samples: BSDF samples cannot find it."""
     scene, expected, _ = analytic.CHECKS[check]()
     n_e, n_b = counts
-    if check == "point-plane":
-        expected = expected * n_e
+    if check == "point-plane" and n_e == 0:
+        expected = expected * 0.0
     side = GptraceSide(scene, integrator=direct(emitter_samples=n_e, bsdf_samples=n_b))
     p = render_passes(side, passes=8, spp=8, seed=0)
     ok, rejected, max_t, rel = one_sample(p.images, expected)
