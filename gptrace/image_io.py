@@ -1,9 +1,8 @@
-"""Image files: linear OpenEXR (float32 channels) and an 8-bit sRGB PNG preview."""
+"""Image files written: linear OpenEXR (float32 channels), an 8-bit sRGB PNG preview
+(through Pillow) and Radiance RGBE. Reading image files is :mod:`gptrace.readers.image`."""
 from __future__ import annotations
 
 import os
-import struct
-import zlib
 
 import numpy as np
 
@@ -23,28 +22,39 @@ def write_exr(path, channels: dict[str, np.ndarray], half: bool = False) -> None
 
 def read_exr(path) -> dict[str, np.ndarray]:
     """All channels of an OpenEXR file as float32 (H, W) arrays."""
-    import OpenEXR
+    from .readers.image import exr_channels
 
-    with OpenEXR.File(os.fspath(path), separate_channels=True) as f:
-        return {k: np.asarray(c.pixels, dtype=np.float32)
-                for k, c in f.parts[0].channels.items()}
+    return {k: v.astype(np.float32) for k, v in exr_channels(path).items()}
 
 
-def write_png(path, rgb8: np.ndarray) -> None:
-    """Write an (H, W, 3) uint8 image as PNG (RFC 2083: IHDR, one zlib IDAT, IEND)."""
-    img = np.ascontiguousarray(rgb8, dtype=np.uint8)
-    h, w, _ = img.shape
-    raw = b"".join(b"\x00" + img[y].tobytes() for y in range(h))  # filter type 0 per row
+def write_png(path, pixels: np.ndarray) -> None:
+    """Write a uint8 image, (H, W) grey or (H, W, C) with C = 1 (grey), 2 (grey and
+    alpha), 3 (RGB) or 4 (RGBA), as PNG."""
+    from PIL import Image
 
-    def chunk(tag: bytes, body: bytes) -> bytes:
-        return (struct.pack(">I", len(body)) + tag + body +
-                struct.pack(">I", zlib.crc32(tag + body) & 0xFFFFFFFF))
+    img = np.ascontiguousarray(pixels, dtype=np.uint8)
+    if img.ndim == 3 and img.shape[2] == 1:
+        img = img[..., 0]
+    Image.fromarray(img).save(os.fspath(path), format="PNG")
 
-    png = (b"\x89PNG\r\n\x1a\n" +
-           chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)) +
-           chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b""))
+
+def write_rgbe(path, rgb: np.ndarray) -> None:
+    """Write linear (H, W, 3) RGB as a flat (not run-length encoded) Radiance RGBE file:
+    each pixel's mantissas ``floor(c · 256 / 2^e)`` share the exponent ``e + 128``, with
+    ``2^e`` the power of two just above the largest component (Walter's ``rgbe.c``); the
+    format is described in :func:`gptrace.readers.image.read_rgbe`."""
+    rgb = np.asarray(rgb, np.float64)
+    h, w, _ = rgb.shape
+    v = rgb.max(axis=2)
+    mantissa, e = np.frexp(v)
+    keep = v >= 1e-32
+    scale = np.where(keep, mantissa * 256.0 / np.where(keep, v, 1.0), 0.0)
+    out = np.zeros((h, w, 4), np.uint8)
+    out[..., :3] = np.floor(rgb * scale[..., None]).clip(0, 255)
+    out[..., 3] = np.where(keep, e + 128, 0)
+    header = f"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y {h} +X {w}\n".encode()
     with open(path, "wb") as f:
-        f.write(png)
+        f.write(header + out.tobytes())
 
 
 def preview_8bit(linear: np.ndarray, exposure: float = 0.0) -> np.ndarray:

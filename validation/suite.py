@@ -144,6 +144,16 @@ SUITE: list[Entry] = [
             _CORE + ["roughplastic", "rectangle", "sphere", "area", "constant", "box"],
             params={"distribution": d, "nonlinear": "true" if nl else "false"})
       for d, nl in (("beckmann", False), ("ggx", False), ("ggx", True))],
+    *[Entry(name, "bitmap.xml",
+            _CORE + ["bitmap", "rectangle", "sphere", "cube", "area", "constant", "box"],
+            params=params)
+      for name, params in (("bitmap", {}),
+                           ("bitmap-raw-nearest-mirror",
+                            {"raw": "true", "filter": "nearest", "wrap": "mirror"}))],
+    *[Entry(name, "envmap.xml", _CORE + ["envmap", "disk", "sphere", "box"], params=params)
+      for name, params in (("envmap-exr", {}),
+                           ("envmap-hdr", {"envmap": "images/sky.hdr"}),
+                           ("envmap-mis-compensation", {"mis_compensation": "true"}))],
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
     Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",

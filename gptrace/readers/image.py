@@ -1,0 +1,263 @@
+"""Image files that scenes name (textures, environment maps), read as Mitsuba's
+``Bitmap`` reads them (``src/core/bitmap.cpp``).
+
+Formats, told apart by their first bytes as Mitsuba does: PNG, JPEG, BMP and TGA through
+Pillow; OpenEXR through the ``OpenEXR`` package (its first part); Radiance RGBE
+(``.hdr``) by :func:`read_rgbe` here, as no light, well-kept package reads it.
+
+An :class:`Image` keeps the pixels as the file stores them: (H, W, C), row 0 at the top,
+in the file's component type (``uint8`` or ``uint16`` for 8- and 16-bit files, ``float16``
+or ``float32`` for EXR, ``float32`` for RGBE), with Mitsuba's name for the channel layout
+(``Y``, ``YA``, ``RGB``, ``RGBA``, ``XYZ``, ``XYZA``) and whether the values are sRGB
+encoded (the 8- and 16-bit formats; EXR and RGBE hold linear values). :meth:`Image.linear`
+gives what Mitsuba's ``Bitmap::convert`` to float RGB or Y gives: sRGB decoded, XYZ turned
+into linear sRGB, alpha dropped (not divided out: EXR alpha is premultiplied, that of
+8-bit files is not, and Mitsuba drops both alike).
+
+Differences from Mitsuba: a 16-bit colour PNG is an error, since Pillow reduces it to
+8 bits (16-bit grey PNGs are read); PFM, PPM and chroma-subsampled EXR files are not read.
+"""
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Rec. 709 luminance weights of linear RGB (Mitsuba's ``luminance``, ``core/spectrum.h``).
+LUMINANCE = (0.212671, 0.715160, 0.072169)
+
+#: CIE XYZ to linear sRGB (Mitsuba's ``xyz_to_srgb``, ``core/spectrum.h``).
+XYZ_TO_SRGB = np.array([[3.240479, -1.537150, -0.498535],
+                        [-0.969256, 1.875991, 0.041556],
+                        [0.055648, -0.204043, 1.057311]])
+
+
+@dataclass
+class Image:
+    pixels: np.ndarray  # (H, W, C), as stored
+    layout: str         # Y, YA, RGB, RGBA, XYZ or XYZA
+    srgb: bool          # values are sRGB encoded (8- and 16-bit files)
+    path: str
+
+    @property
+    def width(self) -> int:
+        return self.pixels.shape[1]
+
+    @property
+    def height(self) -> int:
+        return self.pixels.shape[0]
+
+    @property
+    def integer(self) -> bool:
+        """8- or 16-bit components (normalised by 255 or 65535 when decoded)."""
+        return self.pixels.dtype.kind == "u"
+
+    def colour(self) -> np.ndarray:
+        """The colour channels (alpha dropped) as stored: (H, W, 1) or (H, W, 3)."""
+        return self.pixels[..., :1] if self.layout in ("Y", "YA") else self.pixels[..., :3]
+
+    def normalised(self) -> np.ndarray:
+        """The colour channels (float64), integer data scaled to [0, 1] (by the float32
+        reciprocal of 255 or 65535, as Mitsuba's conversion scales them)."""
+        c = self.colour()
+        if self.integer:
+            scale = np.float32(1) / np.iinfo(c.dtype).max
+            return (c.astype(np.float32) * scale).astype(np.float64)
+        return c.astype(np.float64)
+
+    def linear(self, raw: bool = False) -> np.ndarray:
+        """Linear float32 values, (H, W, 1) for grey images, else (H, W, 3) RGB: sRGB
+        decoded unless ``raw``, XYZ turned into RGB."""
+        v = self.normalised()
+        if self.srgb and not raw:
+            v = srgb_to_linear(v)
+        if self.layout.startswith("XYZ"):
+            v = v @ XYZ_TO_SRGB.T
+        return v.astype(np.float32)
+
+
+def srgb_to_linear(v: np.ndarray) -> np.ndarray:
+    """The sRGB electro-optical transfer function (IEC 61966-2-1), in float64."""
+    v = np.asarray(v, np.float64)
+    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
+
+
+def luminance(rgb: np.ndarray) -> np.ndarray:
+    """Luminance of linear RGB (..., 3), in float64."""
+    return np.asarray(rgb, np.float64) @ np.asarray(LUMINANCE)
+
+
+def read_image(path) -> Image:
+    """The image stored at ``path``; ``ValueError`` naming the file if it is missing,
+    unreadable or of a layout that Mitsuba's ``Bitmap`` does not read."""
+    path = os.fspath(path)
+    try:
+        with open(path, "rb") as f:
+            head = f.read(64)
+    except OSError as e:
+        raise ValueError(f"image file '{path}': {e.strerror or e}") from None
+    try:
+        if head.startswith(b"\x76\x2f\x31\x01"):
+            return read_exr_image(path)
+        if head.startswith(b"#?"):
+            return read_rgbe(path)
+        return _read_pillow(path, head)
+    except (OSError, EOFError, ValueError, KeyError, IndexError) as e:
+        msg = str(e)
+        if path in msg:
+            raise ValueError(msg) from None
+        raise ValueError(f"image file '{path}': {msg}") from None
+
+
+# --- PNG, JPEG, BMP, TGA ---------------------------------------------------------------
+
+#: Pillow modes read as they are: mode -> (layout, component type).
+_PILLOW_MODES = {"L": ("Y", np.uint8), "LA": ("YA", np.uint8), "RGB": ("RGB", np.uint8),
+                 "RGBA": ("RGBA", np.uint8), "I;16": ("Y", np.uint16),
+                 "I;16B": ("Y", np.uint16), "I;16L": ("Y", np.uint16)}
+
+
+def _read_pillow(path: str, head: bytes) -> Image:
+    from PIL import Image as PILImage
+
+    if head.startswith(b"\x89PNG\r\n\x1a\n") and head[24] == 16 and head[25] in (2, 4, 6):
+        # IHDR: bit depth 16 with colour type RGB, grey + alpha or RGBA.
+        raise ValueError("16-bit colour PNG files are not supported (Pillow reads them as "
+                         "8-bit); store the texture as an 8-bit PNG or an OpenEXR file")
+    with PILImage.open(path) as im:
+        if im.format not in ("PNG", "JPEG", "BMP", "TGA"):
+            raise ValueError(f"unsupported image format {im.format} (gptrace reads PNG, "
+                             "JPEG, BMP, TGA, OpenEXR and Radiance RGBE)")
+        mode = im.mode
+        if mode == "1":
+            im, mode = im.convert("L"), "L"
+        elif mode in ("P", "PA"):  # a palette: its colours (Mitsuba expands it too)
+            mode = "RGBA" if mode == "PA" or "transparency" in im.info else "RGB"
+            im = im.convert(mode)
+        elif mode == "I" and im.format == "PNG":  # 16-bit grey in older Pillows
+            mode = "I;16"
+        if mode not in _PILLOW_MODES:
+            raise ValueError(f"unsupported {im.format} pixel format '{mode}' (Mitsuba reads "
+                             "grey, grey + alpha, RGB and RGBA)")
+        layout, dtype = _PILLOW_MODES[mode]
+        pixels = np.asarray(im).astype(dtype)
+    if pixels.ndim == 2:
+        pixels = pixels[..., None]
+    return Image(np.ascontiguousarray(pixels), layout, True, path)
+
+
+# --- OpenEXR ------------------------------------------------------------------------------
+
+#: EXR channel names (in storage order) of each layout Mitsuba recognises.
+_EXR_LAYOUTS = {("R", "G", "B", "A"): "RGBA", ("R", "G", "B"): "RGB", ("Y", "A"): "YA",
+                ("Y",): "Y", ("X", "Y", "Z", "A"): "XYZA", ("X", "Y", "Z"): "XYZ"}
+
+
+def exr_channels(path) -> dict[str, np.ndarray]:
+    """The channels of the first part of an OpenEXR file, (H, W) arrays as stored."""
+    import OpenEXR
+
+    with OpenEXR.File(os.fspath(path), separate_channels=True) as f:
+        return {k: np.asarray(c.pixels) for k, c in f.parts[0].channels.items()}
+
+
+def read_exr_image(path: str) -> Image:
+    channels = exr_channels(path)
+    if len({n.rpartition(".")[0] for n in channels}) == 1:
+        # One layer ("diffuse.R", ...): its channels by their own names.
+        channels = {n.rpartition(".")[2]: c for n, c in channels.items()}
+    for order, layout in _EXR_LAYOUTS.items():
+        if sorted(channels) == sorted(order):
+            break
+    else:
+        raise ValueError(f"unsupported OpenEXR channels {sorted(channels)} (Mitsuba reads "
+                         "Y[A], RGB[A] and XYZ[A])")
+    arrays = [channels[n] for n in order]
+    if any(a.dtype.kind not in "f" for a in arrays):
+        raise ValueError("integer OpenEXR channels are not supported")
+    dtype = np.float16 if all(a.dtype == np.float16 for a in arrays) else np.float32
+    pixels = np.stack([a.astype(dtype) for a in arrays], axis=-1)
+    return Image(pixels, layout, False, path)
+
+
+# --- Radiance RGBE ------------------------------------------------------------------------
+
+_RESOLUTION = re.compile(rb"([-+])Y\s+(\d+)\s+([-+])X\s+(\d+)")
+
+
+def read_rgbe(path) -> Image:
+    """A Radiance RGBE (``.hdr``) file: float32 RGB, or XYZ for ``32-bit_rle_xyze``.
+
+    The format (Ward, "Real pixels", Graphics Gems II, 1991; the Radiance file format
+    notes): a header of ``KEY=VALUE`` lines after ``#?RADIANCE`` (or any ``#?`` program
+    name) and before an empty line; a resolution line ``-Y H +X W`` (a ``+`` flips that
+    axis); then each scanline, either flat (4 bytes per pixel: mantissas R, G, B and a
+    shared exponent E) or, for 8 <= W < 32768, run-length encoded: the bytes 2, 2 and W
+    (16-bit, big-endian), then each of the four components over the row as runs (a count
+    byte c > 128 repeats the next byte c - 128 times; otherwise c literal bytes follow).
+    A pixel is ``m · 2^(E - 136)``, 0 where E = 0 (Walter's ``rgbe.c``, which Mitsuba uses;
+    ``EXPOSURE`` is not applied, as in Mitsuba).
+    """
+    path = os.fspath(path)
+    with open(path, "rb") as f:
+        data = f.read()
+    end = data.find(b"\n\n")
+    if not data.startswith(b"#?") or end < 0:
+        raise ValueError("not a Radiance RGBE file (no '#?' header ending in an empty line)")
+    fmt = b"32-bit_rle_rgbe"
+    for line in data[:end].split(b"\n")[1:]:
+        if line.startswith(b"FORMAT="):
+            fmt = line[len(b"FORMAT="):].strip()
+    if fmt not in (b"32-bit_rle_rgbe", b"32-bit_rle_xyze"):
+        raise ValueError(f"unsupported RGBE format {fmt.decode(errors='replace')!r}")
+    eol = data.find(b"\n", end + 2)
+    m = _RESOLUTION.fullmatch(data[end + 2:eol if eol >= 0 else len(data)].strip())
+    if m is None:
+        raise ValueError("unsupported RGBE resolution line (expected '-Y H +X W')")
+    flip_y, h, flip_x, w = m.group(1) == b"+", int(m.group(2)), m.group(3) == b"-", int(m.group(4))
+    rgbe = _rgbe_scanlines(np.frombuffer(data, np.uint8, offset=eol + 1), h, w)
+    if flip_y:
+        rgbe = rgbe[::-1]
+    if flip_x:
+        rgbe = rgbe[:, ::-1]
+    e = rgbe[..., 3:].astype(np.int32)
+    pixels = np.where(e > 0, rgbe[..., :3] * np.ldexp(1.0, e - 136), 0.0).astype(np.float32)
+    return Image(np.ascontiguousarray(pixels), "XYZ" if fmt.endswith(b"xyze") else "RGB",
+                 False, path)
+
+
+def _rgbe_scanlines(b: np.ndarray, h: int, w: int) -> np.ndarray:
+    """(h, w, 4) RGBE bytes of the scanlines in ``b``."""
+    out = np.empty((h, w, 4), np.uint8)
+    pos = 0
+    for y in range(h):
+        rle = (8 <= w < 32768 and pos + 4 <= len(b) and b[pos] == 2 and b[pos + 1] == 2
+               and (int(b[pos + 2]) << 8 | int(b[pos + 3])) == w)
+        if not rle:  # flat from here on (Walter's reader falls back the same way)
+            rest = b[pos:pos + (h - y) * w * 4]
+            if len(rest) < (h - y) * w * 4:
+                raise ValueError(f"RGBE data end early (row {y} of {h})")
+            out[y:] = rest.reshape(h - y, w, 4)
+            return out
+        pos += 4
+        for c in range(4):
+            x = 0
+            while x < w:
+                if pos >= len(b):
+                    raise ValueError(f"RGBE data end early (row {y} of {h})")
+                n = int(b[pos])
+                if n > 128:
+                    n -= 128
+                    if x + n > w:
+                        raise ValueError(f"bad RGBE run length in row {y}")
+                    out[y, x:x + n, c] = b[pos + 1]
+                    pos += 2
+                else:
+                    if n == 0 or x + n > w or pos + 1 + n > len(b):
+                        raise ValueError(f"bad RGBE run length in row {y}")
+                    out[y, x:x + n, c] = b[pos + 1:pos + 1 + n]
+                    pos += 1 + n
+                x += n
+    return out
