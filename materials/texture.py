@@ -9,9 +9,11 @@ varying ones on their own lanes (:class:`gptrace.plugin.GatheredTexture`).
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
-from gptrace.backend import Array3f, Float
+from gptrace.backend import Array2f, Array3f, Float
 from gptrace.plugin import Plugin
 
 
@@ -31,6 +33,30 @@ class Texture(Plugin):
         channels, as Mitsuba's RGB variants define it for RGB textures."""
         v = self.eval(si, active)
         return (v.x + v.y + v.z) * (1.0 / 3.0)
+
+    #: The step ``h`` (in uv) of :meth:`eval_1_grad`'s central differences.
+    GRAD_STEP = 2.0 ** -10
+
+    def eval_1_grad(self, si, active=True) -> tuple[Float, Array2f]:
+        """(``eval_1`` at ``si``, its gradient (∂/∂u, ∂/∂v) in uv), for bump maps.
+
+        This default takes central differences of ``eval_1`` at ``uv ± h`` (``h =
+        GRAD_STEP``) and divides by the float32 difference of the two uvs evaluated, not
+        by 2h, so that their rounding does not enter the slope: the error is ``h² f‴ / 6``
+        plus the cancellation of float32 values (~1e-7 |f| / h). A texture that knows its
+        gradient exactly overrides it (``bitmap``, as Mitsuba's ``eval_1_grad``); a
+        piecewise-constant one (``checkerboard``) gets 0 except within h of its edges.
+        """
+        value = self.eval_1(si, active)
+        h = self.GRAD_STEP
+        slopes = []
+        for step in (Array2f(h, 0.0), Array2f(0.0, h)):
+            hi, lo = si.uv + step, si.uv - step
+            f_hi = self.eval_1(replace(si, uv=hi), active)
+            f_lo = self.eval_1(replace(si, uv=lo), active)
+            d = hi - lo
+            slopes.append((f_hi - f_lo) / (d.x + d.y))  # the other component is 0
+        return value, Array2f(*slopes)
 
     def mean(self) -> np.ndarray:
         """The average over the texture's domain (linear RGB)."""

@@ -154,6 +154,24 @@ SUITE: list[Entry] = [
       for name, params in (("envmap-exr", {}),
                            ("envmap-hdr", {"envmap": "images/sky.hdr"}),
                            ("envmap-mis-compensation", {"mis_compensation": "true"}))],
+    *[Entry(name, "null.xml", _CORE + ["null", "sphere", "cube", "rectangle", "area",
+                                       "constant", "box"], params=params)
+      for name, params in (("null", {}), ("null-hide-emitters", {"hide_emitters": "true"}))],
+    Entry("mask", "mask.xml", _CORE + ["mask", "twosided", "checkerboard", "roughconductor",
+                                       "rectangle", "sphere", "cube", "area", "constant", "box"]),
+    Entry("blendbsdf", "blendbsdf.xml",
+          _CORE + ["blendbsdf", "checkerboard", "roughconductor", "roughplastic", "rectangle",
+                   "sphere", "area", "constant", "box"]),
+    Entry("blendbsdf-delta", "blendbsdf-delta.xml",
+          _CORE + ["blendbsdf", "conductor", "plastic", "roughconductor", "checkerboard",
+                   "rectangle", "sphere", "cube", "area", "constant", "box"],
+          known_issue="Mitsuba's blendbsdf gives a delta-lobe sample the other BSDF's density "
+                      "and value at that direction too, which biases delta lobes (white "
+                      "furnace: mirror/diffuse blend 0.688 for the exact 0.75); gptrace "
+                      "weighs it unbiased (materials/blendbsdf.py)"),
+    *[Entry(name, f"{name}.xml", _CORE + [name, "bitmap", "roughconductor", "rectangle",
+                                          "sphere", "area", "constant", "box"])
+      for name in ("normalmap", "bumpmap")],
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
     Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",

@@ -8,6 +8,10 @@
   at the horizon to deep blue at the zenith, a darker ground, and a small sun (80 times
   the sky) off the seam, so that importance sampling matters.
 - ``sky.hdr``: the same map in Radiance RGBE.
+- ``normalmap-waves.png``: 8-bit RGB, 64x64: the normals of the height field
+  0.08 sin 4πu sin 2πv + 0.05 sin 6π(u + v), encoded as (n + 1) / 2 (read ``raw``).
+- ``bumpmap-dimples.png``: 8-bit grey, 64x64: the height 0.5 + 0.5 cos 8πu cos 8πv
+  (read ``raw``).
 
 The output is deterministic; the files are committed so the scenes load without this
 script.
@@ -57,10 +61,36 @@ def sky(width: int = 64, height: int = 32) -> np.ndarray:
     return (rgb + 80.0 * glow * np.array([1.0, 0.9, 0.7])).astype(np.float32)
 
 
+def _texel_uv(n: int):
+    """(v, u) at the centres of n x n texels: u along a row, v down the image."""
+    return (np.mgrid[0:n, 0:n] + 0.5) / n
+
+
+def normal_waves(n: int = 64) -> np.ndarray:
+    """(n, n, 3) uint8: the normals (-h_u, -h_v, 1), normalised, of the height
+    h = 0.08 sin 4πu sin 2πv + 0.05 sin 6π(u + v), encoded as (n + 1) / 2."""
+    v, u = _texel_uv(n)
+    diagonal = 0.3 * np.pi * np.cos(6 * np.pi * (u + v))
+    h_u = 0.32 * np.pi * np.cos(4 * np.pi * u) * np.sin(2 * np.pi * v) + diagonal
+    h_v = 0.16 * np.pi * np.sin(4 * np.pi * u) * np.cos(2 * np.pi * v) + diagonal
+    normal = np.stack([-h_u, -h_v, np.ones_like(u)], axis=-1)
+    normal /= np.linalg.norm(normal, axis=-1, keepdims=True)
+    return np.round((normal + 1) / 2 * 255).astype(np.uint8)
+
+
+def dimples(n: int = 64) -> np.ndarray:
+    """(n, n) uint8: the height 0.5 + 0.5 cos 8πu cos 8πv."""
+    v, u = _texel_uv(n)
+    h = 0.5 + 0.5 * np.cos(8 * np.pi * u) * np.cos(8 * np.pi * v)
+    return np.round(h * 255).astype(np.uint8)
+
+
 def main():
     OUT.mkdir(exist_ok=True)
     write_png(OUT / "tiles.png", tiles())
     write_png(OUT / "marks.png", marks())
+    write_png(OUT / "normalmap-waves.png", normal_waves())
+    write_png(OUT / "bumpmap-dimples.png", dimples())
     env = sky()
     write_exr(OUT / "sky.exr", {c: env[..., i] for i, c in enumerate("RGB")})
     write_rgbe(OUT / "sky.hdr", env)
