@@ -202,7 +202,10 @@ class Properties:
             raise self.error(f"parameter '{name}': {e}") from None
         if not np.all(np.isfinite(rgb)):
             raise self.error(f"parameter '{name}' is not finite (got {v!r})")
-        if kind == "reflectance" and (np.any(rgb < 0) or np.any(rgb > 1)):
+        # Mitsuba bounds an rgb reflectance; a plain number or a constant spectrum becomes
+        # a uniform value it never checks (sampled spectra are clipped when reduced).
+        is_rgb = (isinstance(v, dict) and v.get("type") == "rgb") or np.size(v) == 3
+        if kind == "reflectance" and is_rgb and (np.any(rgb < 0) or np.any(rgb > 1)):
             raise self.error(f"parameter '{name}' is a reflectance and must lie in [0, 1] "
                              f"(got {np.round(rgb, 6).tolist()})")
         if kind == "emission" and np.any(rgb < 0):

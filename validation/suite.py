@@ -144,6 +144,9 @@ SUITE: list[Entry] = [
             _CORE + ["roughplastic", "rectangle", "sphere", "area", "constant", "box"],
             params={"distribution": d, "nonlinear": "true" if nl else "false"})
       for d, nl in (("beckmann", False), ("ggx", False), ("ggx", True))],
+    *[Entry(name, f"{name}.xml", _CORE + [name, "checkerboard", "sphere", "rectangle", "area",
+                                          "constant", "box"])
+      for name in ("principled", "principledthin")],
     *[Entry(name, "bitmap.xml",
             _CORE + ["bitmap", "rectangle", "sphere", "cube", "area", "constant", "box"],
             params=params)
@@ -174,6 +177,11 @@ SUITE: list[Entry] = [
       for name in ("normalmap", "bumpmap")],
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
+    Entry("mi-matpreview", "../shared/scenes/mi-matpreview/scenes/matpreview/matpreview.xml",
+          _CORE + ["serialized", "envmap", "plastic", "checkerboard"]),
+    Entry("lajolla-blender-test", "../shared/scenes/lajolla-blender-test/scenes/test/untitled.xml",
+          ["path", "perspective", "hdrfilm", "independent", "principled", "twosided", "null",
+           "ply", "rectangle", "area", "envmap"]),
     Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",
           _CORE + ["twosided", "rectangle", "cube", "area", "tent"],
           params={"integrator": "path"}),
