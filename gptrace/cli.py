@@ -87,11 +87,13 @@ def cmd_render(args) -> int:
     if progress is not None:
         progress.close()
     try:
-        written = save_render(out, result.image, result.stderr, png=not args.no_png)
+        written = save_render(out, result.image, result.stderr, png=not args.no_png,
+                              aovs=result.aovs)
     except OSError as e:
         # Keep the render: write it where it can be written, and say so.
         fallback = os.path.join(tempfile.gettempdir(), os.path.basename(out))
-        written = save_render(fallback, result.image, result.stderr, png=not args.no_png)
+        written = save_render(fallback, result.image, result.stderr, png=not args.no_png,
+                              aovs=result.aovs)
         print(f"gptrace: error: could not write {out} ({e}); the render was saved to "
               f"{', '.join(written)}", file=sys.stderr)
         return 1

@@ -64,13 +64,15 @@ def preview_8bit(linear: np.ndarray, exposure: float = 0.0) -> np.ndarray:
 
 
 def save_render(path, image: np.ndarray, stderr: np.ndarray | None = None,
-                png: bool = True) -> list[str]:
+                png: bool = True, aovs: dict | None = None) -> list[str]:
     """Write ``image`` (H, W, 3) and its standard error as ``R, G, B, stderr.R, ...`` to an
-    EXR at ``path``, and an sRGB PNG preview beside it. Returns the paths written."""
+    EXR at ``path``, with the (H, W) ``aovs`` as channels of their names, and an sRGB PNG
+    preview beside it. Returns the paths written."""
     path = os.fspath(path)
     channels = {c: image[..., i] for i, c in enumerate("RGB")}
     if stderr is not None:
         channels.update({f"stderr.{c}": stderr[..., i] for i, c in enumerate("RGB")})
+    channels.update(aovs or {})
     write_exr(path, channels)
     written = [path]
     if png:

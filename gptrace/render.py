@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .backend import Array2f, UInt32, dr
+from .backend import Array2f, Array3f, Float, UInt32, dr
 
 DEFAULT_MAX_LANES = 1 << 22
 
@@ -35,6 +35,7 @@ class RenderResult:
     seconds: float
     interrupted: bool = False
     pass_spp: list = field(default_factory=list)
+    aovs: dict = field(default_factory=dict)   # channel name -> (H, W), for ``aov_names``
 
 
 def plan_passes(width: int, height: int, spp: int, max_lanes: int = DEFAULT_MAX_LANES,
@@ -51,7 +52,8 @@ def plan_passes(width: int, height: int, spp: int, max_lanes: int = DEFAULT_MAX_
 
 def render_pass(scene, seed: int, spp: int, sample_offset: int = 0):
     """Trace samples ``sample_offset`` to ``sample_offset + spp - 1`` of every pixel with
-    ``seed``; returns the film buffer (device)."""
+    ``seed``; returns the film buffers (device): the image's, then one for every three
+    AOV channels of an integrator that has them (``sample_aovs``), filtered alike."""
     film, camera, sampler = scene.film, scene.camera, scene.sampler
     W, H = film.width, film.height
     n = W * H * spp
@@ -61,10 +63,15 @@ def render_pass(scene, seed: int, spp: int, sample_offset: int = 0):
     x, y = pixel % W, pixel // W
     pos = Array2f(x, y) + sampler.next_2d()
     ray = camera.sample_ray(Array2f(pos.x / W, pos.y / H))
-    L, _ = scene.integrator.sample(scene, sampler, ray)
-    buffer = film.accumulate(pos, L, spp)
-    dr.eval(buffer)
-    return buffer
+    if hasattr(scene.integrator, "sample_aovs"):
+        L, _, aovs = scene.integrator.sample_aovs(scene, sampler, ray)
+    else:
+        (L, _), aovs = scene.integrator.sample(scene, sampler, ray), []
+    aovs = list(aovs) + [Float(0.0)] * (-len(aovs) % 3)
+    values = [L] + [Array3f(*aovs[k:k + 3]) for k in range(0, len(aovs), 3)]
+    buffers = [film.accumulate(pos, v, spp) for v in values]
+    dr.eval(buffers)
+    return buffers
 
 
 class _StopAfterPass:
@@ -105,7 +112,8 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     film = scene.film
     W, H = film.width, film.height
     plan = plan_passes(W, H, spp, max_lanes, min_passes)
-    total = np.zeros(H * W * 4, dtype=np.float64)
+    names = list(getattr(scene.integrator, "aov_names", list)())
+    total = np.zeros((1 + (len(names) + 2) // 3, H * W * 4), dtype=np.float64)
     m1 = np.zeros((H, W, 3))
     m2 = np.zeros((H, W, 3))
     done, done_passes = 0, []
@@ -113,9 +121,10 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     interrupted = False
     with _StopAfterPass() as stop:
         for k, n in enumerate(plan):
-            buffer = np.asarray(render_pass(scene, seed, n, done), dtype=np.float64)
-            total += buffer
-            img = film.develop(buffer)
+            buffers = np.array([np.asarray(b, dtype=np.float64)
+                                for b in render_pass(scene, seed, n, done)])
+            total += buffers
+            img = film.develop(buffers[0])
             m1 += n * img
             m2 += n * img * img
             done += n
@@ -125,7 +134,9 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
             if stop.requested and k + 1 < len(plan):
                 interrupted = True
                 break
-    image = film.develop(total)
+    image = film.develop(total[0])
+    aov_values = np.concatenate([film.develop(b) for b in total[1:]], axis=2) \
+        if names else np.zeros((H, W, 0))
     K = len(done_passes)
     if K >= 2:
         mean = m1 / done
@@ -135,4 +146,5 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
         stderr = np.full_like(image, np.nan)
     return RenderResult(image=image, stderr=stderr, spp=done, passes=K,
                         seconds=time.perf_counter() - start, interrupted=interrupted,
-                        pass_spp=done_passes)
+                        pass_spp=done_passes,
+                        aovs={n: aov_values[..., k] for k, n in enumerate(names)})

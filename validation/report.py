@@ -102,14 +102,21 @@ def _fmt(x, digits=4):
     return html.escape(str(x))
 
 
+def _percent(x, spec: str) -> str:
+    """``x`` as a percentage, or as it is where the record holds no number (a channel
+    whose mean is 0 has no relative difference)."""
+    return format(x, spec) if isinstance(x, (int, float)) else html.escape(str(x))
+
+
 def _scene_html(rec: dict, v) -> str:
     f = rec["files"]
     verdict = "PASS" if rec["passed"] else "FAIL"
     rows = [("verdict", verdict), ("p-value", rec["p_value"]),
             ("relative difference of image means", f"{rec['rel_diff']:+.4%} ± {rec['rel_ci99']:.4%} (99% CI)"),
             ("smallest detectable relative bias (99% CI half-width)", f"{rec['rel_ci99']:.4%}"),
-            ("per channel", ", ".join(f"{c} {d:+.3%} ± {e:.3%}" for c, d, e in
-                                      zip("RGB", rec["rel_diff_rgb"], rec["rel_ci99_rgb"]))),
+            ("per channel", ", ".join(f"{c} {_percent(d, '+.3%')} ± {_percent(e, '.3%')}"
+                                      for c, d, e in zip("RGB", rec["rel_diff_rgb"],
+                                                         rec["rel_ci99_rgb"]))),
             ("image-mean test", f"t = {rec['t_image']:.3f}, dof = {rec['dof_image']:.1f}, p = {rec['p_image']:.4g}"),
             ("blocks", f"{rec['blocks'][0]} × {rec['blocks'][1]} of {rec['block']} px, {rec['tests']} tests"),
             ("rejected blocks (Holm, α/2)", rec["rejected_blocks"]),

@@ -34,6 +34,7 @@ class Entry:
     quick: dict = field(default_factory=dict)   # overrides of QUICK
     full: dict = field(default_factory=dict)    # overrides of FULL
     integrator: object = None       # both sides; None: the scene's own
+    ref_integrator: object = "same"  # Mitsuba's, where it differs (None: the scene's own)
     block: int = DEFAULT_BLOCK
     known_issue: str | None = None  # a renderer disagreement found and not yet fixed
 
@@ -210,6 +211,9 @@ def plugins_in(entry: Entry, mode: str = "quick") -> set[str]:
                     visit(v)
 
     visit(d)
+    if isinstance(entry.integrator, (str, dict)):  # replaces the scene's own in gptrace
+        found.add(entry.integrator if isinstance(entry.integrator, str)
+                  else entry.integrator["type"])
     sensors = [v for v in d.values() if isinstance(v, dict) and v.get("type") == "perspective"]
     found |= {"perspective", "independent", "hdrfilm"}
     if not any(isinstance(v, dict) and registry.kind_of(v.get("type")) == "integrator"
@@ -238,6 +242,8 @@ def run_entry(entry: Entry, mode: str = "quick", alpha: float = DEFAULT_ALPHA, s
     from .run import validate
     s = entry.settings(mode)
     s.update({k: v for k, v in overrides.items() if v is not None})
+    if integrator is None and ref_integrator == "same":
+        ref_integrator = entry.ref_integrator
     return validate(str(entry.path), integrator=integrator if integrator is not None
                     else entry.integrator, ref_integrator=ref_integrator,
                     params=s["params"], res=s["res"], spp=s["spp"], passes=s["passes"],

@@ -119,7 +119,7 @@ def test05_per_lane_parameters():
     ({"int_ior": "unobtainium"}, "unknown material 'unobtainium'"),
     ({"ext_ior": -1.0}, "'ext_ior' must be a positive number"),
     ({"int_ior": 0.0}, "'int_ior' must be a positive number"),
-    ({"specular_reflectance": 1.5}, "reflectance and must lie in"),
+    ({"specular_reflectance": {"type": "rgb", "value": [1.5, 1, 1]}}, "reflectance and must lie in"),
     ({"eta": 1.5}, "unsupported parameter"),  # Mitsuba rejects it too: eta is derived
 ])
 def test06_bad_input(params, message):

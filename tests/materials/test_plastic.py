@@ -241,7 +241,7 @@ def assert_per_lane(ds: list[dict], groups: int, n: int = 4096):
 @pytest.mark.parametrize("d,message", [
     ({"int_ior": "unobtainium"}, "unknown material"),
     ({"ext_ior": -1.0}, "positive"),
-    ({"diffuse_reflectance": 1.5}, "reflectance"),
+    ({"diffuse_reflectance": {"type": "rgb", "value": [1.5, 0.5, 0.5]}}, "reflectance"),
     ({"specular_reflectance": {"type": "rgb", "value": [0.5, -0.1, 0.2]}}, "reflectance"),
     ({"nonlinear": "maybe"}, "boolean"),
     ({"alpha": 0.1}, "unsupported parameter"),

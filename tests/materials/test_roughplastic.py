@@ -194,7 +194,7 @@ def test09_per_lane_parameters():
     ({"alpha": CHECKER}, "number"),
     ({"int_ior": 1.5, "ext_ior": 1.5}, "differ"),
     ({"int_ior": "unobtainium"}, "unknown material"),
-    ({"diffuse_reflectance": 2.0}, "reflectance"),
+    ({"diffuse_reflectance": {"type": "rgb", "value": [2.0, 0.5, 0.5]}}, "reflectance"),
     ({"sample_visible": 1.5}, "boolean"),
 ])
 def test10_bad_input(d, message):

@@ -1,0 +1,93 @@
+r"""``path_bsdf``: unidirectional path tracing with BSDF importance sampling only.
+
+The rung between ``randomwalk`` and ``path_nee``: each direction is drawn from the BSDF,
+so the throughput stays bounded, and light is found only where a path hits it.
+Estimator for the rendering equation along one path x₀ (camera), x₁, x₂, …:
+
+    L ≈ Σ_k  β_k Le(x_k),      β_k = Π_{j<k} f(x_j) |cos θ_j| / p_bsdf(ω_j)
+
+(divided by the Russian-roulette survival probabilities), every emitter hit counted with
+weight 1 (Kajiya 1986, "The rendering equation"). Unbiased for every BSDF, delta lobes
+included, but it never finds delta lights (point, spot, directional), and small bright
+emitters make it noisy; ``path_nee`` samples the emitters as well.
+
+Parameters, with Mitsuba's meaning (those of ``path``):
+- ``max_depth`` (default -1, unbounded): the longest path, in segments. 1 shows only
+  directly visible emitters, 2 adds direct illumination.
+- ``rr_depth`` (default 5): Russian roulette starts once this many surface vertices
+  have been reached; survival probability ``min(max(β) η², 0.95)``.
+- ``hide_emitters`` (default false): camera rays pass through emitting shapes, and a
+  directly seen environment is black.
+"""
+from __future__ import annotations
+
+from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.registry import register
+
+from .common import Integrator, parse_depth
+from .path import skip_area_emitters
+
+
+@register("integrator", "path_bsdf")
+class PathBSDFIntegrator(Integrator):
+    def __init__(self, props):
+        self.max_depth = parse_depth(props, "max_depth", -1, 0)
+        self.rr_depth = parse_depth(props, "rr_depth", 5, 1)
+        self.hide_emitters = props.bool("hide_emitters", False)
+
+    @dr.syntax
+    def sample(self, scene, sampler, ray, active=True):
+        """Radiance arriving along ``ray``; returns (L, valid)."""
+        if dr.hint(self.max_depth == 0, mode="scalar"):
+            return Array3f(0.0), Bool(False)
+        n = dr.width(ray.o)
+
+        # --------------------- Configure loop state ----------------------
+        throughput = dr.full(Array3f, 1.0, n)      # β: path weight so far
+        result = dr.zeros(Array3f, n)              # L: accumulated radiance
+        eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
+        depth = dr.zeros(UInt32, n)                # surface vertices reached
+        valid_ray = dr.full(Bool, not self.hide_emitters, n)
+        active = dr.full(Bool, True, n) & Bool(active)
+
+        si = scene.ray_intersect(ray, active)
+        if dr.hint(self.hide_emitters, mode="scalar"):
+            si = skip_area_emitters(scene, ray, si)
+
+        while dr.hint(active, label="path_bsdf"):
+            # ---------------------- Direct emission ----------------------
+            # The ray found an emitter (or escaped to the environment). Hitting it is the
+            # only way this estimator finds light, so it counts in full.
+            Le = scene.eval_emitter(si, active)
+            result = dr.fma(throughput, Le, result)
+
+            # Continue tracing the path at this point?
+            active_next = active & (depth + 1 < self.max_depth) & si.valid
+
+            # ------------------------ BSDF sampling ------------------------
+            u1 = sampler.next_1d()
+            u2 = sampler.next_2d()
+            bs, bsdf_weight = scene.bsdfs.sample(si, u1, u2, active_next)
+
+            # ---------------- Update loop variables ----------------
+            ray = si.spawn_ray(si.to_world(bs.wo))
+            throughput *= bsdf_weight
+            eta *= bs.eta
+            valid_ray |= active & si.valid & ~bs.null  # a null lobe shows what lies behind
+
+            # -------------------- Stopping criterion --------------------
+            # Russian roulette: survive with probability q and divide by it, which keeps
+            # the estimator unbiased. η² undoes the 1/η² radiance scaling of refraction,
+            # so q follows the path's importance rather than the units of its radiance.
+            depth = dr.select(si.valid, depth + 1, depth)
+            throughput_max = dr.max(throughput)
+            rr_prob = dr.minimum(throughput_max * eta * eta, 0.95)
+            rr_active = depth >= self.rr_depth
+            rr_continue = sampler.next_1d() < rr_prob
+            throughput = dr.select(rr_active, throughput / rr_prob, throughput)
+            active = active_next & (~rr_active | rr_continue) & (throughput_max != 0)
+
+            # -------------------- Next interaction --------------------
+            si = scene.ray_intersect(ray, active)
+
+        return dr.select(valid_ray, result, 0.0), valid_ray
