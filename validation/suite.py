@@ -37,6 +37,7 @@ class Entry:
     ref_integrator: object = "same"  # Mitsuba's, where it differs (None: the scene's own)
     block: int = DEFAULT_BLOCK
     known_issue: str | None = None  # a renderer disagreement found and not yet fixed
+    ref_params: dict = field(default_factory=dict)  # $name overrides for the reference only
 
     @property
     def path(self) -> Path:
@@ -176,6 +177,16 @@ SUITE: list[Entry] = [
     *[Entry(name, f"{name}.xml", _CORE + [name, "bitmap", "roughconductor", "rectangle",
                                           "sphere", "area", "constant", "box"])
       for name in ("normalmap", "bumpmap")],
+    # gptrace with the scene's $sampler against Mitsuba's independent sampler, with
+    # sample_count equal to the samples per pass (orthogonal: p^2 of them).
+    *[Entry(f"sampler-{s}", "samplers.xml",
+            ["path", "perspective", "hdrfilm", s, "diffuse", "roughconductor", "checkerboard",
+             "rectangle", "sphere", "area", "box"],
+            params={"sampler": s}, ref_params={"sampler": "independent"},
+            quick={"spp": q, "params": {"spp": q}}, full={"spp": f, "params": {"spp": f}})
+      for s, q, f in (("stratified", 32, 64), ("multijitter", 32, 64), ("orthogonal", 25, 49),
+                      ("ldsampler", 32, 64), ("sobol", 32, 64), ("zsobol", 32, 64),
+                      ("halton", 32, 64))],
     # The teaching ladder of integrators, each against the Mitsuba integrator with the
     # same expectation on the scene (integrators/randomwalk.py, path_bsdf.py, ...).
     *[Entry(name, scene, _CORE[1:] + [integrator["type"]] + plugins, integrator=integrator,
@@ -279,10 +290,11 @@ def run_entry(entry: Entry, mode: str = "quick", alpha: float = DEFAULT_ALPHA, s
     s.update({k: v for k, v in overrides.items() if v is not None})
     if integrator is None and ref_integrator == "same":
         ref_integrator = entry.ref_integrator
+    ref_params = {**s["params"], **entry.ref_params} if entry.ref_params else None
     return validate(str(entry.path), integrator=integrator if integrator is not None
                     else entry.integrator, ref_integrator=ref_integrator,
-                    params=s["params"], res=s["res"], spp=s["spp"], passes=s["passes"],
-                    block=s.get("block", entry.block), alpha=alpha, seed=seed,
+                    params=s["params"], ref_params=ref_params, res=s["res"], spp=s["spp"],
+                    passes=s["passes"], block=s.get("block", entry.block), alpha=alpha, seed=seed,
                     name=entry.name)
 
 

@@ -25,6 +25,10 @@ class Sampler(Plugin):
             raise props.error(f"sample_count must be >= 1 (got {self.sample_count})")
         self.base_seed = props.int("seed", 0)
 
+    def set_film_size(self, width: int, height: int) -> None:
+        """The film's size in pixels, for samplers whose sequences span the image
+        (pbrt-v4 gives its samplers the full resolution); per-pixel samplers ignore it."""
+
     def start(self, seed: int, pixel: UInt32, sample_index: UInt32, dimension: int = 0) -> None:
         """Begin the paths of one pass: lane ``i`` is sample ``sample_index[i]`` of pixel
         ``pixel[i]`` (a linear index), at ``dimension``."""

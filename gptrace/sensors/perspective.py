@@ -59,6 +59,7 @@ class PerspectiveCamera(Plugin):
                 raise props.error(f"unexpected nested plugin '{child.get('type')}'")
         self.film = film or props.ctx.build({"type": "hdrfilm"}, "film", "film")
         self.sampler = sampler or props.ctx.build({"type": "independent"}, "sampler", "sampler")
+        self.sampler.set_film_size(*self.film.size)
         if props.has("fov") and props.has("focal_length"):
             raise props.error("give either 'fov' or 'focal_length', not both")
         axis = props.string("fov_axis", "x").lower()
