@@ -45,6 +45,12 @@ class Plugin:
         return f"{type(self).__name__}('{self.name}')"
 
 
+def f32(x) -> float:
+    """``x`` rounded to float32, as Mitsuba stores its scalar parameters and as kernel
+    literals are."""
+    return float(np.float32(x))
+
+
 def vector(v) -> Array3f:
     """A 3-vector parameter as a kernel value: a gathered ``Array3f`` as it is, a host
     value as a literal."""

@@ -28,16 +28,12 @@ import numpy as np
 
 from gptrace.backend import Bool, Float, dr
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
+from gptrace.plugin import f32
 from gptrace.registry import register
 
 from .bsdf import BSDF, BSDFSample
 from .fresnel import fresnel, fresnel_diffuse_reflectance, reflect
 from .ior import dielectric_ior
-
-
-def f32(x) -> float:
-    """``x`` rounded to float32, as Mitsuba stores its scalar parameters."""
-    return float(np.float32(x))
 
 
 class Coating(BSDF):

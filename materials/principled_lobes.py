@@ -19,11 +19,10 @@ Disney BRDF to a BSDF with Integrated Subsurface Scattering", 2015):
 from __future__ import annotations
 
 from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.core.color import LUMINANCE
 
 from .bsdf import BSDF
 
-#: Rec. 709 luminance weights, as Mitsuba's ``luminance`` for RGB.
-LUMINANCE = (0.212671, 0.715160, 0.072169)
 
 
 def present(props, name: str) -> bool:

@@ -32,13 +32,14 @@ import numpy as np
 
 from gptrace.backend import Bool, Float, UInt32, device_array, dr
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
+from gptrace.plugin import f32
 from gptrace.registry import register
 
 from .bsdf import BSDFSample
 from .fresnel import fresnel, reflect
 from .microfacet import MicrofacetDistribution, read_distribution
 from .microfacet_albedo import TABLE_SIZE, rough_interface
-from .plastic import Coating, f32
+from .plastic import Coating
 
 
 class PackedTables:

@@ -8,6 +8,10 @@ from __future__ import annotations
 import numpy as np
 
 
+#: Rec. 709 luminance weights of linear RGB (Mitsuba's ``luminance``, ``core/spectrum.h``).
+LUMINANCE = (0.212671, 0.715160, 0.072169)
+
+
 def srgb_encode(linear: np.ndarray) -> np.ndarray:
     """The sRGB opto-electronic transfer function (linear segment below 0.0031308)."""
     x = np.clip(np.asarray(linear, dtype=np.float64), 0.0, 1.0)

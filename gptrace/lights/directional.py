@@ -18,11 +18,10 @@ from __future__ import annotations
 import numpy as np
 
 from gptrace.backend import Array3f, Bool, Float, dr
-from gptrace.core.ray import RAY_EPSILON
 from gptrace.plugin import vector
 from gptrace.registry import register
 
-from .emitter import DirectionSample, Emitter
+from .emitter import DirectionSample, Emitter, padded_bounding_sphere
 
 
 @register("emitter", "directional")
@@ -52,14 +51,7 @@ class DirectionalLight(Emitter):
         self.bsphere_center, self.bsphere_radius = np.zeros(3), 1.0
 
     def set_scene(self, bbox):
-        lo, hi = bbox
-        if np.all(hi >= lo):
-            center = (lo + hi) / 2
-            radius = float(np.linalg.norm(hi - center))
-            self.bsphere_center = center
-            self.bsphere_radius = max(RAY_EPSILON, radius * (1.0 + RAY_EPSILON))
-        else:
-            self.bsphere_center, self.bsphere_radius = np.zeros(3), RAY_EPSILON
+        self.bsphere_center, self.bsphere_radius = padded_bounding_sphere(bbox)
 
     def eval(self, si, active=True):
         return Array3f(0.0)  # a delta light is never hit

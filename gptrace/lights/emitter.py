@@ -19,6 +19,7 @@ import numpy as np
 
 from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
 from gptrace.core.interaction import Interaction, SurfaceInteraction
+from gptrace.core.ray import RAY_EPSILON
 from gptrace.plugin import Plugin, PluginTable
 
 
@@ -30,6 +31,17 @@ class DirectionSample:
     pdf: Float = field(default_factory=Float)     # density per solid angle (1 for delta lights)
     delta: Bool = field(default_factory=Bool)     # sampled from a delta light (its MIS weight is 1)
     DRJIT_STRUCT = {"p": Array3f, "d": Array3f, "dist": Float, "pdf": Float, "delta": Bool}
+
+
+def padded_bounding_sphere(bbox: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, float]:
+    """(centre, radius) of the sphere about the scene's box, widened by RayEpsilon as
+    Mitsuba's ``BoundingBox::bounding_sphere`` users do; an empty scene gives a sphere of
+    radius RayEpsilon at the origin."""
+    lo, hi = bbox
+    if not np.all(hi >= lo):
+        return np.zeros(3), RAY_EPSILON
+    center = (lo + hi) / 2
+    return center, max(RAY_EPSILON, float(np.linalg.norm(hi - center)) * (1.0 + RAY_EPSILON))
 
 
 def direction_sample(ref_p: Array3f, p: Array3f, pdf: Float, delta: bool) -> DirectionSample:

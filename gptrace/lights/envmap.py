@@ -29,12 +29,12 @@ import math
 import numpy as np
 
 from gptrace.backend import NAME, Array2f, Array3f, Array4f, Bool, Float, UInt32, device_array, dr
-from gptrace.core.ray import RAY_EPSILON
 from gptrace.plugin import vector
-from gptrace.readers.image import LUMINANCE, read_image
+from gptrace.core.color import LUMINANCE
+from gptrace.readers.image import read_image
 from gptrace.registry import register
 
-from .emitter import DirectionSample, Emitter
+from .emitter import DirectionSample, Emitter, padded_bounding_sphere
 
 if NAME == "cuda":
     import drjit.cuda as _device
@@ -216,14 +216,7 @@ class EnvironmentMap(Emitter):
         return np.maximum(lum - offset, F32(0)) * sin_theta[:, None]
 
     def set_scene(self, bbox):
-        lo, hi = bbox
-        if np.all(hi >= lo):
-            center = (lo + hi) / 2
-            self.bsphere_center = center
-            self.bsphere_radius = max(RAY_EPSILON, float(np.linalg.norm(hi - center))
-                                      * (1.0 + RAY_EPSILON))
-        else:
-            self.bsphere_center, self.bsphere_radius = np.zeros(3), RAY_EPSILON
+        self.bsphere_center, self.bsphere_radius = padded_bounding_sphere(bbox)
 
     @staticmethod
     def _apply(m: np.ndarray, v: Array3f) -> Array3f:

@@ -27,15 +27,10 @@ import numpy as np
 from gptrace.backend import Array2f, Array3f, Bool, Float, dr
 from gptrace.core.interaction import SurfaceInteraction
 from gptrace.materials.texture import ConstantTexture
-from gptrace.plugin import vector
+from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
 from .emitter import Emitter, direction_sample
-
-
-def f32(x: float) -> float:
-    """``x`` rounded to float32, as Mitsuba stores its scalar parameters."""
-    return float(np.float32(x))
 
 
 @register("emitter", "spot")

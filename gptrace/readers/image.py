@@ -25,8 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: Rec. 709 luminance weights of linear RGB (Mitsuba's ``luminance``, ``core/spectrum.h``).
-LUMINANCE = (0.212671, 0.715160, 0.072169)
+from ..core.color import LUMINANCE
+
 
 #: CIE XYZ to linear sRGB (Mitsuba's ``xyz_to_srgb``, ``core/spectrum.h``).
 XYZ_TO_SRGB = np.array([[3.240479, -1.537150, -0.498535],
