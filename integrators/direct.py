@@ -85,10 +85,6 @@ class DirectIntegrator(Integrator):
         result = dr.zeros(Array3f, n)             # L: accumulated radiance
         if dr.hint(not self.hide_emitters, mode="scalar"):
             result = scene.eval_emitter(si, active)
-        # A full-width variable, not a folded constant (all-delta lights give a literal
-        # 0), so the sampling loops below see an ordinary loop state.
-        result = dr.zeros(Array3f, n) + result
-        dr.make_opaque(result)
         active &= si.valid
         x = Interaction(si.p, si.n)               # the shading point, as emitters see it
 

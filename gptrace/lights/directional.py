@@ -21,12 +21,11 @@ from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.plugin import vector
 from gptrace.registry import register
 
-from .emitter import DirectionSample, Emitter, padded_bounding_sphere
+from .emitter import DeltaEmitter, DirectionSample, padded_bounding_sphere
 
 
 @register("emitter", "directional")
-class DirectionalLight(Emitter):
-    delta = True
+class DirectionalLight(DeltaEmitter):
     PARAMS = {"irradiance": "texture", "direction": "vector"}
 
     def __init__(self, props):
@@ -53,9 +52,6 @@ class DirectionalLight(Emitter):
     def set_scene(self, bbox):
         self.bsphere_center, self.bsphere_radius = padded_bounding_sphere(bbox)
 
-    def eval(self, si, active=True):
-        return Array3f(0.0)  # a delta light is never hit
-
     def sample_direction(self, ref, u, active=True):
         width = dr.width(ref.p)
         d = vector(self.direction)
@@ -69,6 +65,3 @@ class DirectionalLight(Emitter):
                              delta=dr.full(Bool, True, width))
         E = self.irradiance.eval(None, active)
         return ds, dr.select(Bool(active), E, 0.0)
-
-    def pdf_direction(self, ref, si, active=True):
-        return Float(0.0)

@@ -79,6 +79,20 @@ class Emitter(Plugin):
         raise NotImplementedError
 
 
+class DeltaEmitter(Emitter):
+    """A light concentrated on a point or a direction (point, spot, directional): no ray
+    ever hits it, so only emitter sampling reaches it; its radiance on a hit and its
+    density per solid angle are zero."""
+
+    delta = True
+
+    def eval(self, si: SurfaceInteraction, active=True) -> Array3f:
+        return Array3f(0.0)
+
+    def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
+        return Float(0.0)
+
+
 class EmitterTable:
     """The emitters of a scene, the shape each area emitter sits on, and the environment."""
 
@@ -109,8 +123,11 @@ class EmitterTable:
     def eval(self, si: SurfaceInteraction, active=True) -> Array3f:
         """Radiance arriving along the ray that produced ``si``."""
         active = Bool(active)
+        # A full-width default: with only delta lights no group runs, and a folded
+        # width-1 constant would not do as the state of an integrator's loop.
         return self.table.dispatch(self._index(si, active), active,
-                                   lambda e, here: e.eval(si, here), Array3f(0.0))
+                                   lambda e, here: e.eval(si, here),
+                                   dr.zeros(Array3f, dr.width(si.valid)))
 
     def is_emitter(self, si: SurfaceInteraction) -> Bool:
         """Whether the hit shape carries an area emitter."""

@@ -10,12 +10,11 @@ from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.plugin import vector
 from gptrace.registry import register
 
-from .emitter import Emitter, direction_sample
+from .emitter import DeltaEmitter, direction_sample
 
 
 @register("emitter", "point")
-class PointLight(Emitter):
-    delta = True
+class PointLight(DeltaEmitter):
     PARAMS = {"intensity": "texture", "position": "vector"}
 
     def __init__(self, props):
@@ -28,14 +27,8 @@ class PointLight(Emitter):
             raise props.error("'intensity' must be uniform (a spectrum, an rgb or a number): "
                               "a point light has no surface to map a texture on")
 
-    def eval(self, si, active=True):
-        return Array3f(0.0)  # a delta light is never hit
-
     def sample_direction(self, ref, u, active=True):
         p = dr.zeros(Array3f, dr.width(ref.p)) + vector(self.position)
         ds = direction_sample(ref.p, p, Float(1.0), delta=True)
         I = self.intensity.eval(None, active)
         return ds, dr.select(Bool(active), I / dr.square(ds.dist), 0.0)  # I / d²
-
-    def pdf_direction(self, ref, si, active=True):
-        return Float(0.0)

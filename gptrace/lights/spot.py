@@ -30,12 +30,11 @@ from gptrace.materials.texture import ConstantTexture
 from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
-from .emitter import Emitter, direction_sample
+from .emitter import DeltaEmitter, direction_sample
 
 
 @register("emitter", "spot")
-class SpotLight(Emitter):
-    delta = True
+class SpotLight(DeltaEmitter):
     PARAMS = {"intensity": "texture", "texture": "texture", "position": "vector",
               "local_x": "vector", "local_y": "vector", "local_z": "vector",
               "cutoff": "float", "cos_cutoff": "float", "cos_beam": "float",
@@ -83,9 +82,6 @@ class SpotLight(Emitter):
         scale = 0.5 / (local.z * self.uv_factor)
         return Array2f(dr.fma(local.x, scale, 0.5), dr.fma(local.y, scale, 0.5))
 
-    def eval(self, si, active=True):
-        return Array3f(0.0)  # a delta light is never hit
-
     def sample_direction(self, ref, u, active=True):
         width = dr.width(ref.p)
         p = dr.zeros(Array3f, width) + vector(self.position)
@@ -97,6 +93,3 @@ class SpotLight(Emitter):
         si.p, si.uv = p, self.texture_uv(local)
         I = self.intensity.eval(si, lit) * self.texture.eval(si, lit)
         return ds, dr.select(lit, I * falloff / dr.square(ds.dist), 0.0)
-
-    def pdf_direction(self, ref, si, active=True):
-        return Float(0.0)
