@@ -30,6 +30,12 @@ class BSDFSample:
     DRJIT_STRUCT = {"wo": Array3f, "pdf": Float, "delta": Bool, "eta": Float, "null": Bool}
 
 
+def mirror(w: Array3f, sign) -> Array3f:
+    """``w`` mirrored through the tangent plane where ``sign`` is -1 (kept where +1):
+    how a back-side BSDF sees directions (``twosided``)."""
+    return Array3f(w.x, w.y, w.z * sign)
+
+
 class BSDF(Plugin):
     """A BSDF plugin. Subclasses implement :meth:`eval_pdf` and :meth:`sample`."""
 
@@ -93,16 +99,12 @@ class BSDFTable:
         use_back = (si.wi.z < 0) & (back >= 0)
         return UInt32(dr.select(use_back, back, front)), dr.select(use_back, -1.0, 1.0)
 
-    @staticmethod
-    def _mirror(w: Array3f, sign: Float) -> Array3f:
-        return Array3f(w.x, w.y, w.z * sign)
-
     def eval_pdf(self, si, wo: Array3f, active=True):
         """(f |cos θo|, pdf) of the BSDF on the side of the hit shape ``si.wi`` sees."""
         active = Bool(active) & si.valid
         index, sign = self._side(si, active)
-        si_side = replace(si, wi=self._mirror(si.wi, sign))
-        wo_side = self._mirror(wo, sign)
+        si_side = replace(si, wi=mirror(si.wi, sign))
+        wo_side = mirror(wo, sign)
         return self.table.dispatch(index, active,
                                    lambda b, here: b.eval_pdf(si_side, wo_side, here),
                                    (Array3f(0.0), Float(0.0)))
@@ -111,11 +113,11 @@ class BSDFTable:
         """(BSDFSample, weight) of the BSDF on the side of the hit shape ``si.wi`` sees."""
         active = Bool(active) & si.valid
         index, sign = self._side(si, active)
-        si_side = replace(si, wi=self._mirror(si.wi, sign))
+        si_side = replace(si, wi=mirror(si.wi, sign))
         bs, weight = self.table.dispatch(index, active,
                                          lambda b, here: b.sample(si_side, u1, u2, here),
                                          (dr.zeros(BSDFSample), Array3f(0.0)))
-        bs.wo = self._mirror(bs.wo, sign)
+        bs.wo = mirror(bs.wo, sign)
         return bs, weight
 
     def has_smooth(self, si, active=True) -> Bool:

@@ -14,7 +14,7 @@ from gptrace import registry
 from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.core.frame import Frame
 
-from .bsdf import BSDF, BSDFTable
+from .bsdf import BSDF
 
 
 def read_nested(props, bsdfs: int, textures: int = 0, skip=()):
@@ -34,7 +34,7 @@ def read_nested(props, bsdfs: int, textures: int = 0, skip=()):
         if len(found[kind]) != want:
             raise props.error(f"needs exactly {want} nested {kind} plugin(s) "
                               f"(got {len(found[kind])})")
-    built = [nested_bsdf(props.ctx.build(child, "bsdf", key)) for key, child in found["bsdf"]]
+    built = [props.ctx.build(child, "bsdf", key) for key, child in found["bsdf"]]
     return built, [props.ctx.build(child, "texture", key) for key, child in found["texture"]]
 
 
@@ -50,44 +50,6 @@ class Composite(BSDF):
 
     def static_key(self):
         return (self.smooth,)
-
-
-def nested_bsdf(bsdf: BSDF) -> BSDF:
-    """``bsdf`` as a composite calls it: a ``twosided`` one (whose sides the BSDF table
-    otherwise resolves) as a :class:`Sided`."""
-    front, back = bsdf.sides()
-    return bsdf if back is None else Sided(front, back)
-
-
-class Sided(Composite):
-    """A two-sided BSDF nested in a composite (Mitsuba's ``twosided.cpp``): from below
-    (``wi.z < 0``) the back BSDF with both directions mirrored through the tangent
-    plane, as :class:`~.bsdf.BSDFTable` does for shapes."""
-
-    name = "twosided"
-    PARAMS = {"front": "plugin", "back": "plugin"}
-
-    def __init__(self, front: BSDF, back: BSDF):
-        self.front, self.back = front, back
-        self.smooth = front.smooth or back.smooth
-
-    def _sides(self, si, active):
-        below = Bool(active) & (si.wi.z < 0)
-        above = Bool(active) & ~below
-        return above, below, replace(si, wi=BSDFTable._mirror(si.wi, -1.0))
-
-    def eval_pdf(self, si, wo, active=True):
-        above, below, si_back = self._sides(si, active)
-        value, pdf = self.front.eval_pdf(si, wo, above)
-        value_b, pdf_b = self.back.eval_pdf(si_back, BSDFTable._mirror(wo, -1.0), below)
-        return dr.select(below, value_b, value), dr.select(below, pdf_b, pdf)
-
-    def sample(self, si, u1, u2, active=True):
-        above, below, si_back = self._sides(si, active)
-        bs, weight = self.front.sample(si, u1, u2, above)
-        bs_b, weight_b = self.back.sample(si_back, u1, u2, below)
-        bs_b.wo = BSDFTable._mirror(bs_b.wo, -1.0)
-        return dr.select(below, bs_b, bs), dr.select(below, weight_b, weight)
 
 
 def _tan_theta_2(v: Array3f) -> Float:

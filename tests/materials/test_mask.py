@@ -15,7 +15,7 @@ from gptrace.core.frame import Frame
 from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 from gptrace.materials.bsdf import BSDFTable
-from gptrace.materials.composite import Sided
+from gptrace.materials.twosided import TwoSided
 from gptrace.materials.mask import Mask
 
 from ..adapters import (ALPHA, array3, chi2_p_value, columns, local_interaction, numpy3,
@@ -251,7 +251,7 @@ def test01_create_and_defaults():
     assert not mask(bsdf={"type": "conductor"}).smooth
     assert mask(bsdf={"type": "conductor"}).static_key() != m.static_key()
     leaf = mask(**CASES["twosided"])
-    assert isinstance(leaf.nested, Sided) and leaf.nested.front is leaf.nested.back
+    assert isinstance(leaf.nested, TwoSided) and leaf.nested.front is leaf.nested.back
 
 
 @pytest.mark.parametrize("d,message", [
