@@ -23,7 +23,7 @@ import copy
 
 import numpy as np
 
-from .backend import Array3f, Bool, Float, UInt32, device_array, dr
+from .backend import Array2f, Array3f, Bool, Float, UInt32, device_array, dr
 
 
 class Plugin:
@@ -82,6 +82,18 @@ class GatheredTexture:
             here = active & (self.slot == k)
             value = dr.select(here, texture.eval_1(si, here), value)
         return value
+
+    def eval_1_grad(self, si, active=True) -> tuple[Float, Array2f]:
+        """(``eval_1``, its uv gradient): 0 where the lane's texture is a constant."""
+        active = Bool(active)
+        value = dr.gather(Array3f, self.values, self.slot, active)
+        value = (value.x + value.y + value.z) * (1.0 / 3.0)
+        grad = dr.zeros(Array2f, dr.width(value))
+        for k, texture in self.varying:
+            here = active & (self.slot == k)
+            v, g = texture.eval_1_grad(si, here)
+            value, grad = dr.select(here, v, value), dr.select(here, g, grad)
+        return value, grad
 
 
 def zeros_like(x):

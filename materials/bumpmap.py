@@ -26,17 +26,12 @@ from .composite import PerturbedBSDF, read_nested
 
 @register("bsdf", "bumpmap")
 class BumpMap(PerturbedBSDF):
-    PARAMS = {**PerturbedBSDF.PARAMS, "scale": "float"}
+    PARAMS = {**PerturbedBSDF.PARAMS, "height": "texture", "scale": "float"}
 
     def __init__(self, props):
         (bsdf,), (self.height,) = read_nested(props, 1, 1)
         self.scale = props.float("scale", 1.0)
         self.read_common(props, bsdf)
-
-    def static_key(self):
-        # The per-lane dispatch gathers textures' values, not their gradients: bump maps
-        # of different height textures get kernels of their own.
-        return super().static_key() + (id(self.height),)
 
     def perturbation(self, si, active):
         _, grad = self.height.eval_1_grad(si, active)

@@ -142,13 +142,13 @@ def test01_finite_difference_gradient(mi):
 
 def test02_create_and_defaults():
     """scale 1 by default; the texture nested under any name; smooth when the nested BSDF
-    is; bump maps of different textures get kernels of their own."""
+    is; bump maps of different textures share a kernel."""
     b = bumpmap(bsdf=DIFFUSE)
     assert isinstance(b, BumpMap) and b.name == "bumpmap" and b.smooth and b.scale == 1.0
     assert isinstance(b.height, ExactRamp) and b.sides() == (b, None)
     assert b.flip_invalid_normals and b.use_shadowing_function
     assert not bumpmap(bsdf={"type": "conductor"}).smooth
-    assert bumpmap(bsdf=DIFFUSE).static_key() != b.static_key()
+    assert bumpmap(bsdf=DIFFUSE).static_key() == b.static_key()
 
 
 @pytest.mark.parametrize("d,message", [
@@ -280,9 +280,9 @@ def test08_energy_and_invariance():
 
 
 def test09_per_lane_parameters():
-    """Bump maps of one texture and different scales and nested BSDFs share one kernel,
-    each lane getting its own; one of another texture gets its own kernel."""
+    """Bump maps of different scales, nested BSDFs and height textures share one kernel,
+    each lane getting its own (gradients included: ``GatheredTexture.eval_1_grad``)."""
     a, b = bumpmap(bsdf=DIFFUSE, scale=0.5), bumpmap(bsdf=ROUGH, scale=2.0)
     b.height = a.height  # one texture instance, as a referenced texture is
     c = bumpmap("wave_for_test", bsdf=DIFFUSE)
-    assert_per_lane([a, b, c], 1536, groups=2, geo=geometry(1536, 19))
+    assert_per_lane([a, b, c], 1536, groups=1, geo=geometry(1536, 19))
