@@ -1,9 +1,13 @@
-"""Closest-hit throughput of gptrace's BVH vs Mitsuba 3 (Embree) on the same mesh and rays.
+"""Closest-hit and shadow-ray throughput of gptrace's BVH vs Mitsuba 3 (Embree) on the
+same mesh and rays.
 
 Mesh: a cube-sphere with a bumpy radial displacement (~100k triangles; ``--big`` adds
 a ~1M-triangle one). Rays: coherent pinhole-camera rays and incoherent rays with
-random origins and directions inside the mesh bounds. Compile time is excluded (one
-warm-up call per query); each time is the best of ``--repeat`` interleaved runs.
+random origins and directions inside the mesh bounds. Shadow rays (any hit:
+``BVH.occluded`` against ``Scene.ray_test``) are the same rays, ending at the closest
+hit's distance times a uniform factor in [0.5, 1.5], so about half of the hitting ones
+are occluded. Compile time is excluded (one warm-up call per query); each time is the
+best of ``--repeat`` interleaved runs. Build times: ``bvh_build.py``.
 
     python benchmarks/bvh_rays.py [--rays 1048576] [--big] [--repeat 5]
 """
@@ -84,8 +88,9 @@ def run(n_grid: int, n_rays: int, repeat: int, mi) -> None:
     t0 = time.perf_counter()
     bvh = BVH.from_mesh(pos, faces)
     t_build = time.perf_counter() - t0
-    print(f"mesh: {len(faces)} triangles; gptrace BVH build {t_build:.2f} s "
-          f"({bvh.n_nodes} 4-wide nodes, binary depth {bvh.depth})")
+    print(f"mesh: {len(faces)} triangles; gptrace BVH build {t_build:.2f} s, first of the "
+          f"process ({bvh.n_nodes} 4-wide nodes, binary depth {bvh.depth}, SAH cost "
+          f"{bvh.sah_cost:.4f})")
 
     mesh = mi.Mesh("bumpy", len(pos), len(faces), has_vertex_normals=False)
     params = mi.traverse(mesh)
@@ -137,12 +142,36 @@ def run(n_grid: int, n_rays: int, repeat: int, mi) -> None:
               f"hit/miss agree {agree:.5%}, t rel. err. p99.9 {np.quantile(rel, 0.999):.1e}")
         assert agree > 0.999, "gptrace and Mitsuba disagree on hit/miss"
 
+        u = np.random.default_rng(3).uniform(0.5, 1.5, n).astype(np.float32)
+        s_max = np.where(hit_m, np.asarray(out["m"].t) * u, np.inf).astype(np.float32)
+        gs = Float(s_max)
+        s_ray = mi.Ray3f(ray.o, ray.d)
+        s_ray.maxt = mi.Float(s_max)
+        dr.eval(gs, s_ray)
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--rays", type=int, default=1 << 20)
+        def ours_shadow():
+            out["gs"] = bvh.occluded(go, gd, gs)
+            dr.eval(out["gs"])
+            dr.sync_thread()
+
+        def theirs_shadow():
+            out["ms"] = scene.ray_test(s_ray)
+            dr.eval(out["ms"])
+            dr.sync_thread()
+
+        t_gs, t_ms = best_times([ours_shadow, theirs_shadow], repeat)
+        occ_g, occ_m = np.asarray(out["gs"]), np.asarray(out["ms"])
+        r_gs, r_ms = n / t_gs / 1e6, n / t_ms / 1e6
+        print(f"  {name:10s} shadow, {occ_m.mean():6.1%} occluded | gptrace {r_gs:6.2f} Mrays/s | "
+              f"Mitsuba ray_test {r_ms:6.2f} ({r_gs / r_ms:.2f}x) | "
+              f"occluded agree {(occ_g == occ_m).mean():.5%}")
+        assert (occ_g == occ_m).mean() > 0.999, "gptrace and Mitsuba disagree on occlusion"
+
+
+def parse_and_set_up(ap: argparse.ArgumentParser):
+    """Adds ``--repeat`` and ``--threads``, parses, sets Dr.Jit's thread count and
+    Mitsuba's variant: (args, mitsuba)."""
     ap.add_argument("--repeat", type=int, default=5)
-    ap.add_argument("--big", action="store_true", help="also run the ~1M-triangle mesh")
     ap.add_argument("--threads", type=int, default=0, help="Dr.Jit threads (0: its default)")
     args = ap.parse_args()
     if args.threads:
@@ -151,6 +180,14 @@ def main() -> None:
 
     mi.set_variant("llvm_ad_rgb")
     print(f"threads: {dr.thread_count()}")
+    return args, mi
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--rays", type=int, default=1 << 20)
+    ap.add_argument("--big", action="store_true", help="also run the ~1M-triangle mesh")
+    args, mi = parse_and_set_up(ap)
     run(91, args.rays, args.repeat, mi)
     if args.big:
         run(289, args.rays, args.repeat, mi)

@@ -1,23 +1,65 @@
-"""Image files written: linear OpenEXR (float32 channels), an 8-bit sRGB PNG preview
-(through Pillow) and Radiance RGBE. Reading image files is :mod:`gptrace.readers.image`."""
+"""Image files written: linear OpenEXR (float32 channels, with header metadata), an 8-bit
+sRGB PNG preview (through Pillow, tone mapped by :mod:`gptrace.films.tonemap`) and
+Radiance RGBE. Reading image files is :mod:`gptrace.readers.image`.
+
+Every writer is atomic: it writes a temporary file in the destination folder and renames
+it over the destination (``os.replace``), so an interrupted or failed write leaves the
+previous file, or none, under the final name, never a truncated one.
+"""
 from __future__ import annotations
 
+import contextlib
 import os
+import tempfile
 
 import numpy as np
 
 from .core.color import srgb_encode
 
+#: Prefix of the EXR header attributes that :func:`save_render` writes.
+METADATA_PREFIX = "gptrace:"
 
-def write_exr(path, channels: dict[str, np.ndarray], half: bool = False) -> None:
-    """Write (H, W) arrays as named channels of a scanline OpenEXR file (ZIP compressed)."""
+
+@contextlib.contextmanager
+def atomic_path(path):
+    """A temporary path beside ``path`` to write to; on success it replaces ``path``,
+    on any exception it is removed and ``path`` is left as it was."""
+    path = os.fspath(path)
+    folder, name = os.path.split(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
+    os.close(fd)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.remove(tmp)
+        raise
+
+
+def _exr_attribute(value):
+    """``value`` as an EXR header attribute: int, float or str."""
+    if isinstance(value, (bool, np.bool_)):
+        return int(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        return float(value)
+    return str(value)
+
+
+def write_exr(path, channels: dict[str, np.ndarray], half: bool = False,
+              metadata: dict | None = None) -> None:
+    """Write (H, W) arrays as named channels of a scanline OpenEXR file (ZIP compressed),
+    with ``metadata`` (name -> int, float or str) as header attributes."""
     import OpenEXR
 
     data = {k: np.ascontiguousarray(v, dtype=np.float16 if half else np.float32)
             for k, v in channels.items()}
     header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
-    with OpenEXR.File(header, data) as f:
-        f.write(os.fspath(path))
+    header.update({k: _exr_attribute(v) for k, v in (metadata or {}).items()})
+    with atomic_path(path) as tmp, OpenEXR.File(header, data) as f:
+        f.write(tmp)
 
 
 def read_exr(path) -> dict[str, np.ndarray]:
@@ -25,6 +67,16 @@ def read_exr(path) -> dict[str, np.ndarray]:
     from .readers.image import exr_channels
 
     return {k: v.astype(np.float32) for k, v in exr_channels(path).items()}
+
+
+def read_exr_metadata(path) -> dict:
+    """The header attributes of an OpenEXR file that :func:`save_render` wrote, without
+    their ``gptrace:`` prefix."""
+    import OpenEXR
+
+    with OpenEXR.File(os.fspath(path)) as f:  # the header is cleared when the file closes
+        return {k[len(METADATA_PREFIX):]: v for k, v in f.header().items()
+                if k.startswith(METADATA_PREFIX)}
 
 
 def write_png(path, pixels: np.ndarray) -> None:
@@ -35,7 +87,8 @@ def write_png(path, pixels: np.ndarray) -> None:
     img = np.ascontiguousarray(pixels, dtype=np.uint8)
     if img.ndim == 3 and img.shape[2] == 1:
         img = img[..., 0]
-    Image.fromarray(img).save(os.fspath(path), format="PNG")
+    with atomic_path(path) as tmp:
+        Image.fromarray(img).save(tmp, format="PNG")
 
 
 def write_rgbe(path, rgb: np.ndarray) -> None:
@@ -53,30 +106,44 @@ def write_rgbe(path, rgb: np.ndarray) -> None:
     out[..., :3] = np.floor(rgb * scale[..., None]).clip(0, 255)
     out[..., 3] = np.where(keep, e + 128, 0)
     header = f"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y {h} +X {w}\n".encode()
-    with open(path, "wb") as f:
+    with atomic_path(path) as tmp, open(tmp, "wb") as f:
         f.write(header + out.tobytes())
 
 
-def preview_8bit(linear: np.ndarray, exposure: float = 0.0) -> np.ndarray:
-    """sRGB-encoded 8-bit version of a linear image, scaled by 2^exposure."""
-    x = np.nan_to_num(np.asarray(linear, dtype=np.float64) * 2.0 ** exposure)
-    return np.round(srgb_encode(x) * 255.0).astype(np.uint8)
+def preview_8bit(linear: np.ndarray, exposure: float = 0.0,
+                 tonemap: str = "clamp") -> np.ndarray:
+    """8-bit sRGB preview of a linear image: scaled by 2^exposure, tone mapped by the
+    operator ``tonemap`` (:mod:`gptrace.films.tonemap`), sRGB encoded. (H, W) grey and
+    (H, W, 1) images are mapped as grey RGB and keep their shape."""
+    from .films.tonemap import tonemap as apply
+
+    x = np.asarray(linear, dtype=np.float64)
+    grey = x.ndim == 2 or x.shape[-1] == 1
+    rgb = np.repeat(x.reshape(x.shape[:2] + (1,)), 3, axis=-1) if grey else x
+    out = np.round(srgb_encode(apply(rgb, tonemap, exposure)) * 255.0).astype(np.uint8)
+    return out[..., 0].reshape(x.shape) if grey else out
 
 
 def save_render(path, image: np.ndarray, stderr: np.ndarray | None = None,
-                png: bool = True, aovs: dict | None = None) -> list[str]:
+                png: bool = True, aovs: dict | None = None, metadata: dict | None = None,
+                tonemap: str = "clamp", exposure: float = 0.0) -> list[str]:
     """Write ``image`` (H, W, 3) and its standard error as ``R, G, B, stderr.R, ...`` to an
-    EXR at ``path``, with the (H, W) ``aovs`` as channels of their names, and an sRGB PNG
-    preview beside it. Returns the paths written."""
+    EXR at ``path``, linear, with the (H, W) ``aovs`` as channels of their names and
+    ``metadata`` (name -> int, float or str: spp, seed, render_seconds, ...) and the gptrace
+    version as ``gptrace:<name>`` header attributes; and a PNG preview beside it, tone
+    mapped (``tonemap``, ``exposure`` in EV). Returns the paths written."""
+    from . import __version__
+
     path = os.fspath(path)
     channels = {c: image[..., i] for i, c in enumerate("RGB")}
     if stderr is not None:
         channels.update({f"stderr.{c}": stderr[..., i] for i, c in enumerate("RGB")})
     channels.update(aovs or {})
-    write_exr(path, channels)
+    meta = {"version": __version__, **(metadata or {})}
+    write_exr(path, channels, metadata={METADATA_PREFIX + k: v for k, v in meta.items()})
     written = [path]
     if png:
         png_path = os.path.splitext(path)[0] + ".png"
-        write_png(png_path, preview_8bit(image))
+        write_png(png_path, preview_8bit(image, exposure, tonemap))
         written.append(png_path)
     return written

@@ -12,6 +12,7 @@ import os
 
 from . import registry
 from .errors import SceneError
+from .limits import MAX_NESTING
 from .properties import VALUE_TYPES, SceneContext, where
 from .scene import Scene
 
@@ -19,6 +20,33 @@ from .scene import Scene
 def _kind_of(d: dict) -> str | None:
     tag = d.get("__tag__")
     return tag if tag in registry.KINDS else registry.kind_of(d.get("type"))
+
+
+def check_structure(scene: dict, source: str = "<dict>") -> None:
+    """Reject, before any pass recurses into it, a scene dict with a non-string key,
+    ``type`` or ``id``, a dict that contains itself, or nesting deeper than
+    :data:`~gptrace.limits.MAX_NESTING`."""
+    path, done = set(), set()
+
+    def visit(d: dict, key: str, depth: int):
+        here = where(d, f"{source}: {key!r}")
+        if depth > MAX_NESTING:
+            raise SceneError(f"{here}: plugins nested deeper than {MAX_NESTING} levels")
+        path.add(id(d))
+        for k, v in d.items():
+            if not isinstance(k, str):
+                raise SceneError(f"{here}: key {k!r} is not a string")
+            if k in ("type", "id") and not isinstance(v, str):
+                raise SceneError(f"{here}: '{k}' must be a string (got {v!r})")
+            if isinstance(v, dict) and not k.startswith("__"):
+                if id(v) in path:
+                    raise SceneError(f"{here}: entry {k!r} contains itself (a cycle of dicts)")
+                if id(v) not in done:
+                    visit(v, k, depth + 1)
+        path.discard(id(d))
+        done.add(id(d))
+
+    visit(scene, "scene", 0)
 
 
 def unsupported_plugins(scene: dict, source: str = "<dict>") -> list[str]:
@@ -48,6 +76,8 @@ class _Assembly:
         self.sensor = self.integrator = None
         self.shapes, self.shape_bsdf, self.emitters, self.shape_emitter = [], [], [], []
         self.bsdfs = []
+        self.media, self.medium_index = [], {}  # media; id(dict) -> index, shared by refs
+        self.shape_media = []   # (interior, exterior) medium index per shape
         self.top_area = []      # top-level area emitters: (key, dict)
         self.default_bsdf = {}  # reflectance -> BSDF
 
@@ -73,6 +103,8 @@ class _Assembly:
             self.bsdfs.append(ctx.build(d, "bsdf", key))  # declared for reference by id
         elif kind == "texture":
             ctx.build(d, "texture", key)  # declared for reference by id: checked here
+        elif kind == "medium":
+            self.medium((key, d))  # declared for reference by id
         elif kind in ("film", "sampler", "rfilter"):
             raise SceneError(f"{where(d, source)}: a {kind} must be nested in the sensor")
         else:
@@ -102,6 +134,20 @@ class _Assembly:
             self.emitters.append(emitter)
         self.shapes.append(shape)
         self.shape_bsdf.append(bsdf)
+        self.shape_media.append(tuple(self.medium(shape.media.get(side))
+                                      for side in ("interior", "exterior")))
+
+    def medium(self, entry) -> int:
+        """The index of the medium of a (key, dict) entry, built once per dict, so
+        that every reference to it is the same medium; NO_MEDIUM for None."""
+        from gptrace.media.medium import NO_MEDIUM
+        if entry is None:
+            return NO_MEDIUM
+        key, d = entry
+        if id(d) not in self.medium_index:
+            self.medium_index[id(d)] = len(self.media)
+            self.media.append(self.ctx.build(d, "medium", key))
+        return self.medium_index[id(d)]
 
     def check_top_area(self) -> None:
         for key, d in self.top_area:
@@ -116,10 +162,12 @@ def load_dict(scene: dict, source: str = "<dict>") -> Scene:
     """A :class:`Scene` from a Mitsuba-style scene dict (what ``mitsuba.load_dict`` takes)."""
     from gptrace.lights.emitter import EmitterTable
     from gptrace.materials.bsdf import BSDFTable
+    from gptrace.media.medium import MediumTable
     from gptrace.shapes.group import ShapeGroup
 
     if not isinstance(scene, dict) or scene.get("type") != "scene":
         raise SceneError(f"{source}: expected a dict with type 'scene'")
+    check_structure(scene, source)
     missing = unsupported_plugins(scene, source)
     if missing:
         raise SceneError(f"{source}: the scene uses plugin(s) gptrace does not support yet:\n  "
@@ -153,12 +201,16 @@ def load_dict(scene: dict, source: str = "<dict>") -> Scene:
     return Scene(camera=sensor, film=sensor.film, sampler=sensor.sampler,
                  integrator=integrator, shapes=shapes,
                  bsdfs=BSDFTable(a.bsdfs + a.shape_bsdf, a.shape_bsdf),
-                 emitters=emitters, source=source)
+                 emitters=emitters, source=source,
+                 media=MediumTable(a.media, a.shape_media, a.medium(sensor.medium)))
 
 
 def load_plugin(d: dict, kind: str | None = None, source: str = "<dict>"):
     """One plugin from its dict, as ``mitsuba.load_dict`` builds one:
     ``load_plugin({"type": "diffuse", "reflectance": 0.3})``."""
+    if not isinstance(d, dict):
+        raise SceneError(f"{source}: a plugin is a dict (got {type(d).__name__})")
+    check_structure(d, source)
     kind = kind or _kind_of(d)
     if kind is None:
         raise SceneError(f"{source}: unknown plugin type '{d.get('type')}'")

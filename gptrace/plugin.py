@@ -59,6 +59,17 @@ def vector(v) -> Array3f:
     return Array3f(*[float(np.float32(x)) for x in np.asarray(v, np.float64).reshape(3)])
 
 
+def literal_rows(m: np.ndarray) -> list[list[float]]:
+    """The first three rows of a 4x4 matrix as float32-rounded Python floats: a transform
+    as kernel literals (:func:`apply_rows`)."""
+    return [[float(np.float32(x)) for x in np.asarray(m, np.float64)[i]] for i in range(3)]
+
+
+def apply_rows(rows, v: Array3f, w: float) -> Array3f:
+    """``M (v, w)``: a point (``w = 1``) or vector (``w = 0``) through literal rows."""
+    return Array3f(*[r[0] * v.x + r[1] * v.y + r[2] * v.z + r[3] * w for r in rows])
+
+
 class GatheredTexture:
     """A texture parameter of a group, per lane: constants gathered from one buffer,
     varying textures evaluated on the lanes of their own instance."""

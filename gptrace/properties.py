@@ -33,6 +33,7 @@ class SceneContext:
         self.by_id = {}
         self.referenced = set()
         self.built = {}  # id(dict) -> plugin, for the kinds that references share
+        self.building = set()  # id(dict) of the plugins being built: a cycle's guard
         for k, v in root.items():
             if isinstance(v, dict) and "type" in v:
                 self.by_id[v.get("id", k)] = v
@@ -53,6 +54,8 @@ class SceneContext:
         if isinstance(v, dict):
             t = v.get("type")
             if t == "rgb":
+                if "value" not in v:
+                    raise ValueError("an rgb needs a 'value'")
                 return np.broadcast_to(np.asarray(v["value"], np.float64).reshape(-1),
                                        (3,)).copy()
             if t == "spectrum":
@@ -96,12 +99,17 @@ class SceneContext:
                     if registry.is_mitsuba_only(kind, props.type) else "")
             raise SceneError(f"{props.where}: unsupported {kind} plugin '{props.type}'{hint}; "
                              f"gptrace supports: {', '.join(registry.names(kind))}")
+        if id(d) in self.building:
+            raise props.error("circular reference: the plugin contains itself")
+        self.building.add(id(d))
         try:
             obj = cls(props)
         except SceneError:
             raise
         except ValueError as e:
             raise props.error(str(e)) from None
+        finally:
+            self.building.discard(id(d))
         props.finish()
         obj.where = props.where
         if kind in self.SHARED_KINDS:

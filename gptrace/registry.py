@@ -22,7 +22,8 @@ KINDS = ("integrator", "sensor", "film", "rfilter", "sampler", "shape", "bsdf", 
 
 #: The packages whose modules define plugins.
 PACKAGES = ("gptrace.integrators", "gptrace.sensors", "gptrace.films", "gptrace.filters",
-            "gptrace.samplers", "gptrace.shapes", "gptrace.materials", "gptrace.lights")
+            "gptrace.samplers", "gptrace.shapes", "gptrace.materials", "gptrace.lights",
+            "gptrace.media", "gptrace.phase", "gptrace.volumes")
 
 #: Mitsuba's plugins by kind, so that errors can name the kind of one gptrace does not
 #: implement yet (registered plugins are found first).

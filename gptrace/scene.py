@@ -22,6 +22,13 @@ class Scene:
     bsdfs: object          # gptrace.materials.bsdf.BSDFTable
     emitters: object       # gptrace.lights.emitter.EmitterTable
     source: str = "<dict>"
+    media: object = None   # gptrace.media.medium.MediumTable (shapes' and sensor's media)
+
+    def resize_film(self, width: int, height: int) -> None:
+        """Render ``width`` x ``height`` pixels instead of the film's own size; the
+        camera keeps its horizontal field of view, transform, clip planes, filter and
+        sampler (``PerspectiveCamera.set_film_size``)."""
+        self.camera.set_film_size(width, height)
 
     # --- geometry ----------------------------------------------------------------------
     def ray_intersect(self, ray: Ray, active=True) -> SurfaceInteraction:

@@ -46,6 +46,11 @@ class BlendBSDF(Composite):
         return (value_0 * (1.0 - w) + value_1 * w,
                 pdf_0 * (1.0 - w) + pdf_1 * w)
 
+    def eval_null_transmission(self, si, active=True):
+        w = fraction(self.weight, si, active)
+        return (self.bsdf_0.eval_null_transmission(si, active) * (1.0 - w) +
+                self.bsdf_1.eval_null_transmission(si, active) * w)
+
     def sample(self, si, u1, u2, active=True):
         active = Bool(active)
         w = fraction(self.weight, si, active)

@@ -54,6 +54,11 @@ class BSDF(Plugin):
     def eval(self, si, wo: Array3f, active=True) -> Array3f:
         return self.eval_pdf(si, wo, active)[0]
 
+    def eval_null_transmission(self, si, active=True) -> Array3f:
+        """The weight of the light that passes straight through along ``-si.wi`` (the
+        null lobe's); 0 for a BSDF without one. ``volpath``'s shadow rays carry it."""
+        return Array3f(0.0)
+
     def pdf(self, si, wo: Array3f, active=True) -> Float:
         return self.eval_pdf(si, wo, active)[1]
 
@@ -119,6 +124,15 @@ class BSDFTable:
                                          (dr.zeros(BSDFSample), Array3f(0.0)))
         bs.wo = mirror(bs.wo, sign)
         return bs, weight
+
+    def eval_null_transmission(self, si, active=True) -> Array3f:
+        """The null-lobe weight of the BSDF on the side of the hit shape ``si.wi`` sees."""
+        active = Bool(active) & si.valid
+        index, sign = self._side(si, active)
+        si_side = replace(si, wi=mirror(si.wi, sign))
+        return self.table.dispatch(index, active,
+                                   lambda b, here: b.eval_null_transmission(si_side, here),
+                                   Array3f(0.0))
 
     def has_smooth(self, si, active=True) -> Bool:
         """Whether the BSDF seen at ``si`` has a non-delta lobe (then the integrator

@@ -34,6 +34,9 @@ class Mask(Composite):
         value, pdf = self.nested.eval_pdf(si, wo, active)
         return value * a, pdf * a
 
+    def eval_null_transmission(self, si, active=True):
+        return Array3f(1.0 - fraction(self.opacity, si, active))
+
     def sample(self, si, u1, u2, active=True):
         active = Bool(active)
         a = fraction(self.opacity, si, active)

@@ -25,6 +25,9 @@ class Null(BSDF):
     def eval_pdf(self, si, wo, active=True):
         return Array3f(0.0), Float(0.0)
 
+    def eval_null_transmission(self, si, active=True):
+        return dr.select(Bool(active), Array3f(1.0), 0.0)
+
     def sample(self, si, u1, u2, active=True):
         active = Bool(active)
         bs = BSDFSample(wo=-si.wi, pdf=dr.select(active, 1.0, 0.0), delta=Bool(True),

@@ -58,7 +58,8 @@ class Coating(BSDF):
         # texture's mean is the average of its channels' (as Mitsuba's RGB variants).
         d_mean = float(np.mean(self.diffuse_reflectance.mean()))
         s_mean = float(np.mean(self.specular_reflectance.mean()))
-        self.specular_weight = f32(s_mean / (d_mean + s_mean))
+        # Both lobes black: any weight gives the same (zero) estimate; Mitsuba's is NaN.
+        self.specular_weight = f32(s_mean / (d_mean + s_mean) if d_mean + s_mean > 0 else 0.5)
 
     def static_key(self) -> tuple:
         return (self.nonlinear,)

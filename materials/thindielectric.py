@@ -28,10 +28,16 @@ from .fresnel import fresnel, reflect
 
 @register("bsdf", "thindielectric")
 class ThinDielectric(SmoothInterface):
+    def _reflectance(self, si) -> Float:
+        r = fresnel(dr.abs(si.wi.z), self.eta)[0]
+        return r * (2.0 / (1.0 + r))  # all inter-reflections, in Mitsuba's order of rounding
+
+    def eval_null_transmission(self, si, active=True):
+        return (1.0 - self._reflectance(si)) * self.specular_transmittance.eval(si, active)
+
     def sample(self, si, u1, u2, active=True):
         active = Bool(active)
-        r = fresnel(dr.abs(si.wi.z), self.eta)[0]
-        r = r * (2.0 / (1.0 + r))  # all inter-reflections, in Mitsuba's order of rounding
+        r = self._reflectance(si)
         reflected = active & (u1 <= r)
         passed = active & ~reflected
         weight = dr.select(reflected, self.specular_reflectance.eval(si, reflected),

@@ -4,7 +4,8 @@ import pytest
 
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
 from gptrace.accel import BVH
-from gptrace.accel.bvh_build import _MAX_DEPTH, sah_cost
+from gptrace.accel import bvh_build
+from gptrace.accel.bvh_build import _MAX_DEPTH, build_bvh, sah_cost
 from gptrace.accel.triangle import BARY_EPS
 
 INF = np.float32(np.inf)
@@ -333,3 +334,135 @@ def test_sah_cost_below_median_split():
     assert BVH(tri).sah_cost < 0.5 * median
     assert BVH(tri[:1]).sah_cost == 1.0  # a single leaf: one triangle test
     assert BVH(np.zeros((0, 3, 3))).sah_cost == 0.0
+
+
+def sweep_tree(lo, hi, max_leaf=4, cost_trav=1.0, cost_isect=1.0):
+    """Reference build: top-down SAH over every split position on each axis (full
+    sweep), with the builder's leaf rule; ``sah_cost``'s arrays."""
+    rows = []
+
+    def half_area(b_lo, b_hi):
+        e = b_hi - b_lo
+        return e[..., 0] * e[..., 1] + e[..., 1] * e[..., 2] + e[..., 2] * e[..., 0]
+
+    def node(ids):
+        k = len(rows)
+        rows.append(None)
+        b_lo, b_hi = lo[ids].min(axis=0), hi[ids].max(axis=0)
+        n, left, best = len(ids), -1, (np.inf, None)
+        for a in range(3):
+            s = ids[np.argsort(lo[ids, a] + hi[ids, a], kind="stable")]
+            pl = half_area(np.minimum.accumulate(lo[s]), np.maximum.accumulate(hi[s]))[:-1]
+            sl = half_area(np.minimum.accumulate(lo[s][::-1]), np.maximum.accumulate(hi[s][::-1]))
+            sl = sl[::-1][1:]
+            cost = pl * np.arange(1, n) + sl * np.arange(n - 1, 0, -1)
+            j = int(np.argmin(cost)) if n > 1 else 0
+            if n > 1 and cost[j] < best[0]:
+                best = (cost[j], (s[:j + 1], s[j + 1:]))
+        split = cost_trav + cost_isect * best[0] / max(half_area(b_lo, b_hi), 1e-30)
+        if n > 1 and not (n <= max_leaf and cost_isect * n <= split):
+            left = node(best[1][0])
+            node(best[1][1])
+        rows[k] = (b_lo, b_hi, left, n)
+        return k
+
+    node(np.arange(len(lo)))
+    return [np.array(col) for col in zip(*rows)]
+
+
+def check_tree(built, lo, hi, max_leaf):
+    """The invariants of ``build_bvh``'s arrays for boxes ``lo``, ``hi``."""
+    node_lo, node_hi, left, right, count, first, prims, depth = built
+    n = len(lo)
+    assert np.isfinite(node_lo).all() and np.isfinite(node_hi).all()
+    assert np.array_equal(np.sort(prims), np.arange(n))
+    assert count[0] == n and first[0] == 0 and depth <= _MAX_DEPTH
+    inner = left >= 0
+    assert np.array_equal(inner, right >= 0)
+    li, ri = left[inner], right[inner]
+    # Children split their parent's contiguous primitive range.
+    assert np.array_equal(count[li] + count[ri], count[inner])
+    assert np.array_equal(first[li], first[inner])
+    assert np.array_equal(first[ri], first[inner] + count[li])
+    # Every node but the root is a child exactly once: the arrays form one tree.
+    assert np.array_equal(np.sort(np.concatenate([li, ri])), np.arange(1, len(left)))
+    leaf = np.flatnonzero(~inner)
+    assert count[leaf].min() >= 1 and count[leaf].max() <= max_leaf
+    # Leaf boxes are exactly their primitives' bounds; inner boxes those of the children.
+    owner = np.repeat(leaf, count[leaf])
+    p = prims[np.concatenate([np.arange(f, f + c) for f, c in zip(first[leaf], count[leaf])])]
+    exp_lo = np.full((len(left), 3), np.inf, np.float32)
+    exp_hi = np.full((len(left), 3), -np.inf, np.float32)
+    np.minimum.at(exp_lo, owner, lo[p])
+    np.maximum.at(exp_hi, owner, hi[p])
+    assert np.array_equal(node_lo[leaf], exp_lo[leaf]) and np.array_equal(node_hi[leaf], exp_hi[leaf])
+    assert np.array_equal(node_lo[inner], np.minimum(node_lo[li], node_lo[ri]))
+    assert np.array_equal(node_hi[inner], np.maximum(node_hi[li], node_hi[ri]))
+    # depth is the deepest leaf's level.
+    frontier, levels = np.array([0]), -1
+    while len(frontier):
+        levels += 1
+        frontier = frontier[inner[frontier]]
+        frontier = np.concatenate([left[frontier], right[frontier]])
+    assert depth == levels
+
+
+def soups(rng):
+    """Boxes of random triangle sets: uniform, clustered, skewed sizes, a closed mesh."""
+    uni = rng.uniform(-1, 1, (700, 1, 3)) + rng.normal(0, 0.05, (700, 3, 3))
+    clus = rng.uniform(-1, 1, (12, 1, 1, 3)) + rng.normal(0, 0.03, (12, 60, 3, 3))
+    skew = rng.uniform(-1, 1, (500, 1, 3)) + rng.normal(0, 1, (500, 3, 3)) * rng.pareto(2, (500, 1, 1)) * 0.02
+    pos, faces = cube_sphere(9, bumpy=True)
+    for tri in (uni, clus.reshape(-1, 3, 3), skew, pos[faces]):
+        tri = np.asarray(tri, np.float32)
+        yield tri.min(axis=1), tri.max(axis=1)
+
+
+@pytest.mark.parametrize("max_leaf", [1, 4, 15])
+def test_build_invariants(max_leaf):
+    rng = np.random.default_rng(10)
+    for lo, hi in soups(rng):
+        check_tree(build_bvh(lo, hi, max_leaf=max_leaf, threads=1), lo, hi, max_leaf)
+
+
+def test_build_degenerate_inputs(monkeypatch):
+    monkeypatch.setattr(bvh_build, "_PARALLEL_MIN", 0)  # the threaded path too
+    rng = np.random.default_rng(11)
+    for n in (1, 2, 3, 9, 300):
+        lo = np.zeros((n, 3), np.float32)
+        hi = np.ones((n, 3), np.float32)  # all centroids equal
+        for max_leaf in (1, 4):
+            built = build_bvh(lo, hi, max_leaf=max_leaf, threads=2)
+            check_tree(built, lo, hi, max_leaf)
+            # Median splits: as shallow as a balanced tree.
+            assert built[7] == int(np.ceil(np.log2(max(1, -(-n // max_leaf)))))
+    # Non-finite corners: the boxes of the tree stay finite.
+    lo = rng.uniform(-1, 0, (50, 3)).astype(np.float32)
+    hi = lo + 0.1
+    lo[3, 1], hi[7, 2], lo[9] = np.nan, np.inf, -np.inf
+    node_lo, node_hi = build_bvh(lo, hi, threads=1)[:2]
+    assert np.isfinite(node_lo).all() and np.isfinite(node_hi).all()
+
+
+def test_build_does_not_depend_on_threads(monkeypatch):
+    monkeypatch.setattr(bvh_build, "_PARALLEL_MIN", 0)
+    rng = np.random.default_rng(12)
+    lo, hi = list(soups(rng))[3]
+    one = build_bvh(lo, hi, threads=1)
+    for threads in (2, 3):
+        many = build_bvh(lo, hi, threads=threads)
+        check_tree(many, lo, hi, 4)
+        # The same tree, numbered otherwise: the same leaves and primitive order.
+        assert np.array_equal(one[6], many[6]) and one[7] == many[7]
+        leaves = [np.sort(t[5][t[2] < 0]) for t in (one, many)]
+        assert np.array_equal(*leaves)
+        assert np.isclose(sah_cost(*one[:3], one[4]), sah_cost(*many[:3], many[4]), rtol=1e-12)
+
+
+def test_sah_cost_near_full_sweep():
+    # 32 bins lose little against sweeping every split position (Wald 2007).
+    rng = np.random.default_rng(13)
+    for lo, hi in soups(rng):
+        ref = sah_cost(*sweep_tree(lo, hi))
+        built = build_bvh(lo, hi, threads=1)
+        assert sah_cost(*built[:3], built[4]) <= 1.03 * ref

@@ -112,6 +112,7 @@ def test07_renderer_never_imports_mitsuba():
         from gptrace.render import render
         render(load(None, res=8, spp=4))
         assert "mitsuba" not in sys.modules, "mitsuba was imported"
+        assert "distributed" not in sys.modules, "dask was imported"
         print("ok")
     """)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
@@ -134,3 +135,134 @@ def test08_mitsuba_dict_equals_builtin_xml(mi):
         assert np.allclose(ma.reflectance.constant, mb.reflectance.constant)
     assert np.allclose(a.emitters.emitters[0].radiance.constant,
                        b.emitters.emitters[0].radiance.constant)
+
+
+# -- passes as the unit of work: bad samples, budgets, merge order -------------------------
+
+def flat_scene(res=8):
+    """A camera, a box-filtered film and nothing else: integrators below do the work."""
+    return load_dict({"type": "scene", "sensor": {
+        "type": "perspective", "film": {"type": "hdrfilm", "width": res, "height": res,
+                                        "rfilter": {"type": "box"}}}})
+
+
+class Planted:
+    """Radiance 1 everywhere but for ``plants``: {(pixel, sample within the pass): RGB}."""
+
+    def __init__(self, plants, spp):
+        self.plants, self.spp = plants, spp
+
+    def sample(self, scene, sampler, ray, active=True):
+        from gptrace.backend import Array3f, Bool, UInt32, dr
+        lane = dr.arange(UInt32, dr.width(ray.o.x))
+        L = Array3f(1.0)
+        for (pixel, k), rgb in self.plants.items():
+            L = dr.select(lane == pixel * self.spp + k, Array3f(*rgb), L)
+        return L, Bool(True)
+
+
+def test09_bad_samples_are_zeroed_counted_and_located():
+    """NaN, Inf and negative samples become 0 (keeping their filter weight), counted per
+    pixel by kind, a sample counting once under its first kind."""
+    nan, inf = float("nan"), float("inf")
+    plants = {(5, 0): (nan, 1, 1), (9, 1): (1, inf, 1), (9, 2): (1, 1, -0.5),
+              (20, 3): (nan, 1, -2.0)}
+    scene = flat_scene()
+    scene.integrator = Planted(plants, 4)
+    r = render(scene, spp=4, min_passes=1)
+    assert r.bad_samples.shape == (3, 8, 8)
+    assert r.bad_samples.sum(axis=(1, 2)).tolist() == [2, 1, 1] and r.bad_count == 4
+    assert r.bad_pixels() == [(1, 1, 2), (5, 0, 1), (4, 2, 1)]
+    expected = np.ones((8, 8, 3))
+    for p, n in ((5, 1), (9, 2), (20, 1)):
+        expected[p // 8, p % 8] = (4 - n) / 4
+    assert np.array_equal(r.image, expected)
+
+
+def test10_bad_samples_report_names_count_kinds_and_pixels(capsys):
+    import sys
+    from gptrace.cli import _report_bad_samples
+    scene = flat_scene()
+    scene.integrator = Planted({(3, 0): (float("nan"), 0, 0), (3, 1): (-1, 0, 0)}, 2)
+    _report_bad_samples(render(scene, spp=2, min_passes=1), sys.stdout)
+    out = capsys.readouterr().out
+    assert "2 bad radiance samples (1 NaN, 1 negative)" in out and "(3, 0): 2" in out
+
+
+def test11_target_error_stops_at_the_first_pass_below_it():
+    """The render stops at the first merged pass after which both relative errors are at
+    most the target; the recorded errors are those of the returned image."""
+    from gptrace.budget import Budget
+    scene = load(None, res=16)
+    E = 0.08
+    r = render(scene, budget=Budget(target_error=E))
+    assert "target error" in r.stop_reason
+    assert max(r.error_mean, r.error_median) <= E
+    assert r.history[-1][2:] == [r.error_mean, r.error_median]
+    assert all(max(h[2:]) > E for h in r.history[3:-1])   # judged from the 4th pass on
+    assert r.passes >= 4 and r.spp == sum(r.pass_spp) == r.history[-1][0]
+
+
+class Clock:
+    """Seconds that advance only as lanes are traced: a deterministic time budget test."""
+
+    def __init__(self, per_lane):
+        self.t, self.per_lane = 0.0, per_lane
+
+    def __call__(self):
+        return self.t
+
+
+class Timed:
+    """Radiance 1, costing ``clock.per_lane`` seconds of ``clock`` per lane."""
+
+    def __init__(self, clock):
+        self.clock = clock
+
+    def sample(self, scene, sampler, ray, active=True):
+        from gptrace.backend import Array3f, Bool, Float, dr
+        n = dr.width(ray.o.x)
+        self.clock.t += self.clock.per_lane * n
+        return Array3f(dr.full(Float, 1.0, n)), Bool(True)
+
+
+def test12_time_budget_ends_within_half_a_sample_of_it():
+    """Passes are sized from the measured rate to fill the budget: the render stops once
+    less than half a sample per pixel would still fit, and never overshoots by more than
+    that, and it has at least min_passes passes."""
+    from gptrace.budget import Budget
+    scene = flat_scene(16)
+    clock = Clock(per_lane=1e-6)
+    scene.integrator = Timed(clock)
+    per_spp = 256 * 1e-6
+    r = render(scene, budget=Budget(seconds=0.1), clock=clock)
+    assert "time budget" in r.stop_reason and r.passes >= 4
+    assert abs(r.seconds - 0.1) <= 0.5 * per_spp + 1e-12, (r.seconds, r.pass_spp)
+    assert r.spp == round(r.seconds / per_spp) and r.pass_spp[:3] == [1, 1, 2]
+
+
+class Shuffled:
+    """An executor that keeps three passes in flight and finishes them newest first."""
+
+    window = 3
+
+    def __init__(self, scene):
+        from gptrace.render import trace_pass
+        self.scene, self.trace, self.queue = scene, trace_pass, []
+
+    def submit(self, spec):
+        self.queue.append(spec)
+
+    def next_done(self):
+        return self.trace(self.scene, self.queue.pop())
+
+    def cancel(self):
+        self.queue.clear()
+
+
+def test13_merge_order_not_completion_order_decides_the_image():
+    scene = load(None, res=16)
+    a = render(scene, spp=12, seed=7, max_lanes=256 * 2)
+    b = render(scene, spp=12, seed=7, max_lanes=256 * 2, executor=Shuffled(scene))
+    assert a.pass_spp == b.pass_spp == [2] * 6
+    assert np.array_equal(a.image, b.image) and np.array_equal(a.stderr, b.stderr)

@@ -378,20 +378,14 @@ def x_fov(sensor, size):
     return fov
 
 
-@pytest.fixture()
-def scene_cwd(monkeypatch):
-    # integrator_direct_both.xml says <path value="../../common"/>, relative to the
-    # working directory in Mitsuba (its FileResolver also searches there); that lands
-    # on docs/scenes/common from two folders below docs/scenes.
-    monkeypatch.chdir(SCENES / "mi-docs-veach-mis/docs/scenes/meshes/veach")
-
-
 @pytest.mark.skipif(not SCENES.is_dir(), reason="shared scenes not present")
 @pytest.mark.parametrize("rel, params", REAL, ids=[r[0].split("/")[-1] for r in REAL])
-def test15_real_scene_matches_mitsuba(mi, scene_cwd, rel, params):
+def test15_real_scene_matches_mitsuba(mi, rel, params):
+    # Every <path> folder exists (the veach scene's common/ is kept, empty), so both
+    # parsers read the files from any working directory, without a warning.
     path = str(SCENES / rel)
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the veach scene's <path> folder
+        warnings.simplefilter("error")
         ours = load_xml(path, **params)
     ref = mi.load_file(path, optimize=False, **params)
 

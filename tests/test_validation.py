@@ -121,6 +121,108 @@ def test_quick_suite_against_mitsuba(entry, mi):
 
 
 # --------------------------------------------------------------------------------------
+# Film size: res= on scenes whose file fixes it
+# --------------------------------------------------------------------------------------
+
+def _fixed_film_scene(tmp_path, sampler="independent", declare_res=False):
+    """A scene file whose film is 24 x 16 (or ``$res`` x ``$res``) inside the file, with
+    a mirrored camera, clip planes, a fov on the smaller axis and a tent filter."""
+    size = ('<integer name="width" value="$res"/><integer name="height" value="$res"/>'
+            if declare_res else
+            '<integer name="width" value="24"/><integer name="height" value="16"/>')
+    p = tmp_path / f"fixed-{sampler}-{declare_res}.xml"
+    p.write_text(f"""<scene version="3.0.0">
+  {'<default name="res" value="16"/>' if declare_res else ''}
+  <sensor type="perspective">
+    <string name="fov_axis" value="smaller"/><float name="fov" value="35"/>
+    <float name="near_clip" value="0.5"/><float name="far_clip" value="40"/>
+    <transform name="to_world"><scale x="-1"/>
+      <lookat origin="1, 2, 9" target="0, 0.5, 0" up="0, 1, 0.2"/></transform>
+    <sampler type="{sampler}"><integer name="sample_count" value="4"/></sampler>
+    <film type="hdrfilm">{size}<rfilter type="tent"/></film>
+  </sensor>
+  <shape type="sphere"><float name="radius" value="1.5"/></shape>
+  <emitter type="constant"/>
+</scene>""")
+    return str(p)
+
+
+def test_fitted_size_keeps_the_aspect_ratio():
+    from gptrace.validation.harness import fitted_size
+    assert fitted_size((768, 512), 64) == (96, 64)
+    assert fitted_size((960, 720), 64) == (85, 64)     # 85.33
+    assert fitted_size((720, 960), 32) == (32, 43)     # 42.67, portrait
+    assert fitted_size((30, 20), 3) == (5, 3)          # 4.5 rounds up
+    assert fitted_size((64, 64), 16) == (16, 16)
+    with pytest.raises(ValueError):
+        fitted_size((64, 64), 0)
+
+
+def test_res_prefers_the_declared_parameters(tmp_path):
+    from gptrace.validation.harness import make_side, needs_resize, scene_params
+    declared = _fixed_film_scene(tmp_path, declare_res=True)
+    assert scene_params(declared, {}, 8) == {"res": 8} and not needs_resize(declared, 8)
+    assert make_side("gptrace", declared, None, None, 8).size == (8, 8)
+    fixed = _fixed_film_scene(tmp_path)
+    assert scene_params(fixed, {"x": 1}, 8) == {"x": 1} and needs_resize(fixed, 8)
+    assert not needs_resize(fixed, None)
+
+
+def test_resized_sensors_cast_the_same_rays(tmp_path, mi):
+    """res= on a file with a fixed film: both sides get the film's aspect ratio with res
+    pixels on the short side, keep the horizontal fov (not the file's fov along the
+    smaller axis recomputed for the new shape), transform, clip planes, filter and
+    sampler, and cast the same ray through every film position. Mitsuba's rebuilt sensor
+    at the file's own size renders what the file's sensor renders."""
+    from gptrace.backend import Array2f
+    from gptrace.validation.harness import make_side, mitsuba_sensor_resized
+    path = _fixed_film_scene(tmp_path)
+    ours, theirs = make_side("gptrace", path, res=9), make_side("mitsuba", path, res=9)
+    assert ours.size == theirs.size == (14, 9)          # 24 x 16 -> 13.5 x 9
+    original = mi.load_file(path).sensors()[0]
+    x_fov = float(mi.traverse(original)["x_fov"][0])
+    assert np.isclose(ours.scene.camera.fov_x, x_fov, rtol=1e-6)
+    assert float(mi.traverse(theirs.sensor)["x_fov"][0]) == x_fov
+    assert (ours.scene.camera.near_clip, ours.scene.camera.far_clip) == (0.5, 40.0)
+    assert theirs.sensor.sampler().class_name() == "IndependentSampler"
+    assert "TentFilter" in str(theirs.sensor.film().rfilter())
+    assert type(ours.scene.film.rfilter).__name__ == "TentFilter"
+    uv = np.random.default_rng(4).random((2, 4096))
+    ray = ours.scene.camera.sample_ray(Array2f(*uv))
+    ref, _ = theirs.sensor.sample_ray(0.0, 0.5, mi.Point2f(*uv), mi.Point2f(0.5, 0.5))
+    for a, b in ((ray.o, ref.o), (ray.d, ref.d)):
+        assert np.allclose(np.array(a), np.array(b), atol=2e-5)
+    assert np.allclose(np.array(ray.maxt), np.array(ref.maxt), rtol=1e-4)
+    # The same sensor rebuilt at its own size: the same depth image up to the rounding
+    # of its transform's inverse (a matrix instead of a look-at).
+    scene = mi.load_file(path)
+    depth = mi.load_dict({"type": "depth"})
+    rebuilt = mitsuba_sensor_resized(mi, scene.sensors()[0], 24, 16)
+    a, b = (np.asarray(mi.render(scene, sensor=s, spp=4, seed=1, integrator=depth))
+            for s in (scene.sensors()[0], rebuilt))
+    assert a.shape == b.shape == (16, 24, 3) and np.allclose(a, b, rtol=1e-5, atol=1e-6)
+    assert 0.1 < np.mean(a > 0) < 0.9  # the sphere and its silhouette are in view
+    # Samplers that span the image learn the new size.
+    halton = make_side("gptrace", _fixed_film_scene(tmp_path, "halton"), res=9)
+    assert halton.scene.sampler.width == 14 and halton.size == (14, 9)
+
+
+def test_pointwise_errors_are_relative_above_the_floor():
+    """The pointwise table's figures: relative error only where Mitsuba's value is at
+    least REL_FLOOR, absolute everywhere, non-finite reference values left out."""
+    from gptrace.validation.pointwise import REL_FLOOR, Err, Row, table
+    e = Err()
+    e.add([1.0, 2e-4, 5.0, 1.0], [1.001, 1e-4, np.nan, np.inf])
+    assert e.rel == pytest.approx(0.001 / 1.001) and e.abs == pytest.approx(1e-3)
+    assert e.nonfinite == 2 and e.n == 2 and REL_FLOOR > 1e-4
+    r = Row("conductor", "bsdf", cases=1, lanes=2)
+    r.errs["eval"] = e
+    lines = table([r], {"conductor": {"p_value": 0.5, "passed": True}}).splitlines()
+    assert lines[2].startswith("| conductor | 1 | 2 | 1.0e-03 / 1.0e-03 | — |")
+    assert lines[2].endswith("| conductor pass (p = 0.5) |")
+
+
+# --------------------------------------------------------------------------------------
 # Closed-form checks
 # --------------------------------------------------------------------------------------
 

@@ -15,6 +15,7 @@ Scenes are given as an XML path, a Mitsuba-style dict, or a name: a built-in sce
 from __future__ import annotations
 
 import copy
+import math
 import re
 import time
 from dataclasses import dataclass, field
@@ -44,16 +45,59 @@ def declared_params(path: str) -> set[str]:
 def scene_params(scene, params: dict | None = None, res: int | None = None) -> dict:
     """The ``$name`` parameters for loading ``scene`` (a path): ``params``, plus ``res``
     written into every film-size parameter the file declares (res, resx, resy, width,
-    height) that ``params`` does not set already."""
+    height) that ``params`` does not set already. A file that declares none of them is
+    resized after loading instead (:func:`needs_resize`)."""
     out = dict(params or {})
     if res is not None and isinstance(scene, str):
-        names = [n for n in RES_PARAMS if n in declared_params(scene)]
-        if not names:
-            raise ValueError(f"{scene}: declares none of {', '.join(RES_PARAMS)}; "
-                             "cannot override the resolution")
-        for n in names:
-            out.setdefault(n, res)
+        for n in RES_PARAMS:
+            if n in declared_params(scene):
+                out.setdefault(n, res)
     return out
+
+
+def needs_resize(scene, res: int | None) -> bool:
+    """Whether ``res`` must replace the film size of the scene file ``scene`` once loaded:
+    the file declares no film-size parameter to write it into (dicts get ``res`` as
+    their film's width and height)."""
+    return (res is not None and isinstance(scene, str)
+            and not declared_params(scene) & set(RES_PARAMS))
+
+
+def fitted_size(size, res: int) -> tuple[int, int]:
+    """(width, height) with the aspect ratio of ``size`` = (W, H) and ``res`` pixels on
+    its short side, the long side rounded to the nearest pixel (halves up)."""
+    W, H = (int(x) for x in size)
+    if res < 1:
+        raise ValueError(f"res must be >= 1 (got {res})")
+    long_ = max(1, math.floor(res * max(W, H) / min(W, H) + 0.5))
+    return (long_, res) if W >= H else (res, long_)
+
+
+def mitsuba_sensor_resized(mi, sensor, width: int, height: int):
+    """A Mitsuba ``perspective`` sensor equal to ``sensor`` but with a ``width`` x
+    ``height`` film: the same horizontal field of view (``x_fov``, so the view keeps its
+    width and the new aspect ratio sets its height), world transform, clip planes,
+    principal point, reconstruction filter and sampler."""
+    if sensor.class_name() != "PerspectiveCamera":
+        raise ValueError(f"cannot resize the film of a {sensor.class_name()} sensor "
+                         "(only perspective)")
+    p = mi.traverse(sensor)
+    m = np.asarray(sensor.world_transform().matrix, dtype=np.float64).reshape(4, 4)
+    film = sensor.film()
+    return mi.load_dict({
+        "type": "perspective", "fov_axis": "x", "fov": float(p["x_fov"][0]),
+        "near_clip": float(sensor.near_clip()), "far_clip": float(sensor.far_clip()),
+        "principal_point_offset_x": float(p["principal_point_offset_x"][0]),
+        "principal_point_offset_y": float(p["principal_point_offset_y"][0]),
+        "to_world": mi.ScalarTransform4f(m.tolist()),
+        "sampler": sensor.sampler(),
+        "film": {"type": "hdrfilm", "width": int(width), "height": int(height),
+                 "rfilter": film.rfilter()}})
+
+
+def _check_sizes(res, short_side) -> None:
+    if res is not None and short_side is not None:
+        raise ValueError("give res or short_side, not both")
 
 
 def _dict_with_res(scene: dict, res: int | None) -> dict:
@@ -83,13 +127,20 @@ class GptraceSide:
     name = "gptrace"
 
     def __init__(self, scene, params: dict | None = None, integrator=None,
-                 res: int | None = None):
+                 res: int | None = None, short_side: int | None = None):
         from gptrace.loader import load_dict, load_file
+        _check_sizes(res, short_side)
         src = resolve_scene(scene)
         if isinstance(src, dict):
             self.scene = load_dict(_dict_with_res(src, res))
         else:
             self.scene = load_file(src, **scene_params(src, params, res))
+            if needs_resize(src, res):
+                self.scene.resize_film(*fitted_size(self.scene.film.size, res))
+        if short_side is not None:
+            size = fitted_size(self.scene.film.size, short_side)
+            if size != tuple(self.scene.film.size):
+                self.scene.resize_film(*size)
         self.source = src if isinstance(src, str) else "<dict>"
         d = _integrator_dict(integrator)
         if d is not None:
@@ -122,7 +173,8 @@ class MitsubaSide:
     name = "mitsuba"
 
     def __init__(self, scene, params: dict | None = None, integrator=None,
-                 res: int | None = None):
+                 res: int | None = None, short_side: int | None = None):
+        _check_sizes(res, short_side)
         mi = mitsuba()
         self.mi = mi
         src = resolve_scene(scene)
@@ -136,23 +188,35 @@ class MitsubaSide:
         if integrator is not None and d is None:
             raise TypeError("the Mitsuba integrator must be a type name or a plugin dict")
         self.integrator = mi.load_dict(d) if d is not None else None
-        self.size = tuple(int(s) for s in self.scene.sensors()[0].film().crop_size())
+        self.sensor = self.scene.sensors()[0]
+        if needs_resize(src, res):
+            size = fitted_size(self.sensor.film().crop_size(), res)
+            self.sensor = mitsuba_sensor_resized(mi, self.sensor, *size)
+        if short_side is not None:
+            size = fitted_size(self.sensor.film().crop_size(), short_side)
+            if size != tuple(int(s) for s in self.sensor.film().crop_size()):
+                self.sensor = mitsuba_sensor_resized(mi, self.sensor, *size)
+        self.size = tuple(int(s) for s in self.sensor.film().crop_size())
 
     def render(self, spp: int, seed: int) -> np.ndarray:
-        img = self.mi.render(self.scene, spp=spp, seed=seed, integrator=self.integrator)
+        img = self.mi.render(self.scene, sensor=self.sensor, spp=spp, seed=seed,
+                             integrator=self.integrator)
         return np.asarray(img, dtype=np.float64)[..., :3]
 
 
 SIDES = {"gptrace": GptraceSide, "mitsuba": MitsubaSide}
 
 
-def make_side(renderer: str, scene, params=None, integrator=None, res=None):
-    """A side by renderer name, ``"gptrace"`` or ``"mitsuba"``."""
+def make_side(renderer: str, scene, params=None, integrator=None, res=None,
+              short_side=None):
+    """A side by renderer name, ``"gptrace"`` or ``"mitsuba"``. ``res`` sets the film
+    size as :func:`scene_params` says; ``short_side`` instead fits the scene's own film to
+    that many pixels on its short side, keeping its aspect ratio (:func:`fitted_size`)."""
     try:
         cls = SIDES[renderer]
     except KeyError:
         raise ValueError(f"unknown renderer {renderer!r} (expected one of {', '.join(SIDES)})")
-    return cls(scene, params=params, integrator=integrator, res=res)
+    return cls(scene, params=params, integrator=integrator, res=res, short_side=short_side)
 
 
 @dataclass
@@ -164,6 +228,7 @@ class Passes:
     spp: int
     seeds: list = field(default_factory=list)
     seconds: float = 0.0
+    pass_seconds: list = field(default_factory=list)   # render time of each pass
 
     @property
     def count(self) -> int:
@@ -179,22 +244,34 @@ class Passes:
         """Per-pixel standard error of ``mean``: pass-to-pass sample deviation / sqrt(K)."""
         return self.images.std(axis=0, ddof=1) / np.sqrt(self.count)
 
+    def extended(self, more: "Passes") -> "Passes":
+        """These passes followed by ``more`` (the same renderer and spp)."""
+        if (more.renderer, more.spp) != (self.renderer, self.spp):
+            raise ValueError("passes of different renderers or spp do not mix")
+        return Passes(self.renderer, np.concatenate([self.images, more.images]), self.spp,
+                      self.seeds + more.seeds, self.seconds + more.seconds,
+                      self.pass_seconds + more.pass_seconds)
 
-def render_passes(side, passes: int, spp: int, seed: int = 0) -> Passes:
+
+def render_passes(side, passes: int, spp: int, seed: int = 0, minimum: int = 2) -> Passes:
     """Render ``passes`` passes of ``spp`` samples per pixel with seeds ``seed``,
-    ``seed + 1``, ...; distinct seeds give independent passes in both renderers."""
-    if passes < 2:
-        raise ValueError(f"at least 2 passes are needed for a spread (got {passes})")
+    ``seed + 1``, ...; distinct seeds give independent passes in both renderers.
+    ``minimum``: the fewest passes accepted (2 for a spread; 1 when adding to others)."""
+    if passes < minimum:
+        raise ValueError(f"at least {minimum} passes are needed (got {passes})")
     if spp < 1:
         raise ValueError(f"spp must be >= 1 (got {spp})")
     W, H = side.size
     images = np.empty((passes, H, W, 3))
     t0 = time.perf_counter()
     seeds = [seed + k for k in range(passes)]
+    times = []
     for k, s in enumerate(seeds):
+        t1 = time.perf_counter()
         img = side.render(spp, s)
         if img.shape != (H, W, 3):
             raise RuntimeError(f"{side.name}: pass image has shape {img.shape}, "
                                f"expected {(H, W, 3)}")
         images[k] = img
-    return Passes(side.name, images, spp, seeds, time.perf_counter() - t0)
+        times.append(time.perf_counter() - t1)
+    return Passes(side.name, images, spp, seeds, time.perf_counter() - t0, times)

@@ -63,6 +63,7 @@ class Entry:
 
 
 _CORE = ["path", "perspective", "hdrfilm", "independent", "diffuse"]
+_VOLPATH = ["volpath"] + _CORE[1:]
 _FOV = {"width": 48, "height": 32, "res": None}
 _FOV_FULL = {"width": 96, "height": 64, "res": None}
 
@@ -222,6 +223,29 @@ SUITE: list[Entry] = [
           ("aov", "point-light.xml", ["point", "sphere", "cube", "rectangle"],
            {"type": "aov", "aovs": "dd:depth,nn:sh_normal", "image": {"type": "path"}},
            "same"))],
+    # Participating media with volpath (gptrace/media, gptrace/phase, gptrace/volumes).
+    *[Entry(name, f"{scene}.xml", _VOLPATH + plugins, params=params)
+      for name, scene, plugins, params in (
+          ("medium-homogeneous", "medium-homogeneous",
+           ["homogeneous", "hg", "null", "sphere", "cube", "rectangle", "area", "constant"], {}),
+          ("medium-homogeneous-hide-emitters", "medium-homogeneous",
+           ["homogeneous", "null", "area", "constant"], {"hide_emitters": "true"}),
+          ("medium-homogeneous-max-depth-3", "medium-homogeneous",
+           ["homogeneous", "null", "area", "constant"], {"max_depth": 3}),
+          ("medium-chromatic", "medium-chromatic",
+           ["homogeneous", "isotropic", "thindielectric", "mask", "point", "constant", "cube",
+            "sphere", "rectangle"], {}),
+          ("medium-grid", "medium-grid",
+           ["heterogeneous", "gridvolume", "constvolume", "hg", "null", "cube", "rectangle",
+            "area", "constant"], {}),
+          ("medium-grid-nearest", "medium-grid", ["heterogeneous", "gridvolume"],
+           {"filter_type": "nearest"}),
+          ("medium-dielectric", "medium-dielectric",
+           ["homogeneous", "hg", "dielectric", "spot", "constant", "sphere", "rectangle"], {}),
+          ("medium-dielectric-no-nee", "medium-dielectric", ["homogeneous", "dielectric"],
+           {"sample_emitters": "false"}),
+          ("medium-sensor", "medium-sensor",
+           ["homogeneous", "null", "sphere", "rectangle", "area", "constant"], {}))],
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
     Entry("mi-matpreview", "../shared/scenes/mi-matpreview/scenes/matpreview/matpreview.xml",
@@ -232,6 +256,16 @@ SUITE: list[Entry] = [
     Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",
           _CORE + ["twosided", "rectangle", "cube", "area", "tent"],
           params={"integrator": "path"}),
+    # Fixed film sizes (768 x 512, 960 x 720): res sets the short side (harness.fitted_size).
+    Entry("mi-docs-veach-mis", "../shared/scenes/mi-docs-veach-mis/docs/scenes/integrator_direct_both.xml",
+          ["direct", "perspective", "hdrfilm", "independent", "gaussian", "sphere", "obj",
+           "area", "diffuse", "roughplastic"]),
+    Entry("mi-tut-teapot", "../shared/scenes/mi-tut-teapot/scenes/simple.xml",
+          ["direct", "perspective", "hdrfilm", "independent", "box", "ply", "point",
+           "diffuse"]),
+    Entry("mi-docs-normalmap", "../shared/scenes/mi-docs-normalmap/docs/scenes/bsdf_normalmap_with.xml",
+          _CORE + ["gaussian", "serialized", "normalmap", "bitmap", "roughplastic", "envmap",
+                   "checkerboard"]),
 ]
 BY_NAME = {e.name: e for e in SUITE}
 

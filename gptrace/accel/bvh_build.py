@@ -1,53 +1,367 @@
-"""Binary BVH build over primitive boxes on the host (numpy): binned SAH.
+"""Binary BVH build over primitive boxes on the host: binned SAH, compiled with numba.
 
 The binary BVH is split by the surface area heuristic (SAH, MacDonald & Booth 1990),
 evaluated at the boundaries of up to ``n_bins`` equal-width bins over each node's
 centroid bounds on each axis (binned SAH, Wald 2007, "On fast construction of
-SAH-based bounding volume hierarchies"). The build is breadth-first: all nodes of
-one tree level are binned and split by the same numpy calls (nodes of at most
-``_SMALL`` primitives are swept over every split position). Primitives stay sorted
-by centroid on each axis inside every node, so a bin is a contiguous run and a split
-is a stable partition. A node whose centroids all coincide is split at the median,
-and so is every node that could otherwise end deeper than ``_MAX_DEPTH`` levels;
-this bounds the traversal stack for any input.
+SAH-based bounding volume hierarchies"); nodes of at most ``_SMALL`` primitives are
+swept over every split position instead. The build is top-down, as in Wald's paper:
+one pass bins a node's primitives on all three axes, a second partitions them in place
+and gathers both children's boxes and centroid boxes. A node whose centroids all
+coincide is split at the median, and so is every node that could otherwise end deeper
+than ``_MAX_DEPTH`` levels; this bounds the traversal stack for any input.
+
+From ``_PARALLEL_MIN`` primitives on, the top of the tree is built on one thread until
+every open node holds at most 1 / (4 * threads) of the primitives; those subtrees are
+then built on ``threads`` threads (Dr.Jit's count) and joined. The tree does not depend
+on the thread count.
+
+The kernels are compiled by numba (``kernel``) on the first build of a process and
+cached on disk, so importing gptrace does not import numba.
 """
 from __future__ import annotations
+
+import math
+import sys
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
 #: Tree depth bound (binary levels). Nodes that could not otherwise finish within it
 #: are split at the median; 4-wide traversal then needs at most 3 * 42 / 2 = 63 stack
-#: entries (``bvh_traversal.STACK_SIZE``).
+#: entries (``bvh_traversal.STACK_SIZE``, ``bvh_layout``).
 _MAX_DEPTH = 42
 #: Nodes with at most this many primitives are swept exactly instead of binned.
 _SMALL = 8
+#: The parallel build hands out subtrees of at most this share of the primitives per
+#: thread (more, smaller subtrees balance the threads' loads).
+_TASKS_PER_THREAD = 4
+#: Fewer primitives than this are built on one thread (a thread pool costs more).
+_PARALLEL_MIN = 1 << 15
+
+_KERNELS: list[tuple[str, str]] = []
 
 
-def _half_area(box: np.ndarray) -> np.ndarray:
-    """Half the surface area of ``[lo, -hi]`` boxes (..., 6)."""
-    e = -(box[..., 3:] + box[..., :3])
-    return e[..., 0] * e[..., 1] + e[..., 1] * e[..., 2] + e[..., 2] * e[..., 0]
+def kernel(fn):
+    """Mark a module-level function as a numba kernel (compiled by ``compiled``)."""
+    _KERNELS.append((fn.__module__, fn.__name__))
+    return fn
 
 
-def _sweep_small(box, order, start, count):
-    """SAH over every split of nodes of at most ``_SMALL`` primitives.
+def compiled(module_globals: dict, name: str):
+    """The compiled kernel ``name`` of a module; compiles every marked kernel once.
 
-    Returns (cost, n_left, node box) per node; ``box`` rows are ``[lo, -hi]``.
+    numba resolves the kernels that a kernel calls through its module's globals, so
+    all of them are replaced by their compiled versions before the first one runs.
     """
-    j = np.arange(_SMALL)
-    idx = start[None, :] + np.minimum(j[:, None], count[None, :] - 1)
-    # (_SMALL, nodes, 6), each node padded with repeats of its last primitive.
-    pre = np.take(box, order[idx], axis=0).astype(np.float64)
-    suf = pre.copy()
-    for q in range(1, _SMALL):
-        np.minimum(pre[q - 1], pre[q], out=pre[q])
-        np.minimum(suf[_SMALL - q], suf[_SMALL - q - 1], out=suf[_SMALL - q - 1])
-    n_l = j[:-1, None] + 1
-    with np.errstate(invalid="ignore", over="ignore"):
-        cost = _half_area(pre[:-1]) * n_l + _half_area(suf[1:]) * (count[None, :] - n_l)
-    cost[n_l >= count[None, :]] = np.inf
-    k = np.argmin(cost, axis=0)
-    return cost[k, np.arange(len(k))], k + 1, pre[-1]
+    if not hasattr(module_globals[name], "py_func"):
+        import numba
+
+        for mod, fname in _KERNELS:
+            g = vars(sys.modules[mod])
+            if not hasattr(g[fname], "py_func"):
+                g[fname] = numba.njit(cache=True, nogil=True)(g[fname])
+    return module_globals[name]
+
+
+@kernel
+def _half_area(lx, ly, lz, hx, hy, hz):
+    ex, ey, ez = hx - lx, hy - ly, hz - lz
+    return ex * ey + ey * ez + ez * ex
+
+
+@kernel
+def _bounds(rec, start, end, out):
+    """``out[:6]`` = box, ``out[6:]`` = centroid box (``[lo, hi]``) of ``rec[start:end]``."""
+    _empty(out)
+    for i in range(start, end):
+        _grow(out, rec, i)
+
+
+@kernel
+def _empty(out):
+    """``out``: an empty box and centroid box (``[lo, hi]`` rows of 6)."""
+    for c in range(3):
+        out[c] = out[6 + c] = np.inf
+        out[3 + c] = out[9 + c] = -np.inf
+
+
+@kernel
+def _grow(out, rec, i):
+    """Grow the box and centroid box ``out`` by primitive ``i``."""
+    for c in range(3):
+        lo, hi = rec[i, c], rec[i, 3 + c]
+        m = np.float32(0.5) * (lo + hi)
+        out[c] = min(out[c], lo)
+        out[3 + c] = max(out[3 + c], hi)
+        out[6 + c] = min(out[6 + c], m)
+        out[9 + c] = max(out[9 + c], m)
+
+
+@kernel
+def _swap(rec, ids, i, j):
+    for c in range(6):
+        t = rec[i, c]
+        rec[i, c] = rec[j, c]
+        rec[j, c] = t
+    t_id = ids[i]
+    ids[i] = ids[j]
+    ids[j] = t_id
+
+
+@kernel
+def _select(rec, ids, start, end, k, a):
+    """Reorder ``[start, end)`` so that its first ``k`` primitives have the smallest
+    centroids on axis ``a`` (Hoare's quickselect)."""
+    lo, hi, k = start, end - 1, start + k
+    while lo < hi:
+        mid = (lo + hi) // 2
+        pivot = rec[mid, a] + rec[mid, 3 + a]
+        i, j = lo, hi
+        while i <= j:
+            while rec[i, a] + rec[i, 3 + a] < pivot:
+                i += 1
+            while rec[j, a] + rec[j, 3 + a] > pivot:
+                j -= 1
+            if i <= j:
+                _swap(rec, ids, i, j)
+                i += 1
+                j -= 1
+        if k <= j:
+            hi = j
+        elif k >= i:
+            lo = i
+        else:
+            break
+
+
+@kernel
+def _sweep_small(rec, ids, start, count, order, pre):
+    """Exact SAH over every split of a node of at most ``_SMALL`` primitives.
+
+    Returns (cost, n_left) of the best split (cost ``inf`` without one) and leaves the
+    node's primitives sorted by centroid along its axis.
+    """
+    best_cost, best_axis, best_nl = np.inf, 0, count // 2
+    for a in range(3):
+        # Insertion sort by centroid: stable, and fast for a handful of primitives.
+        for k in range(count):
+            order[k] = start + k
+        for k in range(1, count):
+            o = order[k]
+            key = rec[o, a] + rec[o, 3 + a]
+            j = k - 1
+            while j >= 0 and rec[order[j], a] + rec[order[j], 3 + a] > key:
+                order[j + 1] = order[j]
+                j -= 1
+            order[j + 1] = o
+        # pre[k]: the box of the first k + 1 primitives in this order.
+        for k in range(count):
+            for c in range(3):
+                lo, hi = rec[order[k], c], rec[order[k], 3 + c]
+                if k:
+                    lo, hi = min(lo, pre[k - 1, c]), max(hi, pre[k - 1, 3 + c])
+                pre[k, c], pre[k, 3 + c] = lo, hi
+        lx = ly = lz = np.float32(np.inf)
+        hx = hy = hz = np.float32(-np.inf)
+        for k in range(count - 1, 0, -1):
+            i = order[k]
+            lx, ly, lz = min(lx, rec[i, 0]), min(ly, rec[i, 1]), min(lz, rec[i, 2])
+            hx, hy, hz = max(hx, rec[i, 3]), max(hy, rec[i, 4]), max(hz, rec[i, 5])
+            p = pre[k - 1]
+            cost = (_half_area(p[0], p[1], p[2], p[3], p[4], p[5]) * k
+                    + _half_area(lx, ly, lz, hx, hy, hz) * (count - k))
+            # Ties (equal boxes) go to the more even split: a shallower tree.
+            even = abs(2 * k - count) < abs(2 * best_nl - count)
+            if cost < best_cost or (cost == best_cost and even):
+                best_cost, best_axis, best_nl = cost, a, k
+    # The same stable sort along the best axis, by swaps that keep rec and ids together.
+    a = best_axis
+    for k in range(start + 1, start + count):
+        j = k
+        while j > start and rec[j - 1, a] + rec[j - 1, 3 + a] > rec[j, a] + rec[j, 3 + a]:
+            _swap(rec, ids, j - 1, j)
+            j -= 1
+    return best_cost, best_nl
+
+
+@kernel
+def _bin_sah(rec, start, end, cb, nb, scale, bin_cnt, bin_box, r_area, r_cnt):
+    """Binned SAH of ``rec[start:end]`` with centroid box ``cb``: (cost, axis, bin,
+    n_left) of the best split after a bin (cost ``inf`` without one). The other
+    arguments are scratch space; ``scale`` keeps the bins' scale per axis."""
+    for a in range(3):
+        e = cb[3 + a] - cb[a]
+        scale[a] = nb * (1.0 - 1e-6) / e if e > 0 else 0.0
+        for b in range(nb):
+            bin_cnt[a, b] = 0
+            for c in range(3):
+                bin_box[a, b, c] = np.inf
+                bin_box[a, b, 3 + c] = -np.inf
+    c0, c1, c2 = cb[0], cb[1], cb[2]
+    s0, s1, s2 = scale[0], scale[1], scale[2]
+    for i in range(start, end):
+        l0, l1, l2, h0, h1, h2 = rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3], rec[i, 4], rec[i, 5]
+        b0 = min(int((np.float32(0.5) * (l0 + h0) - c0) * s0), nb - 1)
+        b1 = min(int((np.float32(0.5) * (l1 + h1) - c1) * s1), nb - 1)
+        b2 = min(int((np.float32(0.5) * (l2 + h2) - c2) * s2), nb - 1)
+        for a, b in ((0, b0), (1, b1), (2, b2)):
+            bin_cnt[a, b] += 1
+            bin_box[a, b, 0] = min(bin_box[a, b, 0], l0)
+            bin_box[a, b, 1] = min(bin_box[a, b, 1], l1)
+            bin_box[a, b, 2] = min(bin_box[a, b, 2], l2)
+            bin_box[a, b, 3] = max(bin_box[a, b, 3], h0)
+            bin_box[a, b, 4] = max(bin_box[a, b, 4], h1)
+            bin_box[a, b, 5] = max(bin_box[a, b, 5], h2)
+    n = end - start
+    best_cost, best_axis, best_bin, best_nl = np.inf, 0, -1, n // 2
+    for a in range(3):
+        if scale[a] == 0.0:
+            continue
+        # Suffix areas and counts, then a prefix sweep: split after bin b.
+        for side in range(2):
+            lx = ly = lz = np.float32(np.inf)
+            hx = hy = hz = np.float32(-np.inf)
+            acc = 0
+            for q in range(nb - 1):
+                b = nb - 1 - q if side == 0 else q
+                if bin_cnt[a, b]:
+                    bx = bin_box[a, b]
+                    lx, ly, lz = min(lx, bx[0]), min(ly, bx[1]), min(lz, bx[2])
+                    hx, hy, hz = max(hx, bx[3]), max(hy, bx[4]), max(hz, bx[5])
+                acc += bin_cnt[a, b]
+                area = _half_area(lx, ly, lz, hx, hy, hz) if acc else 0.0
+                if side == 0:
+                    r_cnt[b], r_area[b] = acc, area
+                elif 0 < acc < n:
+                    cost = area * acc + r_area[b + 1] * r_cnt[b + 1]
+                    if cost < best_cost:
+                        best_cost, best_axis, best_bin, best_nl = cost, a, b, acc
+    return best_cost, best_axis, best_bin, best_nl
+
+
+@kernel
+def _partition(rec, ids, start, end, a, cmin, scale, nb, split_bin, left, right):
+    """Move the primitives of bins ``<= split_bin`` on axis ``a`` to the front; gathers
+    each side's box and centroid box (as ``_bounds``) into ``left`` and ``right``."""
+    _empty(left)
+    _empty(right)
+    i, j = start, end - 1
+    while i <= j:
+        m = np.float32(0.5) * (rec[i, a] + rec[i, 3 + a])
+        if min(int((m - cmin) * scale), nb - 1) > split_bin:
+            _swap(rec, ids, i, j)
+            k, out = j, right
+            j -= 1
+        else:
+            k, out = i, left
+            i += 1
+        _grow(out, rec, k)
+
+
+@kernel
+def _push(st_i, st_b, sp, start, end, parent, is_right, depth, boxes):
+    """Push a task onto ``_build``'s stack; returns the new stack size."""
+    st_i[sp, 0], st_i[sp, 1], st_i[sp, 2] = start, end, parent
+    st_i[sp, 3], st_i[sp, 4] = is_right, depth
+    for c in range(12):
+        st_b[sp, c] = boxes[c]
+    return sp + 1
+
+
+@kernel
+def _build(rec, ids, start, end, root_box, depth0, n_bins, max_leaf, cost_trav, cost_isect,
+           max_depth, small, open_max):
+    """Top-down build over ``rec[start:end]`` (boxes ``[lo, hi]``, permuted in place with
+    ``ids``) from a root with box and centroid box ``root_box`` at depth ``depth0``.
+
+    A node of at most ``open_max`` primitives (other than the root) is left open: it is
+    made a leaf here and listed in ``pending`` as (node, depth) for a later build.
+    Returns (box, left, right, count, first, depth, pending) in depth-first order.
+    """
+    cap = 2 * (end - start)
+    box = np.empty((cap, 6), np.float32)  # untouched pages cost nothing
+    left = np.empty(cap, np.int32)
+    right = np.empty(cap, np.int32)
+    count = np.empty(cap, np.int32)
+    first = np.empty(cap, np.int32)
+    pending = np.empty((cap if open_max else 0, 2), np.int64)
+    n_pending = 0
+
+    # Task stack: (start, end, parent, is_right, depth) and box + centroid box. The
+    # right child is pushed first, so nodes are numbered in depth-first order and the
+    # stack holds at most one pending sibling per level.
+    st_i = np.empty((max_depth + 2, 5), np.int64)
+    st_b = np.empty((max_depth + 2, 12), np.float32)
+    sp = _push(st_i, st_b, 0, start, end, -1, 0, depth0, root_box)
+
+    bin_cnt = np.zeros((3, n_bins), np.int64)
+    bin_box = np.empty((3, n_bins, 6), np.float32)
+    scale = np.empty(3, np.float64)
+    r_area = np.empty(n_bins, np.float64)
+    r_cnt = np.empty(n_bins, np.int64)
+    nb_box = np.empty(12, np.float32)
+    order = np.empty(small, np.int64)
+    pre = np.empty((small, 6), np.float32)
+    l_box = np.empty(12, np.float32)
+    r_box = np.empty(12, np.float32)
+    n_nodes = 0
+    tree_depth = 0
+    while sp:
+        sp -= 1
+        s, e, parent = st_i[sp, 0], st_i[sp, 1], st_i[sp, 2]
+        is_right, depth = st_i[sp, 3], st_i[sp, 4]
+        for c in range(12):
+            nb_box[c] = st_b[sp, c]
+        node = n_nodes
+        n_nodes += 1
+        left[node] = right[node] = -1
+        if parent >= 0:
+            if is_right:
+                right[parent] = node
+            else:
+                left[parent] = node
+        cnt = e - s
+        for c in range(6):
+            box[node, c] = nb_box[c]
+        count[node] = cnt
+        first[node] = s
+        tree_depth = max(tree_depth, depth)
+        if cnt <= 1:
+            continue
+        if node > 0 and cnt <= open_max:
+            pending[n_pending, 0], pending[n_pending, 1] = node, depth
+            n_pending += 1
+            continue
+
+        best_cost, best_axis, best_bin, best_nl = np.inf, 0, -1, cnt // 2
+        if depth + math.ceil(math.log2(cnt)) >= max_depth:
+            pass  # forced median split
+        elif cnt <= small:
+            best_cost, best_nl = _sweep_small(rec, ids, s, cnt, order, pre)
+        else:
+            nb = min(cnt, n_bins)
+            best_cost, best_axis, best_bin, best_nl = _bin_sah(
+                rec, s, e, nb_box[6:], nb, scale, bin_cnt, bin_box, r_area, r_cnt)
+        area = _half_area(nb_box[0], nb_box[1], nb_box[2], nb_box[3], nb_box[4], nb_box[5])
+        split_cost = cost_trav + cost_isect * best_cost / max(area, 1e-30)
+        if cnt <= max_leaf and cost_isect * cnt <= split_cost:
+            continue
+        mid = s + best_nl
+        if best_bin >= 0:
+            _partition(rec, ids, s, e, best_axis, nb_box[6 + best_axis], scale[best_axis],
+                       min(cnt, n_bins), best_bin, l_box, r_box)
+        else:
+            if best_cost == np.inf:
+                # Median on the widest centroid axis (all centroids equal: any split).
+                e0, e1, e2 = nb_box[9] - nb_box[6], nb_box[10] - nb_box[7], nb_box[11] - nb_box[8]
+                a = 0 if e0 >= e1 and e0 >= e2 else (1 if e1 >= e2 else 2)
+                _select(rec, ids, s, e, best_nl, a)
+            _bounds(rec, s, mid, l_box)
+            _bounds(rec, mid, e, r_box)
+        sp = _push(st_i, st_b, sp, mid, e, node, 1, depth + 1, r_box)  # right, then left
+        sp = _push(st_i, st_b, sp, s, mid, node, 0, depth + 1, l_box)
+    return (box[:n_nodes], left[:n_nodes], right[:n_nodes], count[:n_nodes], first[:n_nodes],
+            tree_depth, pending[:n_pending])
 
 
 def build_bvh(
@@ -57,196 +371,71 @@ def build_bvh(
     max_leaf: int = 4,
     cost_trav: float = 1.0,
     cost_isect: float = 1.0,
+    threads: int | None = None,
 ):
     """Binned-SAH BVH over boxes ``lo``, ``hi`` of shape (N, 3), N >= 1.
 
-    Returns ``(node_lo, node_hi, left, right, count, level_base, leaf_prims,
-    leaf_offset)`` in breadth-first node order: ``left``/``right`` are child node
-    ids (-1 for a leaf), ``count`` the primitives under each node, and leaf ``k``
-    (node id order) owns ``leaf_prims[leaf_offset[k]:leaf_offset[k] + count]``.
+    Returns ``(node_lo, node_hi, left, right, count, first, prims, depth)``, root at
+    index 0: ``left``/``right`` are child node ids (-1 for a leaf), ``count`` the
+    primitives under each node, ``prims[first:first + count]`` their input indices
+    (every subtree's primitives are contiguous), ``depth`` the deepest leaf's level.
+    ``threads`` defaults to Dr.Jit's thread count.
     """
-    assert 1 <= max_leaf <= 15
-    lo = np.asarray(lo, dtype=np.float32)
-    hi = np.asarray(hi, dtype=np.float32)
-    n_prim = len(lo)
-    # [lo, -hi]: one min-reduction serves both corners.
-    box = np.ascontiguousarray(np.concatenate([lo, -hi], axis=1))
-    box_t = np.ascontiguousarray(box.T, dtype=np.float64)
-    cen = (lo + hi) * 0.5
-    cen_t = [np.ascontiguousarray(cen[:, a]) for a in range(3)]
-    ords = [np.argsort(cen_t[a], kind="stable").astype(np.int32) for a in range(3)]
-    counts = np.array([n_prim], dtype=np.int64)
-    go_left = np.zeros(n_prim, dtype=bool)
-    big = 4.0 * float(np.max(np.abs(box))) + 1.0
+    assert 1 <= max_leaf <= 15 and 2 <= n_bins
+    if threads is None:
+        from ..backend import dr
 
-    out_box, out_left, out_right, out_count = [], [], [], []
-    leaf_nodes, leaf_chunks = [], []
-    level_base = [0]
-    depth = 0
-    while len(counts):
-        n_seg = len(counts)
-        base = level_base[-1]
-        starts = np.zeros(n_seg, dtype=np.int64)
-        np.cumsum(counts[:-1], out=starts[1:])
-        m = int(counts.sum())
-        segid = np.repeat(np.arange(n_seg, dtype=np.int32), counts)
+        threads = dr.thread_count()
+    rec = np.ascontiguousarray(np.concatenate([lo, hi], axis=1), dtype=np.float32)
+    n = len(rec)
+    bad = ~np.isfinite(rec).all(axis=1)
+    if bad.any():
+        # A box with a NaN or infinite corner (a triangle no ray can hit) becomes a
+        # point inside the others, so that no node box is NaN or unbounded.
+        point = rec[~bad, :3].min(axis=0) if (~bad).any() else np.zeros(3, np.float32)
+        rec[bad] = np.concatenate([point, point])
+    ids = np.arange(n, dtype=np.int32)
+    build = compiled(globals(), "_build")
+    bounds = compiled(globals(), "_bounds")
+    params = (int(n_bins), int(max_leaf), float(cost_trav), float(cost_isect), _MAX_DEPTH,
+              _SMALL)
+    root_box = np.empty(12, np.float32)
+    bounds(rec, 0, n, root_box)
+    open_max = n // (_TASKS_PER_THREAD * threads) if threads > 1 and n >= _PARALLEL_MIN else 0
+    box, left, right, count, first, depth, pending = build(rec, ids, 0, n, root_box, 0,
+                                                           *params, open_max)
+    if len(pending):
+        def subtree(task):
+            node, d = task
+            s, e = int(first[node]), int(first[node] + count[node])
+            sub_box = np.empty(12, np.float32)
+            bounds(rec, s, e, sub_box)
+            return build(rec, ids, s, e, sub_box, d, *params, 0)
 
-        # Nodes with more than _SMALL primitives are binned. The bins of all of
-        # them form one flat array: node k owns nb[k] = min(n_bins, count) bins
-        # from boff[k]. Segmented prefix minima come from one global scan after
-        # offsetting node k by k * big, which keeps every node's values apart from
-        # its neighbours'. Smaller nodes are swept over every split position.
-        sm = np.flatnonzero(counts <= _SMALL)
-        bg = np.flatnonzero(counts > _SMALL)
-        cnt_g = counts[bg]
-        start_g = np.zeros(len(bg), dtype=np.int64)
-        np.cumsum(cnt_g[:-1], out=start_g[1:])
-        m_g = int(cnt_g.sum())
-        seg_g = np.repeat(np.arange(len(bg), dtype=np.int32), cnt_g)
-        el_g = np.repeat(starts[bg] - start_g, cnt_g) + np.arange(m_g)  # level positions
-        nb = np.minimum(cnt_g, n_bins)
-        boff = np.zeros(len(bg), dtype=np.int64)
-        np.cumsum(nb[:-1], out=boff[1:])
-        n_tot = int(nb.sum())
-        segb = np.repeat(np.arange(len(bg)), nb)
-        off = segb * big
-        cnt_b = cnt_g[segb]
-        no_cut = np.zeros(n_tot, dtype=bool)
-        no_cut[boff + nb - 1] = True  # no split after a node's last bin
+        with ThreadPoolExecutor(threads) as pool:
+            subs = list(pool.map(subtree, pending))
+        box, left, right, count, first, depth = _join(box, left, right, count, first, depth,
+                                                      pending[:, 0], subs)
+    return box[:, :3], box[:, 3:], left, right, count, first, ids, int(depth)
 
-        def sah_axis(a):
-            ca_all = cen_t[a][ords[a]]
-            ext = ca_all[starts + counts - 1] - ca_all[starts]
-            seg_min = np.full(n_seg, np.inf)
-            nl = counts // 2
-            node_box = np.empty((n_seg, 6))
-            if len(sm):
-                seg_min[sm], nl[sm], node_box[sm] = _sweep_small(box, ords[a], starts[sm], counts[sm])
-            if not len(bg):
-                return seg_min, nl, ext, node_box
-            o = ords[a][el_g]
-            ca = ca_all[el_g]
-            cmin = ca[start_g]
-            scale = np.zeros(len(bg), dtype=np.float32)
-            np.divide(nb * (1 - 1e-6), ext[bg], out=scale, where=ext[bg] > 0)
-            b = ((ca - cmin[seg_g]) * scale[seg_g]).astype(np.int64)
-            np.minimum(b, nb[seg_g] - 1, out=b)
-            key = boff[seg_g] + b
-            bcnt = np.bincount(key, minlength=n_tot)
-            b_t = np.take(box_t, o, axis=1)
-            bbox = np.full((6, n_tot), np.inf)
-            for c in range(6):  # one 1-D scatter-min per coordinate: numpy's fast path
-                np.minimum.at(bbox[c], key, b_t[c])
-            # Split after bin p: left = the node's bins up to p, right = the rest.
-            l_box = np.minimum.accumulate(bbox - off, axis=1) + off
-            r_box = np.minimum.accumulate((bbox + off)[:, ::-1], axis=1)[:, ::-1] - off
-            n_l = np.cumsum(bcnt) - start_g[segb]
-            cost = np.full(n_tot, np.inf)
-            with np.errstate(invalid="ignore", over="ignore"):
-                cost[:-1] = (_half_area(l_box[:, :-1].T) * n_l[:-1]
-                             + _half_area(r_box[:, 1:].T) * (cnt_b[:-1] - n_l[:-1]))
-            cost[no_cut | (n_l == 0) | (n_l == cnt_b)] = np.inf
-            g_min = np.minimum.reduceat(cost, boff)
-            pick = np.flatnonzero((cost == g_min[segb]) & np.isfinite(cost))
-            sb = segb[pick]
-            pick = pick[np.concatenate(([True], sb[1:] != sb[:-1]))[:len(pick)]]
-            nl_g = cnt_g // 2
-            nl_g[segb[pick]] = n_l[pick]
-            seg_min[bg], nl[bg], node_box[bg] = g_min, nl_g, l_box[:, boff + nb - 1].T
-            return seg_min, nl, ext, node_box
 
-        res = [sah_axis(a) for a in range(3)]
-        node_box = res[0][3]
-        costs = np.stack([r[0] for r in res])
-        best_axis = np.argmin(costs, axis=0)
-        cols = np.arange(n_seg)
-        best_cost = costs[best_axis, cols]
-        best_nl = np.stack([r[1] for r in res])[best_axis, cols]
-        exts = [r[2] for r in res]
+def _join(box, left, right, count, first, depth, stubs, subs):
+    """The tree with the subtree ``subs[k]`` grafted in place of node ``stubs[k]``.
 
-        # Median splits from here keep every leaf at depth <= _MAX_DEPTH.
-        forced = depth + np.ceil(np.log2(counts)) >= _MAX_DEPTH
-        if forced.any():
-            best_cost[forced] = np.inf
-            best_axis[forced] = np.argmax(np.stack(exts), axis=0)[forced]
-            best_nl[forced] = counts[forced] // 2
-        area = np.maximum(_half_area(node_box).astype(np.float64), 1e-30)
-        split_cost = cost_trav + cost_isect * best_cost / area
-        is_leaf = (counts <= 1) | ((counts <= max_leaf) & (cost_isect * counts <= split_cost))
-        split = ~is_leaf
-        n_split = int(split.sum())
-        ids = base + np.arange(n_seg)
-        next_base = base + n_seg
-        child = np.full(n_seg, -1, dtype=np.int64)
-        child[split] = next_base + 2 * np.arange(n_split)
-        out_box.append(node_box)
-        out_left.append(child)
-        out_right.append(np.where(split, child + 1, -1))
-        out_count.append(counts)
-
-        leaf_el = is_leaf[segid]
-        if leaf_el.any():
-            leaf_nodes.append(ids[is_leaf])
-            leaf_chunks.append(ords[0][leaf_el])
-        if n_split == 0:
-            break
-
-        # Stable partition of each axis order: the left child is the first best_nl
-        # primitives of the node in best_axis order.
-        rank = np.arange(m, dtype=np.int64) - starts[segid]
-        nl_el = best_nl[segid]
-        for a in range(3):
-            sel = best_axis[segid] == a
-            go_left[ords[a][sel]] = rank[sel] < nl_el[sel]
-        new_counts = np.where(split, counts, 0)
-        new_starts = np.zeros(n_seg, dtype=np.int64)
-        np.cumsum(new_counts[:-1], out=new_starts[1:])
-        keep = ~leaf_el
-        seg_k = segid[keep]
-        rank_k = rank[keep]
-        m_new = int(new_counts.sum())
-
-        def partition(a):
-            o = ords[a][keep]
-            g = go_left[o]
-            cl = np.cumsum(g, dtype=np.int64)
-            cl -= g  # exclusive prefix count of left primitives
-            # Kept nodes are contiguous from new_starts, so this counts the left
-            # primitives before each element inside its own node.
-            start_k = new_starts[seg_k]
-            lefts_before = cl - cl[start_k]
-            pos = start_k + np.where(g, lefts_before, best_nl[seg_k] + rank_k - lefts_before)
-            new = np.empty(m_new, dtype=np.int32)
-            new[pos] = o
-            return new
-
-        ords = [partition(a) for a in range(3)]
-        nl_s = best_nl[split]
-        counts = np.stack([nl_s, counts[split] - nl_s], axis=1).reshape(-1)
-        level_base.append(next_base)
-        depth += 1
-
-    leaf_nodes = np.concatenate(leaf_nodes)
-    leaf_prims = np.concatenate(leaf_chunks)
-    count = np.concatenate(out_count)
-    order = np.argsort(leaf_nodes, kind="stable")
-    leaf_cnt = count[leaf_nodes]
-    leaf_off_emit = np.zeros(len(leaf_nodes), dtype=np.int64)
-    np.cumsum(leaf_cnt[:-1], out=leaf_off_emit[1:])
-    n_nodes = int(level_base[-1] + len(out_count[-1]))
-    leaf_offset = np.full(n_nodes, -1, dtype=np.int64)
-    leaf_offset[leaf_nodes[order]] = leaf_off_emit[order]
-    node_box = np.concatenate(out_box).astype(np.float32)
-    return (
-        node_box[:, :3],
-        -node_box[:, 3:],
-        np.concatenate(out_left),
-        np.concatenate(out_right),
-        count,
-        np.array(level_base + [n_nodes]),
-        leaf_prims,
-        leaf_offset,
-    )
+    A subtree's root takes over its stub's slot; its other nodes are appended.
+    """
+    parts = [(box, left, right, count, first)]
+    off = len(left)
+    left, right = left.copy(), right.copy()
+    for stub, (s_box, s_left, s_right, s_count, s_first, s_depth, _) in zip(stubs, subs):
+        remap = lambda c: np.where(c > 0, c - 1 + off, -1)  # noqa: E731 (root -> stub)
+        left[stub], right[stub] = remap(s_left[:1])[0], remap(s_right[:1])[0]
+        parts.append((s_box[1:], remap(s_left[1:]), remap(s_right[1:]), s_count[1:],
+                      s_first[1:]))
+        off += len(s_left) - 1
+        depth = max(depth, s_depth)
+    parts[0] = (box, left, right, count, first)
+    return (*(np.concatenate(col) for col in zip(*parts)), depth)
 
 
 def sah_cost(node_lo, node_hi, left, count, cost_trav: float = 1.0,
@@ -258,7 +447,8 @@ def sah_cost(node_lo, node_hi, left, count, cost_trav: float = 1.0,
     the root's (the chance that a ray through the root box meets it, MacDonald &
     Booth 1990).
     """
-    box = np.concatenate([node_lo, -np.asarray(node_hi)], axis=1).astype(np.float64)
-    area = _half_area(box) / max(float(_half_area(box[0])), 1e-30)
+    e = np.asarray(node_hi, np.float64) - np.asarray(node_lo, np.float64)
+    area = e[:, 0] * e[:, 1] + e[:, 1] * e[:, 2] + e[:, 2] * e[:, 0]
+    area = area / max(float(area[0]), 1e-30)
     inner = np.asarray(left) >= 0
     return float(cost_trav * area[inner].sum() + cost_isect * (area * count)[~inner].sum())

@@ -25,9 +25,61 @@ from __future__ import annotations
 
 import numpy as np
 
+from .bvh_build import compiled, kernel
+
 _LEAF_BIT = 0x80000000
 _COUNT_SHIFT = 27
 _FIRST_MASK = (1 << _COUNT_SHIFT) - 1
+
+
+@kernel
+def _collapse(left, right, count, first, box, max_stack):
+    """4-wide nodes of a binary tree: (lo, hi, refs) with shapes (M, 3, 4) and (M, 4).
+
+    A 4-wide node takes its binary node's grandchildren as children; a leaf child is
+    kept as it is. Nodes are numbered in depth-first order; slots keep the binary
+    left-to-right order, used slots first; unused slots have NaN boxes.
+    """
+    n_inner = 0
+    for k in range(len(left)):
+        if left[k] >= 0:
+            n_inner += 1
+    lo = np.full((n_inner, 3, 4), np.nan, np.float32)
+    hi = np.full((n_inner, 3, 4), np.nan, np.float32)
+    refs = np.full((n_inner, 4), _LEAF_BIT, np.uint32)
+    # Stack of (binary node, 4-wide parent, slot) still to be made 4-wide nodes.
+    st = np.empty((max_stack, 3), np.int64)
+    st[0, 0], st[0, 1], st[0, 2] = 0, -1, 0
+    sp = 1
+    n4 = 0
+    kids = np.empty(4, np.int64)
+    while sp:
+        sp -= 1
+        b, parent, slot = st[sp, 0], st[sp, 1], st[sp, 2]
+        w = n4
+        n4 += 1
+        if parent >= 0:
+            refs[parent, slot] = w
+        n_kids = 0
+        for c in (left[b], right[b]):
+            if left[c] >= 0:
+                kids[n_kids], kids[n_kids + 1] = left[c], right[c]
+                n_kids += 2
+            else:
+                kids[n_kids] = c
+                n_kids += 1
+        for q in range(n_kids):
+            c = kids[q]
+            for a in range(3):
+                lo[w, a, q] = box[c, a]
+                hi[w, a, q] = box[c, 3 + a]
+            if left[c] < 0:
+                refs[w, q] = _LEAF_BIT | (count[c] << _COUNT_SHIFT) | first[c]
+        for q in range(n_kids - 1, -1, -1):  # the first inner child is made next
+            if left[kids[q]] >= 0:
+                st[sp, 0], st[sp, 1], st[sp, 2] = kids[q], w, q
+                sp += 1
+    return lo[:n4], hi[:n4], refs[:n4]
 
 
 def _layout(lo: np.ndarray, hi: np.ndarray, built):
@@ -50,64 +102,42 @@ def _layout(lo: np.ndarray, hi: np.ndarray, built):
         perm = built[6] if n_prim else np.zeros(0, dtype=np.int64)
         return node.reshape(1, 32), perm, 0
 
-    node_lo, node_hi, left, right, count, level_base, leaf_prims, leaf_offset = built
-    n_nodes = len(left)
-    inner = left >= 0
-    levels = [(int(level_base[k]), int(level_base[k + 1])) for k in range(len(level_base) - 1)]
-    size = np.zeros(n_nodes, dtype=np.int64)  # binary inner nodes in each subtree
-    for b, e in reversed(levels):
-        v = b + np.flatnonzero(inner[b:e])
-        size[v] = 1 + size[left[v]] + size[right[v]]
-    pre = np.zeros(n_nodes, dtype=np.int64)  # binary depth-first index
-    toff = np.zeros(n_nodes, dtype=np.int64)  # first triangle in BVH order
-    wide = np.zeros(n_nodes, dtype=bool)  # inner nodes that become 4-wide nodes
-    wide[0] = True
-    for b, e in levels:
-        v = b + np.flatnonzero(inner[b:e])
-        pre[left[v]] = pre[v] + 1
-        pre[right[v]] = pre[v] + 1 + size[left[v]]
-        toff[left[v]] = toff[v]
-        toff[right[v]] = toff[v] + count[left[v]]
-        wide[left[v]] = ~wide[v]
-        wide[right[v]] = ~wide[v]
-    wide &= inner
-    # Depth-first order of the 4-wide tree = binary depth-first order restricted to it.
-    by_pre = np.flatnonzero(inner)[np.argsort(pre[inner])]
-    idx4 = np.full(n_nodes, -1, dtype=np.int64)
-    idx4[by_pre[wide[by_pre]]] = np.arange(int(wide.sum()))
+    node_lo, node_hi, left, right, count, first, prims, depth = built
+    box = np.concatenate([node_lo, node_hi], axis=1)
+    # Each 4-wide node pushes at most 3 children and spans 2 binary levels.
+    w_lo, w_hi, refs = compiled(globals(), "_collapse")(
+        left, right, count.astype(np.uint32), first.astype(np.uint32), box,
+        3 * (depth // 2 + 1) + 1)
+    nodes = np.zeros((len(refs), 8, 4), dtype=np.float32)
+    nodes[:, 0:3] = w_lo
+    nodes[:, 3:6] = w_hi
+    nodes[:, 6] = refs.view(np.float32)
+    return nodes.reshape(-1, 32), prims, depth
 
-    v = np.flatnonzero(wide)
-    slots = np.full((len(v), 4), -1, dtype=np.int64)
-    for half, c in enumerate((left[v], right[v])):
-        ci = inner[c]
-        slots[:, 2 * half] = np.where(ci, left[np.maximum(c, 0)], c)
-        slots[:, 2 * half + 1] = np.where(ci, right[np.maximum(c, 0)], -1)
-    # Pack each node's used slots to the front (a leaf child leaves a gap).
-    slots = np.take_along_axis(slots, np.argsort(slots < 0, axis=1, kind="stable"), axis=1)
-    used = slots >= 0
-    c = np.maximum(slots, 0)
-    leaf_ref = _LEAF_BIT | (count[c] << _COUNT_SHIFT) | toff[c]
-    refs = np.where(inner[c], idx4[c], leaf_ref)
-    refs = np.where(used, refs, _LEAF_BIT).astype(np.uint32)
-    nodes = np.zeros((len(v), 8, 4), dtype=np.float32)
-    row = idx4[v]
-    # Unused slots get NaN boxes: the slab test never reports a hit for them.
-    nodes[row, 0:3] = np.where(used[:, None, :], node_lo[c].transpose(0, 2, 1), np.nan)
-    nodes[row, 3:6] = np.where(used[:, None, :], node_hi[c].transpose(0, 2, 1), np.nan)
-    nodes[row, 6] = refs.view(np.float32)
-    leaves = np.flatnonzero(~inner)
-    perm = np.empty(n_prim, dtype=np.int64)
-    perm[np.arange(n_prim) + np.repeat(toff[leaves] - leaf_offset[leaves], count[leaves])] = leaf_prims
-    return nodes.reshape(-1, 32), perm, len(levels) - 1
+
+@kernel
+def _triangle_rows(tri, buf):
+    """Fill ``buf`` (F, 3, 4) from triangles (F, 3, 3): see ``tris`` above."""
+    for i in range(tri.shape[0]):
+        for c in range(3):
+            buf[i, 0, c] = tri[i, 0, c]
+            buf[i, 1, c] = tri[i, 1, c] - tri[i, 0, c]
+            buf[i, 2, c] = tri[i, 2, c] - tri[i, 0, c]
+        # The normal from float64 edges (exact differences of float32 corners).
+        ax = np.float64(tri[i, 1, 0]) - tri[i, 0, 0]
+        ay = np.float64(tri[i, 1, 1]) - tri[i, 0, 1]
+        az = np.float64(tri[i, 1, 2]) - tri[i, 0, 2]
+        bx = np.float64(tri[i, 2, 0]) - tri[i, 0, 0]
+        by = np.float64(tri[i, 2, 1]) - tri[i, 0, 1]
+        bz = np.float64(tri[i, 2, 2]) - tri[i, 0, 2]
+        buf[i, 0, 3] = ay * bz - az * by
+        buf[i, 1, 3] = az * bx - ax * bz
+        buf[i, 2, 3] = ax * by - ay * bx
 
 
 def _triangles(tri: np.ndarray) -> np.ndarray:
     """``tris`` rows (max(F, 1), 3, 4) of triangles (F, 3, 3) in BVH order."""
     buf = np.zeros((max(len(tri), 1), 3, 4), dtype=np.float32)
     if len(tri):
-        buf[:, 0, :3] = tri[:, 0]
-        buf[:, 1, :3] = tri[:, 1] - tri[:, 0]
-        buf[:, 2, :3] = tri[:, 2] - tri[:, 0]
-        t64 = tri.astype(np.float64)
-        buf[:, :, 3] = np.cross(t64[:, 1] - t64[:, 0], t64[:, 2] - t64[:, 0])
+        compiled(globals(), "_triangle_rows")(np.ascontiguousarray(tri, dtype=np.float32), buf)
     return buf

@@ -1,7 +1,8 @@
 """Colour: linear Rec. 709 / sRGB primaries (D65) throughout, as in Mitsuba's RGB mode.
 
-Only the preview is encoded: IEC 61966-2-1 sRGB transfer function, no tone mapping beyond
-clipping to [0, 1].
+Only the preview is encoded: display-linear values in [0, 1] (tone mapped by
+:mod:`gptrace.films.tonemap`) through the IEC 61966-2-1 sRGB transfer function, as
+colour-science implements it.
 """
 from __future__ import annotations
 
@@ -13,7 +14,15 @@ LUMINANCE = (0.212671, 0.715160, 0.072169)
 
 
 def srgb_encode(linear: np.ndarray) -> np.ndarray:
-    """The sRGB opto-electronic transfer function (linear segment below 0.0031308)."""
+    """The sRGB encoding (IEC 61966-2-1, the inverse EOTF: linear segment below
+    0.0031308) of ``linear`` clipped to [0, 1], by ``colour.cctf_encoding``."""
+    import warnings
+
+    with warnings.catch_warnings():
+        # colour-science warns on import that matplotlib, which gptrace does not use,
+        # is missing.
+        warnings.simplefilter("ignore")
+        import colour
     x = np.clip(np.asarray(linear, dtype=np.float64), 0.0, 1.0)
-    return np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
+    return np.asarray(colour.cctf_encoding(x, function="sRGB"), np.float64)
 

@@ -14,6 +14,7 @@ import math
 import numpy as np
 
 from gptrace.backend import Array2f, Array3f, Float, Int32, UInt32, dr
+from gptrace import limits
 from gptrace.filters.box import BoxFilter
 from gptrace.plugin import Plugin
 from gptrace.registry import register
@@ -21,9 +22,9 @@ from gptrace.registry import register
 CHANNELS = 4  # R, G, B, filter weight
 
 
-#: The most pixels a film may have: its device buffers hold 4 floats a pixel and Dr.Jit
-#: indexes arrays with 32-bit integers.
-MAX_PIXELS = 2 ** 28
+#: The most pixels a film may have (``gptrace.limits``, ``film_pixels``, 2^28 by default):
+#: its device buffers hold 4 floats a pixel, Dr.Jit indexes arrays with 32-bit integers,
+#: and a pass traces at least one lane per pixel.
 
 
 @register("film", "hdrfilm")
@@ -32,9 +33,7 @@ class Film(Plugin):
         width, height = props.int("width", 768), props.int("height", 576)
         if width < 1 or height < 1:
             raise props.error(f"width and height must be >= 1 (got {width}x{height})")
-        if width * height > MAX_PIXELS:
-            raise props.error(f"{width}x{height} is {width * height} pixels, more than the "
-                              f"{MAX_PIXELS} a film can hold")
+        limits.check("film_pixels", width * height, f"{width}x{height}")
         fmt = props.string("pixel_format", "rgb").lower()
         if fmt not in ("rgb", "rgba"):
             raise props.error(f"pixel_format '{fmt}' is not supported (rgb, rgba)")

@@ -21,11 +21,14 @@ from __future__ import annotations
 
 import os
 import re
+import struct
+import zlib
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..core.color import LUMINANCE
+from ..limits import check, check_file_size
 
 
 #: CIE XYZ to linear sRGB (Mitsuba's ``xyz_to_srgb``, ``core/spectrum.h``).
@@ -93,18 +96,24 @@ def read_image(path) -> Image:
     """The image stored at ``path``; ``ValueError`` naming the file if it is missing,
     unreadable or of a layout that Mitsuba's ``Bitmap`` does not read."""
     path = os.fspath(path)
+    check_file_size(path, "image file")
     try:
         with open(path, "rb") as f:
             head = f.read(64)
     except OSError as e:
         raise ValueError(f"image file '{path}': {e.strerror or e}") from None
+    from PIL import Image as PILImage
+
     try:
         if head.startswith(b"\x76\x2f\x31\x01"):
             return read_exr_image(path)
         if head.startswith(b"#?"):
             return read_rgbe(path)
         return _read_pillow(path, head)
-    except (OSError, EOFError, ValueError, KeyError, IndexError) as e:
+    except (OSError, EOFError, ValueError, KeyError, IndexError, RuntimeError,
+            SyntaxError, struct.error, zlib.error, PILImage.DecompressionBombError) as e:
+        # OpenEXR reports damaged files as RuntimeError, Pillow a broken PNG chunk as
+        # SyntaxError and an image past its own pixel limit as DecompressionBombError.
         msg = str(e)
         if path in msg:
             raise ValueError(msg) from None
@@ -127,6 +136,7 @@ def _read_pillow(path: str, head: bytes) -> Image:
         raise ValueError("16-bit colour PNG files are not supported (Pillow reads them as "
                          "8-bit); store the texture as an 8-bit PNG or an OpenEXR file")
     with PILImage.open(path) as im:
+        check("image_pixels", im.size[0] * im.size[1], f"image {im.size[0]}x{im.size[1]}")
         if im.format not in ("PNG", "JPEG", "BMP", "TGA"):
             raise ValueError(f"unsupported image format {im.format} (gptrace reads PNG, "
                              "JPEG, BMP, TGA, OpenEXR and Radiance RGBE)")
@@ -164,6 +174,12 @@ def exr_channels(path) -> dict[str, np.ndarray]:
 
 
 def read_exr_image(path: str) -> Image:
+    import OpenEXR
+
+    with OpenEXR.File(path, header_only=True) as f:
+        lo, hi = f.header()["dataWindow"]
+    w, h = int(hi[0]) - int(lo[0]) + 1, int(hi[1]) - int(lo[1]) + 1
+    check("image_pixels", max(w, 0) * max(h, 0), f"OpenEXR image {w}x{h}")
     channels = exr_channels(path)
     if len({n.rpartition(".")[0] for n in channels}) == 1:
         # One layer ("diffuse.R", ...): its channels by their own names.
@@ -217,6 +233,12 @@ def read_rgbe(path) -> Image:
     if m is None:
         raise ValueError("unsupported RGBE resolution line (expected '-Y H +X W')")
     flip_y, h, flip_x, w = m.group(1) == b"+", int(m.group(2)), m.group(3) == b"-", int(m.group(4))
+    check("image_pixels", h * w, f"RGBE image {w}x{h}")
+    # A scanline takes at least 4 bytes a pixel flat, or its run-length header and one
+    # run of at most 127 pixels a byte pair per component: refuse sizes the file cannot hold.
+    least = h * min(4 * w, 4 + 8 * -(-w // 127))
+    if len(data) - eol - 1 < least:
+        raise ValueError(f"RGBE data end early ({w}x{h} pixels need at least {least} bytes)")
     rgbe = _rgbe_scanlines(np.frombuffer(data, np.uint8, offset=eol + 1), h, w)
     if flip_y:
         rgbe = rgbe[::-1]

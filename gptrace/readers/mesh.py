@@ -18,6 +18,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..core.transform import Transform
+from ..limits import check_file_size
 
 
 @dataclass
@@ -47,7 +48,8 @@ class MeshData:
 
 def read_bytes(path, fmt: str) -> bytes:
     """The whole of a mesh file; an unreadable one raises ``OSError`` naming the format
-    and the file."""
+    and the file; one larger than the ``file_bytes`` limit raises ``ValueError``."""
+    check_file_size(path, f"{fmt} file")
     try:
         with open(path, "rb") as f:
             return f.read()

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..limits import check
 from .mesh import MeshData, read_bytes
 
 _TYPES = {
@@ -75,6 +76,9 @@ def _parse_header(path: str, data: bytes) -> tuple[str, list[_Element], int]:
                 count = int(tok[2])
             except ValueError:
                 raise ValueError(f"{where}: invalid element count {tok[2]!r}") from None
+            if count < 0:
+                raise ValueError(f"{where}: negative element count {count}")
+            check("mesh_elements", count, f"{where}: element {tok[1]!r}")
             elements.append(_Element(tok[1], count))
         elif tok[0] == "property":
             if not elements:
@@ -191,6 +195,13 @@ def _read_binary(path: str, data: bytes, body: int, elements: list[_Element], or
                     if code is None:
                         raise ValueError(f"{path}: list count of {p.name!r} must be an integer")
                     layout.append((p.name, order + code, sz))
+            # Every row holds at least its scalars and list counts: a count the file
+            # cannot hold is refused before anything of its size is allocated.
+            least = sum(np.dtype(p.count_dtype or p.dtype).itemsize for p in el.props)
+            if el.count * least > len(data) - off:
+                raise ValueError(f"{path}: truncated PLY file (element {el.name!r} has "
+                                 f"{el.count} rows of at least {least} bytes, "
+                                 f"{len(data) - off} left)")
             starts = {p.name: np.empty(el.count, np.int64) for p in el.props}
             counts = {p.name: np.empty(el.count, np.int64) for p in el.props}
             unpack = struct.unpack_from

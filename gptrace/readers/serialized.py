@@ -21,6 +21,7 @@ import zlib
 
 import numpy as np
 
+from ..limits import check
 from .mesh import MeshData, read_bytes
 
 MAGIC = 0x041C
@@ -107,6 +108,7 @@ def read_serialized(path: str | os.PathLike, shape_index: int = 0) -> MeshData:
             raise ValueError(f"{where}: unterminated mesh name")
         pos = end + 1
     vcount, fcount = struct.unpack("<QQ", take(16, "counts"))
+    check("mesh_elements", max(vcount, fcount), f"{where}: {vcount} vertices, {fcount} faces")
     fdt = np.dtype("<f8") if flags & DOUBLE_PRECISION else np.dtype("<f4")
 
     def arr(dim: int, what: str) -> np.ndarray:

@@ -49,12 +49,15 @@ class PerspectiveCamera(Plugin):
 
     def __init__(self, props):
         film = sampler = None
+        self.medium = None  # the medium the camera sits in: its dict entry, for the loader
         for key, child in props.children():
             kind = registry.kind_of(child.get("type"))
             if kind == "film":
                 film = props.ctx.build(child, "film", key)
             elif kind == "sampler":
                 sampler = props.ctx.build(child, "sampler", key)
+            elif kind == "medium":
+                self.medium = (key, child)
             else:
                 raise props.error(f"unexpected nested plugin '{child.get('type')}'")
         self.film = film or props.ctx.build({"type": "hdrfilm"}, "film", "film")
@@ -97,6 +100,19 @@ class PerspectiveCamera(Plugin):
         self.near_clip, self.far_clip = near, far
         self.tan_half = math.tan(math.radians(self.fov_x) / 2)
         self.aspect = self.width / self.height
+
+    def set_film_size(self, width: int, height: int) -> None:
+        """Give the film (and the sampler) ``width`` x ``height`` pixels, keeping the
+        horizontal field of view ``fov_x``, the transform and the clip planes, as a
+        Mitsuba ``perspective`` with ``x_fov`` and a film of that size would: the vertical
+        extent follows the new aspect ratio."""
+        width, height = int(width), int(height)
+        if width < 1 or height < 1:
+            raise ValueError(f"film size must be at least 1x1 (got {width}x{height})")
+        self.film.width, self.film.height = width, height
+        self.sampler.set_film_size(width, height)
+        self.width, self.height = width, height
+        self.aspect = width / height
 
     def sample_ray(self, film_uv: Array2f) -> Ray:
         """The ray through film position ``film_uv`` in [0, 1]² (see the module docstring)."""

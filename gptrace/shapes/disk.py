@@ -15,9 +15,10 @@ import numpy as np
 from gptrace.backend import Array2f, Array3f, Float, dr
 from gptrace.core.transform import Transform
 from gptrace.core.warp import square_to_uniform_disk_concentric
+from gptrace.plugin import apply_rows, literal_rows, vector
 from gptrace.registry import register
 
-from .shape import Shape, apply_rows, literal3, literal_rows
+from .shape import Shape
 
 
 @register("shape", "disk")
@@ -60,7 +61,7 @@ class Disk(Shape):
         cos_phi = dr.select(r != 0, x.x / r, 1.0)
         sin_phi = dr.select(r != 0, x.y / r, 0.0)
         rows = literal_rows(self.to_world)
-        n = literal3(self.normal) * self.flip
+        n = vector(self.normal) * self.flip
         return dict(p=p, n=n, sh_n=n, uv=uv,
                     dp_du=apply_rows(rows, Array3f(cos_phi, sin_phi, 0.0), 0.0),
                     dp_dv=apply_rows(rows, Array3f(-x.y, x.x, 0.0), 0.0) * (2.0 * dr.pi))
@@ -68,5 +69,5 @@ class Disk(Shape):
     def sample_position(self, u, active):
         q = square_to_uniform_disk_concentric(u)
         p = apply_rows(literal_rows(self.to_world), Array3f(q.x, q.y, 0.0), 1.0)
-        return p, literal3(self.normal) * self.flip, self._uv(Array3f(q.x, q.y, 0.0)), \
+        return p, vector(self.normal) * self.flip, self._uv(Array3f(q.x, q.y, 0.0)), \
             Float(float(np.float32(1.0 / self.surface_area())))

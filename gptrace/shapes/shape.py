@@ -36,12 +36,18 @@ class Shape(Plugin):
         self.flip_normals = props.bool("flip_normals", False)
         self.bsdf = None      # its BSDF dict entry, built by the loader
         self.emitter = None   # its emitter dict entry, built by the loader
+        self.media = {}       # "interior"/"exterior" -> medium dict entry, built by the loader
         for key, child in props.children():
             kind = registry.kind_of(child.get("type"))
             if kind == "bsdf":
                 self.bsdf = (key, child)
             elif kind == "emitter":
                 self.emitter = (key, child)
+            elif kind == "medium":
+                if key not in ("interior", "exterior"):
+                    raise props.error(f"a medium is bound as 'interior' or 'exterior' "
+                                      f"(got '{key}')")
+                self.media[key] = (key, child)
             else:
                 raise props.error(f"unexpected nested plugin '{child.get('type')}'")
 
@@ -82,19 +88,3 @@ class Shape(Plugin):
         """The density per solid angle with which :meth:`sample_direction` from
         ``ref_p`` yields the point ``p`` (normal ``n``)."""
         return area_to_solid_angle(Float(1.0 / self.surface_area()), ref_p, p, n)
-
-
-def literal3(v) -> Array3f:
-    """A 3-vector as a kernel literal, rounded to float32 once on the host."""
-    return Array3f(*[float(np.float32(x)) for x in np.asarray(v, np.float64).reshape(3)])
-
-
-def literal_rows(m: np.ndarray) -> list[list[float]]:
-    """The first three rows of a 4x4 matrix as float32-rounded Python floats."""
-    return [[float(np.float32(x)) for x in np.asarray(m, np.float64)[i]] for i in range(3)]
-
-
-def apply_rows(rows, v: Array3f, w: float) -> Array3f:
-    """``M (v, w)``: a point (``w = 1``) or vector (``w = 0``) through literal rows."""
-    return Array3f(*[r[0] * v.x + r[1] * v.y + r[2] * v.z + r[3] * w for r in rows])
-

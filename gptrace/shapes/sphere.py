@@ -18,9 +18,10 @@ from gptrace.backend import Array2f, Array3f, Float, dr
 from gptrace.core.frame import Frame
 from gptrace.core.ray import RAY_EPSILON
 from gptrace.core.warp import square_to_uniform_sphere
+from gptrace.plugin import apply_rows, literal_rows, vector
 from gptrace.registry import register
 
-from .shape import Shape, apply_rows, area_to_solid_angle, literal3, literal_rows
+from .shape import Shape, area_to_solid_angle
 
 
 @register("shape", "sphere")
@@ -53,7 +54,7 @@ class Sphere(Shape):
         return 4.0 * np.pi * self.radius ** 2
 
     def _c(self) -> Array3f:
-        return literal3(self.center)
+        return vector(self.center)
 
     def _r(self) -> float:
         return float(np.float32(self.radius))

@@ -28,7 +28,12 @@ BALL = {"type": "sphere", "center": [1.0, 0.0, 0.0], "radius": 0.5}
 def maps(tmp_path_factory):
     """Environment maps by name: a random float EXR with a bright spot, its RGBE copy,
     an 8-bit PNG, a grey EXR."""
-    d = tmp_path_factory.mktemp("envmaps")
+    return make_maps(tmp_path_factory.mktemp("envmaps"))
+
+
+def make_maps(d) -> dict:
+    """Write the test maps into the folder ``d``; their paths by name (the pointwise
+    error table of ``gptrace.validation.pointwise`` reads the same maps)."""
     rgb = (RNG.uniform(0, 1, (9, 16, 3)) ** 2 * 2).astype(np.float32)
     rgb[3, 5] = [40.0, 30.0, 20.0]
     write_exr(d / "env.exr", {c: rgb[..., k] for k, c in enumerate("RGB")})

@@ -22,10 +22,20 @@ RNG = np.random.default_rng(11)
 TO_UV = np.array([[2.0, 0.5, 0, 0.25], [-0.3, 1.5, 0, 0.1], [0, 0, 1, 0], [0, 0, 0, 1]])
 
 
+#: The image files of :func:`make_files` that the lookups are tested on.
+FILES = ["rgb.png", "grey.png", "la.png", "rgba.png", "row.png", "rgb.jpg", "f32.exr",
+         "f16.exr", "y.exr", "rgbe.hdr"]
+
+
 @pytest.fixture(scope="module")
 def files(tmp_path_factory):
     """Small images of every kind the texture reads, by name."""
-    d = tmp_path_factory.mktemp("bitmaps")
+    return make_files(tmp_path_factory.mktemp("bitmaps"))
+
+
+def make_files(d) -> dict:
+    """Write the test images into the folder ``d``; their paths by name (the pointwise
+    error table of ``gptrace.validation.pointwise`` reads the same files)."""
     u8 = RNG.integers(0, 256, (5, 7, 4), dtype=np.uint8)
     hdr = (RNG.uniform(0, 1, (6, 5, 3)) ** 2 * 3).astype(np.float32)
     PILImage.fromarray(u8[..., :3]).save(d / "rgb.png")
@@ -66,8 +76,7 @@ def both(mi, d):
     return ours, theirs
 
 
-@pytest.mark.parametrize("name", ["rgb.png", "grey.png", "la.png", "rgba.png", "row.png",
-                                  "rgb.jpg", "f32.exr", "f16.exr", "y.exr", "rgbe.hdr"])
+@pytest.mark.parametrize("name", FILES)
 @pytest.mark.parametrize("raw", [False, True])
 def test01_lookups_match_mitsuba(mi, files, name, raw):
     """eval, eval_1, eval_1_grad and mean are Mitsuba's, bit for bit, at 10^4 random uv

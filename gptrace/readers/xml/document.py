@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from ...errors import SceneError
+from ...limits import MAX_NESTING
 from .files import (add_search_path, included_from, locate_include, read_scene_file, resolve,
                     resolve_filenames)
 from .references import References
@@ -41,6 +42,7 @@ class Document:
         self.top_level: dict | None = None
         self.top_pending: list[tuple] = []     # (placeholder key, tag, obj)
         self.depth = 0                         # include nesting
+        self.nesting = 0                       # object elements open
 
     # -- files ----------------------------------------------------------------
 
@@ -113,11 +115,17 @@ class Document:
             self.store(f, node, parent, counter, obj, name)
 
     def object(self, f, node, parent, counter, is_root=False, name=None):
+        if self.nesting >= MAX_NESTING:
+            fail(f, node, f"objects nested deeper than {MAX_NESTING} levels")
         obj = self.new_object(f, node, is_root=is_root)
         self.store_object(f, node, parent, counter, obj, name or node.attrs.get("name"))
         child_counter = [0]
-        for child in node.children:
-            self.element(f, child, obj, child_counter, root_level=False)
+        self.nesting += 1
+        try:
+            for child in node.children:
+                self.element(f, child, obj, child_counter, root_level=False)
+        finally:
+            self.nesting -= 1
         upgrade(f, obj)
 
     def element(self, f: SceneFile, node: Node, parent: dict, counter: list, root_level: bool):

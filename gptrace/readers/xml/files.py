@@ -5,10 +5,9 @@ import os
 import warnings
 
 from ...errors import SceneError
+from ...limits import check_file_size, limit
 from .tree import Node, SceneFile, check_attrs, fail
 
-# Mitsuba's limit (ParserConfig::max_include_depth); it also stops include cycles.
-MAX_INCLUDE_DEPTH = 15
 
 
 def find(raw: str, search) -> str | None:
@@ -37,9 +36,15 @@ def resolve_filenames(filenames: list, root: SceneFile):
 
 
 def read_scene_file(path: str, display: str, depth: int) -> bytes:
-    if depth >= MAX_INCLUDE_DEPTH:
-        raise SceneError(f"includes nested deeper than {MAX_INCLUDE_DEPTH} (an include cycle?)",
-                         display)
+    # Mitsuba's limit (ParserConfig::max_include_depth); it also stops include cycles.
+    max_depth = limit("include_depth")
+    if depth >= max_depth:
+        raise SceneError(f"includes nested deeper than {max_depth} (an include cycle?; "
+                         "GPTRACE_MAX_INCLUDE_DEPTH raises the limit)", display)
+    try:
+        check_file_size(path, "scene file")
+    except ValueError as e:
+        raise SceneError(str(e), display) from None
     try:
         with open(path, "rb") as fh:
             return fh.read()

@@ -1,0 +1,44 @@
+"""``homogeneous``: a medium of constant extinction (Mitsuba's ``src/media/homogeneous.cpp``).
+
+Parameters: ``sigma_t`` (a float or RGB, default 1; an RGB in [0, 1], use ``scale`` for
+larger values, as Mitsuba's RGB variants require), ``albedo`` (a float, RGB or volume,
+default 0.75, in [0, 1]), ``scale`` (default 1, multiplies ``sigma_t``),
+``sample_emitters`` (default true: next-event estimation from inside the medium) and
+a nested phase function (default ``isotropic``). ``σt = scale sigma_t`` is also the
+majorant: every tentative collision is real (``σn = 0``), and transmittance over a
+distance ``d`` is Beer–Lambert's ``exp(-σt d)``. A spatially varying ``albedo`` is
+evaluated at the collision.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gptrace.backend import Array3f, dr
+from gptrace.plugin import vector
+from gptrace.registry import register
+from gptrace.volumes.volume import read_volume
+
+from .medium import Medium
+
+
+@register("medium", "homogeneous")
+class Homogeneous(Medium):
+    homogeneous = True
+
+    def __init__(self, props):
+        super().__init__(props)
+        self.albedo = read_volume(props, "albedo", 0.75)
+        sigma_t = read_volume(props, "sigma_t", 1.0)
+        if sigma_t.constant is None:
+            raise props.error("'sigma_t' of a homogeneous medium must be constant; a "
+                              "spatially varying extinction needs 'heterogeneous'")
+        self.check(props, "sigma_t", sigma_t, None)
+        self.check(props, "albedo", self.albedo, 1.0)
+        self.sigma_t = np.float32(sigma_t.constant) * np.float32(self.scale)
+
+    def majorant(self, p, active):
+        return dr.select(active, vector(self.sigma_t), Array3f(0.0))
+
+    def coefficients(self, p, active):
+        sigma_t = self.majorant(p, active)
+        return sigma_t * self.albedo.eval(p, active), Array3f(0.0), sigma_t

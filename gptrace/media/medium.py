@@ -1,0 +1,196 @@
+r"""The medium interface, the medium interaction, and the per-lane table of a scene's media.
+
+Conventions (Mitsuba's ``include/mitsuba/render/medium.h``, ``src/render/medium.cpp``):
+
+- coefficients are per unit of scene length and linear RGB: extinction ``σt``,
+  scattering ``σs = albedo σt``, and the *null* coefficient ``σn = σ̄ - σt`` that tops
+  the extinction up to the majorant ``σ̄`` (``combined_extinction``). A homogeneous
+  medium has ``σ̄ = σt`` and ``σn = 0``; a heterogeneous one a constant ``σ̄ ≥ σt``
+  everywhere (delta tracking, Woodcock et al. 1965).
+- :meth:`Medium.sample_interaction` draws a tentative collision distance along a ray on
+  one colour channel, the channel the path chose: ``t = mint - ln(1 - u) / σ̄[ch]``
+  within the medium's box ``[mint, maxt]`` (clipped to the ray), or none (``t = ∞``).
+- :meth:`Medium.transmittance_eval_pdf`: the transmittance ``exp(-σ̄ (t - mint))`` up to
+  ``min(t, t_surface)`` and the density of having sampled that outcome: ``Tr σ̄`` for a
+  collision, ``Tr`` for passing the surface.
+
+Shapes bind an *interior* and an *exterior* medium; a ray crossing a shape that binds
+either enters the one on the side it leaves to (:meth:`MediumTable.target`, by the
+geometric normal, flip_normals included). A medium index of :data:`NO_MEDIUM` is vacuum.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gptrace import registry
+from gptrace.backend import Array3f, Bool, Float, UInt32, device_array, dr
+from gptrace.plugin import Plugin, PluginTable
+from gptrace.properties import VALUE_TYPES
+
+NO_MEDIUM = 2 ** 32 - 1
+
+
+@dataclass
+class MediumInteraction:
+    """A tentative collision inside a medium, and the coefficients there."""
+
+    t: Float = field(default_factory=Float)          # distance along the ray (∞: none)
+    p: Array3f = field(default_factory=Array3f)      # the point ray(t)
+    wi: Array3f = field(default_factory=Array3f)     # -ray.d (world space)
+    mint: Float = field(default_factory=Float)       # where the sampling began
+    sigma_s: Array3f = field(default_factory=Array3f)
+    sigma_n: Array3f = field(default_factory=Array3f)
+    sigma_t: Array3f = field(default_factory=Array3f)
+    combined_extinction: Array3f = field(default_factory=Array3f)   # the majorant σ̄
+    DRJIT_STRUCT = {"t": Float, "p": Array3f, "wi": Array3f, "mint": Float,
+                    "sigma_s": Array3f, "sigma_n": Array3f, "sigma_t": Array3f,
+                    "combined_extinction": Array3f}
+
+    @property
+    def valid(self) -> Bool:
+        return self.t != dr.inf
+
+
+def channel_of(v: Array3f, channel: UInt32) -> Float:
+    """``v[channel]`` per lane (Mitsuba's ``index_spectrum``)."""
+    return dr.select(channel == 0, v.x, dr.select(channel == 1, v.y, v.z))
+
+
+class Medium(Plugin):
+    """A medium plugin: its phase function and flags; subclasses give the coefficients."""
+
+    kind = "medium"
+    #: Whether σt is the same everywhere (then the tentative collision is a real one).
+    homogeneous = False
+
+    def __init__(self, props):
+        self.sample_emitters = props.bool("sample_emitters", True)
+        # Mitsuba's switch between its spectral and its single-channel estimators.
+        self.spectral = props.bool("has_spectral_extinction", True)
+        self.scale = props.float("scale", 1.0)
+        if self.scale < 0:
+            raise props.error(f"scale must be non-negative (got {self.scale})")
+        phase = None
+        for key, child in props.children():
+            if registry.kind_of(child.get("type")) == "phase":
+                if phase is not None:
+                    raise props.error("only one phase function can be given per medium")
+                phase = props.ctx.build(child, "phase", key)
+            elif (child.get("type") not in VALUE_TYPES
+                  and registry.kind_of(child.get("type")) != "volume"):
+                raise props.error(f"unexpected nested plugin '{child.get('type')}'")
+        self.phase = phase or props.ctx.build({"type": "isotropic"}, "phase", "phase")
+
+    def static_key(self):
+        return (id(self),)  # its volumes and phase function are compiled in
+
+    @staticmethod
+    def check(props, name: str, volume, upper: float | None) -> None:
+        """``volume`` (parameter ``name``) lies in [0, upper] (upper None: [0, ∞))."""
+        lo, hi = volume.min(), volume.max()
+        if lo < 0 or (upper is not None and hi > upper):
+            bound = f"[0, {upper:g}]" if upper is not None else "[0, ∞)"
+            raise props.error(f"'{name}' must lie in {bound} (got values in [{lo:g}, {hi:g}])")
+
+    # --- what a medium plugin implements -----------------------------------------------
+    def intersect_aabb(self, ray) -> tuple[Bool, Float, Float]:
+        """(hit, mint, maxt): the ray's overlap with the region the medium fills."""
+        n = dr.width(ray.o)
+        return dr.full(Bool, True, n), dr.zeros(Float, n), dr.full(Float, dr.inf, n)
+
+    def majorant(self, p: Array3f, active) -> Array3f:
+        """σ̄, the extinction that tentative collisions are sampled with."""
+        raise NotImplementedError
+
+    def coefficients(self, p: Array3f, active) -> tuple[Array3f, Array3f, Array3f]:
+        """(σs, σn, σt) at ``p``."""
+        raise NotImplementedError
+
+    # --- shared (Mitsuba's Medium::sample_interaction, transmittance_eval_pdf) ----------
+    def sample_interaction(self, ray, u: Float, channel: UInt32, active) -> MediumInteraction:
+        active = Bool(active)
+        hit, mint, maxt = self.intersect_aabb(ray)
+        active &= hit & (dr.isfinite(mint) | dr.isfinite(maxt))
+        mint = dr.maximum(0.0, dr.select(active, mint, 0.0))
+        maxt = dr.minimum(ray.maxt, dr.select(active, maxt, dr.inf))
+        majorant = self.majorant(ray.o, active)
+        t = mint - dr.log(1.0 - u) / channel_of(majorant, channel)
+        valid = active & (t <= maxt)
+        p = ray(t)
+        sigma_s, sigma_n, sigma_t = self.coefficients(p, valid)
+        return MediumInteraction(t=dr.select(valid, t, dr.inf), p=p, wi=-ray.d, mint=mint,
+                                 sigma_s=sigma_s, sigma_n=sigma_n, sigma_t=sigma_t,
+                                 combined_extinction=majorant)
+
+
+def transmittance_eval_pdf(mei: MediumInteraction, si_t: Float) -> tuple[Array3f, Array3f]:
+    """(Tr, pdf) of the free flight of ``mei`` that ends at the collision or at the
+    surface ``si_t`` away, whichever is nearer (see the module docstring)."""
+    t = dr.minimum(mei.t, si_t) - mei.mint
+    tr = dr.exp(-t * mei.combined_extinction)
+    return tr, dr.select(si_t < mei.t, tr, tr * mei.combined_extinction)
+
+
+class MediumTable:
+    """The media of a scene, the media each shape binds, and the sensor's medium."""
+
+    def __init__(self, media: list[Medium], shape_media: list[tuple[int, int]],
+                 camera: int = NO_MEDIUM):
+        self.media = media
+        self.count = len(media)
+        self.table = PluginTable(media)
+        self.camera = camera
+        interior = [i for i, _ in shape_media] or [NO_MEDIUM]
+        exterior = [e for _, e in shape_media] or [NO_MEDIUM]
+        self.interior = device_array(UInt32, np.array(interior, np.uint32))
+        self.exterior = device_array(UInt32, np.array(exterior, np.uint32))
+        self.any_transition = any(i != NO_MEDIUM or e != NO_MEDIUM for i, e in shape_media)
+
+    # --- boundaries ----------------------------------------------------------------------
+    def is_transition(self, si, active=True) -> Bool:
+        """Whether the hit shape binds a medium on either side."""
+        if not self.any_transition:
+            return dr.zeros(Bool, dr.width(si.valid))
+        active = Bool(active) & si.valid
+        return active & ((dr.gather(UInt32, self.interior, si.shape, active) != NO_MEDIUM) |
+                         (dr.gather(UInt32, self.exterior, si.shape, active) != NO_MEDIUM))
+
+    def target(self, si, d: Array3f, active=True) -> UInt32:
+        """The medium a ray leaving ``si`` along ``d`` enters: the exterior where ``d``
+        points along the geometric normal, else the interior."""
+        active = Bool(active) & si.valid
+        outside = dr.dot(si.n, d) > 0
+        return dr.select(outside, dr.gather(UInt32, self.exterior, si.shape, active),
+                         dr.gather(UInt32, self.interior, si.shape, active))
+
+    # --- per-lane calls --------------------------------------------------------------------
+    def _call(self, medium: UInt32, active, call, default):
+        return self.table.dispatch(medium, active, call, default)
+
+    def flags(self, medium: UInt32, active) -> tuple[Bool, Bool, Bool]:
+        """(homogeneous, spectral, sample_emitters) of each lane's medium."""
+        n = dr.width(medium)
+        return self._call(medium, active,
+                          lambda m, here: (dr.full(Bool, m.homogeneous, n),
+                                           dr.full(Bool, m.spectral, n),
+                                           dr.full(Bool, m.sample_emitters, n)),
+                          (dr.zeros(Bool, n), dr.zeros(Bool, n), dr.zeros(Bool, n)))
+
+    def sample_interaction(self, medium: UInt32, ray, u: Float, channel: UInt32,
+                           active) -> MediumInteraction:
+        n = dr.width(medium)
+        none = dr.zeros(MediumInteraction, n)
+        none.t = dr.full(Float, dr.inf, n)
+        return self._call(medium, active,
+                          lambda m, here: m.sample_interaction(ray, u, channel, here), none)
+
+    def phase_eval_pdf(self, medium: UInt32, wi: Array3f, wo: Array3f, active):
+        return self._call(medium, active, lambda m, here: m.phase.eval_pdf(wi, wo, here),
+                          (Float(0.0), Float(0.0)))
+
+    def phase_sample(self, medium: UInt32, wi: Array3f, u1: Float, u2, active):
+        return self._call(medium, active,
+                          lambda m, here: m.phase.sample(wi, u1, u2, here),
+                          (Array3f(0.0), Float(0.0), Float(0.0)))

@@ -1,0 +1,1 @@
+"""Phase functions: how a participating medium scatters light (isotropic, hg)."""

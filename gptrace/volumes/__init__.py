@@ -1,0 +1,1 @@
+"""Volumes: 3D fields that media read their coefficients from (constvolume, gridvolume)."""

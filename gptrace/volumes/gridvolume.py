@@ -1,0 +1,99 @@
+"""``gridvolume``: values on a regular grid, read from a ``.vol`` file (Mitsuba's
+``src/volumes/grid.cpp``).
+
+The grid fills the unit cube [0, 1]³ of its local space, which ``to_world`` places in
+the scene; with ``use_grid_bbox`` the file's bounding box is the grid's extent in that
+local space instead. Cells are *centred* (as Dr.Jit's textures): the value of cell
+``i`` sits at ``(i + 0.5) / res``, so ``filter_type="trilinear"`` (the default)
+interpolates between the eight cell centres around ``x = p res - 0.5`` and ``nearest``
+takes the cell ``floor(p res)``. ``wrap_mode`` (``clamp``, the default; ``repeat``;
+``mirror``) says which cell an index outside the grid reads. One channel gives a grey
+value, three an RGB (``raw`` is accepted and, in RGB rendering, changes nothing).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gptrace.backend import Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.core.transform import Transform, scale, translate
+from gptrace.readers.vol import read_vol
+from gptrace.plugin import apply_rows, literal_rows
+from gptrace.registry import register
+
+from .volume import Volume
+
+FILTERS = ("trilinear", "nearest")
+WRAPS = ("clamp", "repeat", "mirror")
+
+
+@register("volume", "gridvolume")
+class GridVolume(Volume):
+    def __init__(self, props):
+        filename = props.string("filename")
+        self.filter = props.string("filter_type", "trilinear")
+        self.wrap = props.string("wrap_mode", "clamp")
+        props.bool("raw", False)
+        props.bool("accel", True)  # Mitsuba's choice of texture lookup; same values
+        if self.filter not in FILTERS:
+            raise props.error(f"filter_type '{self.filter}' is not one of {', '.join(FILTERS)}")
+        if self.wrap not in WRAPS:
+            raise props.error(f"wrap_mode '{self.wrap}' is not one of {', '.join(WRAPS)}")
+        try:
+            data, lo, hi = read_vol(filename)
+        except ValueError as e:
+            raise props.error(str(e)) from None
+        if data.shape[3] not in (1, 3):
+            raise props.error(f"{filename}: {data.shape[3]} channels; a volume has 1 or 3")
+        if not np.all(np.isfinite(data)):
+            raise props.error(f"{filename}: the grid holds non-finite values")
+        to_world = Transform(props.transform("to_world"))
+        if props.bool("use_grid_bbox", False):
+            to_world = to_world @ translate(lo) @ scale(hi - lo)
+        self.to_world = to_world
+        self.res = tuple(int(r) for r in data.shape[2::-1])   # (x, y, z)
+        self.channels = data.shape[3]
+        self.data = data
+        self.values = device_array(Float, data.ravel())
+        self.to_local_rows = literal_rows(to_world.inverse_matrix)
+
+    def static_key(self):
+        return (id(self),)
+
+    def max(self):
+        return float(self.data.max())
+
+    def min(self):
+        return float(self.data.min())
+
+    def _wrap(self, i: Int32, res: int) -> Int32:
+        if self.wrap == "clamp":
+            return dr.clip(i, 0, res - 1)
+        period = res if self.wrap == "repeat" else 2 * res
+        m = i % period
+        m = dr.select(m < 0, m + period, m)
+        return m if self.wrap == "repeat" else dr.select(m < res, m, 2 * res - 1 - m)
+
+    def _cell(self, ix, iy, iz, active) -> Array3f:
+        rx, ry, rz = self.res
+        index = UInt32((self._wrap(iz, rz) * ry + self._wrap(iy, ry)) * rx + self._wrap(ix, rx))
+        if self.channels == 3:
+            return dr.gather(Array3f, self.values, index, active)
+        return Array3f(dr.gather(Float, self.values, index, active))
+
+    def eval(self, p, active=True):
+        active = Bool(active)
+        q = apply_rows(self.to_local_rows, p, 1.0)
+        rx, ry, rz = self.res
+        if self.filter == "nearest":
+            return self._cell(Int32(dr.floor(q.x * rx)), Int32(dr.floor(q.y * ry)),
+                              Int32(dr.floor(q.z * rz)), active)
+        x, y, z = q.x * rx - 0.5, q.y * ry - 0.5, q.z * rz - 0.5
+        x0, y0, z0 = dr.floor(x), dr.floor(y), dr.floor(z)
+        fx, fy, fz = x - x0, y - y0, z - z0
+        ix, iy, iz = Int32(x0), Int32(y0), Int32(z0)
+        value = Array3f(0.0)
+        for dz, wz in ((0, 1.0 - fz), (1, fz)):
+            for dy, wy in ((0, 1.0 - fy), (1, fy)):
+                for dx, wx in ((0, 1.0 - fx), (1, fx)):
+                    value += self._cell(ix + dx, iy + dy, iz + dz, active) * (wx * wy * wz)
+        return value

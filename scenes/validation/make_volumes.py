@@ -1,0 +1,37 @@
+"""Write the volume grids of the validation scenes into ``volumes/`` (run from anywhere).
+
+- ``smoke.vol``: a 12³ one-channel density in Mitsuba's ``.vol`` format
+  (:mod:`gptrace.readers.vol`): a soft ball, ``(1 - r²)²`` for ``r < 1`` about the grid's
+  centre, carved by two sine waves so that neighbouring cells differ, and 0 in the
+  corners; values in [0, 1], bounding box [0, 1]³.
+
+The output is deterministic; the file is committed so the scenes load without this
+script.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+OUT = Path(__file__).resolve().parent / "volumes"
+
+
+def smoke(res: int = 12) -> np.ndarray:
+    """The density (z, y, x) of ``smoke.vol``."""
+    c = (np.arange(res) + 0.5) / res * 2.0 - 1.0          # cell centres in [-1, 1]
+    z, y, x = np.meshgrid(c, c, c, indexing="ij")
+    r2 = x * x + y * y + z * z
+    ball = np.clip(1.0 - r2, 0.0, None) ** 2
+    waves = 0.75 + 0.25 * np.sin(5.0 * x + 2.0) * np.cos(4.0 * y - 1.0 + 3.0 * z)
+    return (ball * waves).astype(np.float32)
+
+
+def main() -> None:
+    from gptrace.readers.vol import write_vol
+    OUT.mkdir(exist_ok=True)
+    write_vol(OUT / "smoke.vol", smoke())
+
+
+if __name__ == "__main__":
+    main()

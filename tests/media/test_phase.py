@@ -1,0 +1,100 @@
+"""Phase functions: pointwise against Mitsuba's (eval, pdf, and sample on the same
+uniform numbers, 10⁴ random inputs), χ² of sampling against the density, and the
+bounds of ``hg``'s g."""
+import numpy as np
+import pytest
+
+from gptrace.backend import Float, dr
+from gptrace.errors import SceneError
+from gptrace.loader import load_plugin
+
+from ..adapters import array3, chi2_p_value, frame_towards, numpy3, random_directions, uniform
+from ..adapters import ALPHA
+
+PHASES = [{"type": "isotropic"}, {"type": "hg", "g": 0.7}, {"type": "hg", "g": -0.4},
+          {"type": "hg", "g": 0.0}]
+N = 10_000
+
+
+def mi_interaction(mi, wi):
+    mei = dr.zeros(mi.MediumInteraction3f, len(wi))
+    mei.wi = mi.Vector3f(*np.asarray(wi, np.float32).T)
+    mei.sh_frame = mi.Frame3f(mei.wi)
+    return mei
+
+
+@pytest.mark.parametrize("d", PHASES, ids=lambda d: f"{d['type']}{d.get('g', '')}")
+def test01_pointwise_against_mitsuba(mi, d):
+    """eval and pdf at random (wi, wo), and sample at random (wi, u1, u2): the same
+    direction, weight and pdf as Mitsuba's plugin."""
+    ours, theirs = load_plugin(d), mi.load_dict(d)
+    wi, wo = random_directions(N, 1), random_directions(N, 2)
+    ctx = mi.PhaseFunctionContext(None)
+    mei = mi_interaction(mi, wi)
+    value, pdf = ours.eval_pdf(array3(wi), array3(wo))
+    ref_value, ref_pdf = theirs.eval_pdf(ctx, mei, mi.Vector3f(*np.float32(wo).T))
+    for a, b in ((value, ref_value.x), (pdf, ref_pdf)):   # Mitsuba's isotropic: width 1
+        np.testing.assert_allclose(np.asarray(a), np.broadcast_to(np.asarray(b), (N,)),
+                                   rtol=2e-5)
+
+    u1, u2 = uniform(N, 3)
+    s_wo, s_weight, s_pdf = ours.sample(array3(wi), u1, u2)
+    r_wo, r_weight, r_pdf = theirs.sample(ctx, mei, mi.Float(np.asarray(u1)),
+                                          mi.Point2f(np.asarray(u2.x), np.asarray(u2.y)))
+    np.testing.assert_allclose(numpy3(s_wo), numpy3(r_wo), atol=2e-5)
+    for a, b, rtol in ((s_weight, r_weight.x, 1e-6), (s_pdf, r_pdf, 2e-4)):
+        np.testing.assert_allclose(np.asarray(a), np.broadcast_to(np.asarray(b), (N,)),
+                                   rtol=rtol)
+
+
+def phase_samples(phase, wi, n=200_000, seed=5):
+    u1, u2 = uniform(n, seed)
+    wo, _, _ = phase.sample(array3(np.broadcast_to(wi, (n, 3))), u1, u2)
+    dr.eval(wo)
+    return numpy3(wo)
+
+
+def phase_pdf(phase, wi):
+    return lambda w: phase.eval_pdf(array3(np.broadcast_to(wi, (dr.width(w), 3))), w)[1]
+
+
+WI = np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8])
+#: Bins in (φ, cos θ) about -wi, fine in cos θ where hg's density is steep.
+RES = (24, 48)
+
+
+@pytest.mark.parametrize("d", PHASES[:3], ids=lambda d: f"{d['type']}{d.get('g', '')}")
+def test02_sampling_chi2(d):
+    """Sampled directions follow the density, for one incident direction, histogrammed
+    about -wi (where hg concentrates)."""
+    phase = load_plugin(d)
+    assert chi2_p_value(phase_samples(phase, WI), phase_pdf(phase, WI), RES,
+                        frame=frame_towards(-WI), what=d["type"]) > ALPHA
+
+
+def test02b_chi2_power():
+    """The test tells g = 0.7 from g = 0.65."""
+    samples = phase_samples(load_plugin({"type": "hg", "g": 0.7}), WI)
+    wrong = phase_pdf(load_plugin({"type": "hg", "g": 0.65}), WI)
+    assert chi2_p_value(samples, wrong, RES, frame=frame_towards(-WI)) < 1e-6
+
+
+def test03_normalised():
+    """∫ p dω = 1 (a Riemann sum in (φ, cos θ) about -wi) for strongly peaked g."""
+    for g in (0.9, -0.9):
+        phase = load_plugin({"type": "hg", "g": g})
+        mu = np.linspace(-1, 1, 4001)
+        wo = np.stack([np.sqrt(1 - mu ** 2), np.zeros_like(mu), mu], axis=1)
+        p = np.asarray(phase.eval_pdf(array3(np.tile([0, 0, 1.0], (len(mu), 1))),
+                                      array3(wo))[0])
+        assert abs(2 * np.pi * np.trapezoid(p, mu) - 1) < 1e-3
+
+
+def test04_bad_g(mi):
+    """g outside (-1, 1) is an error naming the plugin and the value, as in Mitsuba;
+    the default g is Mitsuba's."""
+    for g in (1.0, -1.0, 1.5):
+        with pytest.raises(SceneError, match=rf"phase 'hg': .*g must lie in \(-1, 1\) \(got {g}\)"):
+            load_plugin({"type": "hg", "g": g})
+    assert float(np.float32(load_plugin({"type": "hg"}).g)) == pytest.approx(
+        float(mi.traverse(mi.load_dict({"type": "hg"}))["g"][0]))

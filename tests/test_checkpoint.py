@@ -1,0 +1,176 @@
+"""Checkpoints: kill -9 at any point loses at most the pass in flight, --resume is
+bit-identical to a render never stopped, and a changed scene, file or parameter is
+refused with what differs."""
+import glob
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from gptrace.checkpoint import Checkpoint, fingerprint, path_for
+from gptrace.cli import main
+from gptrace.image_io import read_exr
+from gptrace.loader import load_dict
+from gptrace.render import render
+from gptrace.scene_files import read_scene
+
+MESHES = Path(__file__).resolve().parents[1] / "scenes" / "validation" / "meshes"
+
+SCENE = """<scene version="3.0.0">
+    <default name="res" value="16"/>
+    <default name="spp" value="8"/>
+    <include filename="lamp.xml"/>
+    <integrator type="path"/>
+    <sensor type="perspective">
+        <float name="fov" value="40"/>
+        <transform name="to_world"><lookat origin="0, 1.5, 4" target="0, 0.5, 0" up="0, 1, 0"/></transform>
+        <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
+        <film type="hdrfilm">
+            <integer name="width" value="$res"/><integer name="height" value="$res"/>
+            <rfilter type="box"/>
+        </film>
+    </sensor>
+    <shape type="rectangle">
+        <transform name="to_world"><scale value="4"/><rotate x="1" angle="-90"/></transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.6, 0.6, 0.6"/></bsdf>
+    </shape>
+    <shape type="ply">
+        <string name="filename" value="meshes/prism.ply"/>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.2, 0.5, 0.7"/></bsdf>
+    </shape>
+</scene>
+"""
+
+LAMP = """<scene version="3.0.0">
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale value="0.8"/><rotate x="1" angle="90"/><translate value="0, 2.5, 0.5"/>
+        </transform>
+        <emitter type="area"><rgb name="radiance" value="{radiance}"/></emitter>
+    </shape>
+</scene>
+"""
+
+
+def write_scene(folder: Path, radiance: str = "6, 6, 6") -> Path:
+    """A small scene of three files: the main file, an included lamp and a PLY mesh."""
+    (folder / "meshes").mkdir(exist_ok=True)
+    shutil.copy(MESHES / "prism.ply", folder / "meshes" / "prism.ply")
+    (folder / "lamp.xml").write_text(LAMP.format(radiance=radiance))
+    (folder / "scene.xml").write_text(SCENE)
+    return folder / "scene.xml"
+
+
+def run_render(*args, halt=None):
+    env = dict(os.environ)
+    env.pop("GPTRACE_HALT_AT", None)
+    if halt:
+        env["GPTRACE_HALT_AT"] = halt
+    return subprocess.run([sys.executable, "-m", "gptrace.cli", "render", *map(str, args)],
+                          capture_output=True, text=True, env=env)
+
+
+def passes_in(checkpoint: str) -> int:
+    with np.load(checkpoint) as z:
+        return len(json.loads(bytes(z["meta"]).decode())["state"]["passes"])
+
+
+def stray(checkpoint: str) -> list:
+    return glob.glob(glob.escape(checkpoint) + ".*.tmp")
+
+
+def assert_same_exr(a, b):
+    ca, cb = read_exr(a), read_exr(b)
+    assert set(ca) == set(cb)
+    for k in ca:
+        assert np.array_equal(ca[k], cb[k], equal_nan=True), k
+
+
+def test01_kill9_anywhere_then_resume_is_bit_identical(tmp_path):
+    """SIGKILL halfway through writing the 2nd checkpoint, then, resumed, after tracing
+    a pass and before merging it; a second resume completes the render. Each kill loses
+    only the pass in flight, and the result equals an uninterrupted render's, bit for
+    bit, standard errors included."""
+    xml = write_scene(tmp_path)
+    args = [xml, "--spp", "8", "--seed", "3", "--no-png", "-q"]
+    ref, out = tmp_path / "ref.exr", tmp_path / "out.exr"
+    assert main(["render", *map(str, args), "-o", str(ref)]) == 0
+    ck = path_for(out)
+
+    r = run_render(*args, "-o", out, halt="checkpoint:2")
+    assert r.returncode == -signal.SIGKILL, r.stderr
+    assert not out.exists() and passes_in(ck) == 1 and len(stray(ck)) == 1
+
+    r = run_render(*args, "-o", out, "--resume", halt="pass:2")
+    assert r.returncode == -signal.SIGKILL, r.stderr
+    assert passes_in(ck) == 2 and not stray(ck)
+
+    r = run_render(*args, "-o", out, "--resume")
+    assert r.returncode == 0, r.stderr
+    assert not os.path.exists(ck)
+    assert_same_exr(out, ref)
+
+
+def test02_resume_refuses_what_changed_and_continues_what_did_not(tmp_path, capsys):
+    xml = write_scene(tmp_path)
+    out = tmp_path / "out.exr"
+    source = read_scene(xml)
+    scene = load_dict(source.scene, source=str(xml))
+
+    def stop_after_first_pass(done, total, elapsed):
+        if done == 2:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    r = render(scene, spp=8, checkpoint=Checkpoint(path_for(out), fingerprint(source)),
+               progress=stop_after_first_pass)
+    assert r.interrupted and r.passes == 1
+
+    def cli(*extra):
+        code = main(["render", str(xml), "-o", str(out), "-q", "--no-png", *extra])
+        return code, capsys.readouterr().err
+
+    code, err = cli()
+    assert code == 2 and "--resume" in err and "exists" in err
+    for extra, expected in ((["--seed", "1"], "seed: 0 -> 1"),
+                            (["-D", "res=8"], "-D res: (not set) -> 8"),
+                            (["--time", "5"], "budget seconds: (not set) -> 5.0")):
+        code, err = cli("--resume", *extra)
+        assert code == 2 and "different render" in err and expected in err, err
+    (tmp_path / "lamp.xml").write_text(LAMP.format(radiance="7, 6, 6"))
+    code, err = cli("--resume")
+    assert code == 2 and f"file {tmp_path / 'lamp.xml'} changed" in err, err
+    (tmp_path / "lamp.xml").write_text(LAMP.format(radiance="6, 6, 6"))
+    shutil.copy(MESHES / "icosphere.ply", tmp_path / "meshes" / "prism.ply")
+    code, err = cli("--resume")
+    assert code == 2 and f"file {tmp_path / 'meshes' / 'prism.ply'} changed" in err, err
+    shutil.copy(MESHES / "prism.ply", tmp_path / "meshes" / "prism.ply")
+
+    code, err = cli("--resume")
+    assert code == 0, err
+    assert not os.path.exists(path_for(out))
+    full = render(scene, spp=8)
+    ch = read_exr(out)
+    assert np.array_equal(np.stack([ch[c] for c in "RGB"], -1), full.image.astype(np.float32))
+    code, err = cli("--resume")
+    assert code == 2 and "no checkpoint" in err
+
+
+def test03_budgeted_render_states_its_errors_in_the_log_and_the_exr(tmp_path, capsys):
+    from gptrace.image_io import read_exr_metadata
+    xml = write_scene(tmp_path)
+    out = tmp_path / "out.exr"
+    assert main(["render", str(xml), "-o", str(out), "--no-png", "--target-error", "0.2",
+                 "--bad-samples-layer"]) == 0
+    err = capsys.readouterr().err
+    assert "error " in err and "/0.2" in err and "target error 0.2 reached" in err
+    meta = read_exr_metadata(out)
+    assert max(meta["rel_stderr_mean"], meta["rel_stderr_median_pixel"]) <= 0.2
+    assert abs(meta["target_error"] - 0.2) < 1e-6 and meta["bad_samples"] == 0
+    ch = read_exr(out)
+    assert all(not ch[f"bad.{k}"].any() for k in ("NaN", "Inf", "negative"))
+    assert not os.path.exists(path_for(out))
