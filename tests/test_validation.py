@@ -261,6 +261,95 @@ def test_power_quick(variant, expectation, mi):
 
 
 # --------------------------------------------------------------------------------------
+# Sequential: passes until the precision targets, verdicts, calibration
+# --------------------------------------------------------------------------------------
+
+class _NoiseSide:
+    """A side whose pass ``seed`` is skewed noise around a fixed image times ``scale``,
+    with a spread that falls as 1/sqrt(spp): passes of distinct seeds are independent."""
+
+    def __init__(self, scale=1.0, size=(16, 16), name="noise"):
+        W, H = size
+        self.size, self.name, self.scale = size, name, scale
+        self.base = 1.0 + np.linspace(0, 1, H * W * 3).reshape(H, W, 3)
+
+    def render(self, spp, seed):
+        k = 4.0 * spp        # gamma(k, 1/k): mean 1, relative deviation 1/sqrt(k)
+        noise = np.random.default_rng(seed).gamma(k, 1.0 / k, size=self.base.shape)
+        return self.base * noise * self.scale
+
+
+_SEQ = dict(spp=1, first_passes=8, mean_target=0.02, block_target=0.04, max_passes=200)
+
+
+def test_sequential_levels_and_rounds():
+    from gptrace.validation import sequential as sq
+    alpha = 0.01
+    assert sum(sq.interim_level(r, alpha) for r in range(1, 60)) + sq.final_level(alpha) \
+        <= alpha
+    prec = compare.Precision(mean_ci99=0.01, block_ci99=0.01)   # the mean: 2x its target
+    assert sq.next_passes(16, prec, 0.005, 0.01) == 64           # 4x predicted, capped at 4x
+    assert sq.next_passes(16, compare.Precision(0.0051, 0.01), 0.005, 0.01) == 20  # 1.25x
+    assert sq.next_passes(20, compare.Precision(0.0055, 0.0), 0.005, 0.01) == 27   # 1.1 x 1.21
+    assert prec.met(0.01, 0.01) and not prec.met(0.0099, 0.01)
+
+
+def test_sequential_stops_on_precision_and_verdicts():
+    """Null pairs pass once the targets are met; a 10% bias fails at the first look, a 3%
+    one later; a run out of time is INCONCLUSIVE, never PASS."""
+    from gptrace.validation import sequential as sq
+    out, c, a, b = sq.run_looks(_NoiseSide(), _NoiseSide(), seed=0, **_SEQ)
+    assert out.verdict == sq.PASS and out.looks[-1].final and len(out.looks) >= 2
+    assert c.mean_ci99 <= 0.02 and c.block_ci99 <= 0.04 and a.count == b.count
+    assert a.seeds[0] == 0 and b.seeds[0] == 200          # disjoint seeds by default
+    assert [x.passes for x in out.looks] == sorted({x.passes for x in out.looks})
+    gross, *_ = sq.run_looks(_NoiseSide(1.10), _NoiseSide(), seed=0, **_SEQ)
+    assert gross.verdict == sq.FAIL and "interim look 1" in gross.reason
+    assert gross.looks[0].p_value <= gross.looks[0].level == sq.interim_level(1, 0.01)
+    small, *_ = sq.run_looks(_NoiseSide(1.03), _NoiseSide(), seed=0, **_SEQ)
+    assert small.verdict == sq.FAIL
+    late, *_ = sq.run_looks(_NoiseSide(), _NoiseSide(), seed=0, time_budget=0.0, **_SEQ)
+    assert late.verdict == sq.INCONCLUSIVE and len(late.looks) == 1
+    assert "time budget" in late.reason and late.record()["looks"][0]["passes"] == 8
+
+
+@pytest.mark.slow
+def test_sequential_false_rejection_rate_on_synthetic_null():
+    """300 null runs at α = 0.1 (interim looks included, stopped on precision after a
+    varying number of rounds): the rejection rate stays within 3 binomial standard
+    errors of α."""
+    from gptrace.validation import calibrate, sequential as sq
+    runs, stops = [], set()
+    for t in range(300):
+        out, *_ = sq.run_looks(_NoiseSide(), _NoiseSide(), seed=1000 * t,
+                               ref_seed=1000 * t + 500, stop_early=False, **_SEQ)
+        runs.append(out.record()["looks"])
+        stops.add(out.looks[-1].passes)
+        # The verdict at the run's own α = 0.01 is the one its p-values give.
+        assert (out.verdict == sq.FAIL) == calibrate.rejected_at(runs[-1], 0.01)
+    rate = np.mean([calibrate.rejected_at(looks, 0.1) for looks in runs])
+    assert len(stops) >= 3 and rate <= 0.1 + 3 * np.sqrt(0.09 / 300), (rate, stops)
+
+
+def test_planted_albedo_bias_fails_and_the_scene_passes_against_itself(mi):
+    """The planted case, cheaper than ``gptrace validate`` (docs/validation.md): the
+    ball's albedo 2% low (albedo-2pct.xml) against the reference scene fails, against
+    itself passes, on a 48 x 32 film at 16 passes x 128 spp per side."""
+    from gptrace.scenes import HERE
+    from gptrace.validation import sequential as sq
+    from gptrace.validation.harness import make_side
+    low, ref = (str(HERE / "validation" / f"albedo-{n}.xml") for n in ("2pct", "ref"))
+    ours = make_side("gptrace", low, short_side=32)
+    assert ours.size == (48, 32)
+    kw = dict(spp=128, first_passes=16, mean_target=0.01, block_target=0.012, seed=3)
+    for reference, verdict in ((ref, sq.FAIL), (low, sq.PASS)):
+        out, c, _, _ = sq.run_looks(ours, make_side("mitsuba", reference, short_side=32),
+                                    **kw)
+        assert out.verdict == verdict, (reference, out.reason, c.p_value, c.max_abs_t)
+        assert (c.p_value <= out.looks[-1].level) == (verdict == sq.FAIL)
+
+
+# --------------------------------------------------------------------------------------
 # Command line
 # --------------------------------------------------------------------------------------
 
@@ -299,3 +388,22 @@ def test_cli_list(capsys):
     from gptrace.cli import main
     assert main(["validate", "--list"]) == 0
     assert "cbox" in capsys.readouterr().out
+
+
+def test_cli_validate_default_is_inconclusive_when_time_runs_out(tmp_path, mi):
+    """One scene without --quick/--full follows the precision; with no time left after
+    the first round it says INCONCLUSIVE (exit status 3), never PASS, and the report and
+    index say so, with the detectable biases and the figures."""
+    from gptrace.cli import main
+    rc = main(["validate", "max-depth-2", "--res", "16", "--spp", "2", "--passes", "4",
+               "--time", "0", "-o", str(tmp_path)])
+    assert rc == 3
+    rec = json.loads((tmp_path / "max-depth-2" / "result.json").read_text())
+    assert rec["verdict"] == "INCONCLUSIVE" and not rec["passed"]
+    assert rec["settings"]["size"] == [16, 16] and rec["sequential"]["looks"][0]["passes"] == 4
+    assert rec["detectable"]["median_block"] > 0.01
+    for f in ("figure-images.png", "figure-t.png"):
+        assert (tmp_path / "max-depth-2" / f).is_file(), f
+    page = (tmp_path / "index.html").read_text()
+    assert "INCONCLUSIVE" in page and "detectable: median block" in page
+    assert "figure-t.png" in (tmp_path / "max-depth-2" / "report.html").read_text()

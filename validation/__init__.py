@@ -3,8 +3,10 @@
 - ``harness``: render K independent passes of a scene per renderer.
 - ``compare``: block-wise Welch tests with Holm's correction plus an image-mean test.
 - ``run.validate``: both together for one scene; ``suite``: the validation scenes.
+- ``sequential``: passes added in rounds until the comparison reaches set precision
+  (the default of ``gptrace validate SCENE``).
 - ``report``: JSON, EXR, PNG and HTML output; ``cli``: ``gptrace validate``.
 - ``analytic``: closed-form checks (furnaces, a plane under a point light).
 - ``calibrate``: measured false-rejection rates and power.
-- ``stats``: distributions and tests in plain numpy.
+- ``stats``: distributions (``scipy.stats``) and tests.
 """

@@ -8,8 +8,16 @@
   fraction of trials rejected. The wrong renderers live with the tests (``tests/biased.py``),
   not in the product.
 
+- **Sequential calibration** (:func:`calibrate_sequential`): the precision-driven
+  procedure of ``sequential`` on a renderer against itself. Every trial runs its rounds
+  to the final look without stopping at interim rejections (the stopping round does not
+  depend on them) and keeps every look's p-value, so one run gives the procedure's
+  verdict at every α: rejected iff some interim look r has p_r ≤ α_r(α) or the final
+  look has p ≤ α_F(α).
+
 ``python -m gptrace.validation.calibrate [--trials N] [--full] [-o FILE]`` runs the
-calibration and writes its figures as JSON.
+fixed-settings calibration, ``--sequential`` the sequential one, and writes the figures
+as JSON.
 """
 from __future__ import annotations
 
@@ -19,6 +27,7 @@ import math
 import sys
 import time
 
+from . import sequential as seq
 from .compare import DEFAULT_ALPHA
 from .harness import make_side
 from .report import machine
@@ -132,6 +141,65 @@ def power(variants: dict, scene: str, trials: int = 10, mode: str = "quick",
     return out
 
 
+#: The sequential calibration's settings: a 48 x 32 film (64 block tests), passes of
+#: 4 spp and targets that a few dozen passes reach, so that trials stop after different
+#: numbers of rounds within minutes.
+SEQUENTIAL = {"scene": "max-depth-3", "short_side": 32, "spp": 4, "first_passes": 16,
+              "mean_target": 0.025, "block_target": 0.04, "max_passes": 160}
+
+
+def rejected_at(looks: list, alpha: float) -> bool:
+    """Whether the sequential procedure at level ``alpha`` rejects, from the p-values of
+    all looks of one run (``stop_early=False``)."""
+    *interim, last = looks
+    return (any(x["p_value"] <= seq.interim_level(r, alpha) for r, x in enumerate(interim, 1))
+            or last["p_value"] <= seq.final_level(alpha))
+
+
+def calibrate_sequential(renderer: str = "gptrace", trials: int = 200, settings=None,
+                         log=None) -> dict:
+    """False-rejection rates of the sequential procedure, ``renderer`` against itself on
+    a suite scene, trials with disjoint seeds (``SEQUENTIAL`` by default)."""
+    s = dict(SEQUENTIAL, **(settings or {}))
+    e = BY_NAME[s["scene"]]
+    side = make_side(renderer, str(e.path), e.settings("quick")["params"], None,
+                     short_side=s["short_side"])
+    cap = s["max_passes"]
+    if 2 * cap * trials > 1 << 16 and renderer == "gptrace":
+        raise ValueError(f"{trials} trials of up to {cap} passes per side exceed gptrace's "
+                         "2^16 pass seeds")
+    runs, t0 = [], time.perf_counter()
+    for t in range(trials):
+        out, *_ = seq.run_looks(side, side, spp=s["spp"], first_passes=s["first_passes"],
+                                seed=2 * cap * t, ref_seed=2 * cap * t + cap,
+                                block=e.block, mean_target=s["mean_target"],
+                                block_target=s["block_target"], time_budget=math.inf,
+                                max_passes=cap, stop_early=False)
+        rec = out.record()
+        runs.append({"verdict": rec["verdict"], "looks": [
+            {k: x[k] for k in ("passes", "p_value", "mean_ci99", "block_ci99")}
+            for x in rec["looks"]]})
+        if log and (t + 1) % 20 == 0:
+            log(f"{renderer}: {t + 1}/{trials} trials, {time.perf_counter() - t0:.0f} s")
+    n = len(runs)
+    rates = {str(a): sum(rejected_at(r["looks"], a) for r in runs) / n for a in ALPHAS}
+    stops: dict[str, int] = {}
+    for r in runs:
+        key = f"{len(r['looks'])} looks, {r['looks'][-1]['passes']} passes"
+        stops[key] = stops.get(key, 0) + 1
+    return {"renderer": renderer, "trials": n, "settings": s, "alphas": list(ALPHAS),
+            "false_rejection": rates,
+            "binomial_se": {str(a): math.sqrt(a * (1 - a) / n) for a in ALPHAS},
+            "verdicts": {v: sum(r["verdict"] == v for r in runs)
+                         for v in (seq.PASS, seq.FAIL, seq.INCONCLUSIVE)},
+            "stops": dict(sorted(stops.items(), key=lambda kv: -kv[1])),
+            "interim_rejections": sum(any(x["p_value"] <= seq.interim_level(i, DEFAULT_ALPHA)
+                                          for i, x in enumerate(r["looks"][:-1], 1))
+                                      for r in runs),
+            "seconds": time.perf_counter() - t0, "machine": machine(),
+            "date": time.strftime("%Y-%m-%d"), "runs": runs}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m gptrace.validation.calibrate",
                                  description="Measure the false-rejection rate of the "
@@ -140,9 +208,22 @@ def main(argv=None) -> int:
     ap.add_argument("--full", action="store_true", help="full instead of quick settings")
     ap.add_argument("--scenes", nargs="+", default=list(CALIBRATION_SCENES))
     ap.add_argument("--renderers", nargs="+", default=["mitsuba", "gptrace"])
+    ap.add_argument("--sequential", action="store_true",
+                    help="the precision-driven procedure (sequential.py) instead, with "
+                         "the settings of calibrate.SEQUENTIAL")
     ap.add_argument("-o", "--output", default="calibration.json")
     args = ap.parse_args(argv)
     log = lambda s: print(s, file=sys.stderr, flush=True)  # noqa: E731
+    if args.sequential:
+        res = {"sequential": [calibrate_sequential(r, args.trials, log=log)
+                              for r in args.renderers]}
+        for r in res["sequential"]:
+            log(f"{r['renderer']} vs itself, {r['trials']} trials: false rejections " +
+                ", ".join(f"α={a}: {v:.3f}" for a, v in r["false_rejection"].items()) +
+                f"; verdicts {r['verdicts']}; stops {r['stops']}")
+        with open(args.output, "w") as f:
+            json.dump(res, f, indent=1)
+        return 0
     res = calibrate(args.scenes, args.trials, "full" if args.full else "quick",
                     args.renderers, log=log)
     for a, v in res["pooled"].items():

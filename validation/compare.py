@@ -26,6 +26,12 @@ confidence interval (Welch-t quantile; the uncertainty of the denominator is sec
 order and ignored), whose half-width is the smallest relative bias of the image mean
 this run could detect, and the largest |t| with its block.
 
+**Precision** (:func:`precision`): the 99% CI half-widths of the image mean and of the
+median block test, relative to the mean of both sides' means. They depend on each side's
+spread and on the sum of the two means only, not on their difference, which lets
+``sequential`` choose the number of passes from them. The median is taken over the block
+tests with any spread; exact blocks (a constant background) are left out.
+
 Welch, B. L. (1947). The generalization of "Student's" problem when several different
 population variances are involved. Biometrika 34(1/2), 28–35.
 Holm, S. (1979). A simple sequentially rejective multiple test procedure. Scandinavian
@@ -67,6 +73,46 @@ def block_means(images: np.ndarray, block: int) -> np.ndarray:
     return out
 
 
+def relative_ci99(a: np.ndarray, b: np.ndarray):
+    """99% CI half-widths of the difference of means along axis 0 of replicate arrays
+    ``a`` (K_a, ...) and ``b`` (K_b, ...), relative to (|m_a| + |m_b|) / 2, and the mask
+    of entries with any spread. Infinite where both means are 0 and there is spread."""
+    ka, kb = a.shape[0], b.shape[0]
+    ma, mb = a.mean(0), b.mean(0)
+    va, vb = a.var(0, ddof=1), b.var(0, ddof=1)
+    _, dof = welch_t(ma, va, ka, mb, vb, kb)
+    half = np.asarray(t_quantile2(0.01, dof)) * np.sqrt(va / ka + vb / kb)
+    level = (np.abs(ma) + np.abs(mb)) / 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.where(level > 0, half / level, np.where(half > 0, np.inf, 0.0))
+    return rel, (va + vb) > 0
+
+
+@dataclass
+class Precision:
+    """What a comparison can resolve (module docstring, **Precision**)."""
+
+    mean_ci99: float     # image mean: relative 99% CI half-width
+    block_ci99: float    # the median block test's, over the tests with any spread
+
+    def met(self, mean_target: float, block_target: float) -> bool:
+        return self.mean_ci99 <= mean_target and self.block_ci99 <= block_target
+
+
+def _precision(image_a, image_b, blocks_a, blocks_b) -> Precision:
+    mean_ci = float(relative_ci99(image_a, image_b)[0])
+    rel, noisy = relative_ci99(blocks_a, blocks_b)
+    block_ci = float(np.median(rel[noisy])) if noisy.any() else 0.0
+    return Precision(mean_ci, block_ci)
+
+
+def precision(a: np.ndarray, b: np.ndarray, block: int = DEFAULT_BLOCK) -> Precision:
+    """The :class:`Precision` of pass images ``a`` (K_a, H, W, 3) against ``b``."""
+    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+    return _precision(a.mean(axis=(1, 2, 3)), b.mean(axis=(1, 2, 3)),
+                      block_means(a, block), block_means(b, block))
+
+
 def welch(a: np.ndarray, b: np.ndarray):
     """Welch's test along axis 0 of replicate arrays ``a`` (K_a, ...) and ``b`` (K_b, ...).
     Returns (difference of means, its standard error, t, dof, two-sided p)."""
@@ -81,8 +127,7 @@ def welch(a: np.ndarray, b: np.ndarray):
     t, dof = np.atleast_1d(np.asarray(t, float)), np.atleast_1d(np.asarray(dof, float))
     se = np.sqrt(va / ka + vb / kb)
     diff = ma - mb
-    p = np.array([t_sf2(float(ti), float(di)) for ti, di in zip(t.ravel(), dof.ravel())])
-    p = p.reshape(t.shape)
+    p = np.asarray(t_sf2(t, dof), np.float64).reshape(t.shape)
     # Zero spread on both sides: the means are exact.
     exact = np.atleast_1d(se == 0)
     if np.any(exact):
@@ -106,6 +151,8 @@ class Comparison:
     mean_b: float
     rel_diff: float                  # (mean_a - mean_b) / mean_b
     rel_ci99: float                  # 99% CI half-width of rel_diff
+    mean_ci99: float                 # Precision: image mean (relative to both means)
+    block_ci99: float                # Precision: the median block test
     rel_diff_rgb: list               # per channel
     rel_ci99_rgb: list
     t_image: float
@@ -191,12 +238,14 @@ def compare(a: np.ndarray, b: np.ndarray, block: int = DEFAULT_BLOCK,
     where = {"block_row": int(idx[0]), "block_col": int(idx[1]), "channel": CHANNELS[idx[2]],
              "pixels_y": [int(ey[idx[0]]), int(ey[idx[0] + 1])],
              "pixels_x": [int(ex[idx[1]]), int(ex[idx[1] + 1])]}
+    prec = _precision(ia, ib, ba, bb)
     min_p = float(p_map.min())
     p_scene = min(1.0, 2.0 * min(p_img, m * min_p))
     passed = not (p_img <= alpha / 2 or bool(reject.any()))
     return Comparison(
         alpha=alpha, block=block, passes_a=a.shape[0], passes_b=b.shape[0], spp=tuple(spp),
         mean_a=float(ia.mean()), mean_b=mb, rel_diff=rel, rel_ci99=rel_ci,
+        mean_ci99=prec.mean_ci99, block_ci99=prec.block_ci99,
         rel_diff_rgb=rel_rgb, rel_ci99_rgb=ci_rgb, t_image=t_img, dof_image=dof_img,
         p_image=p_img, blocks=tuple(p_map.shape[:2]), tests=int(m),
         rejected_blocks=int(reject.any(axis=-1).sum()), max_abs_t=float(abs_t[idx]),
@@ -225,7 +274,7 @@ def one_sample(images: np.ndarray, expected: np.ndarray, alpha: float = DEFAULT_
     excess = np.maximum(np.abs(m - e) - rtol * np.abs(e), 0.0)
     with np.errstate(divide="ignore", invalid="ignore"):
         t = np.where(excess == 0, 0.0, excess / se)
-    p = np.array([t_sf2(float(x), K - 1) for x in t.ravel()]).reshape(t.shape)
+    p = np.asarray(t_sf2(t, K - 1), np.float64).reshape(t.shape)
     reject = holm_reject(p, alpha)
     rel = float(m.mean() / e.mean() - 1.0) if e.mean() != 0 else float(m.mean())
     return (not reject.any()), int(reject.sum()), float(np.max(np.abs(t))), rel

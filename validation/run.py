@@ -18,7 +18,8 @@ from .harness import Passes, make_side, render_passes
 
 @dataclass
 class Validation:
-    """One validated scene: its settings, the comparison and both sides' passes."""
+    """One validated scene: its settings, the comparison and both sides' passes;
+    ``outcome`` (``sequential.Outcome``) when the passes followed the precision."""
 
     name: str
     settings: dict
@@ -26,18 +27,31 @@ class Validation:
     a: Passes          # the renderer under test
     b: Passes          # the reference
     seconds: float
+    outcome: object = None
+
+    @property
+    def verdict(self) -> str:
+        """PASS or FAIL; a sequential run may also be INCONCLUSIVE."""
+        if self.outcome is not None:
+            return self.outcome.verdict
+        return "PASS" if self.comparison.passed else "FAIL"
 
     @property
     def passed(self) -> bool:
-        return self.comparison.passed
+        return self.verdict == "PASS"
 
     def record(self) -> dict:
         """Every figure, JSON-ready (without the per-pass images)."""
-        return {"name": self.name, "settings": cmp._jsonable(self.settings),
-                "passed": self.passed, **self.comparison.summary(),
-                "seconds": {"total": self.seconds, self.a.renderer + "_a": self.a.seconds,
-                            self.b.renderer + "_b": self.b.seconds},
-                "maps": self.comparison.maps()}
+        c = self.comparison
+        rec = {"name": self.name, "settings": cmp._jsonable(self.settings),
+               **c.summary(), "passed": self.passed, "verdict": self.verdict,
+               "detectable": {"image_mean": c.mean_ci99, "median_block": c.block_ci99},
+               "seconds": {"total": self.seconds, self.a.renderer + "_a": self.a.seconds,
+                           self.b.renderer + "_b": self.b.seconds},
+               "maps": c.maps()}
+        if self.outcome is not None:
+            rec["sequential"] = self.outcome.record()
+        return cmp._jsonable(rec)
 
 
 def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
@@ -55,7 +69,8 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
     plugin dict (or a gptrace integrator object); ``ref_integrator`` defaults to the same
     spec when that is a name or dict, else to the scene's own. ``params`` are ``$name``
     overrides for both sides (``ref_params`` replaces them for the reference), ``res``
-    sets every film-size parameter the file declares. Seeds: ``seed, seed+1, ...``; the
+    sets every film-size parameter the file declares, or, in a file that declares none,
+    the short side of its film (``harness.fitted_size``). Seeds: ``seed, seed+1, ...``; the
     reference uses ``ref_seed`` (default: ``seed``, or ``seed + passes`` when both sides
     are the same renderer, so their passes are disjoint). ``sides`` may pass two already
     loaded sides to skip loading."""
@@ -67,28 +82,49 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
     if ref_seed is None:
         ref_seed = seed + passes if renderer == reference else seed
     if sides is None:
-        side_a = make_side(renderer, scene, params, integrator, res)
-        side_b = make_side(reference, scene if ref_scene is None else ref_scene,
-                           params if ref_params is None else ref_params, ref_integrator, res)
-    else:
-        side_a, side_b = sides
+        sides = make_sides(scene, ref_scene, renderer, reference, params, ref_params,
+                           integrator, ref_integrator, res=res)
+    side_a, side_b = sides
     if side_a.size != side_b.size:
         raise ValueError(f"film sizes differ: {renderer} {side_a.size}, "
                          f"{reference} {side_b.size}")
     a = render_passes(side_a, passes, spp, seed)
     b = render_passes(side_b, ref_passes, ref_spp, ref_seed)
     c = cmp.compare(a.images, b.images, block=block, alpha=alpha, spp=(spp, ref_spp))
-    settings = {"scene": scene if isinstance(scene, str) else "<dict>",
-                "ref_scene": ref_scene if ref_scene is None or isinstance(ref_scene, str)
-                else "<dict>",
-                "renderer": renderer, "reference": reference,
-                "integrator": integrator if isinstance(integrator, (str, dict, type(None)))
-                else type(integrator).__name__,
-                "ref_integrator": ref_integrator, "params": params or {},
-                "ref_params": ref_params, "res": res, "size": list(side_a.size),
-                "spp": spp, "passes": passes, "ref_spp": ref_spp, "ref_passes": ref_passes,
-                "block": block, "alpha": alpha, "seed": seed, "ref_seed": ref_seed}
-    if name is None:
-        name = Path(os.fspath(scene)).stem if isinstance(scene, (str, os.PathLike)) else "dict"
-    return Validation(name, settings, c,
-                      a, b, time.perf_counter() - t0)
+    settings = describe(scene, ref_scene, renderer, reference, integrator, ref_integrator,
+                        params, ref_params, res=res, size=list(side_a.size), spp=spp,
+                        passes=passes, ref_spp=ref_spp, ref_passes=ref_passes, block=block,
+                        alpha=alpha, seed=seed, ref_seed=ref_seed)
+    return Validation(scene_name(scene, name), settings, c, a, b, time.perf_counter() - t0)
+
+
+def make_sides(scene, ref_scene, renderer, reference, params, ref_params, integrator,
+               ref_integrator, **size):
+    """The two sides of a validation (arguments as :func:`validate`; ``size``: ``res`` or
+    ``short_side`` for ``harness.make_side``); their film sizes must agree."""
+    a = make_side(renderer, scene, params, integrator, **size)
+    b = make_side(reference, scene if ref_scene is None else ref_scene,
+                  params if ref_params is None else ref_params, ref_integrator, **size)
+    if a.size != b.size:
+        raise ValueError(f"film sizes differ: {renderer} {a.size}, {reference} {b.size}")
+    return a, b
+
+
+def describe(scene, ref_scene, renderer, reference, integrator, ref_integrator, params,
+             ref_params, **more) -> dict:
+    """The settings record of a validation: what was compared, plus ``more``."""
+    return {"scene": scene if isinstance(scene, str) else "<dict>",
+            "ref_scene": ref_scene if ref_scene is None or isinstance(ref_scene, str)
+            else "<dict>",
+            "renderer": renderer, "reference": reference,
+            "integrator": integrator if isinstance(integrator, (str, dict, type(None)))
+            else type(integrator).__name__,
+            "ref_integrator": ref_integrator, "params": params or {},
+            "ref_params": ref_params, **more}
+
+
+def scene_name(scene, name: str | None = None) -> str:
+    """``name``, else the file name of ``scene`` without its suffix ("dict" for dicts)."""
+    if name is not None:
+        return name
+    return Path(os.fspath(scene)).stem if isinstance(scene, (str, os.PathLike)) else "dict"

@@ -1,8 +1,8 @@
-"""The statistics the validation package rests on, written out (numpy only).
+"""The statistics the validation package rests on.
 
-- Tail probabilities of the χ², Student t and normal distributions, from the regularized
-  incomplete gamma and beta functions (series and Lentz continued fractions, Numerical
-  Recipes 3rd ed. §6.2 and §6.4).
+- Tail probabilities and quantiles of the Student t, normal and χ² distributions, from
+  ``scipy.stats``; the functions here take arrays or scalars and fix the two-sided
+  convention the tests use.
 - Pearson's χ² goodness-of-fit test of a sampler against its density, with cells of
   expected count below 5 pooled (as Mitsuba's ``chi2.py`` does).
 - Welch's unequal-variance t-test, and Holm's step-down control of the family-wise error.
@@ -12,118 +12,33 @@ from __future__ import annotations
 import math
 
 import numpy as np
-
-_EPS = 1e-15
-_TINY = 1e-300
+from scipy import stats as _dist
 
 
-def _nonzero(x: float) -> float:
-    """Lentz's guard: keep continued-fraction terms away from an exact zero."""
-    return _TINY if abs(x) < _TINY else x
+def _out(x):
+    """A float for a 0-d result, else the array."""
+    x = np.asarray(x, np.float64)
+    return float(x) if x.ndim == 0 else x
 
 
-def _gamma_series(a: float, x: float) -> float:
-    """P(a, x) by its power series; converges fast for x < a + 1."""
-    term = total = 1.0 / a
-    ap = a
-    for _ in range(100000):
-        ap += 1.0
-        term *= x / ap
-        total += term
-        if abs(term) < abs(total) * _EPS:
-            break
-    return total * math.exp(-x + a * math.log(x) - math.lgamma(a))
-
-
-def _gamma_cf(a: float, x: float) -> float:
-    """Q(a, x) by its continued fraction (modified Lentz); for x >= a + 1."""
-    b = x + 1.0 - a
-    c = 1.0 / _TINY
-    d = 1.0 / b
-    h = d
-    for i in range(1, 100000):
-        an = -i * (i - a)
-        b += 2.0
-        d = 1.0 / _nonzero(an * d + b)
-        c = _nonzero(b + an / c)
-        delta = d * c
-        h *= delta
-        if abs(delta - 1.0) < _EPS:
-            break
-    return math.exp(-x + a * math.log(x) - math.lgamma(a)) * h
-
-
-def gammaincc(a: float, x: float) -> float:
-    """Regularized upper incomplete gamma Q(a, x) = Γ(a, x) / Γ(a)."""
-    if x <= 0:
-        return 1.0
-    if x < a + 1.0:
-        return 1.0 - _gamma_series(a, x)
-    return _gamma_cf(a, x)
-
-
-def chi2_sf(x: float, dof: float) -> float:
+def chi2_sf(x, dof):
     """P(χ²_dof > x)."""
-    return gammaincc(0.5 * dof, 0.5 * x)
+    return _out(_dist.chi2.sf(x, dof))
 
 
-def _beta_cf(a: float, b: float, x: float) -> float:
-    qab, qap, qam = a + b, a + 1.0, a - 1.0
-    c, d = 1.0, 1.0 / _nonzero(1.0 - qab * x / qap)
-    h = d
-    for m in range(1, 100000):
-        m2 = 2 * m
-        aa = m * (b - m) * x / ((qam + m2) * (a + m2))    # even step
-        d = 1.0 / _nonzero(1.0 + aa * d)
-        c = _nonzero(1.0 + aa / c)
-        h *= d * c
-        aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))  # odd step
-        d = 1.0 / _nonzero(1.0 + aa * d)
-        c = _nonzero(1.0 + aa / c)
-        delta = d * c
-        h *= delta
-        if abs(delta - 1.0) < _EPS:
-            break
-    return h
+def t_sf2(t, dof):
+    """Two-sided tail P(|T_dof| > |t|) of Student's t distribution (0 for infinite t)."""
+    return _out(2.0 * _dist.t.sf(np.abs(np.asarray(t, np.float64)), dof))
 
 
-def betainc(a: float, b: float, x: float) -> float:
-    """Regularized incomplete beta I_x(a, b)."""
-    if x <= 0:
-        return 0.0
-    if x >= 1:
-        return 1.0
-    ln_front = (math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) +
-                a * math.log(x) + b * math.log1p(-x))
-    if x < (a + 1.0) / (a + b + 2.0):
-        return math.exp(ln_front) * _beta_cf(a, b, x) / a
-    return 1.0 - math.exp(ln_front) * _beta_cf(b, a, 1.0 - x) / b
-
-
-def t_sf2(t: float, dof: float) -> float:
-    """Two-sided tail P(|T_dof| > |t|) of Student's t distribution."""
-    if not math.isfinite(t):
-        return 0.0
-    return betainc(0.5 * dof, 0.5, dof / (dof + t * t))
-
-
-def normal_sf2(z: float) -> float:
+def normal_sf2(z):
     """Two-sided tail P(|Z| > |z|) of the standard normal."""
-    return math.erfc(abs(z) / math.sqrt(2.0))
+    return _out(2.0 * _dist.norm.sf(np.abs(np.asarray(z, np.float64))))
 
 
-def t_quantile2(p: float, dof: float) -> float:
-    """|t| with two-sided tail probability p (bisection on ``t_sf2``)."""
-    lo, hi = 0.0, 1.0
-    while t_sf2(hi, dof) > p:
-        hi *= 2.0
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if t_sf2(mid, dof) > p:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+def t_quantile2(p, dof):
+    """|t| with two-sided tail probability ``p``: P(|T_dof| > |t|) = p."""
+    return _out(_dist.t.isf(np.asarray(p, np.float64) / 2.0, dof))
 
 
 # -------------------------------------------------------------------------------------
