@@ -1,17 +1,32 @@
-"""Render the same scenes with gptrace and Mitsuba 3 and print wall times and their ratio.
+"""Render the same scenes with gptrace and Mitsuba 3: wall time, ratio and peak memory.
 
-Same resolution, spp, max_depth and reconstruction filter on both sides (both read the
-same scene file with the same parameter overrides), in one process, one after the other.
-"First" is the first render of the scene in this process (kernel compilation included,
-unless Dr.Jit's on-disk kernel cache already holds the kernels; ``--cold`` points that
-cache at a fresh folder first), "warm" the best of ``--repeat`` further renders.
+Scene list (:func:`scenes`): the built-in Cornell box and every shared real scene, each
+in its own materials ("own") and in a diffuse-only version ("diffuse": every BSDF
+replaced by a default ``diffuse``). Both renderers get the same scene: gptrace's XML
+reader turns the file into a ``load_dict`` dict, the film gets ``--res`` pixels on its
+short side (aspect kept), and the dict is written as JSON for both sides; a renderer
+that needs a ``$`` parameter (the Bitterli box's ``integrator=path``) gets it in the
+reader. Same spp, max_depth and reconstruction filter on both sides.
+
+Each renderer runs in a process of its own, per scene, so every figure is a
+whole-process one: "process" is the wall time of the subprocess end to end (interpreter
+start, imports, scene load, BVH build, the first render with its kernel compilation or
+kernel-cache loads, the image in host memory), "load" the scene load inside it (for
+gptrace with the BVH build), "first" the first render, "warm" the best of ``--repeat``
+further renders (the first with ``--repeat 0``), and "RSS" the subprocess's peak
+resident memory (``os.wait4``). gptrace and Mitsuba alternate, scene by scene.
+``--cold`` points Dr.Jit's kernel cache (both renderers') at an empty folder, so first
+runs include compilation; otherwise first runs find their kernels on disk.
 
     python benchmarks/render.py [--res 128] [--spp 64] [--repeat 3] [--cold]
+        [--only NAME ...] [--variants own diffuse] [--max-lanes N]
 """
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -22,64 +37,192 @@ SHARED = ROOT.parent / "shared" / "scenes"
 
 
 def scenes():
+    """(name, scene file, ``$`` parameters for the reader)."""
     from gptrace.scenes import default_scene_path
-    yield "built-in cornell-box", default_scene_path(), {"res": "{res}"}
-    yield "mi-cbox", SHARED / "mi-cbox/scenes/cbox/cbox.xml", {"res": "{res}"}
+    yield "built-in cornell-box", default_scene_path(), {}
+    yield "mi-cbox", SHARED / "mi-cbox/scenes/cbox/cbox.xml", {}
     yield ("bitterli-cornell-box", SHARED / "bitterli-cornell-box/scenes/cornell-box/scene.xml",
-           {"integrator": "path", "resx": "{res}", "resy": "{res}"})
+           {"integrator": "path"})
+    yield "mi-tut-teapot", SHARED / "mi-tut-teapot/scenes/simple.xml", {}
+    yield ("mi-docs-veach-mis", SHARED / "mi-docs-veach-mis/docs/scenes/integrator_direct_both.xml",
+           {})
+    yield "mi-matpreview", SHARED / "mi-matpreview/scenes/matpreview/matpreview.xml", {}
+    yield ("mi-docs-normalmap", SHARED / "mi-docs-normalmap/docs/scenes/bsdf_normalmap_with.xml",
+           {})
+    yield "lajolla-blender-test", SHARED / "lajolla-blender-test/scenes/test/untitled.xml", {}
 
 
-def timed(fn):
+# -- the scene both renderers get -------------------------------------------------------
+
+def _is(d, tag: str) -> bool:
+    return isinstance(d, dict) and d.get("__tag__") == tag
+
+
+def _resized(d: dict, res: int) -> dict:
+    """``d`` with every film's short side set to ``res`` pixels (aspect ratio kept)."""
+    out = {}
+    for k, v in d.items():
+        if _is(v, "film"):
+            w, h = int(v.get("width", 768)), int(v.get("height", 576))
+            long_ = max(1, round(res * max(w, h) / min(w, h)))
+            v = {**v, "width": long_ if w >= h else res, "height": res if w >= h else long_}
+        elif isinstance(v, dict):
+            v = _resized(v, res)
+        out[k] = v
+    return out
+
+
+def _diffuse(d: dict) -> dict:
+    """``d`` with every BSDF (nested ones with their parent) a default ``diffuse``."""
+    return {k: ({"type": "diffuse", "__tag__": "bsdf"} if _is(v, "bsdf")
+                else _diffuse(v) if isinstance(v, dict) else v) for k, v in d.items()}
+
+
+def _plain_names(d):
+    """Mitsuba reserves '.' in object names: both sides get '_' instead."""
+    if isinstance(d, dict):
+        return {(k.replace(".", "_") if not k.startswith("__") else k):
+                (v.replace(".", "_") if k == "id" and isinstance(v, str) else _plain_names(v))
+                for k, v in d.items()}
+    return d
+
+
+def _to_json(x):
+    from gptrace.core.transform import Transform
+    import numpy as np
+    if isinstance(x, dict):
+        return {k: _to_json(v) for k, v in x.items() if k != "__where__"}
+    if isinstance(x, Transform):
+        return {"__transform__": np.asarray(x.matrix, dtype=float).tolist()}
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    if isinstance(x, (list, tuple)):
+        return [_to_json(v) for v in x]
+    if isinstance(x, (str, int, float, bool)) or x is None:
+        return x
+    raise TypeError(f"cannot write {type(x).__name__} of the scene dict as JSON")
+
+
+def scene_json(path, params: dict, res: int, variant: str) -> dict:
+    """The scene dict both renderers load, in JSON form (transforms as 4x4 lists)."""
+    from gptrace.readers.xml import load_xml
+    d = _resized(load_xml(str(path), **params), res)
+    if variant == "diffuse":
+        d = _diffuse(d)
+    return _to_json(_plain_names(d))
+
+
+def _from_json(x, transform, keep_tags: bool):
+    if isinstance(x, dict):
+        if "__transform__" in x:
+            return transform(x["__transform__"])
+        return {k: _from_json(v, transform, keep_tags) for k, v in x.items()
+                if keep_tags or not k.startswith("__")}
+    if isinstance(x, list):
+        return [_from_json(v, transform, keep_tags) for v in x]
+    return x
+
+
+# -- one renderer, one scene, in its own process ----------------------------------------
+
+def child(renderer: str, file: str, spp: int, repeat: int, max_lanes: int) -> None:
+    """Load the JSON scene ``file``, render it 1 + ``repeat`` times, print the times."""
+    import numpy as np
+    d = json.loads(Path(file).read_text())
+    t0 = time.perf_counter()
+    if renderer == "gptrace":
+        from gptrace.core.transform import Transform
+        from gptrace.loader import load_dict
+        from gptrace.render import DEFAULT_MAX_LANES, render
+        scene = load_dict(_from_json(d, lambda m: Transform(np.array(m)), True))
+
+        def once(seed):
+            return render(scene, spp=spp, seed=seed,
+                          max_lanes=max_lanes or DEFAULT_MAX_LANES).image
+    else:
+        import mitsuba as mi
+        mi.set_variant("llvm_ad_rgb")
+        scene = mi.load_dict(_from_json(d, lambda m: mi.ScalarTransform4f(m), False))
+
+        def once(seed):
+            return np.asarray(mi.render(scene, spp=spp, seed=seed))
+    t_load = time.perf_counter() - t0
+    times = []
+    for k in range(1 + repeat):
+        t = time.perf_counter()
+        img = once(k)
+        times.append(time.perf_counter() - t)
+    print(json.dumps({"load": t_load, "first": times[0], "warm": min(times[1:] or times),
+                      "mean": float(np.mean(img))}))
+
+
+def run_child(renderer: str, file: str, args, env) -> dict:
+    """Run :func:`child` in a fresh interpreter: its figures, process wall time and
+    peak RSS (MB)."""
+    cmd = [sys.executable, __file__, "--child", renderer, file, "--spp", str(args.spp),
+           "--repeat", str(args.repeat), "--max-lanes", str(args.max_lanes)]
     t = time.perf_counter()
-    fn()
-    return time.perf_counter() - t
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    out, err = p.stdout.read(), p.stderr.read()
+    _, status, usage = os.wait4(p.pid, 0)
+    wall = time.perf_counter() - t
+    p.returncode = os.waitstatus_to_exitcode(status)
+    if p.returncode != 0:
+        raise RuntimeError(f"{renderer} on {file} failed:\n{err.decode()[-3000:]}")
+    lines = [ln for ln in out.decode().splitlines() if ln.startswith("{")]
+    return {**json.loads(lines[-1]), "process": wall, "rss": usage.ru_maxrss / 1024}
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--res", type=int, default=128)
+    ap.add_argument("--res", type=int, default=128, help="pixels on the film's short side")
     ap.add_argument("--spp", type=int, default=64)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--cold", action="store_true",
                     help="use an empty Dr.Jit kernel cache, so first runs include compilation")
+    ap.add_argument("--only", nargs="*", default=None, help="scene names (default: all)")
+    ap.add_argument("--variants", nargs="*", default=["own", "diffuse"])
+    ap.add_argument("--max-lanes", type=int, default=0, help="gptrace's pass size (0: default)")
+    ap.add_argument("--child", nargs=2, metavar=("RENDERER", "FILE"), help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.child:
+        child(args.child[0], args.child[1], args.spp, args.repeat, args.max_lanes)
+        return 0
+
+    sys.path.insert(0, str(ROOT))
+    import gptrace  # noqa: F401  (sets DRJIT_LIBLLVM_PATH, which the children inherit)
+    env = dict(os.environ)
     if args.cold:
-        os.environ["DRJIT_CACHE_DIR"] = tempfile.mkdtemp(prefix="drjit-cache-")
-
-    import gptrace  # noqa: F401  (sets up libLLVM before Mitsuba initialises Dr.Jit)
-    import mitsuba as mi
-    import numpy as np
-    from gptrace.backend import dr
-    from gptrace.loader import load_file
-    from gptrace.render import render
-
-    mi.set_variant("llvm_ad_rgb")
-    print(f"{args.res}x{args.res}, {args.spp} spp, {dr.thread_count()} threads")
-    header = (f"{'scene':24s} {'gptrace first':>13s} {'warm':>7s} {'mitsuba first':>13s} "
-              f"{'warm':>7s} {'ratio first':>11s} {'ratio warm':>10s} "
-              f"{'gptrace Msps':>12s} {'mitsuba Msps':>12s}")
-    print(header)
+        env["DRJIT_CACHE_DIR"] = tempfile.mkdtemp(prefix="drjit-cache-")
+    print(f"short side {args.res} px, {args.spp} spp, warm = best of {args.repeat}, "
+          f"{os.cpu_count()} CPUs{', empty kernel cache' if args.cold else ''}")
+    print(f"{'scene':22s} {'variant':7s} {'size':>9s} | {'gptrace process':>15s} {'load':>6s} "
+          f"{'first':>6s} {'warm':>6s} {'RSS':>6s} | {'Mitsuba process':>15s} {'load':>6s} "
+          f"{'first':>6s} {'warm':>6s} {'RSS':>6s} | ratio process  first   warm    RSS")
+    tmp = Path(tempfile.mkdtemp(prefix="gptrace-bench-"))
     for name, path, params in scenes():
-        if not Path(path).is_file():
-            print(f"{name:24s} (scene file not found: {path})")
+        if args.only and name not in args.only:
             continue
-        params = {k: v.format(res=args.res) for k, v in params.items()}
-        ours = load_file(path, **params)
-        theirs = mi.load_file(str(path), **params)
-        g_first = timed(lambda: render(ours, spp=args.spp, seed=0))
-        g_warm = min(timed(lambda: render(ours, spp=args.spp, seed=k + 1))
-                     for k in range(args.repeat))
-
-        def mitsuba_render(seed):
-            np.asarray(mi.render(theirs, spp=args.spp, seed=seed))
-
-        m_first = timed(lambda: mitsuba_render(0))
-        m_warm = min(timed(lambda: mitsuba_render(k + 1)) for k in range(args.repeat))
-        samples = args.res * args.res * args.spp / 1e6
-        print(f"{name:24s} {g_first:12.2f}s {g_warm:6.2f}s {m_first:12.2f}s {m_warm:6.2f}s "
-              f"{g_first / m_first:10.2f}x {g_warm / m_warm:9.2f}x "
-              f"{samples / g_warm:12.2f} {samples / m_warm:12.2f}")
-    print("ratio = gptrace time / Mitsuba time (lower is better for gptrace)")
+        if not Path(path).is_file():
+            print(f"{name:22s} (scene file not found: {path})")
+            continue
+        for variant in args.variants:
+            d = scene_json(path, params, args.res, variant)
+            file = tmp / f"{name}-{variant}.json"
+            file.write_text(json.dumps(d))
+            film = next(v for s in d.values() if isinstance(s, dict)
+                        for v in s.values() if _is(v, "film"))
+            g = run_child("gptrace", str(file), args, env)
+            m = run_child("mitsuba", str(file), args, env)
+            r = {k: g[k] / m[k] for k in ("process", "first", "warm", "rss")}
+            print(f"{name:22s} {variant:7s} {film['width']:4d}x{film['height']:<4d} | "
+                  f"{g['process']:14.2f}s {g['load']:5.2f}s {g['first']:5.2f}s "
+                  f"{g['warm']:5.2f}s {g['rss']:5.0f}M | {m['process']:14.2f}s "
+                  f"{m['load']:5.2f}s {m['first']:5.2f}s {m['warm']:5.2f}s "
+                  f"{m['rss']:5.0f}M | {r['process']:12.2f}x "
+                  f"{r['first']:5.2f}x {r['warm']:5.2f}x {r['rss']:5.2f}x", flush=True)
+    print("ratio = gptrace / Mitsuba (lower is better for gptrace); process = whole process, "
+          "end to end")
     return 0
 
 

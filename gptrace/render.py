@@ -139,8 +139,14 @@ def trace_pass(scene, spec: PassSpec) -> PassSums:
     # of them would otherwise trace the whole path again for its own unevaluated input.
     dr.eval(pos, values, masks)
     buffers = [film.accumulate(pos, v, spp) for v in values]
-    bad = [dr.block_sum(dr.select(m, UInt32(1), UInt32(0)), spp) for m in masks]
-    dr.eval(buffers, bad)
+    dr.eval(buffers)
+    # Counted after the film's kernels and by scattering: at 1 spp the counts have the
+    # film's size and would join its kernels, and a block sum of 1 sample is no
+    # reduction, so passes of 1 spp would launch kernels no other pass compiled.
+    bad = [dr.zeros(UInt32, W * H) for _ in masks]
+    for counts, m in zip(bad, masks):
+        dr.scatter_add(counts, UInt32(1), pixel, m)
+    dr.eval(bad)
     return PassSums(spec, np.array([np.asarray(b) for b in buffers]),
                     np.array([np.asarray(b) for b in bad]), time.perf_counter() - t0)
 

@@ -266,3 +266,39 @@ def test13_merge_order_not_completion_order_decides_the_image():
     b = render(scene, spp=12, seed=7, max_lanes=256 * 2, executor=Shuffled(scene))
     assert a.pass_spp == b.pass_spp == [2] * 6
     assert np.array_equal(a.image, b.image) and np.array_equal(a.stderr, b.stderr)
+
+
+@pytest.mark.parametrize("rfilter", ["gaussian", "box"])
+def test14_no_kernel_compiles_after_the_first_pass(rfilter):
+    """Every pass after the first launches only kernels the first one compiled: nothing
+    that changes from pass to pass (seed, sample offset, pass size) is compiled in. The
+    scene has a mesh, analytic shapes through their BVH and a sphere light; the passes
+    have 2 and 1 spp (at 1 spp a pass has as many lanes as the film has pixels)."""
+    from gptrace.backend import dr
+
+    spheres = {f"s{k}": {"type": "sphere", "center": [0.4 * (k % 4) - 0.6, 0.4 * (k // 4) - 0.4,
+                                                      0.0], "radius": 0.15} for k in range(10)}
+    spheres["s0"]["emitter"] = {"type": "area", "radiance": {"type": "rgb", "value": 5.0}}
+    scene = load_dict({
+        "type": "scene", "integrator": {"type": "path", "max_depth": 3},
+        "sensor": {"type": "perspective", "fov": 50,
+                   "to_world": np.array([[-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 3],
+                                         [0, 0, 0, 1.0]]),
+                   "film": {"type": "hdrfilm", "width": 16, "height": 16,
+                            "rfilter": {"type": rfilter}}},
+        "env": {"type": "constant", "radiance": {"type": "rgb", "value": 0.3}},
+        "floor": {"type": "rectangle", "to_world": np.diag([2.0, 2.0, 1.0, 1.0]) @ np.array(
+            [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -0.3], [0, 0, 0, 1.0]])},
+        **spheres})
+    launched = []
+    flag = dr.flag(dr.JitFlag.KernelHistory)
+    dr.set_flag(dr.JitFlag.KernelHistory, True)
+    try:
+        dr.kernel_history()
+        r = render(scene, spp=5, seed=3, max_lanes=256 * 2, progress=lambda *_: launched.append(
+            {k["hash"] for k in dr.kernel_history((dr.KernelType.JIT,))}))
+    finally:
+        dr.set_flag(dr.JitFlag.KernelHistory, flag)
+    assert r.pass_spp == [2, 1, 1, 1] and len(launched) == 4 and launched[0]
+    assert all(later <= launched[0] for later in launched[1:]), \
+        [len(later - launched[0]) for later in launched[1:]]

@@ -79,7 +79,7 @@ class Film(Plugin):
         if isinstance(f, BoxFilter):
             # Every sample lies inside its own pixel, with weight 1.
             rgb = [dr.block_sum(c, spp) for c in (L.x, L.y, L.z)]
-            w = dr.full(Float, float(spp), W * H)
+            w = dr.opaque(Float, float(spp), W * H)  # opaque: passes differ in spp
             return self._interleave(rgb + [w])
         # A sample of pixel q can reach pixel p if |q + u - (p + 0.5)| <= r, u in [0, 1).
         r = f.radius

@@ -1,8 +1,9 @@
 """All shapes of a scene on the device: ray intersection, and sampling by shape index.
 
 Meshes are one merged, accelerated :class:`~gptrace.shapes.mesh.MeshSet`; analytic
-shapes are few in practice, so each is tested against every ray by its own kernel, its
-parameters compiled in (the loop over them is unrolled at trace time).
+shapes are one :class:`~gptrace.shapes.analytic_set.AnalyticSet` (tested one by one when
+they are few, through a BVH over their boxes when many). A ray is tested against the
+meshes first, then against the analytic shapes nearer than the mesh hit.
 """
 from __future__ import annotations
 
@@ -14,10 +15,16 @@ from gptrace.core.interaction import SurfaceInteraction, shading_frame
 
 from gptrace.plugin import select
 
+from .analytic_set import AnalyticSet
 from .mesh import MeshSet
 from .shape import Shape, area_to_solid_angle
 
-_WORLD = Frame(Array3f(1.0, 0.0, 0.0), Array3f(0.0, 1.0, 0.0), Array3f(0.0, 0.0, 1.0))
+
+def _world() -> Frame:
+    """The world frame, the shading frame of a miss. Built per call: Dr.Jit literals
+    kept alive between kernels are placed differently in the code of the first kernel
+    that uses them and of later ones, which then compile again."""
+    return Frame(Array3f(1.0, 0.0, 0.0), Array3f(0.0, 1.0, 0.0), Array3f(0.0, 0.0, 1.0))
 
 
 class ShapeGroup:
@@ -26,7 +33,8 @@ class ShapeGroup:
         mesh_ids = [k for k, s in enumerate(shapes) if s.is_mesh]
         self.meshes = MeshSet([shapes[k] for k in mesh_ids], mesh_ids, len(shapes))
         self.n_triangles = self.meshes.n_triangles
-        self.analytic = [k for k, s in enumerate(shapes) if not s.is_mesh]
+        analytic = [k for k, s in enumerate(shapes) if not s.is_mesh]
+        self.analytic = AnalyticSet([shapes[k] for k in analytic], analytic, len(shapes))
         self.is_mesh = device_array(UInt32, [s.is_mesh for s in shapes] or [0])
         self.area = np.array([s.surface_area() for s in shapes] or [0.0])
         self.inv_area = device_array(Float, np.where(self.area > 0, 1.0 / np.maximum(
@@ -50,11 +58,8 @@ class ShapeGroup:
         on_mesh = dr.zeros(Bool, width)
         if self.n_triangles > 0:
             on_mesh, t, prim, b1, b2, shape = self.meshes.intersect(ray, active)
-        for k in self.analytic:
-            tk = self.shapes[k].ray_t(ray, dr.minimum(t, ray.maxt))
-            closer = active & (tk < t)
-            t = dr.select(closer, tk, t)
-            shape = dr.select(closer, k, shape)
+        if len(self.analytic):
+            t, shape, closer = self.analytic.intersect(ray, t, shape, active)
             on_mesh &= ~closer
         valid = active & dr.isfinite(t)
         t = dr.select(valid, t, dr.inf)
@@ -65,12 +70,12 @@ class ShapeGroup:
             here = valid & on_mesh
             fm = self.meshes.surface(shape, prim, b1, b2, here)
             f = {key: dr.select(here, fm[key], f[key]) for key in f}
-        for k in self.analytic:
-            here = valid & ~on_mesh & (shape == k)
-            fk = self.shapes[k].surface(ray, ts, here)
-            f = {key: dr.select(here, fk[key], f[key]) for key in f}
+        if len(self.analytic):
+            here = valid & ~on_mesh
+            fa = self.analytic.surface(shape, ray, ts, here)
+            f = {key: dr.select(here, fa[key], f[key]) for key in f}
         frame = shading_frame(f["sh_n"], f["dp_du"])
-        frame = dr.select(valid, frame, _WORLD)
+        frame = dr.select(valid, frame, _world())
         return SurfaceInteraction(valid=valid, t=t, p=f["p"], n=f["n"], sh_frame=frame,
                                   uv=f["uv"], dp_du=f["dp_du"], dp_dv=f["dp_dv"],
                                   wi=frame.to_local(-ray.d), shape=dr.select(valid, shape, 0),
@@ -82,8 +87,8 @@ class ShapeGroup:
         blocked = dr.zeros(Bool, dr.width(ray.o))
         if self.n_triangles > 0:
             blocked = self.meshes.occluded(ray, active)
-        for k in self.analytic:
-            blocked |= active & dr.isfinite(self.shapes[k].ray_t(ray, ray.maxt))
+        if len(self.analytic):
+            blocked |= self.analytic.occluded(ray, active & ~blocked)
         return blocked
 
     # --- sampling (for area emitters) ------------------------------------------------
@@ -96,9 +101,9 @@ class ShapeGroup:
             pm, nm, uvm = self.meshes.sample_position(shape, u, here)
             result = select(here, (pm, nm, uvm, dr.gather(Float, self.inv_area, shape, here)),
                             result)
-        for k in self.analytic:
-            here = active & (shape == k)
-            result = select(here, self.shapes[k].sample_position(u, here), result)
+        if len(self.analytic):
+            here = self.analytic.has(shape, active)
+            result = select(here, self.analytic.sample_position(shape, u, here), result)
         return result
 
     def sample_direction(self, shape: UInt32, ref_p: Array3f, u: Array2f, active=True):
@@ -112,9 +117,9 @@ class ShapeGroup:
             pdf_a = dr.gather(Float, self.inv_area, shape, here)
             result = select(here, (pm, nm, uvm, area_to_solid_angle(pdf_a, ref_p, pm, nm)),
                             result)
-        for k in self.analytic:
-            here = active & (shape == k)
-            result = select(here, self.shapes[k].sample_direction(ref_p, u, here), result)
+        if len(self.analytic):
+            here = self.analytic.has(shape, active)
+            result = select(here, self.analytic.sample_direction(shape, ref_p, u, here), result)
         return result
 
     def pdf_direction(self, shape: UInt32, ref_p: Array3f, si: SurfaceInteraction, active=True):
@@ -128,7 +133,7 @@ class ShapeGroup:
             here = active & (dr.gather(UInt32, self.is_mesh, shape, active) != 0)
             pdf_a = dr.gather(Float, self.inv_area, shape, here)
             pdf = dr.select(here, area_to_solid_angle(pdf_a, ref_p, si.p, n), pdf)
-        for k in self.analytic:
-            here = active & (shape == k)
-            pdf = dr.select(here, self.shapes[k].pdf_direction(ref_p, si.p, n, here), pdf)
+        if len(self.analytic):
+            here = self.analytic.has(shape, active)
+            pdf = dr.select(here, self.analytic.pdf_direction(shape, ref_p, si.p, n, here), pdf)
         return pdf

@@ -2,8 +2,9 @@
 
 A shape owns its intersection, its surface interaction (point, normals, uv, ∂p/∂u,
 ∂p/∂v) and its sampling. Triangle meshes (:class:`~gptrace.shapes.mesh.Mesh`) are merged
-into one accelerated set; every other shape is *analytic*: its kernels are traced once
-per instance, with the instance's parameters as literals, and tested against every ray.
+into one accelerated set; every other shape is *analytic*: its kernels read only the
+parameters it declares in ``PARAMS``, which are literals for a lone instance and values
+gathered per lane where several share one kernel (:mod:`gptrace.shapes.analytic_set`).
 
 ``flip_normals`` is applied by the shape itself, to the geometric and shading normals of
 its interactions and to the normals of its position samples.
@@ -14,7 +15,7 @@ import numpy as np
 
 from gptrace import registry
 from gptrace.backend import Array2f, Array3f, Float, dr
-from gptrace.plugin import Plugin
+from gptrace.plugin import Plugin, f32, vector
 
 
 def area_to_solid_angle(pdf_area: Float, ref_p: Array3f, p: Array3f, n: Array3f) -> Float:
@@ -24,6 +25,29 @@ def area_to_solid_angle(pdf_area: Float, ref_p: Array3f, p: Array3f, n: Array3f)
     dist2 = dr.squared_norm(d)
     pdf = pdf_area * dist2 / dr.abs(dr.dot(d, n) * dr.rsqrt(dist2))
     return dr.select(dr.isfinite(pdf), pdf, 0.0)
+
+
+def scalar(x):
+    """A float parameter as a kernel value: a gathered ``Float`` as it is, a host value
+    rounded to float32 (a literal)."""
+    return x if isinstance(x, Float) else f32(x)
+
+
+def linear(columns, v: Array3f) -> Array3f:
+    """``M v`` for the 3x3 matrix ``M`` with the given columns (host or gathered)."""
+    a, b, c = (vector(x) for x in columns)
+    return a * v.x + b * v.y + c * v.z
+
+
+def linear_transposed(columns, v: Array3f) -> Array3f:
+    """``Mᵀ v`` for the 3x3 matrix ``M`` with the given columns (host or gathered)."""
+    a, b, c = (vector(x) for x in columns)
+    return Array3f(*[x.x * v.x + x.y * v.y + x.z * v.z for x in (a, b, c)])
+
+
+def affine(columns, v: Array3f) -> Array3f:
+    """``M v + t`` for ``columns`` = (the three columns of M, t)."""
+    return linear(columns[:3], v) + vector(columns[3])
 
 
 class Shape(Plugin):
@@ -64,6 +88,9 @@ class Shape(Plugin):
         raise NotImplementedError
 
     # --- kernels of analytic shapes --------------------------------------------------
+    #: 1 / surface area; a float parameter (in ``PARAMS``) of every analytic shape.
+    inv_area: float = 0.0
+
     def ray_t(self, ray, maxt: Float) -> Float:
         """Distance to the nearest hit in (0, maxt), or inf."""
         raise NotImplementedError
@@ -87,4 +114,4 @@ class Shape(Plugin):
     def pdf_direction(self, ref_p: Array3f, p: Array3f, n: Array3f, active) -> Float:
         """The density per solid angle with which :meth:`sample_direction` from
         ``ref_p`` yields the point ``p`` (normal ``n``)."""
-        return area_to_solid_angle(Float(1.0 / self.surface_area()), ref_p, p, n)
+        return area_to_solid_angle(Float(scalar(self.inv_area)), ref_p, p, n)

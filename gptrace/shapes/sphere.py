@@ -9,6 +9,11 @@ and ``∂p/∂v = π (x.z cos φ, x.z sin φ, -sin θ)``, both through ``to_worl
 Seen from outside, the sphere is sampled uniformly in the cone of directions it
 subtends (pdf ``1 / (2π (1 - cos θmax))``, pbrt-v3 §14.2.2); from inside, uniformly by
 area.
+
+The kernels read the sphere's :attr:`PARAMS` only, as literals for one sphere or as
+values gathered per lane for many (``analytic_set``): ``center``, ``radius``, the
+columns ``r_x, r_y, r_z`` of the rotation, ``m_x, m_y, m_z`` of the rotation times the
+radius, and ``inv_area``.
 """
 from __future__ import annotations
 
@@ -18,14 +23,18 @@ from gptrace.backend import Array2f, Array3f, Float, dr
 from gptrace.core.frame import Frame
 from gptrace.core.ray import RAY_EPSILON
 from gptrace.core.warp import square_to_uniform_sphere
-from gptrace.plugin import apply_rows, literal_rows, vector
+from gptrace.plugin import vector
 from gptrace.registry import register
 
-from .shape import Shape, area_to_solid_angle
+from .shape import Shape, area_to_solid_angle, linear, linear_transposed, scalar
 
 
 @register("shape", "sphere")
 class Sphere(Shape):
+    PARAMS = {"center": "vector", "radius": "float", "inv_area": "float",
+              "r_x": "vector", "r_y": "vector", "r_z": "vector",
+              "m_x": "vector", "m_y": "vector", "m_z": "vector"}
+
     def __init__(self, props):
         super().__init__(props)
         m = props.transform("to_world")
@@ -46,6 +55,12 @@ class Sphere(Shape):
         to_world[:3, :3] = self.rotation * self.radius
         to_world[:3, 3] = self.center
         self.to_world = to_world
+        self.r_x, self.r_y, self.r_z = self.rotation.T
+        self.m_x, self.m_y, self.m_z = to_world[:3, :3].T
+        self.inv_area = 1.0 / self.surface_area()
+
+    def static_key(self) -> tuple:
+        return (self.flip_normals,)
 
     def bbox(self):
         return self.center - self.radius, self.center + self.radius
@@ -56,8 +71,8 @@ class Sphere(Shape):
     def _c(self) -> Array3f:
         return vector(self.center)
 
-    def _r(self) -> float:
-        return float(np.float32(self.radius))
+    def _r(self):
+        return scalar(self.radius)
 
     def ray_t(self, ray, maxt):
         """Nearest root in (0, maxt) of |o + t d - c| = r, or inf.
@@ -81,9 +96,7 @@ class Sphere(Shape):
     def _unit(self, outward: Array3f) -> Array3f:
         """The point of the unit sphere, in the sphere's own frame, at world normal
         ``outward``."""
-        to_object = np.eye(4)
-        to_object[:3, :3] = self.rotation.T
-        return apply_rows(literal_rows(to_object), outward, 0.0)
+        return linear_transposed((self.r_x, self.r_y, self.r_z), outward)
 
     @staticmethod
     def _uv(x: Array3f) -> Array2f:
@@ -98,10 +111,10 @@ class Sphere(Shape):
         rd = dr.sqrt(dr.fma(x.x, x.x, x.y * x.y))
         cos_phi = dr.select(rd > 0, x.x / rd, 1.0)
         sin_phi = dr.select(rd > 0, x.y / rd, 0.0)
-        rows = literal_rows(self.to_world)
-        dp_du = apply_rows(rows, Array3f(-x.y, x.x, 0.0), 0.0) * (2.0 * dr.pi)
-        dp_dv = apply_rows(rows, dr.select(rd > 0, Array3f(x.z * cos_phi, x.z * sin_phi, -rd),
-                                           Array3f(1.0, 0.0, 0.0)), 0.0) * dr.pi
+        axes = (self.m_x, self.m_y, self.m_z)
+        dp_du = linear(axes, Array3f(-x.y, x.x, 0.0)) * (2.0 * dr.pi)
+        dp_dv = linear(axes, dr.select(rd > 0, Array3f(x.z * cos_phi, x.z * sin_phi, -rd),
+                                       Array3f(1.0, 0.0, 0.0))) * dr.pi
         n = outward * self.flip
         # The point is re-projected onto the sphere, which removes most of its error.
         return dict(p=dr.fma(outward, r, c), n=n, sh_n=n, uv=self._uv(x),
@@ -110,7 +123,7 @@ class Sphere(Shape):
     def sample_position(self, u, active):
         n = square_to_uniform_sphere(u)
         return dr.fma(n, self._r(), self._c()), n * self.flip, self._uv(self._unit(n)), \
-            Float(float(np.float32(1.0 / self.surface_area())))
+            Float(scalar(self.inv_area))
 
     def _cone(self, ref_p: Array3f):
         """(sin² θmax, cos θmax, outside) of the sphere seen from ``ref_p``.
@@ -153,5 +166,5 @@ class Sphere(Shape):
     def pdf_direction(self, ref_p, p, n, active):
         _, cos_max, cone = self._cone(ref_p)
         pdf = dr.select(cone, dr.rcp(2.0 * dr.pi * (1.0 - cos_max)),
-                        area_to_solid_angle(Float(1.0 / self.surface_area()), ref_p, p, n))
+                        area_to_solid_angle(Float(scalar(self.inv_area)), ref_p, p, n))
         return dr.select(dr.isfinite(pdf), pdf, 0.0)
