@@ -7,7 +7,7 @@ import numpy as np
 from ..backend import Array3f, Bool, Float, UInt32, device_array, dr
 from .bvh_build import build_bvh, sah_cost
 from .bvh_layout import _layout, _triangles
-from .bvh_traversal import _traverse
+from .bvh_traversal import traverse_triangles
 
 
 class BVH:
@@ -55,10 +55,10 @@ class BVH:
 
         Misses return ``t = tmax``; ``prim``, ``u``, ``v`` are 0 there.
         """
-        found, t, tri, u, v = _traverse(self.nodes, self.tris, o, d, tmax, active, False)
+        found, t, tri, u, v = traverse_triangles(self.nodes, self.tris, o, d, tmax, active, False)
         prim = dr.gather(UInt32, self.perm, tri, found)
         return found, t, prim, u, v
 
     def occluded(self, o: Array3f, d: Array3f, tmax: Float, active: Bool = True) -> Bool:
         """Whether any triangle is hit with ``0 < t < tmax`` (stops at the first hit)."""
-        return _traverse(self.nodes, self.tris, o, d, tmax, active, True)[0]
+        return traverse_triangles(self.nodes, self.tris, o, d, tmax, active, True)[0]

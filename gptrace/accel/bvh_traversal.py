@@ -1,8 +1,9 @@
 """Closest- and any-hit traversal of the 4-wide BVH (``bvh_layout``) in Dr.Jit.
 
-Hits count for ``0 < t < tmax``. The triangle test is ``triangle.intersect_triangle``
-(Moller-Trumbore with the stored normal, edges widened by ``BARY_EPS`` so closed
-meshes do not leak).
+Hits count for ``0 < t < tmax``. :func:`traverse` walks the tree with any primitive test
+(the leaves index primitives in BVH order); :func:`traverse_triangles` is it with the
+stored triangles and ``triangle.intersect_triangle`` (Moller-Trumbore with the stored
+normal, edges widened by ``BARY_EPS`` so closed meshes do not leak).
 """
 from __future__ import annotations
 
@@ -89,12 +90,16 @@ def _push(stack, stack_t, keys, refs, sp):
 
 
 @dr.syntax
-def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
-              any_hit: bool):
-    """Near-first stack traversal; returns (found, t, BVH triangle index, u, v).
+def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
+             any_hit: bool, leaf_test, payload: tuple):
+    """Near-first stack traversal; returns (found, t, payload).
+
+    ``leaf_test(j, t_max, active) -> (hit, t, values)`` tests primitive ``j`` (BVH
+    order) for a hit closer than ``t_max``; ``payload`` holds the zeros of what a hit
+    keeps (a tuple of arrays), replaced by its ``values`` where a closer hit is found.
 
     Each iteration visits one 4-wide node: all four child boxes are tested, the
-    triangles of leaf children that were hit are tested at once, and the inner
+    primitives of leaf children that were hit are tested at once, and the inner
     children that were hit are sorted by entry distance: the nearest is visited
     next, the others are pushed (farthest first) with their entry distance. Pops
     skip entries that start beyond the closest hit found since they were pushed.
@@ -109,9 +114,7 @@ def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, ac
     cur = dr.zeros(UInt32, n)
     sp = dr.zeros(UInt32, n)
     t_best = dr.zeros(Float, n) + tmax
-    tri = dr.zeros(UInt32, n)
-    u_best = dr.zeros(Float, n)
-    v_best = dr.zeros(Float, n)
+    payload = tuple(dr.zeros(type(v), n) + v for v in payload)
     found = dr.zeros(Bool, n)
     alive = (dr.zeros(Bool, n) | active) & (t_best > 0.0)
     while alive:
@@ -134,17 +137,15 @@ def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, ac
             pending |= dr.select(hit_s & leaf_s, 1 << slot, 0)
             keys.append(dr.select(hit_s & ~leaf_s, tn_s, dr.inf))
             refs.append(ref_s)
-        # Triangles of all hit leaf children in one loop, one triangle per lane and
+        # Primitives of all hit leaf children in one loop, one primitive per lane and
         # step, so lanes hitting different leaves do not wait for each other.
         j = dr.zeros(UInt32, n)
         end = dr.zeros(UInt32, n)
         while ((j < end) | (pending != 0)) & ~(found & stop_on_hit):
             j, end, pending = _next_leaf(j, end, pending, refs)
-            h, tt, uu, vv = _triangle(tris, j, o, d, t_best, j < end)
+            h, tt, values = leaf_test(j, t_best, j < end)
             t_best = dr.select(h, tt, t_best)
-            u_best = dr.select(h, uu, u_best)
-            v_best = dr.select(h, vv, v_best)
-            tri = dr.select(h, j, tri)
+            payload = _keep(h, values, payload)
             found |= h
             j += 1
         # Sorting network: keys ascending, misses (inf) last.
@@ -168,4 +169,23 @@ def _traverse(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float, ac
             sp = dr.select(pop, sp - 1, sp)
             cur = dr.select(pop, stack.read(sp, pop), cur)
             pop &= stack_t.read(sp, pop) > t_best
-    return found, t_best, tri, u_best, v_best
+    return found, t_best, payload
+
+
+def _keep(hit, values, payload) -> tuple:
+    """``values`` where ``hit``, else ``payload`` (a plain function: a generator inside
+    the ``@dr.syntax`` loop would be rewritten as loop code)."""
+    return tuple(dr.select(hit, v, p) for v, p in zip(values, payload))
+
+
+def traverse_triangles(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float,
+                       active: Bool, any_hit: bool):
+    """:func:`traverse` over the stored triangles; returns (found, t, BVH triangle
+    index, u, v)."""
+    def leaf_test(j, t_max, here):
+        h, t, u, v = _triangle(tris, j, o, d, t_max, here)
+        return h, t, (j, u, v)
+
+    found, t, (tri, u, v) = traverse(nodes, o, d, tmax, active, any_hit, leaf_test,
+                                     (UInt32(0), Float(0.0), Float(0.0)))
+    return found, t, tri, u, v
