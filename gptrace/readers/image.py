@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.color import LUMINANCE
+from ..core.color import LUMINANCE, srgb_decode
 from ..limits import check, check_file_size
 
 
@@ -75,16 +75,10 @@ class Image:
         decoded unless ``raw``, XYZ turned into RGB."""
         v = self.normalised()
         if self.srgb and not raw:
-            v = srgb_to_linear(v)
+            v = srgb_decode(v)
         if self.layout.startswith("XYZ"):
             v = v @ XYZ_TO_SRGB.T
         return v.astype(np.float32)
-
-
-def srgb_to_linear(v: np.ndarray) -> np.ndarray:
-    """The sRGB electro-optical transfer function (IEC 61966-2-1), in float64."""
-    v = np.asarray(v, np.float64)
-    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
 
 
 def luminance(rgb: np.ndarray) -> np.ndarray:

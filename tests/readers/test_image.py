@@ -9,7 +9,8 @@ import pytest
 from PIL import Image as PILImage
 
 from gptrace.image_io import read_exr, save_render, write_exr, write_png, write_rgbe
-from gptrace.readers.image import (XYZ_TO_SRGB, read_image, read_rgbe, srgb_to_linear)
+from gptrace.core.color import srgb_decode
+from gptrace.readers.image import XYZ_TO_SRGB, read_image, read_rgbe
 
 RNG = np.random.default_rng(7)
 U8 = RNG.integers(0, 256, (5, 7, 4), dtype=np.uint8)
@@ -204,8 +205,10 @@ def test11_linear_values(tmp_path):
     im = read_image(tmp_path / "a.png")
     lin = im.linear()
     assert lin.shape == (5, 7, 3) and lin.dtype == np.float32
-    # float32 of the exact curve at float32 inputs: within 2 ulp.
-    assert np.allclose(lin, srgb_to_linear(U8[..., :3] / 255.0), rtol=3e-7, atol=0)
+    # float32 of the exact curve (IEC 61966-2-1) at float32 inputs: within 2 ulp.
+    v = U8[..., :3] / 255.0
+    exact = np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
+    assert np.allclose(lin, exact, rtol=3e-7, atol=0)
     assert np.allclose(im.linear(raw=True), U8[..., :3] / 255.0, rtol=1e-7, atol=0)
     write_exr(tmp_path / "xyz.exr", {n: F[..., k] for k, n in enumerate("XYZ")})
     rgb = read_image(tmp_path / "xyz.exr").linear()
@@ -213,7 +216,7 @@ def test11_linear_values(tmp_path):
     PILImage.fromarray(U8[..., :2], "LA").save(tmp_path / "la.png")
     assert read_image(tmp_path / "la.png").linear().shape == (5, 7, 1)
     # The curve itself: continuous at its knee, 0 and 1 fixed.
-    assert np.allclose(srgb_to_linear([0.0, 0.04045, 1.0]), [0.0, 0.04045 / 12.92, 1.0])
+    assert np.allclose(srgb_decode([0.0, 0.04045, 1.0]), [0.0, 0.04045 / 12.92, 1.0])
 
 
 def test12_save_render_writes_exr_and_png(tmp_path):
