@@ -107,17 +107,21 @@ def test03_cluster_render_passes_validation_against_mitsuba(client, scene, mi):
 
 
 def test04_worker_killed_mid_render_still_gives_the_same_image(client, scene):
-    """At the first merged pass, SIGKILL a worker that is tracing a pass: its passes
-    (and the scene package it held) are computed again, and the image is unchanged."""
+    """At the first merged pass, SIGKILL a worker that is tracing a pass, or else (when
+    the small passes are all traced by then) one that holds traced passes not merged yet
+    or the scene package: what it held is computed again, and the image is unchanged."""
     xml, source, loaded, reference = scene
     killed = []
+
+    def ours(keys):
+        return any(str(k).startswith("gptrace-") for k in keys)
 
     def kill_a_busy_worker(done, total, elapsed):
         if killed:
             return
-        busy = [w for w, keys in client.processing().items()
-                if any(str(k).startswith("gptrace-pass") for k in keys)]
-        assert busy, client.processing()
+        busy = [w for w, keys in client.processing().items() if ours(keys)] or \
+            [w for w, keys in client.has_what().items() if ours(keys)]
+        assert busy, (client.processing(), client.has_what())
         pid = client.run(os.getpid, workers=busy[:1])
         killed.extend(pid.values())
         os.kill(killed[0], signal.SIGKILL)
