@@ -22,6 +22,12 @@ def _parse_defines(items: list[str]) -> dict[str, str]:
     return params
 
 
+def add_define_argument(parser) -> None:
+    """``-D NAME=VALUE`` (repeatable) on ``parser``; :func:`_parse_defines` reads it."""
+    parser.add_argument("-D", dest="define", action="append", metavar="NAME=VALUE",
+                        help="set a scene parameter declared with <default> (repeatable)")
+
+
 def _resolve_scene(scene: str | None):
     """A path for SCENE: an existing file, else the name of a built-in scene."""
     from gptrace.scenes import resolve
@@ -190,8 +196,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("scene", nargs="?", default=None,
                    help="scene XML file, or the name of a built-in scene "
                         "(default: the built-in Cornell box)")
-    r.add_argument("-D", dest="define", action="append", metavar="NAME=VALUE",
-                   help="set a scene parameter declared with <default> (repeatable)")
+    add_define_argument(r)
     r.add_argument("--spp", type=int, default=None,
                    help="samples per pixel (default: the scene sampler's sample_count)")
     r.add_argument("--seed", type=int, default=0,

@@ -57,8 +57,8 @@ def add_validate_parser(subparsers):
                         '\'{"type": "path", "max_depth": 3}\' (default: the scene\'s own)')
     v.add_argument("--ref-integrator", default=None, metavar="SPEC",
                    help="integrator for the Mitsuba side (default: as --integrator)")
-    v.add_argument("-D", dest="define", action="append", metavar="NAME=VALUE",
-                   help="set a scene parameter declared with <default> (repeatable)")
+    from gptrace.cli import add_define_argument
+    add_define_argument(v)
     v.add_argument("--res", type=int, default=None,
                    help="film width and height (--quick/--full), or the short side of the "
                         f"film at the scene's aspect ratio (default {SHORT_SIDE})")

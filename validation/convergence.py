@@ -523,8 +523,8 @@ def add_compare_parser(subparsers):
     c.add_argument("--clock", choices=sorted(CLOCKS), default="wall",
                    help="seconds of --seconds and of the figures: wall (elapsed, default) or "
                         "cpu (CPU time of all threads: steady on a shared machine)")
-    c.add_argument("-D", dest="define", action="append", metavar="NAME=VALUE",
-                   help="set a scene parameter declared with <default> (repeatable)")
+    from gptrace.cli import add_define_argument
+    add_define_argument(c)
     c.add_argument("--res", type=int, default=None,
                    help="film width in pixels (the height keeps the aspect ratio)")
     c.add_argument("-o", "--output", default="compare", help="output folder (default ./compare)")

@@ -156,7 +156,7 @@ def add_parser(sub) -> None:
                     "count, the bounding box, the camera, and what gptrace does not "
                     "support yet (file:line).")
     p.add_argument("scene", help="scene XML file, or the name of a built-in scene")
-    p.add_argument("-D", dest="define", action="append", metavar="NAME=VALUE",
-                   help="set a scene parameter declared with <default> (repeatable)")
+    from gptrace.cli import add_define_argument
+    add_define_argument(p)
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     p.set_defaults(func=cmd_info)
