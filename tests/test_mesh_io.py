@@ -385,3 +385,41 @@ def test_serialized_errors(tmp_path):
     p.write_bytes(good)
     with pytest.raises(ValueError, match=r"bad\.serialized.*shape_index 1"):
         read_serialized(p, 1)
+
+
+def _serialized_stream(body: bytes) -> bytes:
+    return struct.pack("<HH", 0x041C, 4) + zlib.compress(body, 9) + struct.pack("<QI", 0, 1)
+
+
+def test_serialized_inflates_only_what_its_counts_declare(tmp_path):
+    # A zip bomb: one triangle, then 512 MiB of zeros in the same zlib stream. The reader
+    # must stop at the triangle's bytes instead of inflating the whole stream.
+    body = _serialized_bytes()[4:-12]
+    bomb = zlib.compressobj(9)
+    stream = bomb.compress(zlib.decompress(body))
+    zeros = bytes(1 << 20)
+    for _ in range(512):
+        stream += bomb.compress(zeros)
+    stream += bomb.flush()
+    p = tmp_path / "bomb.serialized"
+    p.write_bytes(struct.pack("<HH", 0x041C, 4) + stream + struct.pack("<QI", 0, 1))
+    assert p.stat().st_size < 1 << 20
+    import tracemalloc
+    tracemalloc.start()
+    m = read_serialized(p)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    np.testing.assert_array_equal(m.faces, [[0, 1, 2]])
+    assert peak < 1 << 22
+
+
+def test_serialized_counts_beyond_the_compressed_size(tmp_path):
+    body = struct.pack("<I", 0x1000) + b"tri\0" + struct.pack("<QQ", 10 ** 9, 10 ** 9)
+    p = tmp_path / "counts.serialized"
+    p.write_bytes(_serialized_stream(body))
+    with pytest.raises(ValueError, match=r"counts\.serialized.*1000000000 vertices.*corrupt"):
+        read_serialized(p)
+    body = struct.pack("<I", 0x1000) + b"x" * 70000
+    p.write_bytes(_serialized_stream(body))
+    with pytest.raises(ValueError, match=r"counts\.serialized.*unterminated mesh name"):
+        read_serialized(p)

@@ -246,6 +246,17 @@ SUITE: list[Entry] = [
            {"sample_emitters": "false"}),
           ("medium-sensor", "medium-sensor",
            ["homogeneous", "null", "sphere", "rectangle", "area", "constant"], {}))],
+    # volpathmis (spectral MIS) on the same media, against Mitsuba's volpathmis.
+    *[Entry(name, f"{scene}.xml", ["volpathmis"] + plugins,
+            integrator={"type": "volpathmis", **options})
+      for name, scene, plugins, options in (
+          ("volpathmis-chromatic", "medium-chromatic",
+           ["homogeneous", "isotropic", "thindielectric", "mask", "point", "constant"], {}),
+          ("volpathmis-homogeneous-hide-emitters", "medium-homogeneous",
+           ["homogeneous", "hg", "null", "area", "constant"], {"hide_emitters": True}),
+          ("volpathmis-grid", "medium-grid",
+           ["heterogeneous", "gridvolume", "constvolume", "hg", "null", "area"], {}),
+          ("volpathmis-sensor", "medium-sensor", ["homogeneous", "null", "area"], {}))],
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
     Entry("mi-matpreview", "../shared/scenes/mi-matpreview/scenes/matpreview/matpreview.xml",

@@ -135,6 +135,11 @@ class EmitterTable:
             return dr.zeros(Bool, dr.width(si.valid))
         return si.valid & (dr.gather(Int32, self.shape_emitter, si.shape, si.valid) >= 0)
 
+    def found(self, si: SurfaceInteraction) -> Bool:
+        """Whether the ray that produced ``si`` found an emitter: an area emitter's shape,
+        or the environment where it missed."""
+        return self._index(si, Bool(True)) < self.count
+
     def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
         """Density (pmf × solid angle) with which emitter sampling at ``ref`` would have
         produced the emitter point ``si`` (or the escaped direction)."""

@@ -60,6 +60,68 @@ def mesh_count(path: str | os.PathLike) -> int:
         return struct.unpack("<I", f.read(4))[0]
 
 
+class _Inflater:
+    """A mesh's zlib stream, inflated only as far as the reads ask: a stream that would
+    inflate past its header's counts (a zip bomb) costs no more memory than those counts."""
+
+    #: The longest mesh name read (version 4): a name is a label, far shorter than this.
+    MAX_NAME = 1 << 16
+
+    #: Deflate's largest compression ratio (RFC 1951: a 258-byte match per ~2 bits).
+    MAX_RATIO = 1032
+
+    def __init__(self, data: bytes, where: str):
+        self.compressed = len(data)
+        self.dec = zlib.decompressobj()
+        self.tail = data
+        self.buf = bytearray()
+        self.where = where
+
+    def _fill(self, n: int, what: str) -> None:
+        """Inflate until ``n`` bytes are buffered or the stream ends."""
+        while len(self.buf) < n and not self.dec.eof:
+            try:
+                chunk = self.dec.decompress(self.tail, n - len(self.buf))
+            except zlib.error as e:
+                raise ValueError(f"{self.where}: corrupt compressed data while reading "
+                                 f"{what} ({e})") from None
+            self.tail = self.dec.unconsumed_tail
+            self.buf += chunk
+            if not chunk and not self.tail:
+                break  # the input ends before the stream does
+
+    def expect(self, n: int, what: str) -> None:
+        """Refuse counts whose data the compressed bytes cannot hold, before inflating."""
+        if n > self.MAX_RATIO * self.compressed + 64:
+            raise ValueError(f"{self.where}: {what} declare {n} bytes of mesh data, more than "
+                             f"{self.compressed} compressed bytes can inflate to (corrupt counts)")
+
+    def read(self, n: int, what: str) -> bytes:
+        self._fill(n, what)
+        if len(self.buf) < n:
+            ends = "ends" if self.dec.eof else "is cut off"
+            raise ValueError(f"{self.where}: truncated mesh data while reading {what} "
+                             f"(the compressed stream {ends} {n - len(self.buf)} bytes short)")
+        out = bytes(self.buf[:n])
+        del self.buf[:n]
+        return out
+
+    def read_name(self) -> str:
+        """The NUL-terminated name of a version 4 mesh."""
+        size = 256
+        while True:
+            self._fill(size, "the mesh name")
+            end = self.buf.find(b"\0")
+            if end >= 0:
+                name = self.read(end + 1, "the mesh name")[:-1]
+                return name.decode("utf-8", "replace")
+            if len(self.buf) < size or size >= self.MAX_NAME:
+                raise ValueError(f"{self.where}: unterminated mesh name"
+                                 + (f" (none in its first {self.MAX_NAME} bytes)"
+                                    if size >= self.MAX_NAME else ""))
+            size *= 4
+
+
 def read_serialized(path: str | os.PathLike, shape_index: int = 0) -> MeshData:
     """Read mesh ``shape_index`` of a ``.serialized`` file into an object-space
     :class:`MeshData` (normals as stored). Raises ``OSError`` if unreadable, ``ValueError``
@@ -83,36 +145,21 @@ def read_serialized(path: str | os.PathLike, shape_index: int = 0) -> MeshData:
         if m2 != MAGIC or v2 != version:
             raise ValueError(f"{where}: no mesh header at offset {offset}")
 
-    dec = zlib.decompressobj()
-    try:
-        raw = dec.decompress(data[offset + 4:])
-    except zlib.error as e:
-        raise ValueError(f"{where}: corrupt compressed data ({e})") from None
-    if not dec.eof:
-        raise ValueError(f"{where}: truncated file (compressed stream ends early)")
-
-    pos = 0
-
-    def take(nbytes: int, what: str) -> memoryview:
-        nonlocal pos
-        if pos + nbytes > len(raw):
-            raise ValueError(f"{where}: truncated mesh data while reading {what}")
-        out = memoryview(raw)[pos:pos + nbytes]
-        pos += nbytes
-        return out
-
-    (flags,) = struct.unpack("<I", take(4, "flags"))
+    stream = _Inflater(data[offset + 4:], where)
+    (flags,) = struct.unpack("<I", stream.read(4, "flags"))
     if version == 4:
-        end = raw.find(b"\0", pos)
-        if end < 0:
-            raise ValueError(f"{where}: unterminated mesh name")
-        pos = end + 1
-    vcount, fcount = struct.unpack("<QQ", take(16, "counts"))
+        stream.read_name()
+    vcount, fcount = struct.unpack("<QQ", stream.read(16, "counts"))
     check("mesh_elements", max(vcount, fcount), f"{where}: {vcount} vertices, {fcount} faces")
     fdt = np.dtype("<f8") if flags & DOUBLE_PRECISION else np.dtype("<f4")
+    idt = np.dtype("<u8") if vcount > 0xFFFFFFFF else np.dtype("<u4")
+    columns = 3 + 3 * bool(flags & HAS_NORMALS) + 2 * bool(flags & HAS_TEXCOORDS) \
+        + 3 * bool(flags & HAS_COLORS)
+    stream.expect(int(vcount) * columns * fdt.itemsize + int(fcount) * 3 * idt.itemsize,
+                  f"its counts ({vcount} vertices, {fcount} faces)")
 
     def arr(dim: int, what: str) -> np.ndarray:
-        b = take(int(vcount) * dim * fdt.itemsize, what)
+        b = stream.read(int(vcount) * dim * fdt.itemsize, what)
         return np.frombuffer(b, dtype=fdt).astype(np.float64).reshape(-1, dim)
 
     positions = arr(3, "positions")
@@ -120,8 +167,7 @@ def read_serialized(path: str | os.PathLike, shape_index: int = 0) -> MeshData:
     uvs = arr(2, "texture coordinates") if flags & HAS_TEXCOORDS else None
     if flags & HAS_COLORS:
         arr(3, "colors")
-    idt = np.dtype("<u8") if vcount > 0xFFFFFFFF else np.dtype("<u4")
-    faces = np.frombuffer(take(int(fcount) * 3 * idt.itemsize, "faces"), dtype=idt)
+    faces = np.frombuffer(stream.read(int(fcount) * 3 * idt.itemsize, "faces"), dtype=idt)
     faces = faces.astype(np.int64).reshape(-1, 3)
     if faces.size and faces.max() >= vcount:
         raise ValueError(f"{where}: face indices exceed the vertex count {vcount}")

@@ -1,4 +1,4 @@
-"""``volpath`` in media against closed forms, the camera at the centre of a null sphere
+"""``volpath`` and ``volpathmis`` in media against closed forms, the camera at the centre of a null sphere
 of radius R filled with a medium (also the sensor's), under a uniform environment of
 radiance 1, so that every camera ray crosses R of medium:
 
@@ -25,8 +25,8 @@ R = 1.0
 RES = 8
 
 
-def fog_sphere(medium: dict, max_depth: int = -1) -> dict:
-    return {"type": "scene", "integrator": {"type": "volpath", "max_depth": max_depth},
+def fog_sphere(medium: dict, max_depth: int = -1, integrator: str = "volpath") -> dict:
+    return {"type": "scene", "integrator": {"type": integrator, "max_depth": max_depth},
             "fog": dict(medium, id="fog"),
             "sensor": {"type": "perspective", "fov": 60, "near_clip": 1e-4,
                        "medium": {"type": "ref", "id": "fog"},
@@ -56,25 +56,33 @@ def single_scattering(sigma_t: float, albedo: float, n: int = 64) -> float:
 CHROMATIC = {"type": "rgb", "value": [1.0, 0.5, 0.25]}
 
 
-def test01_beer_lambert():
+INTEGRATORS = pytest.mark.parametrize("integrator", ["volpath", "volpathmis"])
+
+
+@INTEGRATORS
+def test01_beer_lambert(integrator):
     sigma_t = 2.0 * np.array(CHROMATIC["value"])
     check(fog_sphere({"type": "homogeneous", "albedo": 0.0, "sigma_t": CHROMATIC,
-                      "scale": 2.0}), np.exp(-sigma_t * R))
+                      "scale": 2.0}, integrator=integrator), np.exp(-sigma_t * R))
 
 
-@pytest.mark.parametrize("albedo", [0.0, 0.7])
-def test02_single_scattering(albedo):
+@pytest.mark.parametrize("albedo, integrator", [(0.0, "volpath"), (0.7, "volpath"),
+                                                (0.7, "volpathmis")])
+def test02_single_scattering(albedo, integrator):
     sigma_t = 1.5
     expected = single_scattering(sigma_t, albedo)
     if albedo == 0:
         assert expected == pytest.approx(np.exp(-sigma_t * R), rel=1e-12)
     check(fog_sphere({"type": "homogeneous", "albedo": albedo, "sigma_t": sigma_t,
-                      "phase": {"type": "isotropic"}}, max_depth=2), expected)
+                      "phase": {"type": "isotropic"}}, max_depth=2, integrator=integrator),
+          expected)
 
 
-def test03_white_furnace_chromatic_hg():
+@INTEGRATORS
+def test03_white_furnace_chromatic_hg(integrator):
     check(fog_sphere({"type": "homogeneous", "albedo": 1.0, "sigma_t": CHROMATIC,
-                      "scale": 3.0, "phase": {"type": "hg", "g": 0.5}}), 1.0)
+                      "scale": 3.0, "phase": {"type": "hg", "g": 0.5}},
+                     integrator=integrator), 1.0)
 
 
 def test04_white_furnace_grid():
