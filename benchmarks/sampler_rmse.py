@@ -21,7 +21,10 @@ passes added until the budget is spent), so both see the same load on a shared m
     python benchmarks/sampler_rmse.py [--res 64] [--spp 16,64,256] [--repeats 4]
                                       [--ref-spp 8192] [--scenes mi-cbox,...] [--json out.json]
                                       [--gptrace-samplers sobol,...] [--mitsuba-samplers ...]
-                                      [--clock cpu|wall]
+                                      [--clock cpu|wall] [--no-equal-time]
+                                      [--first-seed 1]
+
+Samplers are names or JSON dicts (``'sobol,{"type": "sobol", "dimensions": 4}'``).
 """
 from __future__ import annotations
 
@@ -115,12 +118,13 @@ def reference(g: Gptrace, m: Mitsuba, spp: int):
     return (a + b) / 2, float(np.mean((a - b) ** 2)) / 4
 
 
-def measure(render, ref, ref_mse, spp, repeats):
-    """(RMSE with the reference's MSE removed, raw RMSE, seconds per render)."""
+def measure(render, ref, ref_mse, spp, repeats, first_seed=1):
+    """(RMSE with the reference's MSE removed, raw RMSE, seconds per render): the renders
+    of seeds ``first_seed``, ``first_seed + 1``, ..."""
     render(spp, 0)  # compile
     mse, secs = [], []
     for r in range(repeats):
-        img, t = render(spp, 1 + r)
+        img, t = render(spp, first_seed + r)
         mse.append(float(np.mean((img - ref) ** 2)))
         secs.append(t)
     m = float(np.mean(mse))
@@ -137,28 +141,32 @@ def run_scene(name, path, params, args, out):
           f"(own RMSE {math.sqrt(ref_mse):.3g}, mean {ref.mean():.4g}) in "
           f"{time.perf_counter() - t0:.0f} s")
     rec = {"reference_rmse": math.sqrt(ref_mse), "equal_spp": {}, "equal_time": {}}
-    ours, theirs = args.gptrace_samplers.split(","), args.mitsuba_samplers.split(",")
+    from gptrace.validation.convergence import label, parse_specs
+    ours = parse_specs(args.gptrace_samplers, "--gptrace-samplers")
+    theirs = args.mitsuba_samplers.split(",")
     for who, r, samplers in (("gptrace", g, ours), ("mitsuba", m, theirs)):
         for s in samplers:
             for n in args.spp:
                 e, raw, t = measure(lambda spp, seed: r.render(s, spp, seed), ref, ref_mse,
-                                    n, args.repeats)
-                rec["equal_spp"][f"{who}/{s}/{n}"] = {"rmse": e, "rmse_raw": raw, "seconds": t}
-                print(f"  {who:8s} {s:12s} {n:5d} spp  RMSE {e:.4g} (raw {raw:.4g})  {t:.3f} s")
+                                    n, args.repeats, args.first_seed)
+                rec["equal_spp"][f"{who}/{label(s)}/{n}"] = {"rmse": e, "rmse_raw": raw,
+                                                             "seconds": t}
+                print(f"  {who:8s} {label(s):12s} {n:5d} spp  RMSE {e:.4g} (raw {raw:.4g})"
+                      f"  {t:.3f} s")
     top = max(args.spp)
 
     def best(who, samplers):
-        return min(samplers, key=lambda s: rec["equal_spp"][f"{who}/{s}/{top}"]["rmse"])
+        return min(samplers, key=lambda s: rec["equal_spp"][f"{who}/{label(s)}/{top}"]["rmse"])
 
     gb, mb = best("gptrace", ours), best("mitsuba", theirs)
-    rec["best"] = {"gptrace": gb, "mitsuba": mb}
-    print(f"  best at {top} spp: gptrace {gb}, Mitsuba {mb}")
-    print(f"  {'spp':>5s} {'gptrace ' + gb:>22s} {'Mitsuba ' + mb:>22s} {'ratio':>6s}")
+    rec["best"] = {"gptrace": label(gb), "mitsuba": mb}
+    print(f"  best at {top} spp: gptrace {label(gb)}, Mitsuba {mb}")
+    print(f"  {'spp':>5s} {'gptrace ' + label(gb):>22s} {'Mitsuba ' + mb:>22s} {'ratio':>6s}")
     for n in args.spp:
-        a = rec["equal_spp"][f"gptrace/{gb}/{n}"]["rmse"]
+        a = rec["equal_spp"][f"gptrace/{label(gb)}/{n}"]["rmse"]
         b = rec["equal_spp"][f"mitsuba/{mb}/{n}"]["rmse"]
         print(f"  {n:5d} {a:22.4g} {b:22.4g} {a / b:6.3f}")
-    for n in args.spp:
+    for n in args.spp if args.equal_time else ():
         # Interleaved, so that the load of the machine is the same for both: each repeat
         # times Mitsuba's render, then gives gptrace that long.
         m.render(mb, n, 0)
@@ -175,7 +183,8 @@ def run_scene(name, path, params, args, out):
                                      "gptrace_seconds": float(np.mean(secs)),
                                      "gptrace_spp": float(np.mean(spps)), "gptrace_rmse": e,
                                      "mitsuba_rmse": b}
-        print(f"  equal time {np.mean(budgets):.3f} s (Mitsuba {mb} at {n} spp): gptrace {gb} "
+        print(f"  equal time {np.mean(budgets):.3f} s (Mitsuba {mb} at {n} spp): "
+              f"gptrace {label(gb)} "
               f"{np.mean(spps):.0f} spp in {np.mean(secs):.3f} s, RMSE {e:.4g} vs {b:.4g}, "
               f"ratio {e / b:.3f}")
     out[name] = rec
@@ -193,6 +202,10 @@ def main(argv=None) -> int:
     ap.add_argument("--clock", choices=("cpu", "wall"), default="cpu",
                     help="CPU seconds of the process (default) or elapsed seconds")
     ap.add_argument("--json", default=None, help="write the figures to this JSON file")
+    ap.add_argument("--first-seed", type=int, default=1,
+                    help="seed of the first of the --repeats renders at equal spp")
+    ap.add_argument("--no-equal-time", dest="equal_time", action="store_false",
+                    help="measure at equal spp only")
     args = ap.parse_args(argv)
     args.spp = sorted({int(v) for v in args.spp.split(",")})
 

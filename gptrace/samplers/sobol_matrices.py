@@ -10,18 +10,20 @@ Comput. 30, 2008; table ``new-joe-kuo-6.21201``): the direction numbers
 ``V_k = m_k 2^(32-k)`` for k <= s and, after them, Bratley and Fox's recurrence
 ``V_k = a_1 V_(k-1) ^ ... ^ a_(s-1) V_(k-s+1) ^ V_(k-s) ^ (V_(k-s) >> s)``.
 
-The samplers use dimensions 0 and 1 only, the (0, 2)-sequence that every dimension
-pair of pbrt-v4's padded and Morton-ordered Sobol' samplers draws from, so the table
-holds Joe and Kuo's first line.
+Every dimension pair of pbrt-v4's padded and Morton-ordered Sobol' samplers draws from
+dimensions 0 and 1, the (0, 2)-sequence; ``sobol``'s ``dimensions`` option draws the
+first dimensions of a path from dimensions 0 to 7 at once, so the table holds Joe and
+Kuo's first seven lines.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import UInt32, dr
+from gptrace.backend import UInt32, device_array, dr
 
 #: (s, a, (m_1, ..., m_s)) of dimensions 1, 2, ... (Joe and Kuo's lines d = 2, 3, ...).
-JOE_KUO = [(1, 0, (1,))]
+JOE_KUO = [(1, 0, (1,)), (2, 1, (1, 3)), (3, 1, (1, 3, 1)), (3, 2, (1, 1, 1)),
+           (4, 1, (1, 1, 3, 3)), (4, 4, (1, 3, 5, 13)), (5, 2, (1, 1, 5, 5, 17))]
 
 BITS = 32
 
@@ -57,4 +59,33 @@ def sobol_bits(a: UInt32, dim: int) -> UInt32:
     v = dr.zeros(UInt32, dr.width(a))
     for k, column in enumerate(MATRICES[dim].tolist()):
         v ^= dr.select(((a >> k) & 1) != 0, UInt32(column), UInt32(0))
+    return v
+
+
+def byte_tables() -> np.ndarray:
+    """(dimensions, 4, 256) uint32: entry [j, b, v] is dimension j of the index v << 8b,
+    so that ``x_j(a)`` is the xor of one entry per byte of ``a``."""
+    v = np.arange(256, dtype=np.uint32)
+    out = np.zeros((MATRICES.shape[0], 4, 256), dtype=np.uint32)
+    for j, columns in enumerate(MATRICES):
+        for b in range(4):
+            for k in range(8):
+                out[j, b] ^= np.where((v >> k) & 1, columns[8 * b + k], 0).astype(np.uint32)
+    return out
+
+
+_tables = []
+
+
+def sobol_bits_lanes(a: UInt32, dim: UInt32) -> UInt32:
+    """Dimension ``dim`` (per lane, < ``MATRICES.shape[0]``) of Sobol' point ``a``, by
+    four gathers from :func:`byte_tables` (a matrix of literals per dimension would
+    compute every dimension a lane may ask for)."""
+    if not _tables:
+        _tables.append(device_array(UInt32, byte_tables().ravel()))
+    table, a = _tables[0], UInt32(a)
+    row = UInt32(dim) * 1024
+    v = dr.gather(UInt32, table, row + (a & 0xFF))
+    for b in range(1, 4):
+        v ^= dr.gather(UInt32, table, row + (b << 8) + ((a >> (8 * b)) & 0xFF))
     return v

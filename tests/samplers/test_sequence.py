@@ -19,6 +19,9 @@ CASES = [
     ({"type": "ldsampler", "sample_count": 16}, None),
     *[({"type": "sobol", "sample_count": 16, "randomization": r}, None)
       for r in ("fastowen", "owen", "permutedigits")],
+    ({"type": "sobol", "sample_count": 16, "dimensions": 4}, None),
+    ({"type": "sobol", "sample_count": 16, "dimensions": 7, "randomization": "permutedigits"},
+     None),
     *[({"type": "zsobol", "sample_count": 16, "randomization": r}, film)
       for r in ("fastowen", "owen", "permutedigits") for film in (None, FILM)],
     *[({"type": "halton", "sample_count": 16, "randomization": r}, film)
@@ -59,3 +62,8 @@ def test03_unbiased(case):
                                   "sobol", "zsobol", "halton"])
 def test04_render(name):
     check_render_pass_plan({"type": name})
+
+
+def test05_render_joint_dimensions():
+    """``sobol`` with a joint set over the first bounce (seven dimensions)."""
+    check_render_pass_plan({"type": "sobol", "dimensions": 7})
