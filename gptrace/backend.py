@@ -94,12 +94,13 @@ Bool = _m.Bool
 Array2f = _m.Array2f
 Array3f = _m.Array3f
 Array4f = _m.Array4f
+ArrayXf = _m.ArrayXf
 Array3u = _m.Array3u
 PCG32 = _m.PCG32
 
 __all__ = [
     "dr", "NAME", "Float", "Int32", "UInt32", "Int64", "Bool", "Array2f", "Array3f",
-    "Array4f", "Array3u", "PCG32", "device_array",
+    "Array4f", "ArrayXf", "Array3u", "PCG32", "device_array",
 ]
 
 

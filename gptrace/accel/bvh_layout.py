@@ -2,8 +2,8 @@
 
 The 4-wide tree takes a node's binary grandchildren as its children (a leaf child is
 kept as it is), which halves the number of dependent node fetches per ray. The
-buffers are flat ``Float`` arrays on 64-byte boundaries, read by ``Array4f`` packet
-gathers:
+buffers are flat ``Float`` arrays on 64-byte boundaries, read by packet gathers (a
+node as four 8-float rows, a triangle as three 4-float rows):
 
 ``nodes``: 32 floats per 4-wide node, depth-first order, root at index 0, as eight
 rows of four (one column per child slot)::

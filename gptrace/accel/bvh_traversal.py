@@ -7,7 +7,7 @@ normal, edges widened by ``BARY_EPS`` so closed meshes do not leak).
 """
 from __future__ import annotations
 
-from ..backend import Array3f, Array4f, Bool, Float, UInt32, dr
+from ..backend import Array3f, Array4f, ArrayXf, Bool, Float, UInt32, dr
 from .bvh_layout import _COUNT_SHIFT, _FIRST_MASK, _LEAF_BIT
 from .triangle import intersect_triangle
 
@@ -22,11 +22,23 @@ def _safe_rcp(d: Array3f) -> Array3f:
     return Array3f([dr.rcp(dr.select(dr.abs(c) < _DIR_EPS, dr.copysign(_DIR_EPS, c), c)) for c in d])
 
 
+def _min(a: Float, b: Float) -> Float:
+    """``a < b ? a : b``: one ``vminps``, where ``dr.minimum`` (NaN-propagating
+    ``llvm.minimum``) lowers to several instructions on x86. NaN in ``b`` wins."""
+    return dr.select(a < b, a, b)
+
+
+def _max(a: Float, b: Float) -> Float:
+    """``a > b ? a : b``: one ``vmaxps``. NaN in ``b`` wins."""
+    return dr.select(a > b, a, b)
+
+
 def _slab(lo: Array3f, hi: Array3f, o: Array3f, inv_d: Array3f, t_max: Float):
     """(hit, t_near) of a box.
 
-    With the clamped reciprocal every term is finite for a finite ray and box, so
-    min/max see no NaN; an unused slot's NaN box propagates through them to a miss.
+    With the clamped reciprocal every term is finite for a finite ray and box. An
+    unused slot's NaN box makes all six terms NaN, and NaN stays the second operand
+    of every ``_min``/``_max`` on its way to the comparison, so the slot is a miss.
     """
     t0x = (lo.x - o.x) * inv_d.x
     t1x = (hi.x - o.x) * inv_d.x
@@ -34,10 +46,8 @@ def _slab(lo: Array3f, hi: Array3f, o: Array3f, inv_d: Array3f, t_max: Float):
     t1y = (hi.y - o.y) * inv_d.y
     t0z = (lo.z - o.z) * inv_d.z
     t1z = (hi.z - o.z) * inv_d.z
-    t_near = dr.maximum(dr.maximum(dr.minimum(t0x, t1x), dr.minimum(t0y, t1y)),
-                        dr.maximum(dr.minimum(t0z, t1z), 0.0))
-    t_far = dr.minimum(dr.minimum(dr.maximum(t0x, t1x), dr.maximum(t0y, t1y)),
-                       dr.minimum(dr.maximum(t0z, t1z), t_max))
+    t_near = _max(0.0, _max(_min(t0x, t1x), _max(_min(t0y, t1y), _min(t0z, t1z))))
+    t_far = _min(t_max, _min(_max(t0x, t1x), _min(_max(t0y, t1y), _max(t0z, t1z))))
     # Widen the far end by a few ulps (Ize 2013) so rounding never culls a grazing hit.
     return t_near <= t_far * (1.0 + 4.0 * 2.0 ** -24), t_near
 
@@ -76,7 +86,8 @@ def _next_leaf(j, end, pending, refs):
 
 
 def _push(stack, stack_t, keys, refs, sp):
-    """Push children 3, 2, 1 (the hit ones, farthest first); returns the new ``sp``.
+    """Push children 3, 2, 1 (the hit ones, farthest first), with their entry distances
+    unless ``stack_t`` is None (any hit); returns the new ``sp``.
 
     A plain function: inside the ``@dr.syntax`` conditional, the Python loop counter
     would count as conditional state and be rejected for changing value.
@@ -84,7 +95,8 @@ def _push(stack, stack_t, keys, refs, sp):
     for slot in (3, 2, 1):
         push = keys[slot] < dr.inf
         stack.write(refs[slot], sp, push)
-        stack_t.write(keys[slot], sp, push)
+        if stack_t is not None:
+            stack_t.write(keys[slot], sp, push)
         sp = dr.select(push, sp + 1, sp)
     return sp
 
@@ -102,7 +114,8 @@ def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
     primitives of leaf children that were hit are tested at once, and the inner
     children that were hit are sorted by entry distance: the nearest is visited
     next, the others are pushed (farthest first) with their entry distance. Pops
-    skip entries that start beyond the closest hit found since they were pushed.
+    skip entries that start beyond the closest hit found since they were pushed;
+    ``any_hit`` stops a ray at its first hit.
     """
     n = _width(o, d, tmax, active)
     inv_d = _safe_rcp(d)
@@ -110,7 +123,9 @@ def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
     # Every loop variable starts at the full width (a width-1 literal next to local
     # memory breaks kernel assembly).
     stack = dr.alloc_local(UInt32, STACK_SIZE)
-    stack_t = dr.alloc_local(Float, STACK_SIZE)
+    # Any hit keeps t_best = tmax until the ray stops, so it never skips an entry and
+    # needs no entry distances.
+    stack_t = None if any_hit else dr.alloc_local(Float, STACK_SIZE)
     cur = dr.zeros(UInt32, n)
     sp = dr.zeros(UInt32, n)
     t_best = dr.zeros(Float, n) + tmax
@@ -118,20 +133,20 @@ def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
     found = dr.zeros(Bool, n)
     alive = (dr.zeros(Bool, n) | active) & (t_best > 0.0)
     while alive:
-        k = cur * 8
-        lo_x = dr.gather(Array4f, nodes, k)
-        lo_y = dr.gather(Array4f, nodes, k + 1)
-        lo_z = dr.gather(Array4f, nodes, k + 2)
-        hi_x = dr.gather(Array4f, nodes, k + 3)
-        hi_y = dr.gather(Array4f, nodes, k + 4)
-        hi_z = dr.gather(Array4f, nodes, k + 5)
-        refs_f = dr.gather(Array4f, nodes, k + 6)
+        # A node as four 8-float packet gathers: half the loads and transposes of
+        # eight 4-float ones.
+        k = cur * 4
+        lo_xy = dr.gather(ArrayXf, nodes, k, shape=(8, n))
+        lo_z_hi_x = dr.gather(ArrayXf, nodes, k + 1, shape=(8, n))
+        hi_yz = dr.gather(ArrayXf, nodes, k + 2, shape=(8, n))
+        refs_f = dr.gather(ArrayXf, nodes, k + 3, shape=(8, n))
         keys = []
         refs = []
         pending = dr.zeros(UInt32, n)  # bit s: leaf child s was hit
         for slot in range(4):
-            hit_s, tn_s = _slab(Array3f(lo_x[slot], lo_y[slot], lo_z[slot]),
-                                Array3f(hi_x[slot], hi_y[slot], hi_z[slot]), o, inv_d, t_best)
+            hit_s, tn_s = _slab(Array3f(lo_xy[slot], lo_xy[4 + slot], lo_z_hi_x[slot]),
+                                Array3f(lo_z_hi_x[4 + slot], hi_yz[slot], hi_yz[4 + slot]),
+                                o, inv_d, t_best)
             ref_s = dr.reinterpret_array(UInt32, refs_f[slot])
             leaf_s = (ref_s & _LEAF_BIT) != 0
             pending |= dr.select(hit_s & leaf_s, 1 << slot, 0)
@@ -162,14 +177,34 @@ def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
         descend = keys[0] < dr.inf
         cur = dr.select(descend, refs[0], cur)
         pop = alive & ~descend
-        while pop:
-            empty = sp == 0
-            alive &= ~empty
-            pop &= ~empty
-            sp = dr.select(pop, sp - 1, sp)
-            cur = dr.select(pop, stack.read(sp, pop), cur)
-            pop &= stack_t.read(sp, pop) > t_best
+        sp, cur, alive = _pop(stack, stack_t, sp, cur, alive, pop, t_best)
     return found, t_best, payload
+
+
+def _pop(stack, stack_t, sp, cur, alive, pop, t_best):
+    """Where ``pop``, the next node from the stack (a ray with an empty stack is done):
+    ``(sp, cur, alive)``. Closest hit skips entries that start beyond ``t_best``; any
+    hit (``stack_t`` None) pops once, with no inner loop."""
+    if stack_t is not None:
+        return _pop_closest(stack, stack_t, sp, cur, alive, pop, t_best)
+    empty = sp == 0
+    alive &= ~(pop & empty)
+    pop &= ~empty
+    sp = dr.select(pop, sp - 1, sp)
+    cur = dr.select(pop, stack.read(sp, pop), cur)
+    return sp, cur, alive
+
+
+@dr.syntax
+def _pop_closest(stack, stack_t, sp, cur, alive, pop, t_best):
+    while pop:
+        empty = sp == 0
+        alive &= ~empty
+        pop &= ~empty
+        sp = dr.select(pop, sp - 1, sp)
+        cur = dr.select(pop, stack.read(sp, pop), cur)
+        pop &= stack_t.read(sp, pop) > t_best
+    return sp, cur, alive
 
 
 def _keep(hit, values, payload) -> tuple:
