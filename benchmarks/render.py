@@ -18,8 +18,11 @@ resident memory (``os.wait4``). gptrace and Mitsuba alternate, scene by scene.
 ``--cold`` points Dr.Jit's kernel cache (both renderers') at an empty folder, so first
 runs include compilation; otherwise first runs find their kernels on disk.
 
-    python benchmarks/render.py [--res 128] [--spp 64] [--repeat 3] [--cold]
-        [--only NAME ...] [--variants own diffuse] [--max-lanes N]
+    python benchmarks/render.py [--res 128 | --size WxH] [--spp 64] [--repeat 3] [--cold]
+        [--only NAME ...] [--variants own diffuse] [--max-lanes N] [--baseline DIR]
+
+``--baseline DIR`` runs the gptrace of another checkout too (``git worktree add DIR
+COMMIT``), just before this one on each scene, so old and new are measured in one run.
 """
 from __future__ import annotations
 
@@ -58,14 +61,18 @@ def _is(d, tag: str) -> bool:
     return isinstance(d, dict) and d.get("__tag__") == tag
 
 
-def _resized(d: dict, res: int) -> dict:
-    """``d`` with every film's short side set to ``res`` pixels (aspect ratio kept)."""
+def _resized(d: dict, res) -> dict:
+    """``d`` with every film's short side set to ``res`` pixels (aspect ratio kept), or
+    with every film ``res = (width, height)`` pixels."""
     out = {}
     for k, v in d.items():
         if _is(v, "film"):
             w, h = int(v.get("width", 768)), int(v.get("height", 576))
-            long_ = max(1, round(res * max(w, h) / min(w, h)))
-            v = {**v, "width": long_ if w >= h else res, "height": res if w >= h else long_}
+            if isinstance(res, tuple):
+                v = {**v, "width": res[0], "height": res[1]}
+            else:
+                long_ = max(1, round(res * max(w, h) / min(w, h)))
+                v = {**v, "width": long_ if w >= h else res, "height": res if w >= h else long_}
         elif isinstance(v, dict):
             v = _resized(v, res)
         out[k] = v
@@ -103,8 +110,9 @@ def _to_json(x):
     raise TypeError(f"cannot write {type(x).__name__} of the scene dict as JSON")
 
 
-def scene_json(path, params: dict, res: int, variant: str) -> dict:
-    """The scene dict both renderers load, in JSON form (transforms as 4x4 lists)."""
+def scene_json(path, params: dict, res, variant: str) -> dict:
+    """The scene dict both renderers load, in JSON form (transforms as 4x4 lists); ``res``
+    as :func:`_resized` takes it."""
     from gptrace.readers.xml import load_xml
     d = _resized(load_xml(str(path), **params), res)
     if variant == "diffuse":
@@ -156,11 +164,14 @@ def child(renderer: str, file: str, spp: int, repeat: int, max_lanes: int) -> No
                       "mean": float(np.mean(img))}))
 
 
-def run_child(renderer: str, file: str, args, env) -> dict:
+def run_child(renderer: str, file: str, args, env, root: Path = ROOT) -> dict:
     """Run :func:`child` in a fresh interpreter: its figures, process wall time and
-    peak RSS (MB)."""
-    cmd = [sys.executable, __file__, "--child", renderer, file, "--spp", str(args.spp),
-           "--repeat", str(args.repeat), "--max-lanes", str(args.max_lanes)]
+    peak RSS (MB). ``root``: the checkout whose gptrace and benchmark script run."""
+    cmd = [sys.executable, str(root / "benchmarks" / "render.py"), "--child", renderer, file,
+           "--spp", str(args.spp), "--repeat", str(args.repeat), "--max-lanes",
+           str(args.max_lanes)]
+    if root != ROOT:
+        env = {**env, "PYTHONPATH": os.pathsep.join([str(root), env.get("PYTHONPATH", "")])}
     t = time.perf_counter()
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
     out, err = p.stdout.read(), p.stderr.read()
@@ -176,6 +187,8 @@ def run_child(renderer: str, file: str, args, env) -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--res", type=int, default=128, help="pixels on the film's short side")
+    ap.add_argument("--size", default=None, metavar="WxH",
+                    help="every film exactly W x H pixels (instead of --res)")
     ap.add_argument("--spp", type=int, default=64)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--cold", action="store_true",
@@ -183,6 +196,9 @@ def main(argv=None) -> int:
     ap.add_argument("--only", nargs="*", default=None, help="scene names (default: all)")
     ap.add_argument("--variants", nargs="*", default=["own", "diffuse"])
     ap.add_argument("--max-lanes", type=int, default=0, help="gptrace's pass size (0: default)")
+    ap.add_argument("--baseline", type=Path, default=None,
+                    help="another checkout of gptrace (e.g. a git worktree of an older "
+                         "commit), run before this one on every scene: a row of its own")
     ap.add_argument("--child", nargs=2, metavar=("RENDERER", "FILE"), help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child:
@@ -194,7 +210,9 @@ def main(argv=None) -> int:
     env = dict(os.environ)
     if args.cold:
         env["DRJIT_CACHE_DIR"] = tempfile.mkdtemp(prefix="drjit-cache-")
-    print(f"short side {args.res} px, {args.spp} spp, warm = best of {args.repeat}, "
+    res = tuple(int(x) for x in args.size.split("x")) if args.size else args.res
+    sides = f"film {args.size}" if args.size else f"short side {args.res}"
+    print(f"{sides} px, {args.spp} spp, warm = best of {args.repeat}, "
           f"{os.cpu_count()} CPUs{', empty kernel cache' if args.cold else ''}")
     print(f"{'scene':22s} {'variant':7s} {'size':>9s} | {'gptrace process':>15s} {'load':>6s} "
           f"{'first':>6s} {'warm':>6s} {'RSS':>6s} | {'Mitsuba process':>15s} {'load':>6s} "
@@ -207,20 +225,23 @@ def main(argv=None) -> int:
             print(f"{name:22s} (scene file not found: {path})")
             continue
         for variant in args.variants:
-            d = scene_json(path, params, args.res, variant)
+            d = scene_json(path, params, res, variant)
             file = tmp / f"{name}-{variant}.json"
             file.write_text(json.dumps(d))
             film = next(v for s in d.values() if isinstance(s, dict)
                         for v in s.values() if _is(v, "film"))
-            g = run_child("gptrace", str(file), args, env)
+            rows = [("", ROOT)] + ([("baseline ", args.baseline)] if args.baseline else [])
+            results = [(label, run_child("gptrace", str(file), args, env, root))
+                       for label, root in rows[::-1]]
             m = run_child("mitsuba", str(file), args, env)
-            r = {k: g[k] / m[k] for k in ("process", "first", "warm", "rss")}
-            print(f"{name:22s} {variant:7s} {film['width']:4d}x{film['height']:<4d} | "
-                  f"{g['process']:14.2f}s {g['load']:5.2f}s {g['first']:5.2f}s "
-                  f"{g['warm']:5.2f}s {g['rss']:5.0f}M | {m['process']:14.2f}s "
-                  f"{m['load']:5.2f}s {m['first']:5.2f}s {m['warm']:5.2f}s "
-                  f"{m['rss']:5.0f}M | {r['process']:12.2f}x "
-                  f"{r['first']:5.2f}x {r['warm']:5.2f}x {r['rss']:5.2f}x", flush=True)
+            for label, g in results:
+                r = {k: g[k] / m[k] for k in ("process", "first", "warm", "rss")}
+                print(f"{label + name:22s} {variant:7s} {film['width']:4d}x{film['height']:<4d} | "
+                      f"{g['process']:14.2f}s {g['load']:5.2f}s {g['first']:5.2f}s "
+                      f"{g['warm']:5.2f}s {g['rss']:5.0f}M | {m['process']:14.2f}s "
+                      f"{m['load']:5.2f}s {m['first']:5.2f}s {m['warm']:5.2f}s "
+                      f"{m['rss']:5.0f}M | {r['process']:12.2f}x "
+                      f"{r['first']:5.2f}x {r['warm']:5.2f}x {r['rss']:5.2f}x", flush=True)
     print("ratio = gptrace / Mitsuba (lower is better for gptrace); process = whole process, "
           "end to end")
     return 0

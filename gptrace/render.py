@@ -35,10 +35,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .backend import Array2f, Array3f, Float, UInt32, dr
+from .backend import Array2f, Array3f, Array3u, Float, UInt32, dr
 from .budget import Budget, BudgetState
 from .checkpoint import Checkpoint, CheckpointError, halt, halt_point
+from .frozen_pass import FrozenPasses
 
+# 4M lanes: at 1920 x 1080, 2M (1 spp a pass) peaks 62 MB lower but merges twice as many
+# passes on the host, O(pixels) each (docs/benchmarks.md, "Memory").
 DEFAULT_MAX_LANES = 1 << 22
 BAD_KINDS = ("NaN", "Inf", "negative")
 
@@ -114,17 +117,15 @@ def _scrub(L: Array3f):
     return dr.select(nan | inf | neg, Array3f(0.0), L), (nan, inf, neg)
 
 
-def trace_pass(scene, spec: PassSpec) -> PassSums:
-    """Trace the pass ``spec``: the film sums of the image, then one buffer for every three
-    AOV channels of an integrator that has them (``sample_aovs``), filtered alike."""
-    t0 = time.perf_counter()
+def _trace(scene, seed: int, spp: int, offset: UInt32):
+    """The device side of a pass (two kernels: the paths, then the film's sums with the
+    bad-sample counts): its film buffers and its per-pixel counts of bad samples."""
     film, camera, sampler = scene.film, scene.camera, scene.sampler
-    W, H, spp = film.width, film.height, spec.spp
-    n = W * H * spp
-    idx = dr.arange(UInt32, n)
-    pixel = idx // dr.opaque(UInt32, spp)
-    sampler.start(spec.seed, pixel,
-                  idx % dr.opaque(UInt32, spp) + dr.opaque(UInt32, spec.offset))
+    W, H = film.width, film.height
+    n = dr.opaque(UInt32, spp)
+    idx = dr.arange(UInt32, W * H * spp)
+    pixel = idx // n
+    sampler.start(seed, pixel, idx % n + offset)
     x, y = pixel % W, pixel // W
     pos = Array2f(x, y) + sampler.next_2d()
     ray = camera.sample_ray(Array2f(pos.x / W, pos.y / H))
@@ -135,20 +136,43 @@ def trace_pass(scene, spec: PassSpec) -> PassSums:
     L, masks = _scrub(Array3f(L))
     aovs = list(aovs) + [Float(0.0)] * (-len(aovs) % 3)
     values = [L] + [Array3f(*aovs[k:k + 3]) for k in range(0, len(aovs), 3)]
-    # One kernel traces the paths: a block sum or the film evaluates its input, and each
-    # of them would otherwise trace the whole path again for its own unevaluated input.
+    # One kernel traces the paths: the film gathers from its outputs, which would
+    # otherwise each trace the whole path again.
     dr.eval(pos, values, masks)
-    buffers = [film.accumulate(pos, v, spp) for v in values]
-    dr.eval(buffers)
-    # Counted after the film's kernels and by scattering: at 1 spp the counts have the
-    # film's size and would join its kernels, and a block sum of 1 sample is no
-    # reduction, so passes of 1 spp would launch kernels no other pass compiled.
-    bad = [dr.zeros(UInt32, W * H) for _ in masks]
-    for counts, m in zip(bad, masks):
-        dr.scatter_add(counts, UInt32(1), pixel, m)
-    dr.eval(bad)
-    return PassSums(spec, np.array([np.asarray(b) for b in buffers]),
-                    np.array([np.asarray(b) for b in bad]), time.perf_counter() - t0)
+    buffers = film.accumulate(pos, values, spp)
+    # The counts: one lane per pixel looping over its samples, like the film's sums,
+    # so both are one kernel whatever the pass size (spp is opaque).
+    first = dr.arange(UInt32, W * H) * n
+
+    def count(s, counts):
+        return s + 1, tuple(c + dr.select(dr.gather(type(m), m, first + s), 1, 0)
+                            for c, m in zip(counts, masks))
+
+    _, bad = dr.while_loop((dr.zeros(UInt32, W * H), tuple(dr.zeros(UInt32, W * H)
+                                                           for _ in masks)),
+                           lambda s, counts: s < n, count)
+    counts = dr.empty(UInt32, W * H * len(masks))   # (pixel, kind), one packet scatter
+    dr.scatter(counts, Array3u(*bad), dr.arange(UInt32, W * H))
+    dr.eval(buffers, counts)
+    return buffers, counts
+
+
+_frozen = FrozenPasses(_trace)
+
+
+def trace_pass(scene, spec: PassSpec, freeze: bool = True) -> PassSums:
+    """Trace the pass ``spec``: the film sums of the image, then one buffer for every three
+    AOV channels of an integrator that has them (``sample_aovs``), filtered alike.
+    With ``freeze``, a pass of the same seed and size as an earlier one of the scene
+    replays its kernels instead of tracing them again (:mod:`gptrace.frozen_pass`)."""
+    t0 = time.perf_counter()
+    args = (scene, spec.seed, spec.spp, dr.opaque(UInt32, spec.offset))
+    buffers, bad = _frozen(*args) if freeze else _trace(*args)
+    # Views of Dr.Jit's host memory where one array suffices, not copies.
+    sums = np.asarray(buffers[0])[None] if len(buffers) == 1 else \
+        np.stack([np.asarray(b) for b in buffers])
+    return PassSums(spec, sums, np.asarray(bad).reshape(-1, len(BAD_KINDS)).T,
+                    time.perf_counter() - t0)
 
 
 class Accumulator:
@@ -175,17 +199,29 @@ class Accumulator:
         if s.index != len(self.passes) or s.offset != self.spp:
             raise RuntimeError(f"pass {s.index} (offset {s.offset}) merged out of order: "
                                f"{len(self.passes)} passes, {self.spp} spp merged")
-        b = p.buffers.astype(np.float64)
+        b = p.buffers
         if b.shape != self.sums.shape:
             raise RuntimeError(f"pass {s.index} has film sums of shape {b.shape}, "
                                f"expected {self.sums.shape}")
-        self.sums += b
-        img = self.film.develop(b[0])
-        self.m1 += s.spp * img
-        self.m2 += s.spp * img * img
-        self.bad += p.bad
+        np.add(self.sums, b, out=self.sums)   # in float64, without a float64 copy of b
+        total = 0.0
+        for rows, flat in self._blocks():      # O(width) temporaries, not O(pixels)
+            img = self.film.develop(b[0, flat])
+            total += float(img.sum())
+            term = s.spp * img
+            self.m1[rows] += term
+            term *= img
+            self.m2[rows] += term
+        if p.bad.any():   # the counts' pages are not touched while there is nothing to count
+            self.bad += p.bad
         self.passes.append([s.seed, s.spp, s.offset])
-        self.means.append(float(img.mean()))
+        self.means.append(total / self.m1.size)
+
+    def _blocks(self, rows: int = 64):
+        """(rows, film buffer elements) of consecutive blocks of film rows."""
+        W, H = self.film.width, self.film.height
+        for y in range(0, H, rows):
+            yield slice(y, y + rows), slice(y * W * 4, min(y + rows, H) * W * 4)
 
     def image(self) -> np.ndarray:
         return self.film.develop(self.sums[0])
@@ -198,11 +234,16 @@ class Accumulator:
 
     def stderr(self) -> np.ndarray:
         """Per-pixel standard error from the spread of the pass images, weighted by spp."""
+        out = np.full((self.film.height, self.film.width, 3), np.nan)
+        if len(self.passes) >= 2:
+            for rows, _ in self._blocks():
+                out[rows] = self._stderr(rows)
+        return out
+
+    def _stderr(self, rows: slice) -> np.ndarray:
         K, N = len(self.passes), self.spp
-        if K < 2:
-            return np.full((self.film.height, self.film.width, 3), np.nan)
-        mean = self.m1 / N
-        var = np.maximum(self.m2 - N * mean * mean, 0.0) / (K - 1)  # per-sample variance
+        mean = self.m1[rows] / N
+        var = np.maximum(self.m2[rows] - N * mean * mean, 0.0) / (K - 1)  # per sample
         return np.sqrt(var / N)
 
     def errors(self) -> tuple[float, float]:
@@ -218,9 +259,12 @@ class Accumulator:
         mu_k = np.array(self.means)
         mu = float(np.dot(n, mu_k) / N)
         se = math.sqrt(float(np.dot(n, (mu_k - mu) ** 2)) / (K - 1) / N)
-        value = np.linalg.norm(self.m1 / N, axis=2)
-        err = np.linalg.norm(self.stderr(), axis=2)
-        rel = np.divide(err, value, out=np.where(err > 0, np.inf, 0.0), where=value > 0)
+        rel = np.empty((self.film.height, self.film.width))
+        for rows, _ in self._blocks():
+            value = np.linalg.norm(self.m1[rows] / N, axis=2)
+            err = np.linalg.norm(self._stderr(rows), axis=2)
+            rel[rows] = np.divide(err, value, out=np.where(err > 0, np.inf, 0.0),
+                                  where=value > 0)
         self._errors = (K, (_ratio(se, abs(mu)), float(np.median(rel))))
         return self._errors[1]
 
@@ -369,7 +413,7 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     reason = budget.stop_reason(status())
     interrupted = False
     next_index, next_offset = len(acc.passes), acc.spp
-    with _StopAfterPass() as stop, _cancelling(executor):
+    with _StopAfterPass() as stop, _cancelling(executor), _frozen.rendering(scene):
         while reason is None:
             while not stop.requested and len(in_flight) < executor.window:
                 n = budget.next_pass(status())
@@ -388,7 +432,7 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
             done = executor.next_done()
             if halt_point("pass"):
                 halt()
-            ready[done.spec.index] = done
+            ready[done.spec.index], done = done, None   # freed once merged
             while reason is None and len(acc.passes) in ready:
                 del in_flight[len(acc.passes)]
                 acc.add(ready.pop(len(acc.passes)))
@@ -404,6 +448,9 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
             if reason is None and stop.requested:
                 interrupted = True
                 break
+    # The passes' device memory, which Dr.Jit keeps for reuse, is not needed for the
+    # result: returned before the result's arrays are made.
+    dr.flush_malloc_cache()
     e_mean, e_median = acc.errors()
     return RenderResult(image=acc.image(), stderr=acc.stderr(), spp=acc.spp,
                         passes=len(acc.passes), seconds=earlier + clock() - start,

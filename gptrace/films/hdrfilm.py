@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from gptrace.backend import Array2f, Array3f, Float, Int32, UInt32, dr
+from gptrace.backend import Array2f, Array3f, Array4f, Float, Int32, UInt32, dr
 from gptrace import limits
 from gptrace.filters.box import BoxFilter
 from gptrace.plugin import Plugin
@@ -64,58 +64,67 @@ class Film(Plugin):
     def size(self):
         return self.width, self.height
 
-    def accumulate(self, pos: Array2f, L: Array3f, spp: int) -> Float:
-        """Filtered sums of one pass, as an (H*W*4,) buffer of (Σ w L, Σ w) per pixel.
+    def accumulate(self, pos: Array2f, L, spp: int) -> Float:
+        """Filtered sums of one pass, as an (H*W*4,) buffer of (Σ w L, Σ w) per pixel; for a
+        list of values at the same positions, the list of their buffers.
 
         Lane ``i`` holds sample ``i % spp`` of pixel ``i // spp``. Instead of scattering
         each sample to its neighbours (floating-point atomics add in a run-dependent
         order), every pixel gathers the samples of the neighbouring pixels that can reach
-        it, one neighbour offset at a time, and sums them with a block reduction: the
-        same seed then gives a bit-identical image."""
+        it, sample by sample and one neighbour offset at a time, in a fixed order: the
+        same seed then gives a bit-identical image. All of it is one kernel of one lane
+        per pixel (a loop over the samples, ``spp`` opaque so that passes of any size
+        share it), written straight into the interleaved buffer."""
         W, H = self.width, self.height
         f = self.rfilter
-        L = Array3f(L)
-        dr.eval(pos, L)
-        if isinstance(f, BoxFilter):
-            # Every sample lies inside its own pixel, with weight 1.
-            rgb = [dr.block_sum(c, spp) for c in (L.x, L.y, L.z)]
-            w = dr.opaque(Float, float(spp), W * H)  # opaque: passes differ in spp
-            return self._interleave(rgb + [w])
-        # A sample of pixel q can reach pixel p if |q + u - (p + 0.5)| <= r, u in [0, 1).
-        r = f.radius
-        offsets = range(math.ceil(-0.5 - r), math.ceil(0.5 + r))
-        pixel = dr.arange(UInt32, W * H * spp) // dr.opaque(UInt32, spp)
+        values = [Array3f(v) for v in L] if isinstance(L, (list, tuple)) else [Array3f(L)]
+        dr.eval(pos, values)
+        n = dr.opaque(UInt32, spp)
+        pixel = dr.arange(UInt32, W * H)
         px, py = Int32(pixel % W), Int32(pixel // W)
-        sample = dr.arange(UInt32, W * H * spp) % dr.opaque(UInt32, spp)
-        # Per lane (pixel p, sample s): the contributions of sample s of every neighbour
-        # of p, in a fixed order, in one kernel; then one block sum per channel.
-        acc = [dr.zeros(Float, W * H * spp) for _ in range(CHANNELS)]
-        for dy in offsets:
-            for dx in offsets:
+        if isinstance(f, BoxFilter):
+            offsets = [(0, 0)]   # every sample lies inside its own pixel, with weight 1
+        else:
+            # A sample of pixel q can reach pixel p if |q + u - (p + 0.5)| <= r, u in [0, 1).
+            r = range(math.ceil(-0.5 - f.radius), math.ceil(0.5 + f.radius))
+            offsets = [(dx, dy) for dy in r for dx in r]
+        cx, cy = Float(px) + 0.5, Float(py) + 0.5
+
+        def body(s, acc):
+            acc = list(acc)
+            for dx, dy in offsets:
                 qx, qy = px + dx, py + dy
                 ok = (qx >= 0) & (qy >= 0) & (qx < W) & (qy < H)
-                lane = (UInt32(qy) * W + UInt32(qx)) * dr.opaque(UInt32, spp) + sample
-                p = dr.gather(Array2f, pos, lane, ok)
-                v = dr.gather(Array3f, L, lane, ok)
-                w = f.eval(Float(px) + 0.5 - p.x) * f.eval(Float(py) + 0.5 - p.y)
-                w = dr.select(ok, w, 0.0)
-                for c, value in enumerate((v.x * w, v.y * w, v.z * w, w)):
-                    acc[c] += value
-        dr.eval(acc)
-        sums = [dr.block_sum(a, spp) for a in acc]
-        return self._interleave(sums)
+                lane = (UInt32(qy) * W + UInt32(qx)) * n + s
+                if isinstance(f, BoxFilter):
+                    w = Float(1.0)
+                else:
+                    p = dr.gather(Array2f, pos, lane, ok)
+                    w = dr.select(ok, f.eval(cx - p.x) * f.eval(cy - p.y), 0.0)
+                for b, value in enumerate(values):
+                    v = dr.gather(Array3f, value, lane, ok)
+                    for c, term in enumerate((v.x * w, v.y * w, v.z * w, w)):
+                        acc[CHANNELS * b + c] = acc[CHANNELS * b + c] + term
+            return s + 1, tuple(acc)
 
-    @staticmethod
-    def _interleave(channels: list) -> Float:
-        n = dr.width(channels[0])
-        out = dr.zeros(Float, n * CHANNELS)
-        idx = dr.arange(UInt32, n) * CHANNELS
-        for c, value in enumerate(channels):
-            dr.scatter(out, value, idx + c)
-        return out
+        s, acc = dr.while_loop(
+            (dr.zeros(UInt32, W * H), tuple(dr.zeros(Float, W * H)
+                                           for _ in range(CHANNELS * len(values)))),
+            lambda s, acc: s < n, body)
+        # One packet scatter per buffer: a second scatter into the same buffer would
+        # start a kernel of its own (Dr.Jit orders writes to a buffer by kernels).
+        out = []
+        for b in range(len(values)):
+            buf = dr.empty(Float, W * H * CHANNELS)
+            dr.scatter(buf, Array4f(*acc[CHANNELS * b:CHANNELS * (b + 1)]), pixel)
+            out.append(buf)
+        return out if isinstance(L, (list, tuple)) else out[0]
 
     def develop(self, buffer: np.ndarray) -> np.ndarray:
-        """Normalised (H, W, 3) image from an accumulated (H*W*4,) buffer."""
-        b = np.asarray(buffer, dtype=np.float64).reshape(self.height, self.width, CHANNELS)
+        """Normalised (H, W, 3) image from an accumulated (H*W*4,) buffer (or the
+        (rows, W, 3) image of a buffer of whole rows)."""
+        b = np.asarray(buffer).reshape(-1, self.width, CHANNELS)
         w = b[..., 3:4]
-        return np.where(w > 0, b[..., :3] / np.where(w > 0, w, 1.0), 0.0)
+        out = np.zeros(b.shape[:-1] + (3,))
+        # In float64 (the inputs cast in the ufunc's buffers, not copied first).
+        return np.divide(b[..., :3], w, out=out, where=w > 0, dtype=np.float64)
