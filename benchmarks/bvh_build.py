@@ -9,10 +9,10 @@ build kernels from numba's disk cache; that cost is measured apart, in fresh pro
 
 The SAH cost of the binary tree (``BVH.sah_cost``) and of the 4-wide tree
 (``wide_sah_cost``), with the build's cost constants, is printed next to the cost of the
-builder it replaced (a breadth-first numpy build with the same bins, leaf rule and
-costs), recorded from that builder on the same meshes.
+builder it replaced (the same binned SAH, single-threaded top, in-place partitions),
+recorded from that builder on the same meshes.
 
-    python benchmarks/bvh_build.py [--repeat 5] [--small-only]
+    python benchmarks/bvh_build.py [--repeat 5] [--only 100k|1M]
 """
 from __future__ import annotations
 
@@ -28,10 +28,12 @@ from gptrace.backend import dr
 
 from bvh_rays import best_times, bumpy_sphere, parse_and_set_up
 
-#: (binary SAH cost, 4-wide SAH cost, 4-wide nodes) of the numpy breadth-first builder
-#: (commit 8733bbc) on ``bumpy_sphere(n)``, keyed by n.
-PREVIOUS = {91: (42.931819905985925, 24.772013777639394, 25747),
-            289: (51.862877023364184, 29.362438174151425, 274993)}
+#: (binary SAH cost, 4-wide SAH cost, 4-wide nodes) of the previous builder (commit
+#: e1cdbf8) on ``bumpy_sphere(n)``, keyed by n.
+PREVIOUS = {91: (42.93188777877082, 24.77217911246145, 25749),
+            289: (51.8629288766716, 29.362399456184882, 274986)}
+#: ``--only`` choices: the ``bumpy_sphere`` grid of each mesh.
+MESHES = {"100k": 91, "1M": 289}
 
 _FIRST_BUILD = """
 import time
@@ -110,12 +112,12 @@ def run(n_grid: int, repeat: int, mi) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--small-only", action="store_true", help="only the ~100k-triangle mesh")
+    ap.add_argument("--only", choices=sorted(MESHES), help="only this mesh (triangles)")
     args, mi = parse_and_set_up(ap)
     first, second = first_build()
     print(f"first BVH of a process (200 triangles): {first:.3f} s, the next {second * 1e3:.1f} ms "
           f"(numba import and kernel cache load: {first - second:.3f} s)")
-    for n_grid in (91,) if args.small_only else (91, 289):
+    for n_grid in [MESHES[args.only]] if args.only else MESHES.values():
         run(n_grid, args.repeat, mi)
 
 

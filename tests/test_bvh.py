@@ -418,6 +418,17 @@ def soups(rng):
         yield tri.min(axis=1), tri.max(axis=1)
 
 
+def test_from_mesh_is_the_bvh_of_the_gathered_triangles():
+    pos, faces = cube_sphere(7, bumpy=True)
+    a, b = BVH.from_mesh(pos, faces), BVH(pos[faces])
+    for buf in ("nodes", "tris", "perm"):
+        bits = [np.asarray(getattr(x, buf)).view(np.uint32) for x in (a, b)]  # NaN slots
+        assert np.array_equal(*bits)
+    assert a.sah_cost == b.sah_cost
+    with pytest.raises(IndexError):
+        BVH.from_mesh(pos, np.where(faces == 5, len(pos), faces))
+
+
 @pytest.mark.parametrize("max_leaf", [1, 4, 15])
 def test_build_invariants(max_leaf):
     rng = np.random.default_rng(10)
@@ -427,6 +438,7 @@ def test_build_invariants(max_leaf):
 
 def test_build_degenerate_inputs(monkeypatch):
     monkeypatch.setattr(bvh_build, "_PARALLEL_MIN", 0)  # the threaded path too
+    monkeypatch.setattr(bvh_build, "_TOP_MIN", 16)
     rng = np.random.default_rng(11)
     for n in (1, 2, 3, 9, 300):
         lo = np.zeros((n, 3), np.float32)
@@ -445,11 +457,14 @@ def test_build_degenerate_inputs(monkeypatch):
 
 
 def test_build_does_not_depend_on_threads(monkeypatch):
+    # A top of several levels split by the threads together (slices of each node).
     monkeypatch.setattr(bvh_build, "_PARALLEL_MIN", 0)
+    monkeypatch.setattr(bvh_build, "_TOP_MIN", 16)
+    monkeypatch.setattr(bvh_build, "_TOP_SHARE", 32)
     rng = np.random.default_rng(12)
     lo, hi = list(soups(rng))[3]
     one = build_bvh(lo, hi, threads=1)
-    for threads in (2, 3):
+    for threads in (2, 3, 5):
         many = build_bvh(lo, hi, threads=threads)
         check_tree(many, lo, hi, 4)
         # The same tree, numbered otherwise: the same leaves and primitive order.

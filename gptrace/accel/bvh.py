@@ -2,12 +2,48 @@
 (``bvh_layout``), traversed in Dr.Jit (``bvh_traversal``)."""
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
 from ..backend import Array3f, Bool, Float, UInt32, device_array, dr
-from .bvh_build import build_bvh, sah_cost
+from .bvh_build import build_boxes, compiled, kernel, tree_sah_cost
 from .bvh_layout import _layout, _triangles
 from .bvh_traversal import traverse_triangles
+
+
+@kernel
+def _soup_boxes(tri, rec):
+    """``rec[i]`` = ``[lo, hi]`` of triangle ``tri[i]`` (F, 3, 3); NaN where a corner is."""
+    for i in range(tri.shape[0]):
+        for c in range(3):
+            a, b, d = tri[i, 0, c], tri[i, 1, c], tri[i, 2, c]
+            nan = not (a == a and b == b and d == d)
+            rec[i, c] = np.nan if nan else min(a, b, d)
+            rec[i, 3 + c] = np.nan if nan else max(a, b, d)
+
+
+@kernel
+def _mesh_boxes(pos, faces, rec):
+    """``_soup_boxes`` of the triangles ``pos[faces]`` without gathering them."""
+    for i in range(faces.shape[0]):
+        i0, i1, i2 = faces[i, 0], faces[i, 1], faces[i, 2]
+        for c in range(3):
+            a, b, d = pos[i0, c], pos[i1, c], pos[i2, c]
+            nan = not (a == a and b == b and d == d)
+            rec[i, c] = np.nan if nan else min(a, b, d)
+            rec[i, 3 + c] = np.nan if nan else max(a, b, d)
+
+
+@kernel
+def _mesh_corners(pos, faces, perm, out):
+    """``out[k]`` = ``pos[faces[perm[k]]]``: the triangles in BVH order."""
+    for k in range(perm.shape[0]):
+        f = perm[k]
+        for j in range(3):
+            v = faces[f, j]
+            for c in range(3):
+                out[k, j, c] = pos[v, c]
 
 
 class BVH:
@@ -27,28 +63,57 @@ class BVH:
     def __init__(self, vertices: np.ndarray, n_bins: int = 32, max_leaf: int = 4,
                  cost_trav: float = 1.0, cost_isect: float = 1.0):
         """``vertices``: (F, 3, 3), triangle ``i`` has corners ``vertices[i, 0..2]``."""
-        tri = np.asarray(vertices, dtype=np.float32).reshape(-1, 3, 3)
-        self.n_tris = len(tri)
-        lo, hi = tri.min(axis=1), tri.max(axis=1)
-        built = None
-        self.sah_cost = 0.0
+        tri = np.ascontiguousarray(vertices, dtype=np.float32).reshape(-1, 3, 3)
+        rec = np.empty((len(tri), 6), np.float32)
         if len(tri):
-            built = build_bvh(lo, hi, n_bins=n_bins, max_leaf=max_leaf, cost_trav=cost_trav,
-                              cost_isect=cost_isect)
-            self.sah_cost = sah_cost(built[0], built[1], built[2], built[4], cost_trav,
-                                     cost_isect)
-        nodes, perm, self.depth = _layout(lo, hi, built)
-        self.n_nodes = len(nodes)
-        self.nodes = device_array(Float, nodes)
-        self.tris = device_array(Float, _triangles(tri[perm]))
-        self.perm = device_array(UInt32, np.append(perm, 0))
+            compiled(globals(), "_soup_boxes")(tri, rec)
+        self._build(rec, lambda perm: tri[perm], n_bins, max_leaf, cost_trav, cost_isect)
 
     @classmethod
     def from_mesh(cls, positions: np.ndarray, faces: np.ndarray, **kw) -> "BVH":
-        """BVH of an indexed mesh: ``positions`` (V, 3), ``faces`` (F, 3) vertex indices."""
-        positions = np.asarray(positions, dtype=np.float32).reshape(-1, 3)
-        faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
-        return cls(positions[faces], **kw)
+        """BVH of an indexed mesh: ``positions`` (V, 3), ``faces`` (F, 3) vertex indices
+        in ``[0, V)``. The same BVH as of ``positions[faces]``, without that copy."""
+        pos = np.ascontiguousarray(positions, dtype=np.float32).reshape(-1, 3)
+        faces = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
+        if faces.size and (faces.min() < 0 or faces.max() >= len(pos)):
+            raise IndexError(f"face vertex index outside [0, {len(pos)})")
+        rec = np.empty((len(faces), 6), np.float32)
+        if len(faces):
+            compiled(globals(), "_mesh_boxes")(pos, faces, rec)
+
+        def corners(perm):
+            out = np.empty((len(perm), 3, 3), np.float32)
+            compiled(globals(), "_mesh_corners")(pos, faces, perm, out)
+            return out
+
+        bvh = cls.__new__(cls)
+        bvh._build(rec, corners, **kw)
+        return bvh
+
+    def _build(self, rec, corners, n_bins=32, max_leaf=4, cost_trav=1.0, cost_isect=1.0):
+        """Build over the triangle boxes ``rec`` (F, 6); ``corners(perm)``: the
+        (F, 3, 3) triangles of the faces ``perm``."""
+        self.n_tris = len(rec)
+        built, self.sah_cost = None, 0.0
+        if len(rec):
+            box, left, right, count, first, prims, depth = build_boxes(
+                rec, n_bins, max_leaf, cost_trav, cost_isect)
+            built = (box[:, :3], box[:, 3:], left, right, count, first, prims, depth)
+        perm = built[6] if built else np.zeros(0, np.int32)
+
+        def rows():  # the triangle rows and the SAH cost, on a thread beside the layout
+            if built:
+                self.sah_cost = tree_sah_cost(box, left, count, cost_trav, cost_isect)
+            return _triangles(corners(perm) if len(perm) else np.zeros((0, 3, 3), np.float32))
+
+        with ThreadPoolExecutor(1) as pool:
+            tris = pool.submit(rows)
+            # rec is in BVH order now; _layout reads only its overall bounds.
+            nodes, _, self.depth = _layout(rec[:, :3], rec[:, 3:], built)
+            self.n_nodes = len(nodes)
+            self.nodes = device_array(Float, nodes)
+            self.tris = device_array(Float, tris.result())
+        self.perm = device_array(UInt32, np.append(perm, 0))
 
     def intersect(self, o: Array3f, d: Array3f, tmax: Float, active: Bool = True):
         """Closest hit with ``0 < t < tmax``: ``(hit, t, prim, u, v)``, ``prim`` the input face.

@@ -10,10 +10,14 @@ and gathers both children's boxes and centroid boxes. A node whose centroids all
 coincide is split at the median, and so is every node that could otherwise end deeper
 than ``_MAX_DEPTH`` levels; this bounds the traversal stack for any input.
 
-From ``_PARALLEL_MIN`` primitives on, the top of the tree is built on one thread until
-every open node holds at most 1 / (4 * threads) of the primitives; those subtrees are
-then built on ``threads`` threads (Dr.Jit's count) and joined. The tree does not depend
-on the thread count.
+From ``_PARALLEL_MIN`` primitives on, the build runs on ``threads`` threads (Dr.Jit's
+count) in two phases. The top of the tree, the nodes of more than 1 / ``_TOP_SHARE`` of
+the primitives, is split one node at a time with each pass shared among the threads:
+each bins a slice of the node (the bins are merged: counts add, boxes take the min and
+max), then moves its slice's primitives, in order, to the children's ranges of a second
+buffer (a stable partition, so the order does not depend on the slicing). The
+subtrees below are then built whole, one per thread at a time, and joined. The tree
+does not depend on the thread count.
 
 The kernels are compiled by numba (``kernel``) on the first build of a process and
 cached on disk, so importing gptrace does not import numba.
@@ -32,11 +36,13 @@ import numpy as np
 _MAX_DEPTH = 42
 #: Nodes with at most this many primitives are swept exactly instead of binned.
 _SMALL = 8
-#: The parallel build hands out subtrees of at most this share of the primitives per
-#: thread (more, smaller subtrees balance the threads' loads).
-_TASKS_PER_THREAD = 4
 #: Fewer primitives than this are built on one thread (a thread pool costs more).
 _PARALLEL_MIN = 1 << 15
+#: The top of a parallel build: nodes of more than 1 / _TOP_SHARE of the primitives and
+#: more than _TOP_MIN (>= 15, the largest leaf, and > _SMALL: always binned and split).
+#: Below it, at least _TOP_SHARE subtrees balance the threads' loads.
+_TOP_SHARE = 16
+_TOP_MIN = 1024
 
 _KERNELS: list[tuple[str, str]] = []
 
@@ -54,13 +60,32 @@ def compiled(module_globals: dict, name: str):
     all of them are replaced by their compiled versions before the first one runs.
     """
     if not hasattr(module_globals[name], "py_func"):
-        import numba
-
+        numba = _import_numba()
         for mod, fname in _KERNELS:
             g = vars(sys.modules[mod])
             if not hasattr(g[fname], "py_func"):
                 g[fname] = numba.njit(cache=True, nogil=True)(g[fname])
     return module_globals[name]
+
+
+def _import_numba():
+    """numba, its array support loaded without ``scipy.linalg``.
+
+    numba imports ``scipy.linalg`` (0.4 s or more) only to check whether ``np.dot`` can
+    work in kernels; none uses it. Made to fail, the check says no, and ``np.dot`` is
+    then unavailable to numba kernels of this process (unless scipy.linalg was loaded).
+    """
+    blas = "scipy.linalg.cython_blas"
+    block = blas not in sys.modules
+    if block:
+        sys.modules[blas] = None  # its import raises ImportError
+    try:
+        import numba
+        import numba.np.arraymath  # noqa: F401  (the check runs on this import)
+    finally:
+        if block:
+            del sys.modules[blas]
+    return numba
 
 
 @kernel
@@ -95,6 +120,16 @@ def _grow(out, rec, i):
         out[3 + c] = max(out[3 + c], hi)
         out[6 + c] = min(out[6 + c], m)
         out[9 + c] = max(out[9 + c], m)
+
+
+@kernel
+def _all_finite(rec):
+    """Whether every corner of the boxes ``rec`` is finite."""
+    for i in range(rec.shape[0]):
+        for c in range(6):
+            if not np.isfinite(rec[i, c]):
+                return False
+    return True
 
 
 @kernel
@@ -141,6 +176,14 @@ def _sweep_small(rec, ids, start, count, order, pre):
     Returns (cost, n_left) of the best split (cost ``inf`` without one) and leaves the
     node's primitives sorted by centroid along its axis.
     """
+    if count == 2:
+        # Every axis splits two primitives alike, at the same cost: axis 0 (as below).
+        i, j = start, start + 1
+        if rec[j, 0] + rec[j, 3] < rec[i, 0] + rec[i, 3]:
+            _swap(rec, ids, i, j)
+        a_i = _half_area(rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3], rec[i, 4], rec[i, 5])
+        a_j = _half_area(rec[j, 0], rec[j, 1], rec[j, 2], rec[j, 3], rec[j, 4], rec[j, 5])
+        return np.float64(a_i) + np.float64(a_j), 1
     best_cost, best_axis, best_nl = np.inf, 0, count // 2
     for a in range(3):
         # Insertion sort by centroid: stable, and fast for a handful of primitives.
@@ -167,8 +210,8 @@ def _sweep_small(rec, ids, start, count, order, pre):
             i = order[k]
             lx, ly, lz = min(lx, rec[i, 0]), min(ly, rec[i, 1]), min(lz, rec[i, 2])
             hx, hy, hz = max(hx, rec[i, 3]), max(hy, rec[i, 4]), max(hz, rec[i, 5])
-            p = pre[k - 1]
-            cost = (_half_area(p[0], p[1], p[2], p[3], p[4], p[5]) * k
+            j = k - 1
+            cost = (_half_area(pre[j, 0], pre[j, 1], pre[j, 2], pre[j, 3], pre[j, 4], pre[j, 5]) * k
                     + _half_area(lx, ly, lz, hx, hy, hz) * (count - k))
             # Ties (equal boxes) go to the more even split: a shallower tree.
             even = abs(2 * k - count) < abs(2 * best_nl - count)
@@ -185,19 +228,20 @@ def _sweep_small(rec, ids, start, count, order, pre):
 
 
 @kernel
-def _bin_sah(rec, start, end, cb, nb, scale, bin_cnt, bin_box, r_area, r_cnt):
-    """Binned SAH of ``rec[start:end]`` with centroid box ``cb``: (cost, axis, bin,
-    n_left) of the best split after a bin (cost ``inf`` without one). The other
-    arguments are scratch space; ``scale`` keeps the bins' scale per axis."""
+def _bin(rec, start, end, boxes, nb, scale, bin_cnt, bin_box):
+    """Bin ``rec[start:end]`` into ``nb`` bins per axis over the centroid box
+    ``boxes[6:]`` (``_bounds``' layout): counts ``bin_cnt`` (3, nb) and boxes ``bin_box``
+    (3, nb, 6); ``scale`` (3,) gets the bins per unit length on each axis (0 where the
+    centroids do not spread)."""
     for a in range(3):
-        e = cb[3 + a] - cb[a]
+        e = boxes[9 + a] - boxes[6 + a]
         scale[a] = nb * (1.0 - 1e-6) / e if e > 0 else 0.0
         for b in range(nb):
             bin_cnt[a, b] = 0
             for c in range(3):
                 bin_box[a, b, c] = np.inf
                 bin_box[a, b, 3 + c] = -np.inf
-    c0, c1, c2 = cb[0], cb[1], cb[2]
+    c0, c1, c2 = boxes[6], boxes[7], boxes[8]
     s0, s1, s2 = scale[0], scale[1], scale[2]
     for i in range(start, end):
         l0, l1, l2, h0, h1, h2 = rec[i, 0], rec[i, 1], rec[i, 2], rec[i, 3], rec[i, 4], rec[i, 5]
@@ -212,50 +256,111 @@ def _bin_sah(rec, start, end, cb, nb, scale, bin_cnt, bin_box, r_area, r_cnt):
             bin_box[a, b, 3] = max(bin_box[a, b, 3], h0)
             bin_box[a, b, 4] = max(bin_box[a, b, 4], h1)
             bin_box[a, b, 5] = max(bin_box[a, b, 5], h2)
-    n = end - start
+
+
+@kernel
+def _best_bin(n, nb, scale, bin_cnt, bin_box, r_area, r_cnt):
+    """The best split after a bin of ``_bin``'s bins over ``n`` primitives: (cost, axis,
+    bin, n_left), cost ``inf`` without one. ``r_area``, ``r_cnt``: scratch space."""
+    # Branch-free sweeps: an empty bin's box is empty (inf, -inf), so growing by it
+    # changes nothing (1.3-1.6x faster on nodes of 12-32 primitives than skipping it).
+    q = bin_box
     best_cost, best_axis, best_bin, best_nl = np.inf, 0, -1, n // 2
     for a in range(3):
         if scale[a] == 0.0:
             continue
         # Suffix areas and counts, then a prefix sweep: split after bin b.
-        for side in range(2):
-            lx = ly = lz = np.float32(np.inf)
-            hx = hy = hz = np.float32(-np.inf)
-            acc = 0
-            for q in range(nb - 1):
-                b = nb - 1 - q if side == 0 else q
-                if bin_cnt[a, b]:
-                    bx = bin_box[a, b]
-                    lx, ly, lz = min(lx, bx[0]), min(ly, bx[1]), min(lz, bx[2])
-                    hx, hy, hz = max(hx, bx[3]), max(hy, bx[4]), max(hz, bx[5])
-                acc += bin_cnt[a, b]
-                area = _half_area(lx, ly, lz, hx, hy, hz) if acc else 0.0
-                if side == 0:
-                    r_cnt[b], r_area[b] = acc, area
-                elif 0 < acc < n:
-                    cost = area * acc + r_area[b + 1] * r_cnt[b + 1]
-                    if cost < best_cost:
-                        best_cost, best_axis, best_bin, best_nl = cost, a, b, acc
+        lx = ly = lz = np.float32(np.inf)
+        hx = hy = hz = np.float32(-np.inf)
+        acc = 0
+        for b in range(nb - 1, 0, -1):
+            lx, ly, lz = min(lx, q[a, b, 0]), min(ly, q[a, b, 1]), min(lz, q[a, b, 2])
+            hx, hy, hz = max(hx, q[a, b, 3]), max(hy, q[a, b, 4]), max(hz, q[a, b, 5])
+            acc += bin_cnt[a, b]
+            r_cnt[b] = acc
+            r_area[b] = _half_area(lx, ly, lz, hx, hy, hz) if acc else 0.0
+        lx = ly = lz = np.float32(np.inf)
+        hx = hy = hz = np.float32(-np.inf)
+        acc = 0
+        for b in range(nb - 1):
+            lx, ly, lz = min(lx, q[a, b, 0]), min(ly, q[a, b, 1]), min(lz, q[a, b, 2])
+            hx, hy, hz = max(hx, q[a, b, 3]), max(hy, q[a, b, 4]), max(hz, q[a, b, 5])
+            acc += bin_cnt[a, b]
+            if 0 < acc < n:
+                cost = _half_area(lx, ly, lz, hx, hy, hz) * acc + r_area[b + 1] * r_cnt[b + 1]
+                if cost < best_cost:
+                    best_cost, best_axis, best_bin, best_nl = cost, a, b, acc
     return best_cost, best_axis, best_bin, best_nl
+
+
+@kernel
+def _bin_sah(rec, start, end, boxes, nb, scale, bin_cnt, bin_box, r_area, r_cnt):
+    """Binned SAH of ``rec[start:end]`` with box and centroid box ``boxes``:
+    ``_best_bin`` of ``_bin``'s bins."""
+    _bin(rec, start, end, boxes, nb, scale, bin_cnt, bin_box)
+    return _best_bin(end - start, nb, scale, bin_cnt, bin_box, r_area, r_cnt)
+
+
+@kernel
+def _right(rec, i, a, cmin, scale, nb, split_bin):
+    """Whether primitive ``i`` lies in a bin after ``split_bin`` on axis ``a``."""
+    m = np.float32(0.5) * (rec[i, a] + rec[i, 3 + a])
+    return min(int((m - cmin) * scale), nb - 1) > split_bin
 
 
 @kernel
 def _partition(rec, ids, start, end, a, cmin, scale, nb, split_bin, left, right):
     """Move the primitives of bins ``<= split_bin`` on axis ``a`` to the front; gathers
     each side's box and centroid box (as ``_bounds``) into ``left`` and ``right``."""
-    _empty(left)
-    _empty(right)
+    # Hoare's scheme swaps only misplaced pairs, and the boxes grow in local arrays,
+    # which the compiler knows do not alias rec: together 1.3-2.4x faster on a 1M
+    # split (shuffled / mesh order) than swapping every right one into the outputs.
+    lb, rb = np.empty(12, np.float32), np.empty(12, np.float32)
+    _empty(lb)
+    _empty(rb)
     i, j = start, end - 1
-    while i <= j:
-        m = np.float32(0.5) * (rec[i, a] + rec[i, 3 + a])
-        if min(int((m - cmin) * scale), nb - 1) > split_bin:
-            _swap(rec, ids, i, j)
-            k, out = j, right
-            j -= 1
-        else:
-            k, out = i, left
+    while True:
+        while i <= j and not _right(rec, i, a, cmin, scale, nb, split_bin):
+            _grow(lb, rec, i)
             i += 1
-        _grow(out, rec, k)
+        while i <= j and _right(rec, j, a, cmin, scale, nb, split_bin):
+            _grow(rb, rec, j)
+            j -= 1
+        if i >= j:
+            break
+        _swap(rec, ids, i, j)
+        _grow(lb, rec, i)
+        _grow(rb, rec, j)
+        i += 1
+        j -= 1
+    left[:] = lb
+    right[:] = rb
+
+
+@kernel
+def _scatter(src, src_ids, dst, dst_ids, start, end, a, boxes, scale, nb, split_bin, li, ri, out):
+    """Stable ``_partition`` of ``src[start:end]`` into ``dst``: the primitives of bins
+    ``<= split_bin`` go to ``li, li + 1, ...``, the others to ``ri, ...``; their boxes
+    and centroid boxes are gathered into ``out[:12]`` and ``out[12:]``. Returns the
+    final (li, ri)."""
+    lb, rb = np.empty(12, np.float32), np.empty(12, np.float32)
+    _empty(lb)
+    _empty(rb)
+    cmin = boxes[6 + a]
+    for i in range(start, end):
+        if _right(src, i, a, cmin, scale, nb, split_bin):
+            k, o = ri, rb
+            ri += 1
+        else:
+            k, o = li, lb
+            li += 1
+        for c in range(6):
+            dst[k, c] = src[i, c]
+        dst_ids[k] = src_ids[i]
+        _grow(o, src, i)
+    out[:12] = lb
+    out[12:] = rb
+    return li, ri
 
 
 @kernel
@@ -270,13 +375,11 @@ def _push(st_i, st_b, sp, start, end, parent, is_right, depth, boxes):
 
 @kernel
 def _build(rec, ids, start, end, root_box, depth0, n_bins, max_leaf, cost_trav, cost_isect,
-           max_depth, small, open_max):
+           max_depth, small):
     """Top-down build over ``rec[start:end]`` (boxes ``[lo, hi]``, permuted in place with
     ``ids``) from a root with box and centroid box ``root_box`` at depth ``depth0``.
 
-    A node of at most ``open_max`` primitives (other than the root) is left open: it is
-    made a leaf here and listed in ``pending`` as (node, depth) for a later build.
-    Returns (box, left, right, count, first, depth, pending) in depth-first order.
+    Returns (box, left, right, count, first, depth) in depth-first order.
     """
     cap = 2 * (end - start)
     box = np.empty((cap, 6), np.float32)  # untouched pages cost nothing
@@ -284,8 +387,6 @@ def _build(rec, ids, start, end, root_box, depth0, n_bins, max_leaf, cost_trav, 
     right = np.empty(cap, np.int32)
     count = np.empty(cap, np.int32)
     first = np.empty(cap, np.int32)
-    pending = np.empty((cap if open_max else 0, 2), np.int64)
-    n_pending = 0
 
     # Task stack: (start, end, parent, is_right, depth) and box + centroid box. The
     # right child is pushed first, so nodes are numbered in depth-first order and the
@@ -328,20 +429,16 @@ def _build(rec, ids, start, end, root_box, depth0, n_bins, max_leaf, cost_trav, 
         tree_depth = max(tree_depth, depth)
         if cnt <= 1:
             continue
-        if node > 0 and cnt <= open_max:
-            pending[n_pending, 0], pending[n_pending, 1] = node, depth
-            n_pending += 1
-            continue
 
         best_cost, best_axis, best_bin, best_nl = np.inf, 0, -1, cnt // 2
-        if depth + math.ceil(math.log2(cnt)) >= max_depth:
-            pass  # forced median split
+        if depth + 31 >= max_depth and depth + math.ceil(math.log2(cnt)) >= max_depth:
+            pass  # forced median split (cnt < 2^31: the log only near the bound)
         elif cnt <= small:
             best_cost, best_nl = _sweep_small(rec, ids, s, cnt, order, pre)
         else:
             nb = min(cnt, n_bins)
             best_cost, best_axis, best_bin, best_nl = _bin_sah(
-                rec, s, e, nb_box[6:], nb, scale, bin_cnt, bin_box, r_area, r_cnt)
+                rec, s, e, nb_box, nb, scale, bin_cnt, bin_box, r_area, r_cnt)
         area = _half_area(nb_box[0], nb_box[1], nb_box[2], nb_box[3], nb_box[4], nb_box[5])
         split_cost = cost_trav + cost_isect * best_cost / max(area, 1e-30)
         if cnt <= max_leaf and cost_isect * cnt <= split_cost:
@@ -361,7 +458,7 @@ def _build(rec, ids, start, end, root_box, depth0, n_bins, max_leaf, cost_trav, 
         sp = _push(st_i, st_b, sp, mid, e, node, 1, depth + 1, r_box)  # right, then left
         sp = _push(st_i, st_b, sp, s, mid, node, 0, depth + 1, l_box)
     return (box[:n_nodes], left[:n_nodes], right[:n_nodes], count[:n_nodes], first[:n_nodes],
-            tree_depth, pending[:n_pending])
+            tree_depth)
 
 
 def build_bvh(
@@ -381,61 +478,178 @@ def build_bvh(
     (every subtree's primitives are contiguous), ``depth`` the deepest leaf's level.
     ``threads`` defaults to Dr.Jit's thread count.
     """
-    assert 1 <= max_leaf <= 15 and 2 <= n_bins
+    rec = np.ascontiguousarray(np.concatenate([lo, hi], axis=1), dtype=np.float32)
+    box, left, right, count, first, ids, depth = build_boxes(
+        rec, n_bins, max_leaf, cost_trav, cost_isect, threads)
+    return box[:, :3], box[:, 3:], left, right, count, first, ids, depth
+
+
+def build_boxes(rec: np.ndarray, n_bins: int = 32, max_leaf: int = 4, cost_trav: float = 1.0,
+                cost_isect: float = 1.0, threads: int | None = None):
+    """``build_bvh`` over boxes ``rec`` (N, 6) float32 ``[lo, hi]``, which it reorders
+    (and whose non-finite boxes it replaces); the node boxes come as one (M, 6) array:
+    ``(box, left, right, count, first, prims, depth)``."""
+    assert 1 <= max_leaf <= 15 and 2 <= n_bins and rec.dtype == np.float32
     if threads is None:
         from ..backend import dr
 
         threads = dr.thread_count()
-    rec = np.ascontiguousarray(np.concatenate([lo, hi], axis=1), dtype=np.float32)
     n = len(rec)
-    bad = ~np.isfinite(rec).all(axis=1)
-    if bad.any():
+    if not compiled(globals(), "_all_finite")(rec):
+        bad = ~np.isfinite(rec).all(axis=1)
         # A box with a NaN or infinite corner (a triangle no ray can hit) becomes a
         # point inside the others, so that no node box is NaN or unbounded.
         point = rec[~bad, :3].min(axis=0) if (~bad).any() else np.zeros(3, np.float32)
         rec[bad] = np.concatenate([point, point])
     ids = np.arange(n, dtype=np.int32)
     build = compiled(globals(), "_build")
-    bounds = compiled(globals(), "_bounds")
     params = (int(n_bins), int(max_leaf), float(cost_trav), float(cost_isect), _MAX_DEPTH,
               _SMALL)
     root_box = np.empty(12, np.float32)
-    bounds(rec, 0, n, root_box)
-    open_max = n // (_TASKS_PER_THREAD * threads) if threads > 1 and n >= _PARALLEL_MIN else 0
-    box, left, right, count, first, depth, pending = build(rec, ids, 0, n, root_box, 0,
-                                                           *params, open_max)
-    if len(pending):
-        def subtree(task):
-            node, d = task
-            s, e = int(first[node]), int(first[node] + count[node])
-            sub_box = np.empty(12, np.float32)
-            bounds(rec, s, e, sub_box)
-            return build(rec, ids, s, e, sub_box, d, *params, 0)
-
-        with ThreadPoolExecutor(threads) as pool:
-            subs = list(pool.map(subtree, pending))
-        box, left, right, count, first, depth = _join(box, left, right, count, first, depth,
-                                                      pending[:, 0], subs)
-    return box[:, :3], box[:, 3:], left, right, count, first, ids, int(depth)
+    compiled(globals(), "_bounds")(rec, 0, n, root_box)
+    if n < _PARALLEL_MIN:
+        box, left, right, count, first, depth = build(rec, ids, 0, n, root_box, 0, *params)
+        return box, left, right, count, first, ids, int(depth)
+    with ThreadPoolExecutor(threads) as pool:
+        run = pool.map if threads > 1 else map
+        return _parallel(rec, ids, root_box, params, threads, run)
 
 
-def _join(box, left, right, count, first, depth, stubs, subs):
-    """The tree with the subtree ``subs[k]`` grafted in place of node ``stubs[k]``.
+def _slices(s: int, e: int, k: int) -> list[tuple[int, int]]:
+    """``[s, e)`` cut into ``k`` contiguous slices of nearly equal size."""
+    cut = [s + (e - s) * q // k for q in range(k + 1)]
+    return list(zip(cut[:-1], cut[1:]))
 
-    A subtree's root takes over its stub's slot; its other nodes are appended.
-    """
-    parts = [(box, left, right, count, first)]
-    off = len(left)
-    left, right = left.copy(), right.copy()
-    for stub, (s_box, s_left, s_right, s_count, s_first, s_depth, _) in zip(stubs, subs):
-        remap = lambda c: np.where(c > 0, c - 1 + off, -1)  # noqa: E731 (root -> stub)
-        left[stub], right[stub] = remap(s_left[:1])[0], remap(s_right[:1])[0]
-        parts.append((s_box[1:], remap(s_left[1:]), remap(s_right[1:]), s_count[1:],
-                      s_first[1:]))
-        off += len(s_left) - 1
-        depth = max(depth, s_depth)
-    parts[0] = (box, left, right, count, first)
-    return (*(np.concatenate(col) for col in zip(*parts)), depth)
+
+def _parallel(rec, ids, root_box, params, threads, run):
+    """``build_boxes`` on ``threads`` threads (``run``: their ``map``); see the module."""
+    n = len(rec)
+    n_bins, max_depth = params[0], params[4]
+    top_max = max(n // _TOP_SHARE, _TOP_MIN)
+    bin_, best_bin, scatter, build = (compiled(globals(), k) for k in
+                                      ("_bin", "_best_bin", "_scatter", "_build"))
+    bufs = ((rec, ids), (np.empty_like(rec), np.empty_like(ids)))
+    # The top tree, depth-first; each node's primitives lie in bufs[buf][s:e].
+    box, left, right, count, first, pending = [], [], [], [], [], []
+    stack = [(0, n, -1, 0, 0, root_box, 0)]  # start, end, parent, is_right, depth, boxes, buf
+    depth_top = 0
+    while stack:
+        s, e, parent, is_right, depth, boxes, buf = stack.pop()
+        node = len(left)
+        box.append(boxes[:6])
+        left.append(-1)
+        right.append(-1)
+        count.append(e - s)
+        first.append(s)
+        if parent >= 0:
+            (right if is_right else left)[parent] = node
+        depth_top = max(depth_top, depth)
+        cnt = e - s
+        if cnt <= top_max or depth + math.ceil(math.log2(cnt)) >= max_depth:
+            pending.append((node, depth, buf, boxes))  # built whole, as a root, by _build
+            continue
+        src, src_ids = bufs[buf]
+        dst, dst_ids = bufs[1 - buf]
+        nb = min(cnt, n_bins)
+        parts = _slices(s, e, min(threads, cnt // _TOP_MIN))
+
+        def bins(part):
+            scale = np.empty(3)
+            cnt_k, box_k = np.empty((3, nb), np.int64), np.empty((3, nb, 6), np.float32)
+            bin_(src, part[0], part[1], boxes, nb, scale, cnt_k, box_k)
+            return scale, cnt_k, box_k
+
+        per_part = list(run(bins, parts))
+        scale = per_part[0][0]  # the same in every part
+        bin_cnt = np.sum([c for _, c, _ in per_part], axis=0)
+        bin_box = np.concatenate([np.min([b[..., :3] for *_, b in per_part], axis=0),
+                                  np.max([b[..., 3:] for *_, b in per_part], axis=0)], axis=-1)
+        cost, a, b, nl = best_bin(cnt, nb, scale, bin_cnt, bin_box, np.empty(nb),
+                                  np.empty(nb, np.int64))
+        if b < 0:
+            pending.append((node, depth, buf, boxes))  # no binned split: _build's median
+            continue
+        # Each part's primitives go, in order, after those of the parts before it.
+        n_left = np.array([c[a, :b + 1].sum() for _, c, _ in per_part])
+        li = s + np.concatenate([[0], np.cumsum(n_left)[:-1]])
+        ri = s + nl + np.concatenate([[0], np.cumsum([q - p for p, q in parts] - n_left)[:-1]])
+        sc = float(scale[a])
+
+        def move(k):
+            out = np.empty(24, np.float32)
+            end = scatter(src, src_ids, dst, dst_ids, parts[k][0], parts[k][1], a, boxes, sc, nb,
+                          b, li[k], ri[k], out)
+            return end, out
+
+        moved = list(run(move, range(len(parts))))
+        assert all(end == (li[k] + n_left[k], ri[k] + parts[k][1] - parts[k][0] - n_left[k])
+                   for k, (end, _) in enumerate(moved))
+        out = np.stack([o for _, o in moved]).reshape(len(parts), 4, 6)
+        l_box = np.concatenate([out[:, 0, :3].min(0), out[:, 0, 3:].max(0),
+                                out[:, 1, :3].min(0), out[:, 1, 3:].max(0)])
+        r_box = np.concatenate([out[:, 2, :3].min(0), out[:, 2, 3:].max(0),
+                                out[:, 3, :3].min(0), out[:, 3, 3:].max(0)])
+        stack.append((s + nl, e, node, 1, depth + 1, r_box, 1 - buf))  # right, then left
+        stack.append((s, s + nl, node, 0, depth + 1, l_box, 1 - buf))
+
+    # The subtrees, largest first (the threads finish together), on rec in place.
+    pending.sort(key=lambda p: -count[p[0]])
+
+    def subtree(task):
+        node, d, buf, boxes = task
+        s, e = first[node], first[node] + count[node]
+        if buf:
+            rec[s:e], ids[s:e] = bufs[1][0][s:e], bufs[1][1][s:e]
+        return build(rec, ids, s, e, boxes, d, *params)
+
+    subs = list(run(subtree, pending))
+    # The tree: the top's nodes, then each subtree's; a subtree's root takes over its
+    # stub's slot (the pending node, a leaf of the top).
+    n_top = len(left)
+    offsets = np.cumsum([n_top] + [len(sub[1]) - 1 for sub in subs])
+    tree = (np.empty((offsets[-1], 6), np.float32), *(np.empty(offsets[-1], np.int32)
+                                                     for _ in range(4)))
+    tree[0][:n_top] = np.array(box, np.float32).reshape(-1, 6)
+    for col, top in zip(tree[1:], (left, right, count, first)):
+        col[:n_top] = top
+    graft = compiled(globals(), "_graft")
+    list(run(lambda k: graft(*subs[k][:5], offsets[k], pending[k][0], *tree), range(len(subs))))
+    depth = max([depth_top] + [int(sub[5]) for sub in subs])
+    return (*tree, ids, depth)
+
+
+@kernel
+def _graft(s_box, s_left, s_right, s_count, s_first, off, stub, box, left, right, count, first):
+    """Copy a subtree (root at 0) into the tree's arrays: its root to node ``stub``, its
+    node ``k > 0`` to ``off + k - 1``."""
+    for k in range(len(s_left)):
+        d = stub if k == 0 else off + k - 1
+        for c in range(6):
+            box[d, c] = s_box[k, c]
+        left[d] = s_left[k] - 1 + off if s_left[k] > 0 else -1
+        right[d] = s_right[k] - 1 + off if s_right[k] > 0 else -1
+        count[d] = s_count[k]
+        first[d] = s_first[k]
+
+
+@kernel
+def _sah(box, left, count, cost_trav, cost_isect):
+    """``sah_cost`` of node boxes ``box`` (M, 6)."""
+    total_inner = total_leaf = 0.0
+    for k in range(len(left)):
+        ex = np.float64(box[k, 3]) - box[k, 0]
+        ey = np.float64(box[k, 4]) - box[k, 1]
+        ez = np.float64(box[k, 5]) - box[k, 2]
+        area = ex * ey + ey * ez + ez * ex
+        if left[k] >= 0:
+            total_inner += area
+        else:
+            total_leaf += area * count[k]
+    ex = np.float64(box[0, 3]) - box[0, 0]
+    ey = np.float64(box[0, 4]) - box[0, 1]
+    ez = np.float64(box[0, 5]) - box[0, 2]
+    root = max(ex * ey + ey * ez + ez * ex, 1e-30)
+    return (cost_trav * total_inner + cost_isect * total_leaf) / root
 
 
 def sah_cost(node_lo, node_hi, left, count, cost_trav: float = 1.0,
@@ -447,8 +661,12 @@ def sah_cost(node_lo, node_hi, left, count, cost_trav: float = 1.0,
     the root's (the chance that a ray through the root box meets it, MacDonald &
     Booth 1990).
     """
-    e = np.asarray(node_hi, np.float64) - np.asarray(node_lo, np.float64)
-    area = e[:, 0] * e[:, 1] + e[:, 1] * e[:, 2] + e[:, 2] * e[:, 0]
-    area = area / max(float(area[0]), 1e-30)
-    inner = np.asarray(left) >= 0
-    return float(cost_trav * area[inner].sum() + cost_isect * (area * count)[~inner].sum())
+    box = np.concatenate([node_lo, node_hi], axis=1).astype(np.float32, copy=False)
+    return tree_sah_cost(box, np.asarray(left, np.int32), np.asarray(count, np.int32),
+                         cost_trav, cost_isect)
+
+
+def tree_sah_cost(box, left, count, cost_trav: float = 1.0, cost_isect: float = 1.0) -> float:
+    """``sah_cost`` of ``build_boxes``' arrays."""
+    return float(compiled(globals(), "_sah")(box, left, count, float(cost_trav),
+                                            float(cost_isect)))

@@ -123,8 +123,8 @@ class MeshSet:
         self.n_triangles = len(F)
         self.shape_ids = list(shape_ids)
         if self.n_triangles:
-            tris = P[F].astype(np.float32)
-            self.accel = UnrolledTriangles(tris) if len(F) <= MAX_TRIANGLES else BVH(tris)
+            self.accel = (UnrolledTriangles(P[F].astype(np.float32)) if len(F) <= MAX_TRIANGLES
+                          else BVH.from_mesh(P, F))
         self.positions = device_array(Float, P if len(P) else np.zeros(3))
         self.normals = device_array(Float, np.concatenate(nrm) if nrm else np.zeros(3))
         self.uvs = device_array(Float, np.concatenate(uvs) if uvs else np.zeros(2))
