@@ -41,9 +41,9 @@ import tempfile
 
 import numpy as np
 
-FORMAT = 1
+FORMAT = 2
 SUFFIX = ".checkpoint"
-ARRAYS = ("sums", "m1", "m2", "bad")
+ARRAYS = ("sums", "mean", "m2", "bad")
 
 
 class CheckpointError(ValueError):

@@ -182,8 +182,11 @@ class Accumulator:
         self.film = film
         W, H = film.width, film.height
         self.sums = np.zeros((buffers, H * W * 4), dtype=np.float64)
-        self.m1 = np.zeros((H, W, 3))
-        self.m2 = np.zeros((H, W, 3))
+        # The pass images' spp-weighted mean and sum of squared deviations from it,
+        # updated as in West (1979): float32 is enough for a standard error, and unlike
+        # raw moments the deviations do not cancel.
+        self.mean = np.zeros((H, W, 3), dtype=np.float32)
+        self.m2 = np.zeros((H, W, 3), dtype=np.float32)
         self.bad = np.zeros((len(BAD_KINDS), H * W), dtype=np.uint32)
         self.passes: list[list[int]] = []     # [seed, spp, offset] per merged pass
         self.means: list[float] = []          # each pass image's mean
@@ -205,17 +208,17 @@ class Accumulator:
                                f"expected {self.sums.shape}")
         np.add(self.sums, b, out=self.sums)   # in float64, without a float64 copy of b
         total = 0.0
+        share = s.spp / (self.spp + s.spp)
         for rows, flat in self._blocks():      # O(width) temporaries, not O(pixels)
             img = self.film.develop(b[0, flat])
             total += float(img.sum())
-            term = s.spp * img
-            self.m1[rows] += term
-            term *= img
-            self.m2[rows] += term
+            delta = img - self.mean[rows]
+            self.mean[rows] += share * delta
+            self.m2[rows] += s.spp * delta * (img - self.mean[rows])
         if p.bad.any():   # the counts' pages are not touched while there is nothing to count
             self.bad += p.bad
         self.passes.append([s.seed, s.spp, s.offset])
-        self.means.append(total / self.m1.size)
+        self.means.append(total / self.mean.size)
 
     def _blocks(self, rows: int = 64):
         """(rows, film buffer elements) of consecutive blocks of film rows."""
@@ -242,8 +245,7 @@ class Accumulator:
 
     def _stderr(self, rows: slice) -> np.ndarray:
         K, N = len(self.passes), self.spp
-        mean = self.m1[rows] / N
-        var = np.maximum(self.m2[rows] - N * mean * mean, 0.0) / (K - 1)  # per sample
+        var = self.m2[rows].astype(np.float64) / (K - 1)  # per sample
         return np.sqrt(var / N)
 
     def errors(self) -> tuple[float, float]:
@@ -261,7 +263,7 @@ class Accumulator:
         se = math.sqrt(float(np.dot(n, (mu_k - mu) ** 2)) / (K - 1) / N)
         rel = np.empty((self.film.height, self.film.width))
         for rows, _ in self._blocks():
-            value = np.linalg.norm(self.m1[rows] / N, axis=2)
+            value = np.linalg.norm(self.mean[rows], axis=2)
             err = np.linalg.norm(self._stderr(rows), axis=2)
             rel[rows] = np.divide(err, value, out=np.where(err > 0, np.inf, 0.0),
                                   where=value > 0)
@@ -271,7 +273,7 @@ class Accumulator:
     # -- checkpoints ---------------------------------------------------------------
 
     def arrays(self) -> dict[str, np.ndarray]:
-        return {"sums": self.sums, "m1": self.m1, "m2": self.m2, "bad": self.bad}
+        return {"sums": self.sums, "mean": self.mean, "m2": self.m2, "bad": self.bad}
 
     def state(self) -> dict:
         return {"passes": self.passes, "means": self.means, "history": self.history}
