@@ -3,8 +3,9 @@
 Tracing a pass in Python (sampler, camera, integrator, film) costs tens of milliseconds,
 the whole render time of a small image. A frozen function records the kernels of one
 call and replays them for a later call with compatible inputs, without running the
-Python code again. A pass is recorded once per (scene state, seed, pass size); the
-sample offset is an input, so the later passes of a render replay the recording.
+Python code again. A pass is recorded once per (scene state, pass size); the seed and
+the sample offset are inputs, so the later passes of a render, and the renders of the
+same scene with other seeds, replay the recording.
 
 Dr.Jit must see every array a recording reads among its inputs. They are found by
 walking the scene (attributes, lists, tuples and dicts; Dr.Jit textures count as
@@ -128,7 +129,7 @@ class FrozenPasses:
         self._rendering: set[int] = set()
         self._lock = threading.Lock()
 
-    def __call__(self, scene, seed: int, spp: int, offset):
+    def __call__(self, scene, seed, spp: int, offset):
         # One thread at a time records or replays; a pass traced meanwhile on another
         # thread (a cluster worker with several) is traced as usual.
         if not self._lock.acquire(blocking=False):
@@ -138,7 +139,7 @@ class FrozenPasses:
         finally:
             self._lock.release()
 
-    def _call(self, scene, seed: int, spp: int, offset):
+    def _call(self, scene, seed, spp: int, offset):
         key = id(scene)
         s = self._scenes.get(key)
         if s is None:   # the first pass of a scene: traced as usual

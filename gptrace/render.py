@@ -117,7 +117,7 @@ def _scrub(L: Array3f):
     return dr.select(nan | inf | neg, Array3f(0.0), L), (nan, inf, neg)
 
 
-def _trace(scene, seed: int, spp: int, offset: UInt32):
+def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
     """The device side of a pass (two kernels: the paths, then the film's sums with the
     bad-sample counts): its film buffers and its per-pixel counts of bad samples."""
     film, camera, sampler = scene.film, scene.camera, scene.sampler
@@ -163,10 +163,12 @@ _frozen = FrozenPasses(_trace)
 def trace_pass(scene, spec: PassSpec, freeze: bool = True) -> PassSums:
     """Trace the pass ``spec``: the film sums of the image, then one buffer for every three
     AOV channels of an integrator that has them (``sample_aovs``), filtered alike.
-    With ``freeze``, a pass of the same seed and size as an earlier one of the scene
+    With ``freeze``, a pass of the same size as an earlier one of the scene
     replays its kernels instead of tracing them again (:mod:`gptrace.frozen_pass`)."""
     t0 = time.perf_counter()
-    args = (scene, spec.seed, spec.spp, dr.opaque(UInt32, spec.offset))
+    # The seed and the offset are inputs of a recording, not constants in it.
+    args = (scene, dr.opaque(UInt32, spec.seed & 0xFFFFFFFF), spec.spp,
+            dr.opaque(UInt32, spec.offset))
     buffers, bad = _frozen(*args) if freeze else _trace(*args)
     # Views of Dr.Jit's host memory where one array suffices, not copies.
     sums = np.asarray(buffers[0])[None] if len(buffers) == 1 else \
@@ -245,7 +247,8 @@ class Accumulator:
 
     def _stderr(self, rows: slice) -> np.ndarray:
         K, N = len(self.passes), self.spp
-        var = self.m2[rows].astype(np.float64) / (K - 1)  # per sample
+        # Rounding can leave a sum of squares a few ulps below 0.
+        var = np.maximum(self.m2[rows].astype(np.float64), 0.0) / (K - 1)  # per sample
         return np.sqrt(var / N)
 
     def errors(self) -> tuple[float, float]:

@@ -307,13 +307,13 @@ def test14_no_kernel_compiles_after_the_first_pass(rfilter):
 def test15_frozen_passes_replay_bit_identical_to_traced_ones():
     """A pass replayed from a recording (dr.freeze) equals the same pass traced in
     Python, bit for bit, for every pass of a plan with two pass sizes: the sample offset
-    is an input of the recording, not a constant in it (each pass has its own samples),
-    and so is the scene state (a changed setting is traced again)."""
+    and the seed are inputs of the recording, not constants in it (each pass has its own
+    samples), and so is the scene state (a changed setting is traced again)."""
     from gptrace import render as R
     from gptrace.backend import dr
 
     scene = load(None, res=16)
-    specs = [R.PassSpec(k, 3, n, o)
+    specs = [R.PassSpec(k, 3 + k // 2, n, o)
              for k, (n, o) in enumerate([(2, 0), (1, 2), (1, 3), (1, 4)])]
     frozen = [R.trace_pass(scene, s) for s in specs * 2]
     traced = [R.trace_pass(scene, s, freeze=False) for s in specs]
@@ -321,7 +321,8 @@ def test15_frozen_passes_replay_bit_identical_to_traced_ones():
         assert np.array_equal(f.buffers, t.buffers) and np.array_equal(f.bad, t.bad)
     assert not np.array_equal(traced[2].buffers, traced[3].buffers)
     fn = R._frozen._scenes[id(scene)].fn
-    assert fn.n_recordings == 2     # one recording per pass size (the first pass is traced)
+    assert fn.n_recordings == 2     # one recording per pass size (the first pass is traced),
+    #                                 whatever the seed
     scene.integrator.max_depth = 1   # a setting changed: traced again, not replayed
     spec = specs[2]
     again = R.trace_pass(scene, spec)

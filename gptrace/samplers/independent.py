@@ -33,9 +33,8 @@ class IndependentSampler(Sampler):
         super().__init__(props)
         self.rng: PCG32 | None = None
 
-    def start(self, seed: int, pixel: UInt32, sample_index: UInt32, dimension: int = 0) -> None:
-        # The seed is opaque, so that new seeds reuse the compiled kernel.
-        s = dr.opaque(UInt32, (self.base_seed + int(seed)) & 0xFFFFFFFF)
+    def start(self, seed, pixel: UInt32, sample_index: UInt32, dimension: int = 0) -> None:
+        s = self.seed_word(seed)
         key, stream = sample_tea_32(s + dr.zeros(UInt32, dr.width(pixel)), pixel)
         state, seq = sample_tea_32(key ^ sample_index, stream)
         # seed() rather than the constructor, which would add each lane's position in the

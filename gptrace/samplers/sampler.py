@@ -10,7 +10,7 @@ independent streams.
 """
 from __future__ import annotations
 
-from gptrace.backend import Array2f, Float, UInt32
+from gptrace.backend import Array2f, Float, UInt32, dr
 from gptrace.plugin import Plugin
 
 
@@ -29,10 +29,17 @@ class Sampler(Plugin):
         """The film's size in pixels, for samplers whose sequences span the image
         (pbrt-v4 gives its samplers the full resolution); per-pixel samplers ignore it."""
 
-    def start(self, seed: int, pixel: UInt32, sample_index: UInt32, dimension: int = 0) -> None:
+    def start(self, seed, pixel: UInt32, sample_index: UInt32, dimension: int = 0) -> None:
         """Begin the paths of one pass: lane ``i`` is sample ``sample_index[i]`` of pixel
-        ``pixel[i]`` (a linear index), at ``dimension``."""
+        ``pixel[i]`` (a linear index), at ``dimension``. ``seed``: an int or a UInt32."""
         raise NotImplementedError
+
+    def seed_word(self, seed) -> UInt32:
+        """``seed`` plus the plugin's ``seed``, mod 2^32, as an opaque UInt32: a new seed
+        reuses the compiled kernels, and a frozen pass's recording (``seed`` a UInt32)."""
+        if isinstance(seed, int):
+            return dr.opaque(UInt32, (self.base_seed + seed) & 0xFFFFFFFF)
+        return UInt32(seed) + (self.base_seed & 0xFFFFFFFF)
 
     def next_1d(self) -> Float:
         raise NotImplementedError

@@ -41,9 +41,8 @@ class SequenceSampler(Sampler):
     def configure(self, props) -> None:
         """Read the subclass's own parameters (after sample_count and seed)."""
 
-    def start(self, seed: int, pixel: UInt32, sample_index: UInt32, dimension: int = 0) -> None:
-        # The seed is opaque, so that new seeds reuse the compiled kernel.
-        s = dr.opaque(UInt32, (self.base_seed + int(seed)) & 0xFFFFFFFF)
+    def start(self, seed, pixel: UInt32, sample_index: UInt32, dimension: int = 0) -> None:
+        s = self.seed_word(seed)
         n = dr.width(pixel)
         pixel = UInt32(pixel)
         self.index = UInt32(sample_index) + dr.zeros(UInt32, n)
