@@ -5,9 +5,9 @@ starting at sample index ``offset``; at most ``max_lanes`` paths at a time, so m
 O(pixels) whatever the spp. :func:`trace_pass` returns its filtered film sums on the host
 (:class:`PassSums`), and :class:`Accumulator` adds the passes in pass order, in float64.
 The final image is the ratio of the accumulated sums, the same estimator as one big
-render. Each pass's own developed image is also kept as a per-pixel running sum and sum
-of squares (weighted by the pass's spp), from which the standard error of every pixel is
-estimated. Because the passes are merged in order whatever order they finish in, the
+render. Each pass's own developed image also updates a per-pixel running mean and sum
+of squared deviations (weighted by the pass's spp; West 1979), from which the standard
+error of every pixel is estimated. Because the passes are merged in order whatever order they finish in, the
 same passes give a bit-identical image whether they run here, one after the other, or
 on a cluster (:mod:`gptrace.cluster`), and whether the render ran at once or was stopped
 and resumed from a checkpoint (:mod:`gptrace.checkpoint`). How many passes and of what
