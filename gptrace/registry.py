@@ -8,13 +8,17 @@ A plugin declares itself where it is defined::
 
 and builds itself from the scene's :class:`~gptrace.properties.Properties`. The list of
 supported plugins, the loader's builders and the per-lane dispatch tables all derive
-from this registry, so adding a plugin is one new file in the package of its kind:
-the packages in :data:`PACKAGES` are imported, module by module, on the first lookup.
+from this registry, so adding a plugin is one new file in the package of its kind.
+The modules of the packages in :data:`PACKAGES` are indexed by the ``@register`` lines
+of their source, and a module is imported when one of its plugins is first looked up:
+a scene imports the code of the plugins it uses, not of all of them.
 """
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import pkgutil
+import re
 
 #: Plugin kinds, in the order Mitsuba's documentation lists them.
 KINDS = ("integrator", "sensor", "film", "rfilter", "sampler", "shape", "bsdf", "texture",
@@ -66,27 +70,59 @@ def register(kind: str, name: str):
     return decorate
 
 
-def _load() -> None:
-    global _loaded
-    if _loaded:
-        return
-    _loaded = True
+_REGISTER = re.compile(r"""^@register\(\s*["'](\w+)["']\s*,\s*["'](\w+)["']\s*\)""", re.M)
+_index: dict[tuple[str, str], str] = {}   # (kind, name) -> module, from the sources
+
+
+def _scan() -> None:
+    """Index every module of :data:`PACKAGES` by the plugins its source registers."""
+    _index.clear()
     for package in PACKAGES:
         pkg = importlib.import_module(package)
         for info in pkgutil.iter_modules(pkg.__path__):
-            importlib.import_module(f"{package}.{info.name}")
+            module = f"{package}.{info.name}"
+            spec = importlib.util.find_spec(module)
+            try:
+                with open(spec.origin, encoding="utf-8") as f:
+                    source = f.read()
+            except (OSError, TypeError):   # no source file: import it to find out
+                importlib.import_module(module)
+                continue
+            for kind, name in _REGISTER.findall(source):
+                _index.setdefault((kind, name), module)
+
+
+def _load() -> None:
+    global _loaded
+    if not _loaded:
+        _loaded = True
+        _scan()
 
 
 def plugin_class(kind: str, name: str) -> type | None:
-    """The class registered as ``kind`` plugin ``name``, or None."""
+    """The class registered as ``kind`` plugin ``name``, or None; its module is imported
+    on the first lookup (the sources are scanned again for a plugin added since)."""
     _load()
-    return _plugins[kind].get(name)
+    cls = _plugins[kind].get(name)
+    if cls is None:
+        if (kind, name) not in _index:
+            _scan()
+        if (kind, name) in _index:
+            module = importlib.import_module(_index[kind, name])
+            # Imported before the registry was replaced (tests swap it for a copy):
+            # its classes are registered again from the module.
+            for v in vars(module).values():
+                if isinstance(v, type) and v.__dict__.get("kind") == kind \
+                        and v.__dict__.get("name") == name:
+                    _plugins[kind].setdefault(name, v)
+        cls = _plugins[kind].get(name)
+    return cls
 
 
 def names(kind: str) -> list[str]:
     """The names of the registered ``kind`` plugins, sorted."""
     _load()
-    return sorted(_plugins[kind])
+    return sorted(set(_plugins[kind]) | {n for k, n in _index if k == kind})
 
 
 def supported() -> dict[str, list[str]]:
@@ -99,7 +135,7 @@ def kind_of(name: str) -> str | None:
     plugins gptrace does not implement count too (so errors can name their kind)."""
     _load()
     for kind in KINDS:
-        if name in _plugins[kind]:
+        if name in _plugins[kind] or (kind, name) in _index:
             return kind
     for kind, others in MITSUBA_ONLY.items():
         if name in others.split():
