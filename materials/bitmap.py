@@ -28,6 +28,7 @@ warning unless ``raw``.
 from __future__ import annotations
 
 import warnings
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +48,18 @@ FILTERS = {"bilinear": dr.FilterMode.Linear, "nearest": dr.FilterMode.Nearest}
 WRAPS = {"repeat": dr.WrapMode.Repeat, "mirror": dr.WrapMode.Mirror,
          "clamp": dr.WrapMode.Clamp}
 FORMATS = ("auto", "variant", "fp16")
+
+
+@lru_cache(maxsize=2)
+def _code_values(srgb: bool) -> np.ndarray:
+    """(256,) float64: the value a lookup of an 8-bit texel gives each code 0 .. 255 (the
+    texture's own decoding, by Dr.Jit's sRGB curve if ``srgb``)."""
+    codes = np.repeat(np.arange(256, dtype=np.uint8).reshape(1, 256, 1), 2, axis=0)
+    texture = _device.Texture2f8u(_device.TensorXu8(codes), srgb=srgb, use_accel=False,
+                                  filter_mode=dr.FilterMode.Nearest)
+    centres = (np.arange(256, dtype=np.float32) + np.float32(0.5)) / np.float32(256)
+    value = texture.eval(Array2f(Float(centres), Float(np.full(256, 0.25, np.float32))))[0]
+    return np.asarray(value, np.float64)
 
 
 def _choice(props, name: str, default: str, options) -> str:
@@ -80,20 +93,29 @@ class Bitmap(Texture):
         self.resolution = (image.width, image.height)
         modes = {"use_accel": accel, "filter_mode": FILTERS[self.filter],
                  "wrap_mode": WRAPS[self.wrap]}
-        values = image.linear(self.raw)
         if image.pixels.dtype == np.uint8 and fmt == "auto":
+            colour = image.colour()
             self.texture = _device.Texture2f8u(
-                _device.TensorXu8(np.ascontiguousarray(image.colour())),
+                _device.TensorXu8(np.ascontiguousarray(colour)),
                 srgb=image.srgb and not self.raw, **modes)
+            self.channels = colour.shape[2]
+            # The mean from the codes' histogram, with each code's value as the lookups
+            # decode it: no decoded copy of the image on the host. Every code decodes
+            # into [0, 1], so no texel is out of range.
+            means = image.histogram() @ _code_values(image.srgb and not self.raw)
+            means, outside = means / (image.width * image.height), False
         else:
+            values = image.linear(self.raw)
             if fmt == "fp16" or (fmt == "auto" and image.pixels.dtype.itemsize <= 2):
                 values = values.astype(np.float16).astype(np.float32)
             self.texture = _device.Texture2f(_device.TensorXf(np.ascontiguousarray(values)),
                                              **modes)
-        self.channels = values.shape[2]
-        single = values[..., 0] if self.channels == 1 else luminance(values)
-        self._mean = float(single.mean())
-        if not self.raw and (single.min() < 0 or single.max() > 1):
+            self.channels = values.shape[2]
+            means = values.reshape(-1, self.channels).mean(axis=0, dtype=np.float64)
+            single = values[..., 0] if self.channels == 1 else luminance(values)
+            outside = bool(single.min() < 0 or single.max() > 1)
+        self._mean = float(means[0] if self.channels == 1 else means @ np.asarray(LUMINANCE))
+        if not self.raw and outside:
             warnings.warn(f"{props.where}: bitmap texture '{Path(self.filename).name}' "
                           "holds values outside [0, 1]", stacklevel=2)
 

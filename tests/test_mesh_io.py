@@ -187,6 +187,29 @@ def test_recompute_vertex_normals_degenerate_and_unreferenced():
     np.testing.assert_allclose(n[3:], [[1, 0, 0]] * 2)
 
 
+def test_recompute_vertex_normals_are_the_angle_weighted_sums():
+    """Each vertex's normal is the normalised sum, over its corners, of the face's unit
+    normal times the corner's interior angle (Thürmer and Wüthrich 1998), summed here
+    corner by corner with arccos."""
+    rng = np.random.default_rng(3)
+    p = rng.normal(size=(30, 3))
+    f = np.array([rng.choice(30, 3, replace=False) for _ in range(80)])
+    want = np.zeros_like(p)
+    for face in f:
+        a, b, c = p[face]
+        n = np.cross(b - a, c - a)
+        n /= np.linalg.norm(n)
+        for i in range(3):
+            e0 = p[face[(i + 1) % 3]] - p[face[i]]
+            e1 = p[face[(i + 2) % 3]] - p[face[i]]
+            cos = e0 @ e1 / (np.linalg.norm(e0) * np.linalg.norm(e1))
+            want[face[i]] += n * np.arccos(np.clip(cos, -1, 1))
+    used = np.linalg.norm(want, axis=1) > 0
+    want[used] /= np.linalg.norm(want[used], axis=1, keepdims=True)
+    want[~used] = (1, 0, 0)
+    np.testing.assert_allclose(recompute_vertex_normals(p, f), want, rtol=0, atol=1e-12)
+
+
 def _write_ply(path: Path, fmt: str, verts: np.ndarray, polys: list[list[int]],
                uv_names=("u", "v"), count_type="uchar", index_type="int"):
     order = {"binary_little_endian": "<", "binary_big_endian": ">"}.get(fmt)

@@ -70,15 +70,38 @@ class Image:
             return (c.astype(np.float32) * scale).astype(np.float64)
         return c.astype(np.float64)
 
+    def decode_table(self, raw: bool = False) -> np.ndarray:
+        """Integer data only: the float32 value :meth:`linear` gives each code 0 .. 255
+        (or 65535), sRGB decoded unless ``raw``."""
+        top = np.iinfo(self.pixels.dtype).max
+        v = (np.arange(top + 1, dtype=np.float32) * (np.float32(1) / top)).astype(np.float64)
+        return (srgb_decode(v) if self.srgb and not raw else v).astype(np.float32)
+
     def linear(self, raw: bool = False) -> np.ndarray:
         """Linear float32 values, (H, W, 1) for grey images, else (H, W, 3) RGB: sRGB
         decoded unless ``raw``, XYZ turned into RGB."""
+        if self.integer and not self.layout.startswith("XYZ"):
+            # Each code decoded once, then looked up: the same values, without float64
+            # copies of the image.
+            return self.decode_table(raw)[self.colour()]
         v = self.normalised()
         if self.srgb and not raw:
             v = srgb_decode(v)
         if self.layout.startswith("XYZ"):
             v = v @ XYZ_TO_SRGB.T
         return v.astype(np.float32)
+
+    def histogram(self) -> np.ndarray:
+        """Integer data only: how many texels hold each code, (channels, 256 or 65536)
+        int64 counts of the colour channels."""
+        c = self.colour()
+        counts = np.zeros((c.shape[2], np.iinfo(c.dtype).max + 1), np.int64)
+        rows = max(1, (1 << 20) // max(1, c.shape[1]))  # bincount makes int64 copies
+        for y in range(0, c.shape[0], rows):
+            block = c[y:y + rows].reshape(-1, c.shape[2])
+            for k in range(c.shape[2]):
+                counts[k] += np.bincount(block[:, k], minlength=counts.shape[1])
+        return counts
 
 
 def luminance(rgb: np.ndarray) -> np.ndarray:

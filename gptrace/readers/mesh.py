@@ -57,14 +57,42 @@ def read_bytes(path, fmt: str) -> bytes:
         raise OSError(f"{fmt} file {os.fspath(path)!r}: {e.strerror or e}") from e
 
 
+def _norm(v: np.ndarray) -> np.ndarray:
+    """Row lengths of (N, 3) vectors: ``np.linalg.norm(v, axis=1)`` to the bit (its sum
+    over a row of three is sequential too), without its slow reduction over short rows."""
+    return np.sqrt((v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1]) + v[:, 2] * v[:, 2])
+
+
 def _unit_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Angle between unit vectors, row-wise, in the numerically robust form of Mitsuba's
     ``unit_angle`` (``include/mitsuba/core/vector.h``)."""
-    dot = np.einsum("ij,ij->i", a, b)
-    d_minus = np.linalg.norm(a - b, axis=1)
-    d_plus = np.linalg.norm(a + b, axis=1)
-    return np.where(dot >= 0, 2.0 * np.arcsin(np.minimum(d_minus * 0.5, 1.0)),
-                    np.pi - 2.0 * np.arcsin(np.minimum(d_plus * 0.5, 1.0)))
+    same = np.einsum("ij,ij->i", a, b) >= 0
+    # Only the branch taken: the distance it needs, one arcsin.
+    half = np.minimum(_norm(np.where(same[:, None], a - b, a + b)) * 0.5, 1.0)
+    twice = 2.0 * np.arcsin(half)
+    return np.where(same, twice, np.pi - twice)
+
+
+#: Faces a block of :func:`recompute_vertex_normals` works on (bounds its temporaries).
+NORMALS_BLOCK = 1 << 16
+
+
+def _corner_weights(p: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """(3 components, 3 corners, F): each face's unit normal times its interior angle at
+    corner 0, 1 and 2; zero for faces with a zero cross product."""
+    v0, v1, v2 = p[f[:, 0]], p[f[:, 1]], p[f[:, 2]]
+    n = np.cross(v1 - v0, v2 - v0)
+    len2 = np.einsum("ij,ij->i", n, n)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        n = n / np.sqrt(len2)[:, None]
+        # The unit edges, each normalised once: at corner i the two edges are the one
+        # leaving it and the negated one arriving (negation is exact).
+        edges = [e / _norm(e)[:, None] for e in (v1 - v0, v2 - v1, v0 - v2)]
+    n[~(len2 > 0)] = 0.0
+    out = np.empty((3, 3, len(f)))
+    for i in range(3):
+        out[:, i] = (n * np.nan_to_num(_unit_angle(edges[i], -edges[i - 1]))[:, None]).T
+    return out
 
 
 def recompute_vertex_normals(positions: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -73,28 +101,21 @@ def recompute_vertex_normals(positions: np.ndarray, faces: np.ndarray) -> np.nda
     Each face adds its unit normal ``normalize(cross(p1 - p0, p2 - p0))`` times its interior
     angle at the vertex (Thürmer and Wüthrich, "Computing Vertex Normals from Polygonal
     Facets", JGT 1998). Faces with a zero cross product are skipped; a vertex whose sum is
-    zero (degenerate or unreferenced) gets ``(1, 0, 0)``, as Mitsuba does.
+    zero (degenerate or unreferenced) gets ``(1, 0, 0)``, as Mitsuba does. The sums run
+    over the corners in a fixed order (corner 0 of every face, then 1, then 2).
     """
     p = np.asarray(positions, np.float64)
     f = np.asarray(faces, np.int64)
     out = np.zeros_like(p)
     if f.size:
-        v0, v1, v2 = p[f[:, 0]], p[f[:, 1]], p[f[:, 2]]
-        n = np.cross(v1 - v0, v2 - v0)
-        len2 = np.einsum("ij,ij->i", n, n)
-        ok = len2 > 0
-        f, v0, v1, v2, n = f[ok], v0[ok], v1[ok], v2[ok], n[ok]
-        n = n / np.sqrt(len2[ok])[:, None]
-        verts = (v0, v1, v2)
-        for i in range(3):
-            e0 = verts[(i + 1) % 3] - verts[i]
-            e1 = verts[(i + 2) % 3] - verts[i]
-            with np.errstate(invalid="ignore", divide="ignore"):
-                e0 = e0 / np.linalg.norm(e0, axis=1, keepdims=True)
-                e1 = e1 / np.linalg.norm(e1, axis=1, keepdims=True)
-            angle = np.nan_to_num(_unit_angle(e0, e1))
-            np.add.at(out, f[:, i], n * angle[:, None])
-    length = np.linalg.norm(out, axis=1)
+        weights = np.empty((3, 3, len(f)))
+        for start in range(0, len(f), NORMALS_BLOCK):
+            block = slice(start, start + NORMALS_BLOCK)
+            weights[:, :, block] = _corner_weights(p, f[block])
+        index = f.T.ravel()
+        for k in range(3):  # bincount adds sequentially, in the order of ``index``
+            out[:, k] = np.bincount(index, weights[k].ravel(), minlength=len(p))
+    length = _norm(out)
     bad = length == 0
     out[~bad] /= length[~bad, None]
     out[bad] = (1.0, 0.0, 0.0)
@@ -105,6 +126,8 @@ def transform_points(m: np.ndarray, p: np.ndarray) -> np.ndarray:
     """Affine transform of points (N, 3) by a 4x4 matrix (no projective divide, as Mitsuba's
     ``transform_affine``)."""
     m = np.asarray(m, np.float64)
+    if np.array_equal(m, np.eye(4)):
+        return np.array(p, np.float64)  # what the product gives, less -0.0 turned into 0.0
     return p @ m[:3, :3].T + m[:3, 3]
 
 

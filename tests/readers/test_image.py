@@ -256,3 +256,22 @@ def test14_png_header_fields_of_the_16_bit_check(tmp_path):
     head = (tmp_path / "a.png").read_bytes()[:26]
     assert head[12:16] == b"IHDR" and struct.unpack(">II", head[16:24]) == (7, 5)
     assert (head[24], head[25]) == (8, 2)
+
+
+def test15_integer_data_by_code_table_and_histogram():
+    """8- and 16-bit data: ``linear`` (each code decoded once, then looked up) is the
+    decode of every texel, bit for bit; ``histogram`` counts every texel once, by code."""
+    from gptrace.readers.image import Image
+    for pixels in (U8, RNG.integers(0, 65536, (4, 6, 1), dtype=np.uint16)):
+        im = Image(pixels, "RGBA" if pixels.shape[2] == 4 else "Y", True, "test")
+        for raw in (False, True):
+            v = im.normalised()
+            per_texel = (v if raw else srgb_decode(v)).astype(np.float32)
+            assert np.array_equal(im.linear(raw).view(np.uint32), per_texel.view(np.uint32))
+        counts = im.histogram()
+        c = im.colour()
+        assert counts.shape == (c.shape[2], np.iinfo(c.dtype).max + 1)
+        assert np.all(counts.sum(axis=1) == im.width * im.height)
+        codes = np.arange(counts.shape[1])
+        assert np.allclose(counts @ codes / (im.width * im.height),
+                           c.reshape(-1, c.shape[2]).mean(axis=0), rtol=1e-15)
