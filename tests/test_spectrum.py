@@ -139,6 +139,16 @@ def test_cie_tables_match_mitsuba():
                                atol=1e-6)
 
 
+def test_cie1931_table_is_colour_sciences():
+    """The stored table is colour-science's CIE 1931 2-degree observer at 5 nm, cast to
+    float32 (and, by the test above, Mitsuba's)."""
+    import colour
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    wl = 360.0 + 5.0 * np.arange(95)
+    expected = np.asarray(cmfs[wl], dtype=np.float64).T.astype(np.float32)
+    assert np.array_equal(cie1931_table(), expected)
+
+
 def test_spd_file(tmp_path):
     p = tmp_path / "s.spd"
     p.write_text("# measured\n400 0.3\n500 0.5\n\n600 0.7\n700 0.2\n")
