@@ -16,6 +16,8 @@ counts, c_e = n_e / (n_e + n_b) and c_b = n_b / (n_e + n_b):
 both densities in solid angle, p_em including the uniform emitter-selection pmf
 (Mitsuba's ``src/integrators/direct.cpp``). Emitter samples are drawn only where the
 BSDF has a smooth lobe; BSDF samples always, and a delta lobe's sample gets weight 1.
+In a scene whose emitters no ray can find (delta lights only) the BSDF samples add
+exactly 0 and are not drawn.
 
 Delta lights are found by emitter sampling only, so their samples have MIS weight 1 and
 count 1/n_e like every other emitter sample. (Mitsuba 3.9.1 leaves out that 1/n_e for
@@ -104,7 +106,9 @@ class DirectIntegrator(Integrator):
                 i += 1
 
         # ---------------------- BSDF sampling ----------------------
-        if dr.hint(self.bsdf_samples > 0, mode="scalar"):  # no loop of zero iterations
+        # With delta lights only, no BSDF-sampled ray finds an emitter: the strategy adds
+        # exactly 0, and its rays (a third of the kernel's work) are left out.
+        if dr.hint(self.bsdf_samples > 0 and scene.emitters.found_by_rays, mode="scalar"):
             j = dr.zeros(UInt32, n)
             while dr.hint(j < self.bsdf_samples, label="direct_bsdf_samples"):
                 u1 = sampler.next_1d()

@@ -62,11 +62,14 @@ class PathIntegrator(Integrator):
         valid_ray = dr.full(Bool, not self.hide_emitters, n)
         active = dr.full(Bool, True, n) & Bool(active)
 
-        si = scene.ray_intersect(ray, active)
-        if dr.hint(self.hide_emitters, mode="scalar"):
-            si = skip_area_emitters(scene, ray, si)
-
         while dr.hint(active, label="path"):
+            # -------------------- Next interaction --------------------
+            # One closest-hit call site for camera and bounce rays: the traversal is
+            # compiled into the kernel once, not twice.
+            si = scene.ray_intersect(ray, active)
+            if dr.hint(self.hide_emitters, mode="scalar"):
+                si = skip_area_emitters(scene, ray, si, depth == 0)
+
             # ---------------------- Direct emission ----------------------
             # The ray from prev_si found an emitter (or escaped to the environment):
             # weigh it against the chance that emitter sampling at prev_si found it.
@@ -118,17 +121,15 @@ class PathIntegrator(Integrator):
             throughput = dr.select(rr_active, throughput / rr_prob, throughput)
             active = active_next & (~rr_active | rr_continue) & (throughput_max != 0)
 
-            # -------------------- Next interaction --------------------
-            si = scene.ray_intersect(ray, active)
-
         return dr.select(valid_ray, result, 0.0), valid_ray
 
 
 @dr.syntax
-def skip_area_emitters(scene, ray, si):
-    """For ``hide_emitters``: continue camera rays through emitting shapes, so they
-    show what lies behind them (Mitsuba's ``Integrator::skip_area_emitters``)."""
-    skip = scene.emitters.is_emitter(si)
+def skip_area_emitters(scene, ray, si, active=True):
+    """For ``hide_emitters``: continue camera rays (the lanes of ``active``) through
+    emitting shapes, so they show what lies behind them (Mitsuba's
+    ``Integrator::skip_area_emitters``)."""
+    skip = scene.emitters.is_emitter(si) & Bool(active)
     while dr.hint(skip, label="skip_area_emitters"):
         ray = si.spawn_ray(ray.d)
         si = scene.ray_intersect(ray, skip)

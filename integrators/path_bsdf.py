@@ -50,11 +50,14 @@ class PathBSDFIntegrator(Integrator):
         valid_ray = dr.full(Bool, not self.hide_emitters, n)
         active = dr.full(Bool, True, n) & Bool(active)
 
-        si = scene.ray_intersect(ray, active)
-        if dr.hint(self.hide_emitters, mode="scalar"):
-            si = skip_area_emitters(scene, ray, si)
-
         while dr.hint(active, label="path_bsdf"):
+            # -------------------- Next interaction --------------------
+            # One closest-hit call site for camera and bounce rays: the traversal is
+            # compiled into the kernel once, not twice.
+            si = scene.ray_intersect(ray, active)
+            if dr.hint(self.hide_emitters, mode="scalar"):
+                si = skip_area_emitters(scene, ray, si, depth == 0)
+
             # ---------------------- Direct emission ----------------------
             # The ray found an emitter (or escaped to the environment). Hitting it is the
             # only way this estimator finds light, so it counts in full.
@@ -86,8 +89,5 @@ class PathBSDFIntegrator(Integrator):
             rr_continue = sampler.next_1d() < rr_prob
             throughput = dr.select(rr_active, throughput / rr_prob, throughput)
             active = active_next & (~rr_active | rr_continue) & (throughput_max != 0)
-
-            # -------------------- Next interaction --------------------
-            si = scene.ray_intersect(ray, active)
 
         return dr.select(valid_ray, result, 0.0), valid_ray

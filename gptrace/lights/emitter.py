@@ -105,6 +105,9 @@ class EmitterTable:
             raise ValueError("a scene can hold only one environment emitter")
         self.env = envs[0] if envs else -1
         self.on_shapes = any(e.on_shape for e in emitters)
+        #: Whether a ray can find an emitter (an area light or the environment); where
+        #: none can, BSDF-sampled rays carry no emitted light.
+        self.found_by_rays = self.on_shapes or self.env >= 0
         self.shape_emitter = device_array(Int32, np.array(shape_emitter or [-1], np.int32))
         self.pmf = 1.0 / self.count if self.count else 0.0
 
