@@ -133,12 +133,30 @@ def _from_json(x, transform, keep_tags: bool):
 
 # -- one renderer, one scene, in its own process ----------------------------------------
 
+def use_checkout(root: Path) -> None:
+    """Point gptrace's top-level namespaces (``gptrace.materials`` etc., which an
+    editable install maps to its own folders) at the checkout ``root``, so that a
+    baseline checkout runs its own plugins, not this one's."""
+    import importlib.util
+    for name in ("integrators", "materials", "scenes"):
+        spec = importlib.util.spec_from_file_location(
+            f"gptrace.{name}", root / name / "__init__.py",
+            submodule_search_locations=[str(root / name)])
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[spec.name] = module
+        spec.loader.exec_module(module)
+
+
 def child(renderer: str, file: str, spp: int, repeat: int, max_lanes: int) -> None:
     """Load the JSON scene ``file``, render it 1 + ``repeat`` times, print the times."""
     import numpy as np
     d = json.loads(Path(file).read_text())
     t0 = time.perf_counter()
     if renderer == "gptrace":
+        import gptrace
+        root = Path(gptrace.__file__).resolve().parents[1]
+        if root != ROOT:   # a baseline checkout, found through PYTHONPATH
+            use_checkout(root)
         from gptrace.core.transform import Transform
         from gptrace.loader import load_dict
         from gptrace.render import DEFAULT_MAX_LANES, render
@@ -166,8 +184,9 @@ def child(renderer: str, file: str, spp: int, repeat: int, max_lanes: int) -> No
 
 def run_child(renderer: str, file: str, args, env, root: Path = ROOT) -> dict:
     """Run :func:`child` in a fresh interpreter: its figures, process wall time and
-    peak RSS (MB). ``root``: the checkout whose gptrace and benchmark script run."""
-    cmd = [sys.executable, str(root / "benchmarks" / "render.py"), "--child", renderer, file,
+    peak RSS (MB). ``root``: the checkout whose gptrace runs."""
+    # This script in every case (the child puts the baseline's plugin packages in place).
+    cmd = [sys.executable, str(ROOT / "benchmarks" / "render.py"), "--child", renderer, file,
            "--spp", str(args.spp), "--repeat", str(args.repeat), "--max-lanes",
            str(args.max_lanes)]
     if root != ROOT:

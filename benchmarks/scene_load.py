@@ -36,29 +36,16 @@ ROOT = Path(__file__).resolve().parents[1]
 HEAVY = ("colour", "scipy", "matplotlib", "numba", "PIL", "OpenEXR")
 
 
-def _use_checkout(root: Path) -> None:
-    """Point gptrace's top-level namespaces (``gptrace.materials`` etc., which an
-    editable install maps to its own folders) at the checkout ``root``."""
-    import importlib.util
-    for name in ("integrators", "materials", "scenes"):
-        spec = importlib.util.spec_from_file_location(
-            f"gptrace.{name}", root / name / "__init__.py",
-            submodule_search_locations=[str(root / name)])
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[spec.name] = module
-        spec.loader.exec_module(module)
-
-
 def child(renderer: str, file: str) -> None:
     """Import ``renderer``, load the JSON scene ``file``, print the times."""
     t0 = time.perf_counter()
     import numpy as np
-    from render import _from_json
+    from render import _from_json, use_checkout
     if renderer == "gptrace":
         import gptrace
         root = Path(gptrace.__file__).resolve().parents[1]
         if root != ROOT:
-            _use_checkout(root)
+            use_checkout(root)
         from gptrace.core.transform import Transform
         from gptrace.loader import load_dict
         t1 = time.perf_counter()
