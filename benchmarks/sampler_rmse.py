@@ -15,7 +15,8 @@ machine do not inflate, or with ``--clock wall`` elapsed seconds.
 Equal spp: every sampler at every ``--spp``. Equal time: Mitsuba's best sampler renders
 each ``--spp`` (warm), and right after each such render gptrace's best sampler renders for
 as long as it took (``validation.convergence.render_equal_time``: compilation excluded,
-passes added until the budget is spent), so both see the same load on a shared machine.
+one render of the largest whole sample set the budget fits, with one seed), so both see
+the same load on a shared machine.
 "Best" is the lowest RMSE at the largest spp.
 
     python benchmarks/sampler_rmse.py [--res 64] [--spp 16,64,256] [--repeats 4]
@@ -185,7 +186,8 @@ def run_scene(name, path, params, args, out):
                                      "mitsuba_rmse": b}
         print(f"  equal time {np.mean(budgets):.3f} s (Mitsuba {mb} at {n} spp): "
               f"gptrace {label(gb)} "
-              f"{np.mean(spps):.0f} spp in {np.mean(secs):.3f} s, RMSE {e:.4g} vs {b:.4g}, "
+              f"{np.mean(spps):.0f} spp in {np.mean(secs):.3f} s "
+              f"({np.mean(secs) / np.mean(budgets):.0%}), RMSE {e:.4g} vs {b:.4g}, "
               f"ratio {e / b:.3f}")
     out[name] = rec
 

@@ -92,3 +92,21 @@ def test07_command_line_errors_are_clear(capsys):
     assert "give --spp, --seconds or both" in capsys.readouterr().err
     assert main(["compare", "cornell-box", "--integrators", "path", "--spp", "4,x"]) == 2
     assert "--spp: expected comma-separated numbers" in capsys.readouterr().err
+
+
+
+def test08_equal_time_renders_one_whole_stratified_set():
+    # The count fitting the budget is taken down to one that multijitter does not round
+    # (n_x n_y with n_y = floor(sqrt n)), and rendered as one sample sequence of one seed:
+    # the image of a plain render of that count.
+    from gptrace.validation.convergence import Bench, complete_count, render_equal_time
+    bench = Bench("cornell-box", res=16)
+    assert complete_count(bench, "path", "multijitter", 79) == 72      # 8 x 9, not 8 x 10
+    assert complete_count(bench, "path", "multijitter", 81) == 81      # 9 x 9
+    assert complete_count(bench, "path", "zsobol", 100) == 64          # a power of two
+    assert complete_count(bench, "path", "sobol", 100) == 100
+    image, seconds, spp, passes = render_equal_time(bench, "path", "multijitter", BUDGET, 7)
+    s = bench.scene.sampler
+    assert spp == s.sample_count == s.nx * s.ny and s.ny == math.isqrt(spp) and passes == 1
+    assert 0 < seconds <= 2 * BUDGET
+    np.testing.assert_array_equal(image, bench.render(spp, 7)[0])

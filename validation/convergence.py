@@ -26,11 +26,18 @@ Slopes are least-squares fits of log RMSE on log spp (equal spp) or on log secon
 call, with a sampler whose ``sample_count`` is ``n`` (stratified samplers stratify over
 it, as Mitsuba's ``mi.render(spp=n)`` sets it).
 
-**Equal time.** Kernel compilation is not counted. A calibration render measures the
-seconds per spp, its fixed cost included (an over-estimate); then passes are added until
-the budget is spent (the pass in flight finishes): each takes as many spp as fit in what
-is left at the rate measured so far, with its own seed (independent randomisations,
-averaged weighted by spp, are unbiased), so the first takes most of the budget.
+**Equal time.** Kernel compilation is not counted. The render is one sample sequence,
+as one :func:`gptrace.render.render` makes it: one seed, consecutive sample offsets,
+the sampler's ``sample_count`` the whole count (stratified samplers stratify over it).
+The count is the largest *whole set* whose render fits the budget: one the sampler
+takes as it is, neither rounded (``multijitter``: to ``n_x n_y``) nor warned of
+(``zsobol``: not a power of two), since samples short of or past a stratified set are
+worth much less than its own (on ``mi-cbox``, 17 samples continuing a 272-sample
+``multijitter`` set raise its RMSE by a third). It is found by bisection on measured
+renders (untimed), the first pass of a count recorded as in the timed render
+(``gptrace/frozen_pass.py``), because a sample's cost depends on the count
+(``multijitter``'s permutations have as many rounds as it has bits); then the timed
+render of that count. The time left below the next whole set is not spent.
 
 Writes to the output folder: ``numbers.json`` and ``numbers.csv`` (one row per
 combination and budget), ``grid.png`` (each combination's images and false-colour error
@@ -48,11 +55,12 @@ import os
 import re
 import sys
 import time
+import warnings
 
 import numpy as np
 
 #: Seeds of the reference's two halves: far from those of the compared renders
-#: (``seed + repeat`` at equal spp, ``seed + 1000 k + repeat`` for pass k at equal time).
+#: (``seed + repeat``).
 REF_SEED = 40000
 DEFAULT_REF_SPP = 4096
 CALIBRATION_SPP = 16
@@ -226,6 +234,18 @@ class Bench:
         other kernels than one of more."""
         self.render(min(spp, 2), REF_SEED - 1)
 
+    def trace(self, spp: int, seed: int):
+        """Seconds on the bench's clock of ``spp`` samples per pixel with ``seed`` in
+        :func:`gptrace.render.plan_passes`'s passes, without a result's extras (standard
+        errors, the device's memory released): what the equal-time search measures."""
+        from gptrace.render import Accumulator, PassSpec, plan_passes, trace_pass
+        t = self.clock()
+        names = list(getattr(self.scene.integrator, "aov_names", list)())
+        acc = Accumulator(self.scene.film, 1 + (len(names) + 2) // 3)
+        for n in plan_passes(*self.size, spp, min_passes=1):
+            acc.add(trace_pass(self.scene, PassSpec(len(acc.passes), seed, n, acc.spp)))
+        return self.clock() - t
+
 
 def render_equal_spp(bench: Bench, integrator, sampler, spp: int, seed: int):
     """(image, seconds, spp, passes) of ``spp`` samples per pixel in one render
@@ -236,28 +256,58 @@ def render_equal_spp(bench: Bench, integrator, sampler, spp: int, seed: int):
     return image, seconds, spp, 1
 
 
+def complete_count(bench: Bench, integrator, sampler, spp: int) -> int:
+    """The largest sample count of at most ``spp`` that the sampler takes as it is, one
+    whole stratified set (``multijitter`` rounds a count up to ``n_x n_y``, ``zsobol``
+    warns of one not a power of two); the bench then uses it."""
+    def take(n):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            bench.use(integrator, sampler, n)
+        return bench.scene.sampler.sample_count, bool(caught)
+
+    # A rounding is monotonic and keeps a rounded count: bisect for the largest count
+    # whose rounding is at most spp, then step down past the counts warned of.
+    lo, hi = 1, max(1, int(spp))
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        lo, hi = (mid, hi) if take(mid)[0] <= spp else (lo, mid - 1)
+    n, warned = take(lo)
+    while warned and n > 1:
+        n, warned = take(n - 1)
+    return n
+
+
 def render_equal_time(bench: Bench, integrator, sampler, budget: float, seed: int):
-    """(image, seconds, spp, passes): passes added until ``budget`` seconds of rendering
-    (compilation excluded) are spent; see the module docstring."""
-    # Seconds per spp, over-estimated (a render's fixed cost, kernel launches and the
-    # film's transfer, is counted in), so that the first pass does not overshoot.
-    bench.use(integrator, sampler, CALIBRATION_SPP)
+    """(image, seconds, spp, passes): one render of the largest whole sample set that
+    fits ``budget`` seconds (compilation excluded); see the module docstring."""
+    from gptrace.render import plan_passes
+    # A rough rate from replayed passes of CALIBRATION_SPP bounds the search.
+    complete_count(bench, integrator, sampler, CALIBRATION_SPP)
     bench.warm(CALIBRATION_SPP)
-    per_spp = max(bench.render(CALIBRATION_SPP, seed)[1], 1e-9) / CALIBRATION_SPP
-    acc, done, spent, k = None, 0, 0.0, 0
-    while True:
-        n = int((budget - spent) / per_spp)
-        if n < 1:
-            if k > 0:
-                break
-            n = 1
-        bench.use(integrator, sampler, n)
-        bench.warm(n)
-        image, t = bench.render(n, seed + 1000 * k)
-        acc = n * image if acc is None else acc + n * image
-        done, spent, k = done + n, spent + t, k + 1
-        per_spp = spent / done
-    return acc / done, spent, done, k
+    bench.trace(CALIBRATION_SPP, seed)
+    per_spp = max(min(bench.trace(CALIBRATION_SPP, seed) for _ in range(2)), 1e-9) \
+        / CALIBRATION_SPP
+    seconds = {}   # whole count -> seconds of its first pass plan (recorded, not replayed)
+
+    def fits(n):
+        c = complete_count(bench, integrator, sampler, n)
+        if c not in seconds:
+            bench.warm(c)
+            seconds[c] = bench.trace(c, seed)
+        return seconds[c] <= budget
+
+    # Measured, not extrapolated: a sample's cost depends on the count (multijitter's
+    # permutations have as many rounds as the count has bits). Its render's time grows
+    # with the count, so bisect for the largest that fits.
+    lo, hi = 1, max(2, 2 * int(budget / per_spp))
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        lo, hi = (mid, hi) if fits(mid) else (lo, mid - 1)
+    n = complete_count(bench, integrator, sampler, lo)
+    bench.warm(n)
+    image, spent = bench.render(n, seed)
+    return image, spent, n, len(plan_passes(*bench.size, n, min_passes=1))
 
 
 # ---------------------------------------------------------------------- the reference
