@@ -53,14 +53,18 @@ def test03_rmse_falls_with_spp(run):
         s = next(s["slope"] for s in record["slopes"]
                  if s["integrator"] == integ and s["mode"] == "spp")
         assert -0.8 < s < -0.3, (integ, s)
-    # The reference has 4x the spp of the best render: its own error is below it.
-    assert record["reference"]["rmse"] < min(row["rmse"] for row in record["rows"])
+    # The reference has 4x the spp of the largest equal-spp render: its own error is
+    # below that render's (equal-time renders may take more spp than the reference/4).
+    assert record["reference"]["rmse"] < min(row["rmse"] for row in record["rows"]
+                                             if row["mode"] == "spp")
 
 
 def test04_equal_time_stops_near_its_budget(run):
     _, record = run
     for row in (r for r in record["rows"] if r["mode"] == "time"):
-        assert 0.8 * BUDGET <= row["seconds"] <= 2 * BUDGET, row
+        # One render of the largest count that fits: up to the next count's cost (and
+        # the noise of the renders that chose it) may be left unspent.
+        assert 0.5 * BUDGET <= row["seconds"] <= 2 * BUDGET, row
         assert row["spp"] > 64 and row["passes"] >= 1
 
 
