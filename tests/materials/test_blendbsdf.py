@@ -60,11 +60,14 @@ def test01_create_and_defaults():
     ({"weight": 0.5, "a": DIFFUSE, "b": DIFFUSE, "alpha": 0.1}, "unsupported parameter(s) 'alpha'"),
 ])
 def test02_bad_input(mi, d, message):
-    """Mitsuba rejects the same inputs (checked here too)."""
+    """Mitsuba rejects the same inputs (checked here too, but for a missing ``weight``:
+    Mitsuba 3.9.1's error path for it corrupts memory, and repeated loads, or one late in
+    a long process, crash it with a segmentation fault)."""
     with pytest.raises(SceneError, match=re.escape(message)):
         load_plugin({"type": "blendbsdf", **d})
-    with pytest.raises(Exception):
-        mi.load_dict({"type": "blendbsdf", **d})
+    if "weight" in d:
+        with pytest.raises(Exception):
+            mi.load_dict({"type": "blendbsdf", **d})
 
 
 @pytest.mark.parametrize("case", list(CASES))
