@@ -252,10 +252,7 @@ class VolpathIntegrator(Integrator):
                 si = dr.select(intersect, scene.ray_intersect(ray, intersect), si)
                 mei.t = dr.select(active_medium & (si.t < mei.t), dr.inf, mei.t)
                 needs_intersection &= ~active_medium
-                t = dr.minimum(remaining, dr.minimum(mei.t, si.t)) - mei.mint
-                tr = dr.exp(-t * mei.combined_extinction)
-                free_flight_pdf = dr.select((si.t < mei.t) | (mei.t > remaining), tr,
-                                            tr * mei.combined_extinction)
+                tr, free_flight_pdf = transmittance_eval_pdf(mei, si.t, remaining)
                 tr_pdf = channel_of(free_flight_pdf, channel)
                 transmittance = dr.select(active_medium & spectral, transmittance * dr.select(
                     tr_pdf > 0, tr / tr_pdf, 0.0), transmittance)

@@ -298,10 +298,7 @@ class VolpathMisIntegrator(Integrator):
                 mei.t = dr.select(active_medium & (si.t < mei.t), dr.inf, mei.t)
                 needs_intersection &= ~active_medium
                 is_spectral = active_medium & spectral
-                t = dr.minimum(remaining, dr.minimum(mei.t, si.t)) - mei.mint
-                tr = dr.exp(-t * mei.combined_extinction)
-                free_flight_pdf = dr.select((si.t < mei.t) | (mei.t > remaining), tr,
-                                            tr * mei.combined_extinction)
+                tr, free_flight_pdf = transmittance_eval_pdf(mei, si.t, remaining)
                 p_over_f_nee = update(p_over_f_nee, free_flight_pdf, tr, is_spectral)
                 p_over_f_uni = update(p_over_f_uni, free_flight_pdf, tr, is_spectral)
                 # Past the emitter: done with this medium.

@@ -125,12 +125,16 @@ class Medium(Plugin):
                                  combined_extinction=majorant)
 
 
-def transmittance_eval_pdf(mei: MediumInteraction, si_t: Float) -> tuple[Array3f, Array3f]:
-    """(Tr, pdf) of the free flight of ``mei`` that ends at the collision or at the
-    surface ``si_t`` away, whichever is nearer (see the module docstring)."""
-    t = dr.minimum(mei.t, si_t) - mei.mint
+def transmittance_eval_pdf(mei: MediumInteraction, si_t: Float,
+                           max_t=dr.inf) -> tuple[Array3f, Array3f]:
+    """(Tr, pdf) of the free flight of ``mei`` that ends at the collision, at the surface
+    ``si_t`` away or (a shadow ray) at the emitter ``max_t`` away, whichever is nearest
+    (see the module docstring): no collision before the surface or the emitter has the
+    density Tr."""
+    t = dr.minimum(dr.minimum(mei.t, si_t), max_t) - mei.mint
     tr = dr.exp(-t * mei.combined_extinction)
-    return tr, dr.select(si_t < mei.t, tr, tr * mei.combined_extinction)
+    passed = (si_t < mei.t) | (mei.t > max_t)
+    return tr, dr.select(passed, tr, tr * mei.combined_extinction)
 
 
 class MediumTable:
