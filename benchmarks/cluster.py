@@ -38,9 +38,9 @@ def main(argv=None) -> int:
 
     import numpy as np
 
-    from gptrace import cluster
+    from gptrace.render import cluster
     from gptrace.backend import dr
-    from gptrace.checkpoint import Checkpoint, fingerprint
+    from gptrace.render.checkpoint import Checkpoint, fingerprint
     from gptrace.loader import load_dict
     from gptrace.render import render
     from gptrace.scene_files import read_scene

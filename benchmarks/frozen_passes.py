@@ -28,7 +28,7 @@ def main(argv=None) -> int:
 
     import numpy as np
     import render as bench
-    from gptrace import render as R
+    from gptrace.render import loop as R
     from gptrace.core.transform import Transform
     from gptrace.loader import load_dict
 

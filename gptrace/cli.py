@@ -39,7 +39,7 @@ def _resolve_scene(scene: str | None):
 
 class Progress:
     """One status line on stderr, redrawn after every pass; with a time or error budget
-    (:class:`gptrace.budget.Budget`), the budget and how much of it is used."""
+    (:class:`gptrace.render.budget.Budget`), the budget and how much of it is used."""
 
     def __init__(self, pixels: int, stream=sys.stderr, width: int = 30, budget=None):
         self.pixels, self.stream, self.width, self.budget = pixels, stream, width, budget
@@ -73,9 +73,9 @@ def _report_bad_samples(result, stream) -> None:
 
 
 def cmd_render(args) -> int:
-    from gptrace.budget import Budget
-    from gptrace.checkpoint import Checkpoint, CheckpointError, fingerprint, path_for
-    from gptrace import cluster
+    from gptrace.render.budget import Budget
+    from gptrace.render.checkpoint import Checkpoint, CheckpointError, fingerprint, path_for
+    from gptrace.render import cluster
     from gptrace.errors import SceneError
     from gptrace.image_io import save_render
     from gptrace.loader import load_dict

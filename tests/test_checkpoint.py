@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gptrace.checkpoint import Checkpoint, fingerprint, path_for
+from gptrace.render.checkpoint import Checkpoint, fingerprint, path_for
 from gptrace.cli import main
 from gptrace.image_io import read_exr
 from gptrace.loader import load_dict

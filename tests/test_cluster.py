@@ -10,7 +10,7 @@ import pytest
 
 pytest.importorskip("distributed")
 
-from gptrace import cluster  # noqa: E402
+from gptrace.render import cluster  # noqa: E402
 from gptrace.loader import load_dict  # noqa: E402
 from gptrace.render import render  # noqa: E402
 from gptrace.scene_files import read_scene  # noqa: E402

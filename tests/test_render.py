@@ -192,7 +192,7 @@ def test10_bad_samples_report_names_count_kinds_and_pixels(capsys):
 def test11_target_error_stops_at_the_first_pass_below_it():
     """The render stops at the first merged pass after which both relative errors are at
     most the target; the recorded errors are those of the returned image."""
-    from gptrace.budget import Budget
+    from gptrace.render.budget import Budget
     scene = load(None, res=16)
     E = 0.08
     r = render(scene, budget=Budget(target_error=E))
@@ -230,7 +230,7 @@ def test12_time_budget_ends_within_half_a_sample_of_it():
     """Passes are sized from the measured rate to fill the budget: the render stops once
     less than half a sample per pixel would still fit, and never overshoots by more than
     that, and it has at least min_passes passes."""
-    from gptrace.budget import Budget
+    from gptrace.render.budget import Budget
     scene = flat_scene(16)
     clock = Clock(per_lane=1e-6)
     scene.integrator = Timed(clock)
@@ -309,7 +309,7 @@ def test15_frozen_passes_replay_bit_identical_to_traced_ones():
     Python, bit for bit, for every pass of a plan with two pass sizes: the sample offset
     and the seed are inputs of the recording, not constants in it (each pass has its own
     samples), and so is the scene state (a changed setting is traced again)."""
-    from gptrace import render as R
+    from gptrace.render import loop as R
     from gptrace.backend import dr
 
     scene = load(None, res=16)

@@ -9,9 +9,9 @@ render. Each pass's own developed image also updates a per-pixel running mean an
 of squared deviations (weighted by the pass's spp; West 1979), from which the standard
 error of every pixel is estimated. Because the passes are merged in order whatever order they finish in, the
 same passes give a bit-identical image whether they run here, one after the other, or
-on a cluster (:mod:`gptrace.cluster`), and whether the render ran at once or was stopped
-and resumed from a checkpoint (:mod:`gptrace.checkpoint`). How many passes and of what
-size is the budget's decision (:mod:`gptrace.budget`).
+on a cluster (:mod:`gptrace.render.cluster`), and whether the render ran at once or was stopped
+and resumed from a checkpoint (:mod:`gptrace.render.checkpoint`). How many passes and of what
+size is the budget's decision (:mod:`gptrace.render.budget`).
 
 Lane ``i`` of a pass traces sample ``offset + i % spp_pass`` of pixel ``i // spp_pass``, in
 row-major order (x = pixel % W, y = pixel // W, origin at the top-left), where ``offset``
@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .backend import Array2f, Array3f, Array3u, Float, UInt32, dr
+from ..backend import Array2f, Array3f, Array3u, Float, UInt32, dr
 from .budget import Budget, BudgetState
 from .checkpoint import Checkpoint, CheckpointError, halt, halt_point
 from .frozen_pass import FrozenPasses
@@ -164,7 +164,7 @@ def trace_pass(scene, spec: PassSpec, freeze: bool = True) -> PassSums:
     """Trace the pass ``spec``: the film sums of the image, then one buffer for every three
     AOV channels of an integrator that has them (``sample_aovs``), filtered alike.
     With ``freeze``, a pass of the same size as an earlier one of the scene
-    replays its kernels instead of tracing them again (:mod:`gptrace.frozen_pass`)."""
+    replays its kernels instead of tracing them again (:mod:`gptrace.render.frozen_pass`)."""
     t0 = time.perf_counter()
     # The seed and the offset are inputs of a recording, not constants in it.
     args = (scene, dr.opaque(UInt32, spec.seed & 0xFFFFFFFF), spec.spp,
@@ -363,12 +363,12 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     ``total_spp`` is the budget's projection). Ctrl-C stops after the current pass; what
     was accumulated is returned.
 
-    ``budget`` (:class:`gptrace.budget.Budget`) adds a time or error budget; ``spp``, if
-    given, then caps it. ``checkpoint`` (:class:`gptrace.checkpoint.Checkpoint`) is
+    ``budget`` (:class:`gptrace.render.budget.Budget`) adds a time or error budget; ``spp``, if
+    given, then caps it. ``checkpoint`` (:class:`gptrace.render.checkpoint.Checkpoint`) is
     written after every merged pass; with ``resume`` the render continues from it (it
     must exist and match), else it must not exist. The caller removes it once the result
     is saved. ``executor`` traces the passes (default :class:`LocalPasses`; see
-    :class:`gptrace.cluster.ClusterPasses`). ``clock`` gives the seconds budgets see. The result's
+    :class:`gptrace.render.cluster.ClusterPasses`). ``clock`` gives the seconds budgets see. The result's
     ``history`` has the relative errors after every pass if there is a target error."""
     film = scene.film
     W, H = film.width, film.height

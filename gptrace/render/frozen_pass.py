@@ -32,7 +32,7 @@ import weakref
 
 import numpy as np
 
-from .backend import dr
+from ..backend import dr
 
 PACKAGES = ("gptrace", "integrators", "materials")
 _PLAIN = frozenset({bool, int, float, str, bytes, type(None)})

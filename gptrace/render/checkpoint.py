@@ -61,8 +61,8 @@ def fingerprint(scene_files=None, params: dict | None = None) -> dict:
     renderer's versions. :func:`gptrace.render.render` adds its own parameters."""
     import drjit
 
-    from . import __version__
-    from .backend import NAME
+    from .. import __version__
+    from ..backend import NAME
 
     fp = {"gptrace": __version__, "drjit": drjit.__version__, "backend": NAME}
     if scene_files is not None:

@@ -78,10 +78,10 @@ def worker_scene(pkg: ScenePackage):
     """The scene of ``pkg``, loaded once per process."""
     if pkg.digest in _scenes:
         return _scenes[pkg.digest]
-    from .backend import dr
+    from ..backend import dr
     from .checkpoint import differences
-    from .loader import load_dict
-    from .scene_files import read_scene, relocated
+    from ..loader import load_dict
+    from ..scene_files import read_scene, relocated
 
     if pkg.threads:
         dr.set_thread_count(pkg.threads)
@@ -108,7 +108,7 @@ def worker_scene(pkg: ScenePackage):
 
 def trace_on_worker(pkg: ScenePackage, spec):
     """The task of one pass: trace ``spec`` of the scene in ``pkg``."""
-    from .render import trace_pass
+    from .loop import trace_pass
     return trace_pass(worker_scene(pkg), spec)
 
 

@@ -1,0 +1,13 @@
+"""The render subsystem: a render as a sum of passes (docs/passes.md).
+
+- :mod:`.loop`: :func:`render`, the progressive render loop, and :func:`trace_pass`;
+- :mod:`.budget`: when a render stops and how large its next pass is;
+- :mod:`.checkpoint`: the merged passes on disk, for a resume;
+- :mod:`.frozen_pass`: passes replayed from a recording instead of traced;
+- :mod:`.cluster`: passes as tasks of a Dask cluster.
+"""
+from .loop import (BAD_KINDS, DEFAULT_MAX_LANES, Accumulator, LocalPasses, PassSpec,
+                   PassSums, RenderResult, plan_passes, render, trace_pass)
+
+__all__ = ["BAD_KINDS", "DEFAULT_MAX_LANES", "Accumulator", "LocalPasses", "PassSpec",
+           "PassSums", "RenderResult", "plan_passes", "render", "trace_pass"]
