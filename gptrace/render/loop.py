@@ -1,17 +1,12 @@
-"""Progressive rendering: the samples per pixel in passes, the pass as the unit of work.
+"""The render loop: passes traced, then merged in pass order, until the budget is spent.
 
-A pass (:class:`PassSpec`) traces ``spp`` samples of every pixel with its own seed,
-starting at sample index ``offset``; at most ``max_lanes`` paths at a time, so memory is
-O(pixels) whatever the spp. :func:`trace_pass` returns its filtered film sums on the host
-(:class:`PassSums`), and :class:`Accumulator` adds the passes in pass order, in float64.
-The final image is the ratio of the accumulated sums, the same estimator as one big
-render. Each pass's own developed image also updates a per-pixel running mean and sum
-of squared deviations (weighted by the pass's spp; West 1979), from which the standard
-error of every pixel is estimated. Because the passes are merged in order whatever order they finish in, the
-same passes give a bit-identical image whether they run here, one after the other, or
-on a cluster (:mod:`gptrace.render.cluster`), and whether the render ran at once or was stopped
-and resumed from a checkpoint (:mod:`gptrace.render.checkpoint`). How many passes and of what
-size is the budget's decision (:mod:`gptrace.render.budget`).
+:func:`render` submits passes (:mod:`gptrace.render.passes`) to an executor
+(:class:`LocalPasses` here, or :class:`gptrace.render.cluster.ClusterPasses`), merges
+the traced ones in pass order (:mod:`gptrace.render.accumulator`), writes a checkpoint
+after each (:mod:`gptrace.render.checkpoint`), and asks the budget
+(:mod:`gptrace.render.budget`) when to stop and how large the next pass is.
+:func:`trace_pass` traces one pass, or replays its recording
+(:mod:`gptrace.render.frozen_pass`).
 
 Lane ``i`` of a pass traces sample ``offset + i % spp_pass`` of pixel ``i // spp_pass``, in
 row-major order (x = pixel % W, y = pixel // W, origin at the top-left), where ``offset``
@@ -36,14 +31,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..backend import Array2f, Array3f, Array3u, Float, UInt32, dr
+from .accumulator import Accumulator
 from .budget import Budget, BudgetState
 from .checkpoint import Checkpoint, CheckpointError, halt, halt_point
 from .frozen_pass import FrozenPasses
-
-# 4M lanes: at 1920 x 1080, 2M (1 spp a pass) peaks 62 MB lower but merges twice as many
-# passes on the host, O(pixels) each (docs/benchmarks.md, "Memory").
-DEFAULT_MAX_LANES = 1 << 22
-BAD_KINDS = ("NaN", "Inf", "negative")
+from .passes import BAD_KINDS, DEFAULT_MAX_LANES, PassSpec, PassSums, plan_passes
 
 
 @dataclass
@@ -75,38 +67,6 @@ class RenderResult:
         ys, xs = np.nonzero(per_pixel)
         order = np.lexsort((xs, ys, -per_pixel[ys, xs]))[:limit]
         return [(int(xs[k]), int(ys[k]), int(per_pixel[ys[k], xs[k]])) for k in order]
-
-
-@dataclass(frozen=True)
-class PassSpec:
-    """One pass: samples ``offset`` to ``offset + spp - 1`` of every pixel, with ``seed``."""
-
-    index: int
-    seed: int
-    spp: int
-    offset: int
-
-
-@dataclass
-class PassSums:
-    """A traced pass on the host: what :class:`Accumulator` merges."""
-
-    spec: PassSpec
-    buffers: np.ndarray      # (B, H*W*4) float32: the image's and the AOVs' filtered sums
-    bad: np.ndarray          # (3, H*W) bad samples per kind and pixel
-    seconds: float = 0.0     # tracing time
-
-
-def plan_passes(width: int, height: int, spp: int, max_lanes: int = DEFAULT_MAX_LANES,
-                min_passes: int = 4) -> list[int]:
-    """Samples per pixel of each pass: as few passes as the lane budget allows, but at
-    least ``min_passes`` (when spp permits) so that a standard error can be estimated."""
-    if spp < 1:
-        raise ValueError(f"spp must be >= 1 (got {spp})")
-    per_pass = max(1, min(spp, max_lanes // max(width * height, 1)))
-    passes = max(math.ceil(spp / per_pass), min(min_passes, spp))
-    base, extra = divmod(spp, passes)
-    return [base + (1 if k < extra else 0) for k in range(passes)]
 
 
 def _scrub(L: Array3f):
@@ -175,126 +135,6 @@ def trace_pass(scene, spec: PassSpec, freeze: bool = True) -> PassSums:
         np.stack([np.asarray(b) for b in buffers])
     return PassSums(spec, sums, np.asarray(bad).reshape(-1, len(BAD_KINDS)).T,
                     time.perf_counter() - t0)
-
-
-class Accumulator:
-    """The passes merged so far, in pass order: film sums, pass moments, bad samples."""
-
-    def __init__(self, film, buffers: int):
-        self.film = film
-        W, H = film.width, film.height
-        self.sums = np.zeros((buffers, H * W * 4), dtype=np.float64)
-        # The pass images' spp-weighted mean and sum of squared deviations from it,
-        # updated as in West (1979): float32 is enough for a standard error, and unlike
-        # raw moments the deviations do not cancel.
-        self.mean = np.zeros((H, W, 3), dtype=np.float32)
-        self.m2 = np.zeros((H, W, 3), dtype=np.float32)
-        self.bad = np.zeros((len(BAD_KINDS), H * W), dtype=np.uint32)
-        self.passes: list[list[int]] = []     # [seed, spp, offset] per merged pass
-        self.means: list[float] = []          # each pass image's mean
-        self.history: list[list[float]] = []  # [spp, seconds, error_mean, error_median]
-        self._errors = (-1, (math.nan, math.nan))  # (passes, errors) of the last errors()
-
-    @property
-    def spp(self) -> int:
-        return sum(p[1] for p in self.passes)
-
-    def add(self, p: PassSums) -> None:
-        s = p.spec
-        if s.index != len(self.passes) or s.offset != self.spp:
-            raise RuntimeError(f"pass {s.index} (offset {s.offset}) merged out of order: "
-                               f"{len(self.passes)} passes, {self.spp} spp merged")
-        b = p.buffers
-        if b.shape != self.sums.shape:
-            raise RuntimeError(f"pass {s.index} has film sums of shape {b.shape}, "
-                               f"expected {self.sums.shape}")
-        np.add(self.sums, b, out=self.sums)   # in float64, without a float64 copy of b
-        total = 0.0
-        share = s.spp / (self.spp + s.spp)
-        for rows, flat in self._blocks():      # O(width) temporaries, not O(pixels)
-            img = self.film.develop(b[0, flat])
-            total += float(img.sum())
-            delta = img - self.mean[rows]
-            self.mean[rows] += share * delta
-            self.m2[rows] += s.spp * delta * (img - self.mean[rows])
-        if p.bad.any():   # the counts' pages are not touched while there is nothing to count
-            self.bad += p.bad
-        self.passes.append([s.seed, s.spp, s.offset])
-        self.means.append(total / self.mean.size)
-
-    def _blocks(self, rows: int = 64):
-        """(rows, film buffer elements) of consecutive blocks of film rows."""
-        W, H = self.film.width, self.film.height
-        for y in range(0, H, rows):
-            yield slice(y, y + rows), slice(y * W * 4, min(y + rows, H) * W * 4)
-
-    def image(self) -> np.ndarray:
-        return self.film.develop(self.sums[0])
-
-    def aovs(self, names: list[str]) -> dict:
-        W, H = self.film.width, self.film.height
-        values = np.concatenate([self.film.develop(b) for b in self.sums[1:]], axis=2) \
-            if names else np.zeros((H, W, 0))
-        return {n: values[..., k] for k, n in enumerate(names)}
-
-    def stderr(self) -> np.ndarray:
-        """Per-pixel standard error from the spread of the pass images, weighted by spp."""
-        out = np.full((self.film.height, self.film.width, 3), np.nan)
-        if len(self.passes) >= 2:
-            for rows, _ in self._blocks():
-                out[rows] = self._stderr(rows)
-        return out
-
-    def _stderr(self, rows: slice) -> np.ndarray:
-        K, N = len(self.passes), self.spp
-        # Rounding can leave a sum of squares a few ulps below 0.
-        var = np.maximum(self.m2[rows].astype(np.float64), 0.0) / (K - 1)  # per sample
-        return np.sqrt(var / N)
-
-    def errors(self) -> tuple[float, float]:
-        """Relative standard errors of the image mean (over pixels and channels) and of
-        the median pixel (RGB norms of a pixel's standard error and value; a pixel with
-        value 0 counts 0 when its error is 0 too); NaN with fewer than 2 passes."""
-        K, N = len(self.passes), self.spp
-        if self._errors[0] == K:
-            return self._errors[1]
-        if K < 2:
-            return math.nan, math.nan
-        n = np.array([p[1] for p in self.passes], dtype=np.float64)
-        mu_k = np.array(self.means)
-        mu = float(np.dot(n, mu_k) / N)
-        se = math.sqrt(float(np.dot(n, (mu_k - mu) ** 2)) / (K - 1) / N)
-        rel = np.empty((self.film.height, self.film.width))
-        for rows, _ in self._blocks():
-            value = np.linalg.norm(self.mean[rows], axis=2)
-            err = np.linalg.norm(self._stderr(rows), axis=2)
-            rel[rows] = np.divide(err, value, out=np.where(err > 0, np.inf, 0.0),
-                                  where=value > 0)
-        self._errors = (K, (_ratio(se, abs(mu)), float(np.median(rel))))
-        return self._errors[1]
-
-    # -- checkpoints ---------------------------------------------------------------
-
-    def arrays(self) -> dict[str, np.ndarray]:
-        return {"sums": self.sums, "mean": self.mean, "m2": self.m2, "bad": self.bad}
-
-    def state(self) -> dict:
-        return {"passes": self.passes, "means": self.means, "history": self.history}
-
-    def load(self, arrays: dict, state: dict) -> None:
-        for k, v in arrays.items():
-            if v.shape != getattr(self, k).shape:
-                raise CheckpointError(f"checkpoint array {k!r} has shape {v.shape}, "
-                                      f"expected {getattr(self, k).shape}")
-            setattr(self, k, np.array(v, dtype=getattr(self, k).dtype))
-        self.passes = [list(p) for p in state["passes"]]
-        self.means = list(state["means"])
-        self.history = [list(h) for h in state["history"]]
-        self._errors = (-1, (math.nan, math.nan))
-
-
-def _ratio(a: float, b: float) -> float:
-    return a / b if b > 0 else (0.0 if a == 0 else math.inf)
 
 
 class LocalPasses:
