@@ -39,10 +39,17 @@ def _resolve_scene(scene: str | None):
 
 class Progress:
     """One status line on stderr, redrawn after every pass; with a time or error budget
-    (:class:`gptrace.render.budget.Budget`), the budget and how much of it is used."""
+    (:class:`gptrace.render.budget.Budget`), the budget and how much of it is used (as
+    last seen by :meth:`budget_seen`)."""
 
     def __init__(self, pixels: int, stream=sys.stderr, width: int = 30, budget=None):
+        from gptrace.render.budget import BudgetState
         self.pixels, self.stream, self.width, self.budget = pixels, stream, width, budget
+        self.state = BudgetState()
+
+    def budget_seen(self, state) -> None:
+        """What the render's budget saw after the last pass (``budget_progress``)."""
+        self.state = state
 
     def __call__(self, done: int, total: int, elapsed: float) -> None:
         frac = min(done / max(total, 1), 1.0)
@@ -51,7 +58,7 @@ class Progress:
         eta = elapsed * (total - done) / max(done, 1)
         if self.budget is not None and self.budget.seconds is not None:
             eta = min(eta, max(self.budget.seconds - elapsed, 0.0))
-        status = f"  {self.budget.describe()}" if self.budget is not None else ""
+        status = f"  {self.budget.describe(self.state)}" if self.budget is not None else ""
         self.stream.write(f"\r[{bar:<{self.width}}] {done}/{total} spp  "
                           f"{rate / 1e6:6.2f} Msamples/s  ETA {eta:6.1f} s{status} ")
         self.stream.flush()
@@ -126,7 +133,8 @@ def cmd_render(args) -> int:
     progress = None if args.quiet else Progress(W * H, stream=sys.stderr,
                                                 budget=budget if budgeted else None)
     options = dict(seed=args.seed, progress=progress, budget=budget, checkpoint=checkpoint,
-                   resume=args.resume)
+                   resume=args.resume,
+                   budget_progress=progress.budget_seen if progress is not None else None)
     try:
         if args.cluster:
             with cluster.connect(args.cluster) as (client, threads):
@@ -166,8 +174,8 @@ def cmd_render(args) -> int:
         print(f"gptrace: error: could not write {out} ({e}); the render was saved to "
               f"{', '.join(written)}", file=sys.stderr)
         return 1
-    if checkpoint is not None and not result.interrupted:
-        checkpoint.remove()
+    if result.checkpoint is not None and not result.interrupted:
+        result.checkpoint.remove()
     if result.bad_count:
         _report_bad_samples(result, sys.stderr)
     if not args.quiet:

@@ -338,3 +338,29 @@ def test15_frozen_passes_replay_bit_identical_to_traced_ones():
     finally:
         dr.set_flag(dr.JitFlag.KernelHistory, flag)
     assert len(jit) == 2, [k["operation_count"] for k in jit]
+
+
+def test16_the_callers_budget_and_checkpoint_are_inputs(tmp_path):
+    """render() changes neither the Budget nor the Checkpoint it is given: the spp cap and
+    what the budget saw are the render's own (``budget_progress``), and the checkpoint it
+    wrote, fingerprinted with the render's parameters, is the result's."""
+    import dataclasses
+
+    from gptrace.render import DEFAULT_MAX_LANES
+    from gptrace.render.budget import Budget
+    from gptrace.render.checkpoint import Checkpoint
+    budget, fp = Budget(seconds=600.0), {"scene": "flat"}
+    checkpoint = Checkpoint(tmp_path / "out.exr.checkpoint", dict(fp))
+    seen = []
+    r = render(flat_scene(), spp=3, seed=2, budget=budget, checkpoint=checkpoint,
+               budget_progress=seen.append)
+    assert budget == Budget(seconds=600.0) and checkpoint.fingerprint == fp
+    assert r.spp == 3 and [s.spp for s in seen] == [h[0] for h in r.history]
+    assert r.checkpoint is not checkpoint and r.checkpoint.path == checkpoint.path
+    assert r.checkpoint.fingerprint == {
+        **fp, "film": [8, 8], "seed": 2, "budget": {"spp": 3, "seconds": 600.0,
+                                                   "target_error": None},
+        "max_lanes": DEFAULT_MAX_LANES, "min_passes": 4}
+    assert len(r.checkpoint.read()[1]["passes"]) == r.passes
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        budget.spp = 3

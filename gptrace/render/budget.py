@@ -44,26 +44,25 @@ class BudgetState:
         return max(self.error_mean, self.error_median)
 
 
+@dataclass(frozen=True)
 class Budget:
-    """The stopping rule and pass sizes of one render (see the module docstring): at most
-    ``spp`` samples per pixel, ``seconds`` of rendering, a relative ``target_error``.
-    :meth:`start` binds it to a render; ``state`` is what it last saw, for display."""
+    """The stopping rule of a render (see the module docstring): at most ``spp`` samples
+    per pixel, ``seconds`` of rendering, a relative ``target_error``. A render does not
+    change it: :meth:`start` gives the render its own :class:`BudgetRun`."""
 
-    def __init__(self, spp: int | None = None, seconds: float | None = None,
-                 target_error: float | None = None):
-        if spp is not None and spp < 1:
-            raise ValueError(f"spp must be >= 1 (got {spp})")
-        if seconds is not None and not seconds > 0:
-            raise ValueError(f"the time budget must be > 0 seconds (got {seconds})")
-        if target_error is not None and not target_error > 0:
-            raise ValueError(f"the target error must be > 0 (got {target_error})")
-        if spp is None and seconds is None and target_error is None:
+    spp: int | None = None
+    seconds: float | None = None
+    target_error: float | None = None
+
+    def __post_init__(self):
+        if self.spp is not None and self.spp < 1:
+            raise ValueError(f"spp must be >= 1 (got {self.spp})")
+        if self.seconds is not None and not self.seconds > 0:
+            raise ValueError(f"the time budget must be > 0 seconds (got {self.seconds})")
+        if self.target_error is not None and not self.target_error > 0:
+            raise ValueError(f"the target error must be > 0 (got {self.target_error})")
+        if self.spp is None and self.seconds is None and self.target_error is None:
             raise ValueError("a budget needs spp, seconds or a target error")
-        self.spp, self.seconds, self.target_error = spp, seconds, target_error
-        self.plan: list[int] | None = None
-        self.per_pass = 1
-        self.min_passes = 1
-        self.state = BudgetState()
 
     @property
     def adaptive(self) -> bool:
@@ -73,16 +72,37 @@ class Budget:
         """The budget's parameters, as a checkpoint records them."""
         return {"spp": self.spp, "seconds": self.seconds, "target_error": self.target_error}
 
-    def start(self, plan: list[int] | None, per_pass: int, min_passes: int) -> None:
-        """Bind the budget to one render: its fixed plan (spp only) or its pass cap."""
-        self.plan = None if self.adaptive else list(plan)
+    def start(self, plan: list[int] | None, per_pass: int, min_passes: int) -> BudgetRun:
+        """The budget bound to one render: its fixed plan (spp only) or its pass cap."""
+        return BudgetRun(self, plan, per_pass, min_passes)
+
+    def describe(self, s: BudgetState) -> str:
+        """The budget and how much of it ``s`` has used, for the progress line."""
+        parts = []
+        if self.seconds is not None:
+            parts.append(f"time {s.elapsed:.1f}/{self.seconds:g} s")
+        if self.target_error is not None:
+            err = f"{s.error:.3g}" if math.isfinite(s.error) else "?"
+            parts.append(f"error {err}/{self.target_error:g}")
+        if self.spp is not None and self.adaptive:
+            parts.append(f"cap {self.spp} spp")
+        return "  ".join(parts)
+
+
+class BudgetRun:
+    """A :class:`Budget` applied to one render: when it stops, how large its passes are."""
+
+    def __init__(self, budget: Budget, plan: list[int] | None, per_pass: int,
+                 min_passes: int):
+        self.spp, self.seconds = budget.spp, budget.seconds
+        self.target_error = budget.target_error
+        self.plan = None if budget.adaptive else list(plan)
         self.per_pass, self.min_passes = max(1, per_pass), max(1, min_passes)
 
     # -- stopping ---------------------------------------------------------------
 
     def stop_reason(self, s: BudgetState) -> str | None:
         """Why the render is complete after the passes merged so far, or None."""
-        self.state = s
         if self.plan is not None:
             return "all samples rendered" if s.passes >= len(self.plan) else None
         if self.spp is not None and s.spp >= self.spp:
@@ -102,7 +122,6 @@ class Budget:
 
     def next_pass(self, s: BudgetState) -> int:
         """Samples per pixel of the next pass to submit; 0 for none now."""
-        self.state = s
         if self.plan is not None:
             k = s.passes + s.in_flight_passes
             return self.plan[k] if k < len(self.plan) else 0
@@ -130,7 +149,6 @@ class Budget:
 
     def projected_spp(self, s: BudgetState) -> int:
         """The samples per pixel the render is expected to reach, for progress display."""
-        self.state = s
         if self.plan is not None:
             return sum(self.plan)
         guesses = []
@@ -141,16 +159,3 @@ class Budget:
         if self.target_error is not None and math.isfinite(s.error) and s.spp:
             guesses.append(s.spp * max(s.error / self.target_error, 1.0) ** 2)
         return max(s.spp, math.ceil(min(guesses))) if guesses else max(s.spp, 1)
-
-    def describe(self, s: BudgetState | None = None) -> str:
-        """The budget and how much of it is used, for the progress line."""
-        s = s or self.state
-        parts = []
-        if self.seconds is not None:
-            parts.append(f"time {s.elapsed:.1f}/{self.seconds:g} s")
-        if self.target_error is not None:
-            err = f"{s.error:.3g}" if math.isfinite(s.error) else "?"
-            parts.append(f"error {err}/{self.target_error:g}")
-        if self.spp is not None and self.adaptive:
-            parts.append(f"cap {self.spp} spp")
-        return "  ".join(parts)

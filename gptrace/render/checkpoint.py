@@ -130,6 +130,10 @@ class Checkpoint:
         self.path = os.fspath(path)
         self.fingerprint = fingerprint
 
+    def extended(self, params: dict) -> Checkpoint:
+        """A checkpoint at the same path whose fingerprint adds ``params`` to this one's."""
+        return Checkpoint(self.path, {**self.fingerprint, **params})
+
     def exists(self) -> bool:
         return os.path.exists(self.path)
 

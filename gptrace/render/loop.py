@@ -22,6 +22,7 @@ once, under the first kind it has).
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import math
 import signal
 import time
@@ -54,6 +55,7 @@ class RenderResult:
     stop_reason: str = ""
     history: list = field(default_factory=list)  # per pass: [spp, seconds, errors...]
     resumed_passes: int = 0         # passes read from a checkpoint
+    checkpoint: Checkpoint | None = None   # the one written: the render's fingerprint
 
     @property
     def bad_count(self) -> int:
@@ -194,45 +196,49 @@ def _cancelling(executor):
 def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAULT_MAX_LANES,
            progress=None, min_passes: int = 4, *, budget: Budget | None = None,
            checkpoint: Checkpoint | None = None, resume: bool = False, executor=None,
-           clock=time.perf_counter) -> RenderResult:
+           clock=time.perf_counter, budget_progress=None) -> RenderResult:
     """Render ``scene`` progressively.
 
     ``spp`` defaults to the scene sampler's ``sample_count``; every pass uses ``seed``,
     and distinct ``seed`` values give independent images. ``progress(done_spp,
     total_spp, elapsed)`` is called after every pass (with a time or error budget,
-    ``total_spp`` is the budget's projection). Ctrl-C stops after the current pass; what
-    was accumulated is returned.
+    ``total_spp`` is the budget's projection), and ``budget_progress(state)`` before it
+    with what the budget saw (:class:`gptrace.render.budget.BudgetState`). Ctrl-C stops
+    after the current pass; what was accumulated is returned.
 
-    ``budget`` (:class:`gptrace.render.budget.Budget`) adds a time or error budget; ``spp``, if
-    given, then caps it. ``checkpoint`` (:class:`gptrace.render.checkpoint.Checkpoint`) is
-    written after every merged pass; with ``resume`` the render continues from it (it
-    must exist and match), else it must not exist. The caller removes it once the result
-    is saved. ``executor`` traces the passes (default :class:`LocalPasses`; see
-    :class:`gptrace.render.cluster.ClusterPasses`). ``clock`` gives the seconds budgets see. The result's
-    ``history`` has the relative errors after every pass if there is a target error."""
+    ``budget`` (:class:`gptrace.render.budget.Budget`) adds a time or error budget;
+    ``spp``, if given, then caps it. The render writes, after every merged pass, a
+    checkpoint at the path of ``checkpoint`` (:class:`gptrace.render.checkpoint.Checkpoint`)
+    whose fingerprint adds the render's parameters to ``checkpoint``'s: the result's
+    ``checkpoint``. With ``resume`` the render continues from it (it must exist and
+    match), else it must not exist; the caller removes it once the result is saved. The
+    caller's ``budget`` and ``checkpoint`` are not changed. ``executor`` traces the passes
+    (default :class:`LocalPasses`; see :class:`gptrace.render.cluster.ClusterPasses`).
+    ``clock`` gives the seconds budgets see. The result's ``history`` has the relative
+    errors after every pass if there is a target error."""
     film = scene.film
     W, H = film.width, film.height
     if budget is None:
         budget = Budget(spp=int(spp if spp is not None else scene.sampler.sample_count))
     elif spp is not None:
-        budget.spp = int(spp)
+        budget = dataclasses.replace(budget, spp=int(spp))
     plan = None if budget.adaptive else plan_passes(W, H, budget.spp, max_lanes, min_passes)
-    budget.start(plan, max_lanes // max(W * H, 1), min_passes)
+    run = budget.start(plan, max_lanes // max(W * H, 1), min_passes)
     names = list(getattr(scene.integrator, "aov_names", list)())
     acc = Accumulator(film, 1 + (len(names) + 2) // 3)
     executor = executor if executor is not None else LocalPasses(scene)
 
     earlier = 0.0
-    if checkpoint is not None:
-        checkpoint = Checkpoint(checkpoint.path, {
-            **checkpoint.fingerprint, "film": [W, H], "seed": seed, "budget":
-            budget.settings(), "max_lanes": max_lanes, "min_passes": min_passes})
+    written = None if checkpoint is None else checkpoint.extended({
+        "film": [W, H], "seed": seed, "budget": budget.settings(), "max_lanes": max_lanes,
+        "min_passes": min_passes})
+    if written is not None:
         if resume:
-            arrays, state = checkpoint.read()
+            arrays, state = written.read()
             acc.load(arrays, state)
             earlier = float(state["seconds"])
-        elif checkpoint.exists():
-            raise CheckpointError(f"{checkpoint.path} exists: an unfinished render; resume "
+        elif written.exists():
+            raise CheckpointError(f"{written.path} exists: an unfinished render; resume "
                                   "it, or delete the file to start over")
     resumed = len(acc.passes)
 
@@ -255,13 +261,13 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
         return BudgetState(acc.spp, len(acc.passes), elapsed, rate, e_mean, e_median,
                            sum(p.spp for p in in_flight.values()), len(in_flight))
 
-    reason = budget.stop_reason(status())
+    reason = run.stop_reason(status())
     interrupted = False
     next_index, next_offset = len(acc.passes), acc.spp
     with _StopAfterPass() as stop, _cancelling(executor), _frozen.rendering(scene):
         while reason is None:
             while not stop.requested and len(in_flight) < executor.window:
-                n = budget.next_pass(status())
+                n = run.next_pass(status())
                 if n <= 0:
                     break
                 spec = PassSpec(next_index, seed, n, next_offset)
@@ -272,7 +278,7 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
                 if stop.requested:
                     interrupted = True
                 else:   # the budget is spent by now (time passes between the checks)
-                    reason = budget.stop_reason(status()) or "nothing left to render"
+                    reason = run.stop_reason(status()) or "nothing left to render"
                 break
             done = executor.next_done()
             if halt_point("pass"):
@@ -284,12 +290,14 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
                 merged_here.append((clock(), acc.passes[-1][1]))
                 s = status()
                 acc.history.append([acc.spp, s.elapsed, s.error_mean, s.error_median])
-                if checkpoint is not None:
-                    checkpoint.write(acc.arrays(), {**acc.state(), "plan": plan,
-                                                    "seconds": s.elapsed})
+                if written is not None:
+                    written.write(acc.arrays(), {**acc.state(), "plan": plan,
+                                                 "seconds": s.elapsed})
+                if budget_progress is not None:
+                    budget_progress(s)
                 if progress is not None:
-                    progress(acc.spp, budget.projected_spp(s), s.elapsed)
-                reason = budget.stop_reason(s)
+                    progress(acc.spp, run.projected_spp(s), s.elapsed)
+                reason = run.stop_reason(s)
             if reason is None and stop.requested:
                 interrupted = True
                 break
@@ -304,4 +312,4 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
                         bad_samples=acc.bad.reshape(len(BAD_KINDS), H, W),
                         error_mean=e_mean, error_median=e_median,
                         stop_reason=reason or "interrupted", history=acc.history,
-                        resumed_passes=resumed)
+                        resumed_passes=resumed, checkpoint=written)
