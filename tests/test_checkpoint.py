@@ -2,6 +2,7 @@
 bit-identical to a render never stopped, and a changed scene, file or parameter is
 refused with what differs."""
 import glob
+import itertools
 import json
 import os
 import shutil
@@ -67,12 +68,62 @@ def write_scene(folder: Path, radiance: str = "6, 6, 6") -> Path:
 
 
 def run_render(*args, halt=None):
-    env = dict(os.environ)
-    env.pop("GPTRACE_HALT_AT", None)
-    if halt:
-        env["GPTRACE_HALT_AT"] = halt
-    return subprocess.run([sys.executable, "-m", "gptrace.cli", "render", *map(str, args)],
-                          capture_output=True, text=True, env=env)
+    """``gptrace render ARGS`` in a subprocess that SIGKILLs itself at ``halt``
+    (:func:`kill_at`)."""
+    return subprocess.run([sys.executable, __file__, halt or "", *map(str, args)],
+                          capture_output=True, text=True)
+
+
+def kill():
+    os.kill(os.getpid(), signal.SIGKILL)
+
+
+class HalfWritten:
+    """A file that takes the first half of what is written to it, then kills the process."""
+
+    def __init__(self, f):
+        self.f = f
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.f.close()
+
+    def write(self, data):
+        self.f.write(data[:len(data) // 2])
+        self.f.flush()
+        kill()
+
+
+def kill_at(halt: str) -> None:
+    """Make this process SIGKILL itself at ``halt``: ``checkpoint:N`` halfway through
+    writing the archive of its N-th checkpoint, ``pass:N`` after tracing its N-th pass
+    and before merging it (N counts from 1)."""
+    from gptrace.render.loop import LocalPasses
+    where, _, n = halt.partition(":")
+    count = itertools.count(1)
+    if where == "checkpoint":
+        write, fdopen = Checkpoint.write, os.fdopen
+
+        def write_killed(self, arrays, state):
+            if next(count) == int(n):   # the archive goes to the temporary file's fdopen
+                os.fdopen = lambda *a, **k: HalfWritten(fdopen(*a, **k))
+            return write(self, arrays, state)
+
+        Checkpoint.write = write_killed
+    elif where == "pass":
+        next_done = LocalPasses.next_done
+
+        def next_done_killed(self):
+            done = next_done(self)
+            if next(count) == int(n):
+                kill()
+            return done
+
+        LocalPasses.next_done = next_done_killed
+    else:
+        raise ValueError(f"no such halt: {halt}")
 
 
 def passes_in(checkpoint: str) -> int:
@@ -174,3 +225,10 @@ def test03_budgeted_render_states_its_errors_in_the_log_and_the_exr(tmp_path, ca
     ch = read_exr(out)
     assert all(not ch[f"bad.{k}"].any() for k in ("NaN", "Inf", "negative"))
     assert not os.path.exists(path_for(out))
+
+
+if __name__ == "__main__":   # run_render's subprocess
+    halt, *argv = sys.argv[1:]
+    if halt:
+        kill_at(halt)
+    sys.exit(main(["render", *argv]))

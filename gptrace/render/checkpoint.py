@@ -2,33 +2,30 @@
 
 While ``gptrace render ... -o out.exr`` runs, ``out.exr.checkpoint`` holds everything
 the render loop has accumulated (:class:`gptrace.render.Accumulator`) after the last
-merged pass. Resuming loads it and renders the remaining passes; the sums are float64
-arrays stored bit for bit, so a resumed render is bit-identical to one that was never
-stopped (same seed, same plan).
+merged pass. Resuming loads it and renders the remaining passes; the accumulator's
+arrays are stored bit for bit, so a resumed render is bit-identical to one that was
+never stopped (same seed, same plan).
 
-Format: an uncompressed NumPy ``.npz`` archive of
+Format 2 (:data:`FORMAT`): an uncompressed NumPy ``.npz`` archive of
 
-- ``meta``: UTF-8 JSON as a uint8 array: ``{"format": 1, "fingerprint": {...},
+- ``meta``: UTF-8 JSON as a uint8 array: ``{"format": 2, "fingerprint": {...},
   "state": {...}}``, the state holding the plan, the passes merged (seed, spp, first
   sample index), the per-pass image means, the seconds spent and the per-pass history;
-- the accumulator's arrays: ``sums`` (film and AOV filtered sums, float64),
-  ``m1``/``m2`` (spp-weighted sums of pass images and of their squares, float64) and
-  ``bad`` (bad samples per kind and pixel, uint32).
+- the accumulator's arrays (:data:`ARRAYS`): ``sums`` (film and AOV filtered sums,
+  float64), ``mean`` and ``m2`` (the pass images' spp-weighted running mean and sum of
+  squared deviations from it, float32) and ``bad`` (bad samples per kind and pixel,
+  uint32).
 
 The *fingerprint* names what the image depends on: gptrace's and Dr.Jit's versions, the
 backend, the scene file and the SHA-256 of every file it read (itself, its includes and
-the files its plugins name, :mod:`gptrace.scene_files`), the ``-D`` parameters, the seed,
-the budget, the lane budget and ``min_passes``. A checkpoint whose fingerprint differs
+the files its plugins name, :mod:`gptrace.scene_files`), the ``-D`` parameters, the film
+size, the seed, the budget, the lane budget and ``min_passes``. A checkpoint whose fingerprint differs
 in anything is refused with a list of the differences.
 
 Writing is atomic: the archive goes to a temporary file in the same folder, is flushed
 and fsync'ed, renamed over the checkpoint (``os.replace``), and the folder is fsync'ed.
 A crash at any moment leaves either the previous checkpoint or the new one, never a
 partial file under the checkpoint's name; stray temporary files are removed on resume.
-
-``GPTRACE_HALT_AT`` injects crashes for testing that promise: ``checkpoint:N`` sends the
-process SIGKILL halfway through writing its N-th checkpoint, ``pass:N`` after tracing its
-N-th pass and before merging it (N counts from 1 in each process).
 """
 from __future__ import annotations
 
@@ -36,7 +33,6 @@ import glob
 import io
 import json
 import os
-import signal
 import tempfile
 
 import numpy as np
@@ -106,23 +102,6 @@ def _show(v) -> str:
     return "(not set)" if v is None else json.dumps(v) if not isinstance(v, str) else v
 
 
-_counts = {"checkpoint": 0, "pass": 0}
-
-
-def halt_point(where: str) -> bool:
-    """Count one ``where`` event; True when ``GPTRACE_HALT_AT`` asks to crash at it."""
-    spec = os.environ.get("GPTRACE_HALT_AT")
-    _counts[where] += 1
-    if not spec:
-        return False
-    name, _, n = spec.partition(":")
-    return name == where and n.isdigit() and int(n) == _counts[where]
-
-
-def halt() -> None:
-    os.kill(os.getpid(), signal.SIGKILL)
-
-
 class Checkpoint:
     """The checkpoint file at ``path`` for the render fingerprinted by ``fingerprint``."""
 
@@ -150,10 +129,6 @@ class Checkpoint:
                                    dir=folder)
         try:
             with os.fdopen(fd, "wb") as f:
-                if halt_point("checkpoint"):
-                    f.write(data[:len(data) // 2])
-                    f.flush()
-                    halt()
                 f.write(data)
                 f.flush()
                 os.fsync(f.fileno())

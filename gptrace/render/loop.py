@@ -34,7 +34,7 @@ import numpy as np
 from ..backend import Array2f, Array3f, Array3u, Float, UInt32, dr
 from .accumulator import Accumulator
 from .budget import Budget, BudgetState
-from .checkpoint import Checkpoint, CheckpointError, halt, halt_point
+from .checkpoint import Checkpoint, CheckpointError
 from .frozen_pass import FrozenPasses
 from .passes import BAD_KINDS, DEFAULT_MAX_LANES, PassSpec, PassSums, plan_passes
 
@@ -281,8 +281,6 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
                     reason = run.stop_reason(status()) or "nothing left to render"
                 break
             done = executor.next_done()
-            if halt_point("pass"):
-                halt()
             ready[done.spec.index], done = done, None   # freed once merged
             while reason is None and len(acc.passes) in ready:
                 del in_flight[len(acc.passes)]
