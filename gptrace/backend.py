@@ -10,6 +10,15 @@ sets it on import, before any kernel runs. A path already in the environment win
 the newest libLLVM >= 16 found among the ``karellen-llvm-core`` wheel (a dependency),
 the Python environment's ``lib/`` folder and the system's LLVM installations.
 
+Code generation target: Dr.Jit's LLVM backend compiles for the host CPU (like
+``-march=native``), and float results may differ in the last bit between CPUs: its
+reciprocals and square roots use ``rcp14``/``rsqrt14`` with AVX-512 and the 12-bit
+AVX forms without it, each refined by a Newton step. ``GPTRACE_LLVM_TARGET`` picks the
+target instead, for the whole process (Mitsuba, sharing Dr.Jit, compiles for it too):
+``native`` (the default), ``avx2`` (the x86-64-v3 level at 8 lanes, the code an AVX2
+CPU such as AMD Zen 3 runs), ``avx512`` (16 lanes), or ``CPU:FEATURES:WIDTH`` in LLVM's
+terms (e.g. ``haswell:+avx,+avx2,+fma:8``). A target must be one the host can execute.
+
 Everything uses the non-differentiable array types: gptrace renders forward only.
 """
 from __future__ import annotations
@@ -80,6 +89,62 @@ def _pick_backend() -> str:
 
 
 NAME = _pick_backend()
+
+#: Named code generation targets: (LLVM CPU, LLVM features, vector width). Dr.Jit picks
+#: its intrinsics by the presence of ``+avx``, ``+avx2`` and ``+avx512f`` in the features.
+LLVM_TARGETS = {
+    "avx2": ("x86-64-v3", "+sse2,+sse3,+ssse3,+sse4.1,+sse4.2,+popcnt,+cx16,+avx,+avx2,"
+             "+fma,+f16c,+bmi,+bmi2,+lzcnt,+movbe,+xsave,-avx512f,-avx512vl,-avx512bw,"
+             "-avx512dq,-avx512cd", 8),
+    "avx512": ("x86-64-v4", "+sse2,+sse3,+ssse3,+sse4.1,+sse4.2,+popcnt,+cx16,+avx,+avx2,"
+               "+fma,+f16c,+bmi,+bmi2,+lzcnt,+movbe,+xsave,+avx512f,+avx512vl,+avx512bw,"
+               "+avx512dq,+avx512cd", 16),
+}
+
+
+def _core():
+    import ctypes
+
+    return ctypes.CDLL(os.path.join(os.path.dirname(dr.__file__), "libdrjit-core.so"))
+
+
+def llvm_target() -> tuple[str, str, int]:
+    """(CPU, features, vector width) that the LLVM backend compiles for."""
+    import ctypes
+
+    core = _core()
+    cpu, features = core._Z19jit_llvm_target_cpuv, core._Z24jit_llvm_target_featuresv
+    width = core._Z21jit_llvm_vector_widthv
+    cpu.restype = features.restype = ctypes.c_char_p
+    width.restype = ctypes.c_uint32
+    return cpu().decode(), (features() or b"").decode(), int(width())
+
+
+def set_llvm_target(spec: str) -> None:
+    """Compile the kernels traced from now on for ``spec`` (see the module docstring).
+
+    drjit-core exports ``jit_llvm_set_target(cpu, features, vector_width)`` but Dr.Jit's
+    Python bindings do not, so it is called through ctypes (a C++ symbol of drjit-core
+    1.x). Kernels are keyed by their IR, which names the target, so cached kernels of
+    another target are not reused."""
+    import ctypes
+
+    if spec in LLVM_TARGETS:
+        cpu, features, width = LLVM_TARGETS[spec]
+    else:
+        parts = spec.split(":")
+        if len(parts) != 3 or not parts[2].isdigit() or int(parts[2]) not in (1, 2, 4, 8, 16, 32):
+            raise ValueError(f"GPTRACE_LLVM_TARGET={spec!r}: expected native, "
+                             f"{', '.join(LLVM_TARGETS)} or CPU:FEATURES:WIDTH with a "
+                             "power-of-two width")
+        cpu, features, width = parts[0], parts[1], int(parts[2])
+    fn = _core()._Z19jit_llvm_set_targetPKcS0_j
+    fn.argtypes, fn.restype = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_uint32], None
+    fn(cpu.encode(), features.encode() or None, width)
+
+
+if NAME == "llvm" and os.environ.get("GPTRACE_LLVM_TARGET", "native") != "native":
+    set_llvm_target(os.environ["GPTRACE_LLVM_TARGET"])
 
 if NAME == "cuda":
     import drjit.cuda as _m

@@ -13,10 +13,10 @@ from gptrace.loader import load_plugin
 from gptrace.materials.blendbsdf import BlendBSDF
 
 from ..adapters import ALPHA, array3, local_interaction, numpy3, uniform, unit
-from .test_conductor import directions, mi_load, uv_points
-from .test_mask import (CHECKER, DIFFUSE, ROUGH, assert_close, assert_per_lane,
-                        assert_samples_match, eval_pdf_both, interactions, reciprocal, rgb,
-                        sample_both, smooth_part_chi2)
+from ..agreement import assert_agree
+from .pairs import (CHECKER, DIFFUSE, ROUGH, assert_per_lane, assert_samples_match, directions,
+                    eval_pdf_both, interactions, mi_load, reciprocal, rgb, sample_both,
+                    smooth_part_chi2, uv_points)
 
 N = 10_000
 CONDUCTOR = {"type": "conductor", "material": "Cu"}
@@ -83,9 +83,9 @@ def test03_eval_pdf_matches_mitsuba(mi, case):
     nan = np.isnan(ref_pdf)
     assert np.all(wi[nan, 2] == 0) and np.all(pdf[nan] == 0)
     # The nested BSDFs' float32 formulas, blended alike: the largest difference seen is
-    # 3e-6 relative (the rough conductor's).
-    assert_close(value, ref_value, 2e-5, 1e-7, "eval")
-    assert_close(pdf[~nan, None], ref_pdf[~nan, None], 2e-5, 1e-7, "pdf")
+    # 3e-6 relative (the rough conductor's; Xeon AVX-512 and EPYC AVX2).
+    assert_agree(value, ref_value, 2e-5, 1e-7, "eval")
+    assert_agree(pdf[~nan], ref_pdf[~nan], 2e-5, 1e-7, "pdf")
     assert np.array_equal(pdf[~nan] > 0, ref_pdf[~nan] > 0)
 
 
@@ -111,8 +111,8 @@ def test04_samples_match_mitsuba(mi, case):
     ok = s["ok"] & r["ok"]
     if ours.smooth:  # the non-delta sample's density is eval_pdf's (as MIS needs)
         _, p = ours.eval_pdf(both[0], array3(s["wo"]))
-        assert_close(np.asarray(p)[ok & smooth, None], s["pdf"][ok & smooth, None], 2e-5,
-                     1e-7, "pdf vs eval_pdf")
+        assert_agree(np.asarray(p)[ok & smooth], s["pdf"][ok & smooth], 2e-5, 1e-7,
+                     "pdf vs eval_pdf", against="eval_pdf")
 
     delta = ok & s["delta"]
     if not delta.any():
@@ -135,16 +135,18 @@ def test04_samples_match_mitsuba(mi, case):
     pdf_k = np.where(first, np.asarray(chosen[1][0].pdf), np.asarray(chosen[0][0].pdf))
     weight_k = np.where(first[:, None], numpy3(chosen[1][1]), numpy3(chosen[0][1]))
     # float32 products of the same values.
-    assert_close(s["pdf"][delta, None], (q * pdf_k)[:, None], 1e-5, 1e-7, "delta pdf")
-    assert_close(s["weight"][delta], weight_k, 1e-5, 1e-7, "delta weight")
+    assert_agree(s["pdf"][delta], q * pdf_k, 1e-5, 1e-7, "delta pdf", against="the chosen BSDF")
+    assert_agree(s["weight"][delta], weight_k, 1e-5, 1e-7, "delta weight",
+                 against="the chosen BSDF")
     other = [kid.eval_pdf(si, array3(s["wo"][delta])) for kid in kids]
     v_o = np.where(first[:, None], numpy3(other[0][0]), numpy3(other[1][0]))
     p_o = np.where(first, np.asarray(other[0][1]), np.asarray(other[1][1]))
     mi_pdf = q * pdf_k + (1 - q) * p_o
-    assert_close(r["pdf"][delta, None], mi_pdf[:, None], 1e-5, 1e-7, "Mitsuba's delta pdf")
-    assert_close(r["weight"][delta], (q[:, None] * pdf_k[:, None] * weight_k +
+    assert_agree(r["pdf"][delta], mi_pdf, 1e-5, 1e-7, "Mitsuba's delta pdf",
+                 against="its formula")
+    assert_agree(r["weight"][delta], (q[:, None] * pdf_k[:, None] * weight_k +
                                       (1 - q[:, None]) * v_o) / mi_pdf[:, None],
-                 1e-5, 1e-7, "Mitsuba's delta weight")
+                 1e-5, 1e-7, "Mitsuba's delta weight", against="its formula")
 
 
 @pytest.mark.parametrize("case,wi", [("diffuse-rough", [0.3, 0.2, 0.9]),

@@ -19,14 +19,13 @@ from gptrace.backend import Array2f, Array3f, dr
 from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 from gptrace.materials.bumpmap import BumpMap
-from gptrace.materials.texture import ConstantTexture, Texture
+from gptrace.textures.texture import ConstantTexture, Texture
 
 from ..adapters import ALPHA, array3, columns, numpy3, uniform, unit
-from .test_conductor import directions
-from .test_mask import (DIFFUSE, ROUGH, assert_close, assert_per_lane, assert_samples_match,
-                        eval_pdf_both, geometry, interaction, interactions, sample_both,
-                        smooth_part_chi2)
-from .test_normalmap import WIDE
+from ..agreement import assert_agree
+from .pairs import (DIFFUSE, ROUGH, WIDE, assert_per_lane, assert_samples_match, directions,
+                    eval_pdf_both, geometry, interaction, interactions, sample_both,
+                    smooth_part_chi2)
 
 N = 10_000
 RAMP = (0.3, 0.8, -1.7)   # c, a, b
@@ -223,8 +222,8 @@ def compare(mi, ours, theirs, uv, seed):
                                                    interactions(mi, wi, uv, geo), wo)
     # The frame is the same float32 arithmetic from the same gradient (agreeing to ~1e-7);
     # the rough conductor's narrow lobe (α = 0.1) amplifies that to 2e-5 relative (seen).
-    assert_close(value, ref_value, 2e-4, 1e-6, "eval")
-    assert_close(pdf[:, None], ref_pdf[:, None], 2e-4, 1e-6, "pdf")
+    assert_agree(value, ref_value, 2e-4, 1e-6, "eval")
+    assert_agree(pdf, ref_pdf, 2e-4, 1e-6, "pdf")
     assert np.array_equal(pdf > 0, ref_pdf > 0)
     s, r = sample_both(mi, ours, theirs, interactions(mi, directions(N, seed + 3), uv, geo))
     # The nested sampler's tolerances (test_roughconductor: 1e-5 in wo, 1e-3 relative in

@@ -4,106 +4,24 @@ per-lane parameters and bad input.
 
 It has only a delta lobe, so there is no density to test its sampling against with χ²:
 its one direction is compared with Mitsuba's (and with the mirror direction) instead.
-The helpers here that drive Mitsuba's BSDFs at given (wi, uv) serve ``roughconductor``'s
-tests as well.
+The helpers that drive both renderers' BSDFs at given (wi, uv) are in
+:mod:`tests.materials.pairs`.
 """
 import re
 
 import numpy as np
 import pytest
 
-from gptrace.backend import Array2f, UInt32, dr
+from gptrace.backend import UInt32, dr
 from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 from gptrace.materials.bsdf import BSDFTable
 from gptrace.materials.conductor import Conductor
 from gptrace.materials.ior import CONDUCTORS
 
-from ..adapters import BSDFAdapter, array3, columns, local_interaction, numpy3, uniform, unit
-
-N = 10_000
-
-
-def directions(n: int, seed: int) -> np.ndarray:
-    """n unit directions (N, 3) on both sides of the surface, with normal incidence,
-    grazing ones (|z| down to 1e-6) and directions in the tangent plane among them."""
-    w = np.random.default_rng(seed).normal(size=(n, 3))
-    w[:40] = [0.0, 0.0, 1.0]
-    w[40:80, 2] = np.geomspace(1e-6, 1e-2, 40)             # grazing, above
-    w[80:120, 2] = -np.geomspace(1e-6, 1e-2, 40)           # grazing, below
-    w[120:140, 2] = 0.0                                    # in the tangent plane
-    w[140:160] = [0.0, 0.0, -1.0]
-    return unit(w)
-
-
-def uv_points(n: int, seed: int) -> np.ndarray:
-    return np.random.default_rng(seed).uniform(-1.0, 2.0, (n, 2))
-
-
-def interaction(wi, uv=None):
-    """gptrace's local interaction with incident directions ``wi`` (and ``uv``)."""
-    si = local_interaction(wi)
-    if uv is not None:
-        si.uv = Array2f(*np.float32(uv).T)
-    return si
-
-
-def mi_interaction(mi, wi, uv=None):
-    """Mitsuba's surface interaction with local frame (s, t, n) = (x, y, z)."""
-    si = dr.zeros(mi.SurfaceInteraction3f, len(wi))
-    si.wi = mi.Vector3f(*np.float32(wi).T)
-    si.sh_frame = mi.Frame3f(mi.Normal3f(0.0, 0.0, 1.0))
-    if uv is not None:
-        si.uv = mi.Point2f(*np.float32(uv).T)
-    return si
-
-
-def lanes(v, n: int) -> np.ndarray:
-    """A per-lane result (scalar or 3-vector, possibly a width-1 literal) as (n, k)."""
-    return np.broadcast_to(columns(v), (n, columns(v).shape[1]))
-
-
-def eval_pdf_both(mi, ours, theirs, wi, wo, uv=None):
-    """(value, pdf) of gptrace's and Mitsuba's BSDF at (wi, wo): four (N, k) arrays."""
-    value, pdf = ours.eval_pdf(interaction(wi, uv), array3(wo))
-    ref_value, ref_pdf = theirs.eval_pdf(mi.BSDFContext(), mi_interaction(mi, wi, uv),
-                                         mi.Vector3f(*np.float32(wo).T))
-    dr.eval(value, pdf, ref_value, ref_pdf)
-    n = len(wi)
-    return lanes(value, n), lanes(pdf, n), lanes(ref_value, n), lanes(ref_pdf, n)
-
-
-def sample_both(mi, ours, theirs, wi, uv=None, seed: int = 5):
-    """Samples of both BSDFs from ``wi`` with the same uniform numbers, as dicts of (N, k)
-    arrays: wo, weight, pdf, delta, eta, and ``ok`` (a sample that carries light)."""
-    n = len(wi)
-    u1, u2 = uniform(n, seed)
-    bs, weight = ours.sample(interaction(wi, uv), u1, u2)
-    ref_bs, ref_weight = theirs.sample(mi.BSDFContext(), mi_interaction(mi, wi, uv),
-                                       mi.Float(np.asarray(u1)),
-                                       mi.Point2f(np.asarray(u2.x), np.asarray(u2.y)))
-    dr.eval(bs, weight, ref_bs, ref_weight)
-    delta = int(mi.BSDFFlags.Delta)
-    ours_ = {"wo": lanes(bs.wo, n), "weight": lanes(weight, n), "pdf": lanes(bs.pdf, n)[:, 0],
-             "delta": lanes(bs.delta, n)[:, 0] > 0, "eta": lanes(bs.eta, n)[:, 0]}
-    ref = {"wo": lanes(ref_bs.wo, n), "weight": lanes(ref_weight, n),
-           "pdf": lanes(ref_bs.pdf, n)[:, 0],
-           "delta": (lanes(ref_bs.sampled_type, n)[:, 0].astype(np.uint32) & delta) > 0,
-           "eta": lanes(ref_bs.eta, n)[:, 0]}
-    ours_["ok"] = ours_["pdf"] > 0
-    ref["ok"] = np.any(ref["weight"] != 0, axis=1)
-    return ours_, ref
-
-
-def mi_load(mi, d):
-    """Mitsuba's plugin of dict ``d``, every ``to_uv`` array as a ``ScalarTransform4f``."""
-    def convert(x):
-        if isinstance(x, dict):
-            return {k: (mi.ScalarTransform4f(np.asarray(v).tolist()) if k == "to_uv"
-                        else convert(v)) for k, v in x.items()}
-        return x
-    return mi.load_dict(convert(d))
-
+from ..adapters import BSDFAdapter, numpy3, uniform, unit
+from ..agreement import DISCRETE, assert_agree
+from .pairs import N, directions, eval_pdf_local, local_at, mi_load, sample_local, uv_points
 
 RGB = {"type": "rgb", "value": [0.2, 1.1, 2.5]}
 CASES = {
@@ -142,7 +60,7 @@ def test02_matches_mitsuba(mi, case):
     elsewhere (from behind); eval and pdf are 0 everywhere, as Mitsuba's."""
     ours, theirs = load_plugin(CASES[case]), mi_load(mi, CASES[case])
     wi = directions(N, 1)
-    s, r = sample_both(mi, ours, theirs, wi)
+    s, r = sample_local(mi, ours, theirs, wi)
     assert np.array_equal(s["ok"], wi[:, 2] > 0) and np.array_equal(r["ok"], s["ok"])
     ok = s["ok"]
     # Mirroring only flips signs: bit-exact.
@@ -156,7 +74,7 @@ def test02_matches_mitsuba(mi, case):
     assert np.all(s["delta"]) and np.all(r["delta"][ok])
     assert np.all(s["eta"] == 1) and np.all(r["eta"][ok] == 1)
 
-    value, pdf, ref_value, ref_pdf = eval_pdf_both(mi, ours, theirs, wi, directions(N, 2))
+    value, pdf, ref_value, ref_pdf = eval_pdf_local(mi, ours, theirs, wi, directions(N, 2))
     assert np.all(value == 0) and np.all(pdf == 0)
     assert np.all(ref_value == 0) and np.all(ref_pdf == 0)
 
@@ -172,11 +90,11 @@ def test03_textured_matches_mitsuba(mi):
          "specular_reflectance": {"type": "checkerboard", "color0": 0.9, "color1": 0.6}}
     theirs = mi_load(mi, d)
     wi, uv = directions(N, 3), uv_points(N, 4)
-    s, r = sample_both(mi, load_plugin(d), theirs, wi, uv)
+    s, r = sample_local(mi, load_plugin(d), theirs, wi, uv)
     assert np.array_equal(s["ok"], r["ok"])
-    # As test02; uv on a cell boundary may round either way in each renderer.
-    close = np.all(np.isclose(s["weight"], r["weight"], rtol=1e-5, atol=1e-7), axis=1)
-    assert close.mean() > 0.999
+    # As test02; uv on a cell boundary may round either way in each renderer (a lookup
+    # is a discrete outcome: none differ on the Xeon, AVX-512, or the EPYC, AVX2).
+    assert_agree(s["weight"], r["weight"], 1e-5, 1e-7, "weight", DISCRETE)
     assert len(np.unique(np.round(s["weight"][s["ok"]], 4), axis=0)) > 100  # it varies
 
 
@@ -187,16 +105,16 @@ def test04_energy():
     wi = directions(N, 5)
     up = wi[:, 2] > 0
     for case, d in CASES.items():
-        weight = numpy3(load_plugin(d).sample(interaction(wi), *uniform(N, 6))[1])
+        weight = numpy3(load_plugin(d).sample(local_at(wi), *uniform(N, 6))[1])
         assert np.all(weight >= 0) and np.all(weight <= 1 + 1e-6), case
         assert np.all(weight[~up] == 0), case
-    mirror = numpy3(load_plugin(CASES["mirror"]).sample(interaction(wi), *uniform(N, 6))[1])
+    mirror = numpy3(load_plugin(CASES["mirror"]).sample(local_at(wi), *uniform(N, 6))[1])
     assert np.all(mirror[up] == 1)
     # Reciprocity of the delta lobe: from the reflected direction it reflects back to wi,
     # with the same weight (F depends on cos θ alone, which reflection keeps).
     gold = load_plugin(CASES["Au"])
-    bs, weight = gold.sample(interaction(wi[up]), *uniform(int(up.sum()), 6))
-    bs_back, weight_back = gold.sample(interaction(numpy3(bs.wo)), *uniform(int(up.sum()), 6))
+    bs, weight = gold.sample(local_at(wi[up]), *uniform(int(up.sum()), 6))
+    bs_back, weight_back = gold.sample(local_at(numpy3(bs.wo)), *uniform(int(up.sum()), 6))
     assert np.array_equal(numpy3(bs_back.wo), np.float32(wi[up]))
     assert np.array_equal(numpy3(weight_back), numpy3(weight))
     eta, k = np.array([0.2, 1.1, 2.5]), np.array([3.0, 0.5, 1.5])
@@ -213,10 +131,10 @@ def test05_per_lane_parameters():
     assert len(table.table.groups) == 1
     n = 64
     wi = np.broadcast_to(unit([0.3, -0.2, 0.7]), (n, 3))
-    si = interaction(wi)
+    si = local_at(wi)
     si.shape = dr.arange(UInt32, n) % 2
     _, weight = table.sample(si, *uniform(n, 7))
-    one = [numpy3(b.sample(interaction(wi[:1]), *uniform(1, 7))[1])[0] for b in (au, cu)]
+    one = [numpy3(b.sample(local_at(wi[:1]), *uniform(1, 7))[1])[0] for b in (au, cu)]
     expected = np.where((np.arange(n) % 2)[:, None] == 0, one[0], one[1])
     assert np.allclose(numpy3(weight), expected, rtol=1e-6)  # the same float32 arithmetic
     assert not np.allclose(one[0], one[1])

@@ -15,10 +15,10 @@ from gptrace.loader import load_plugin
 from gptrace.materials.normalmap import NormalMap
 
 from ..adapters import ALPHA, array3, numpy3, uniform, unit
-from .test_conductor import directions, mi_load, uv_points
-from .test_mask import (DIFFUSE, ROUGH, assert_close, assert_per_lane, assert_samples_match,
-                        eval_pdf_both, geometry, interaction, interactions, rgb, sample_both,
-                        smooth_part_chi2)
+from ..agreement import DISCRETE, assert_agree, assert_same
+from .pairs import (DIFFUSE, ROUGH, WIDE, assert_per_lane, assert_samples_match, directions,
+                    eval_pdf_both, geometry, interaction, interactions, mi_load, rgb,
+                    sample_both, smooth_part_chi2, uv_points)
 
 N = 10_000
 TILT = rgb([0.7, 0.35, 0.8])   # n' = (0.4, -0.3, 0.6)
@@ -88,10 +88,11 @@ def test03_frame():
                        atol=1e-6)
 
 
-def compare(mi, d, uv=None, seed=1, min_fraction=1.0, theirs=None, min_ok=0.25):
+def compare(mi, d, uv=None, seed=1, outliers=0.0, theirs=None, min_ok=0.25):
     """eval, pdf and samples of gptrace's and Mitsuba's normal map ``d`` (Mitsuba's
     ``theirs`` where its dict differs) at random geometry and (wi, wo) on both sides,
-    grazing and normal directions included."""
+    grazing and normal directions included; ``outliers``: the share of lanes that may
+    take another branch (:mod:`tests.agreement`)."""
     ours, theirs = load_plugin(d), theirs or mi_load(mi, d)
     geo = geometry(N, seed)
     wi, wo = directions(N, seed + 1), directions(N, seed + 2)
@@ -99,13 +100,14 @@ def compare(mi, d, uv=None, seed=1, min_fraction=1.0, theirs=None, min_ok=0.25):
                                                    interactions(mi, wi, uv, geo), wo)
     # The frame is the same float32 arithmetic (agreeing to ~1e-7); the rough conductor's
     # narrow lobe (α = 0.1) amplifies that to 7e-6 relative at most (seen): 1e-4.
-    assert_close(value, ref_value, 1e-4, 1e-6, "eval", min_fraction)
-    assert_close(pdf[:, None], ref_pdf[:, None], 1e-4, 1e-6, "pdf", min_fraction)
-    assert np.mean((pdf > 0) == (ref_pdf > 0)) >= min_fraction
+    assert_agree(value, ref_value, 1e-4, 1e-6, "eval", outliers)
+    assert_agree(pdf, ref_pdf, 1e-4, 1e-6, "pdf", outliers)
+    assert_same(pdf > 0, ref_pdf > 0, "support", outliers)
     s, r = sample_both(mi, ours, theirs, interactions(mi, directions(N, seed + 3), uv, geo))
     # The nested sampler's tolerances (test_roughconductor: 1e-5 in wo, 1e-3 relative in
     # the weight and density of a sample near grazing); the frame adds ~1e-7.
-    assert_samples_match(s, r, 1e-3, 2e-5, d["bsdf"]["type"], min_fraction, min_ok)
+    assert_samples_match(s, r, 1e-3, 2e-5, d["bsdf"]["type"], max(outliers, DISCRETE),
+                         min_ok)
     return value, s
 
 
@@ -129,7 +131,7 @@ def test05_checkerboard_matches_mitsuba(mi):
               "filter_type": "nearest"}
     d = {"type": "normalmap", "normalmap": CHECKER, "bsdf": ROUGH}
     theirs = mi.load_dict({"type": "normalmap", "normalmap": bitmap, "bsdf": ROUGH})
-    compare(mi, d, uv_points(N, 6), seed=7, min_fraction=0.999, theirs=theirs)
+    compare(mi, d, uv_points(N, 6), seed=7, outliers=1e-3, theirs=theirs)
 
 
 def test06_png_matches_mitsuba(mi, tmp_path):
@@ -145,9 +147,6 @@ def test06_png_matches_mitsuba(mi, tmp_path):
 
 
 #: A lobe wide enough for the χ² grid (narrower ones: test_roughconductor).
-WIDE = {"type": "roughconductor", "distribution": "ggx", "alpha_u": 0.3, "alpha_v": 0.6}
-
-
 @pytest.mark.parametrize("nm,nested,wi", [(TILT, WIDE, [0.3, 0.2, 0.9]),
                                           (rgb([0.2, 0.6, 0.7]), WIDE, [0.1, -0.8, 0.3]),
                                           (TILT, DIFFUSE, [-0.6, 0.1, 0.3]),

@@ -9,8 +9,7 @@ from gptrace.loader import load_dict, load_plugin
 from gptrace.materials.null import Null
 from gptrace.render import render
 
-from .test_conductor import directions
-from .test_mask import eval_pdf_both, interactions, sample_both
+from .pairs import directions, eval_pdf_both, interactions, sample_both
 
 N = 10_000
 

@@ -16,8 +16,8 @@ from gptrace.materials.plastic import Plastic
 
 from ..adapters import (ALPHA, BSDFAdapter, array3, chi2_p_value, local_interaction, numpy3,
                         uniform, unit)
-from .test_conductor import (directions, eval_pdf_both, interaction, mi_load, sample_both,
-                             uv_points)
+from ..agreement import DISCRETE, agreeing, assert_agree, assert_same
+from .pairs import directions, eval_pdf_local, local_at, mi_load, sample_local, uv_points
 
 N = 10_000
 RGB = {"type": "rgb", "value": [0.9, 0.3, 0.1]}
@@ -32,17 +32,6 @@ def both(mi, d: dict):
     return load_plugin(d), mi_load(mi, d)
 
 
-def assert_close(a, b, rtol: float, atol: float, what: str):
-    """``|a − b| <= atol + rtol |b|`` everywhere; the message names the worst lane."""
-    a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
-    excess = np.abs(a - b) - (atol + rtol * np.abs(b))
-    if excess.ndim > 1:
-        excess = excess.max(axis=1)
-    k = int(np.argmax(excess))
-    assert excess[k] <= 0, (f"{what}: gptrace {a[k]} vs Mitsuba {b[k]} at lane {k} "
-                            f"({np.mean(excess > 0):.2%} of lanes out of tolerance)")
-
-
 def assert_matches_mitsuba(mi, d: dict, rtol: float, atol: float, n: int = N, seed: int = 0):
     """eval, pdf and sample of ``d`` against Mitsuba's on n random (wi, wo, uv).
 
@@ -51,24 +40,26 @@ def assert_matches_mitsuba(mi, d: dict, rtol: float, atol: float, n: int = N, se
     weight, are 0 in both."""
     ours, theirs = both(mi, d)
     wi, wo, uv = directions(n, seed), directions(n, seed + 1), uv_points(n, seed + 2)
-    value, pdf, ref_value, ref_pdf = eval_pdf_both(mi, ours, theirs, wi, wo, uv)
+    value, pdf, ref_value, ref_pdf = eval_pdf_local(mi, ours, theirs, wi, wo, uv)
     pdf, ref_pdf = pdf[:, 0], ref_pdf[:, 0]
-    assert_close(value, ref_value, rtol, atol, "eval")
+    assert_agree(value, ref_value, rtol, atol, "eval")
     up = (wi[:, 2] > 0) & (wo[:, 2] > 0)
     assert np.all(value[~up] == 0) and np.all(pdf[~up] == 0)
-    assert_close(pdf[up], ref_pdf[up], rtol, atol, "pdf")
+    assert_agree(pdf[up], ref_pdf[up], rtol, atol, "pdf")
 
-    got, ref = sample_both(mi, ours, theirs, wi, uv, seed + 3)
+    got, ref = sample_local(mi, ours, theirs, wi, uv, seed + 3)
     front = wi[:, 2] > 0
     assert np.all(got["pdf"][~front] == 0) and np.all(got["weight"][~front] == 0)
-    assert np.array_equal(got["delta"][front], ref["delta"][front])
+    assert_same(got["delta"][front], ref["delta"][front], "lobe", DISCRETE)
     assert np.all(got["eta"] == 1) and np.all(ref["eta"] == 1)
     # The same lobe, chosen with the same u1, and the same direction, up to the
-    # rounding of the microfacet sampling (float32, contracted differently).
-    assert_close(got["wo"][front], ref["wo"][front], 0, 1e-4, "sampled wo")
-    assert_close(got["weight"], ref["weight"], 10 * rtol, atol, "sample weight")
-    kept = front & (ref["wo"][:, 2] > 0)
-    assert_close(got["pdf"][kept], ref["pdf"][kept], 10 * rtol, atol, "sample pdf")
+    # rounding of the microfacet sampling (float32, contracted differently); u1 within an
+    # ulp of the lobe threshold may choose the other lobe.
+    assert_agree(got["wo"][front], ref["wo"][front], 0, 1e-4, "sampled wo", DISCRETE)
+    same = ~front | agreeing(got["wo"], ref["wo"], 0, 1e-4) & (got["delta"] == ref["delta"])
+    assert_agree(got["weight"][same], ref["weight"][same], 10 * rtol, atol, "sample weight")
+    kept = same & front & (ref["wo"][:, 2] > 0)
+    assert_agree(got["pdf"][kept], ref["pdf"][kept], 10 * rtol, atol, "sample pdf")
     return ours
 
 
@@ -218,7 +209,7 @@ def assert_per_lane(ds: list[dict], groups: int, n: int = 4096):
     table = BSDFTable(bsdfs, bsdfs)
     assert len(table.table.groups) == groups
     wi, wo, uv = directions(n, 21), directions(n, 22), uv_points(n, 23)
-    si = interaction(wi, uv)
+    si = local_at(wi, uv)
     si.shape = dr.arange(UInt32, n) % len(bsdfs)
     value, pdf = table.eval_pdf(si, array3(wo))
     u1, u2 = uniform(n, 24)
@@ -226,8 +217,8 @@ def assert_per_lane(ds: list[dict], groups: int, n: int = 4096):
     dr.eval(value, pdf, bs, weight)  # one kernel, not one per array read
     lane = np.arange(n) % len(bsdfs)
     for k, b in enumerate(bsdfs):
-        v_k, p_k = b.eval_pdf(interaction(wi, uv), array3(wo))
-        bs_k, w_k = b.sample(interaction(wi, uv), u1, u2)
+        v_k, p_k = b.eval_pdf(local_at(wi, uv), array3(wo))
+        bs_k, w_k = b.sample(local_at(wi, uv), u1, u2)
         dr.eval(v_k, p_k, bs_k, w_k)
         here = lane == k
         sampled = here & (np.asarray(bs_k.pdf) > 0)  # elsewhere wo is arbitrary

@@ -16,8 +16,9 @@ from gptrace.validation.stats import chi2_test
 from ..adapters import (ALPHA, BSDFAdapter, array3, assert_no_samples_where_pdf_is_zero,
                         frame_towards, local_interaction, numpy3, uniform)
 from ..chi2 import direction_histograms
+from ..agreement import DISCRETE, assert_agree, assert_same
 from .glass import (CHECKER, both, directions, eval_pdf_both, interaction, sample_both,
-                    uniforms, worst)
+                    uniforms)
 
 N = 10_000
 RGB = {"type": "rgb", "value": [0.9, 0.4, 0.2]}
@@ -116,16 +117,6 @@ RTOL, ATOL = 1e-5, 1e-6
 RTOL_SAMPLE, RTOL_GRAZING, GRAZING = 3e-4, 1e-2, 1e-2
 
 
-def assert_close(ours, ref, rtol, what):
-    """|ours − ref| ≤ rtol |ref| + ATOL on every lane (rtol may be per lane)."""
-    rtol = np.asarray(rtol, np.float64)
-    if ours.ndim == 2 and rtol.ndim == 1:
-        rtol = rtol[:, None]
-    bad = np.abs(ours - ref) > rtol * np.abs(ref) + ATOL
-    assert not bad.any(), (f"{what}: {int(np.any(bad.reshape(len(bad), -1), axis=1).sum())} "
-                           f"lanes differ, worst {worst(ours, ref, ATOL):.3g} relative")
-
-
 #: The cases the quick test run keeps: every lobe, both sides, textured parameters.
 QUICK_CASES = ("everything", "textured")
 
@@ -161,21 +152,23 @@ def assert_matches_mitsuba(mi, d: dict, seed: int):
     a, b = sample_both(mi, ours, theirs, wi, u1, u2, uv)
     for wo in (b.wo, directions(N, 11 + seed)):
         (value, pdf), (value_m, pdf_m) = eval_pdf_both(mi, ours, theirs, wi, wo, uv)
-        assert_close(value, value_m, RTOL, "eval")
-        assert_close(pdf, pdf_m, RTOL, "pdf")
+        assert_agree(value, value_m, RTOL, ATOL, "eval")
+        assert_agree(pdf, pdf_m, RTOL, ATOL, "pdf")
 
     valid, valid_m = np.any(a.weight > 0, axis=1), np.any(b.weight > 0, axis=1)
-    assert np.array_equal(valid, valid_m)
+    assert_same(valid, valid_m, "failures", DISCRETE)
+    valid &= valid_m
     assert valid.mean() > 0.3 and np.all(a.pdf[valid] > 0)
     assert np.array_equal(a.eta[valid], b.eta[valid])
     assert not a.delta.any() and not b.delta.any() and not a.null.any()
     dwo = np.max(np.abs(a.wo - b.wo), axis=1)[valid]
-    assert dwo.max() <= 1e-4 and np.mean(dwo > 1e-5) <= 1e-3
+    assert_agree(a.wo[valid], b.wo[valid], 0, 1e-4, "wo", DISCRETE)
+    assert np.mean(dwo > 1e-5) <= 1e-3
     close = np.flatnonzero(valid)[dwo <= 1e-5]
     grazing = (np.abs(wi[close, 2]) < GRAZING) | (np.abs(b.wo[close, 2]) < GRAZING)
     rtol = np.where(grazing, RTOL_GRAZING, RTOL_SAMPLE)
-    assert_close(a.weight[close], b.weight[close], rtol, "weight")
-    assert_close(a.pdf[close], b.pdf[close], rtol, "sample pdf")
+    assert_agree(a.weight[close], b.weight[close], rtol, ATOL, "weight")
+    assert_agree(a.pdf[close], b.pdf[close], rtol, ATOL, "sample pdf")
 
 
 def wider(case, roughness=0.5):
@@ -372,7 +365,7 @@ def test10_plain_numbers_are_unbounded(mi):
     wi, wo = directions(2000, 1), directions(2000, 2)
     uv = np.zeros((2000, 2))
     (value, pdf), (value_m, pdf_m) = eval_pdf_both(mi, ours, theirs, wi, wo, uv)
-    assert_close(value, value_m, RTOL, "eval")
-    assert_close(pdf, pdf_m, RTOL, "pdf")
+    assert_agree(value, value_m, RTOL, ATOL, "eval")
+    assert_agree(pdf, pdf_m, RTOL, ATOL, "pdf")
     with pytest.raises(Exception, match="range"):
         mi.load_dict(principled(base_color={"type": "rgb", "value": [2.0, 0.5, 0.5]}))

@@ -15,7 +15,9 @@ from gptrace.materials.ior import CONDUCTORS
 from gptrace.materials.roughconductor import RoughConductor
 
 from ..adapters import ALPHA, BSDFAdapter, array3, numpy3, uniform, unit
-from .test_conductor import directions, eval_pdf_both, interaction, mi_load, sample_both, uv_points
+from ..agreement import DISCRETE, assert_agree, assert_same
+from .pairs import (directions, eval_pdf_local, local_at, mi_load, same_sample, sample_local,
+                    uv_points)
 
 N = 10_000
 
@@ -56,13 +58,6 @@ def test01_create_and_defaults():
     assert aniso.static_key() != bsdf.static_key()
 
 
-def assert_close(a, b, rtol, atol, what, min_fraction=1.0):
-    close = np.all(np.isclose(a, b, rtol=rtol, atol=atol), axis=-1)
-    k = int(np.argmin(close)) if not close.all() else 0
-    assert close.mean() >= min_fraction, (f"{what}: {1 - close.mean():.3%} differ, e.g. "
-                                          f"{a[k]} vs Mitsuba {b[k]}")
-
-
 @pytest.mark.parametrize("case", list(CASES))
 def test02_matches_mitsuba(mi, case):
     """eval and pdf on random (wi, wo), both sides, grazing and normal directions included;
@@ -70,29 +65,29 @@ def test02_matches_mitsuba(mi, case):
     d = {"type": "roughconductor", **CASES[case]}
     ours, theirs = load_plugin(d), mi_load(mi, d)
     wi, wo = directions(N, 1), directions(N, 2)
-    value, pdf, ref_value, ref_pdf = eval_pdf_both(mi, ours, theirs, wi, wo)
+    value, pdf, ref_value, ref_pdf = eval_pdf_local(mi, ours, theirs, wi, wo)
     # Zero on the same lanes (one-sided; wo must see the front of the half vector).
     assert np.array_equal(pdf[:, 0] > 0, ref_pdf[:, 0] > 0)
     assert np.array_equal(value > 0, ref_value > 0)
     # The same float32 formulas, contracted into FMAs differently: the largest relative
     # difference seen is 3e-6 (exp and erf of both renderers' libraries agree to ~1e-6).
-    assert_close(value, ref_value, 2e-5, 1e-7, "eval")
-    assert_close(pdf, ref_pdf, 2e-5, 1e-7, "pdf")
+    assert_agree(value, ref_value, 2e-5, 1e-7, "eval")
+    assert_agree(pdf, ref_pdf, 2e-5, 1e-7, "pdf")
 
     wi = directions(N, 3)
-    s, r = sample_both(mi, ours, theirs, wi)
+    s, r = sample_local(mi, ours, theirs, wi)
     assert np.all(~s["ok"][wi[:, 2] <= 0])                  # nothing from behind
-    assert np.mean(s["ok"] == r["ok"]) > 0.999
+    assert_same(s["ok"], r["ok"], "failures", DISCRETE)
     ok = s["ok"] & r["ok"]
     assert ok.sum() > N / 3
     # The microfacet normal is drawn by the same float32 routine (Beckmann's by three
     # Newton steps of an erf inversion): wo agrees to 1e-5 (the largest difference seen
     # is 3e-6). The weight G1(wo, m) F amplifies that by up to 1 / cos θo near grazing wo
     # (seen: 1.3e-4 relative), and a narrow lobe's density varies on the angular scale α,
-    # so α = 1e-3 turns it into 1.4e-4 relative: 1e-3 for both.
-    assert_close(s["wo"][ok], r["wo"][ok], 0, 1e-5, "wo")
-    assert_close(s["weight"][ok], r["weight"][ok], 1e-3, 1e-6, "weight")
-    assert_close(s["pdf"][ok, None], r["pdf"][ok, None], 1e-3, 0, "pdf")
+    # so α = 1e-3 turns it into 1.4e-4 relative: 1e-3 for both (Xeon AVX-512; EPYC AVX2).
+    same = same_sample(s, r, 1e-5, "samples", DISCRETE)
+    assert_agree(s["weight"][same], r["weight"][same], 1e-3, 1e-6, "weight")
+    assert_agree(s["pdf"][same], r["pdf"][same], 1e-3, 0, "pdf")
     assert not s["delta"].any() and not r["delta"][ok].any()
     assert np.all(s["eta"] == 1) and np.all(r["eta"][ok] == 1)
     assert np.all(s["weight"][~s["ok"]] == 0) and np.all(s["pdf"][~s["ok"]] == 0)
@@ -100,10 +95,11 @@ def test02_matches_mitsuba(mi, case):
     # rounding of h = normalize(wi + wo) against m (~1e-7), which a lobe as narrow as
     # α = 1e-3 turns into percents of its density: checked for the others.
     if case != "tiny-alpha":
-        v, p = ours.eval_pdf(interaction(wi[ok]), array3(s["wo"][ok]))
-        assert_close(np.asarray(p)[:, None], s["pdf"][ok, None], 2e-4, 0, "sampled pdf", 0.999)
-        assert_close(numpy3(v) / s["pdf"][ok, None], s["weight"][ok], 2e-4, 1e-6,
-                     "sampled weight", 0.999)
+        v, p = ours.eval_pdf(local_at(wi[ok]), array3(s["wo"][ok]))
+        assert_agree(np.asarray(p), s["pdf"][ok], 2e-4, 0, "sampled pdf", DISCRETE,
+                     against="eval_pdf")
+        assert_agree(numpy3(v) / s["pdf"][ok, None], s["weight"][ok], 2e-4, 1e-6,
+                     "sampled weight", DISCRETE, against="eval_pdf")
 
 
 @pytest.mark.parametrize("vis", [True, False])
@@ -118,14 +114,13 @@ def test03_textured_matches_mitsuba(mi, vis):
          "specular_reflectance": {"type": "checkerboard", "color0": 0.9, "color1": 0.5}}
     ours, theirs = load_plugin(d), mi_load(mi, d)
     wi, wo, uv = directions(N, 4), directions(N, 5), uv_points(N, 6)
-    value, pdf, ref_value, ref_pdf = eval_pdf_both(mi, ours, theirs, wi, wo, uv)
+    value, pdf, ref_value, ref_pdf = eval_pdf_local(mi, ours, theirs, wi, wo, uv)
     # As test02; uv on a cell boundary may round either way in each renderer.
-    assert_close(value, ref_value, 1e-4, 1e-7, "eval", 0.999)
-    assert_close(pdf, ref_pdf, 1e-4, 1e-7, "pdf", 0.999)
-    s, r = sample_both(mi, ours, theirs, wi, uv)
-    ok = s["ok"] & r["ok"]
-    assert_close(s["wo"][ok], r["wo"][ok], 0, 1e-4, "wo", 0.999)
-    assert_close(s["weight"][ok], r["weight"][ok], 1e-4, 1e-6, "weight", 0.999)
+    assert_agree(value, ref_value, 1e-4, 1e-7, "eval", DISCRETE)
+    assert_agree(pdf, ref_pdf, 1e-4, 1e-7, "pdf", DISCRETE)
+    s, r = sample_local(mi, ours, theirs, wi, uv)
+    same = same_sample(s, r, 1e-4, "samples", DISCRETE)
+    assert_agree(s["weight"][same], r["weight"][same], 1e-4, 1e-6, "weight", DISCRETE)
     assert len(np.unique(np.round(pdf[pdf[:, 0] > 0, 0], 3))) > 100  # the roughness varies
 
 
@@ -175,8 +170,8 @@ def test05_white_furnace_and_reciprocity():
     wi, wo = directions(N, 10), directions(N, 11)
     both = (wi[:, 2] > 1e-3) & (wo[:, 2] > 1e-3)
     wi, wo = wi[both], wo[both]
-    f_io = numpy3(bsdf.eval_pdf(interaction(wi), array3(wo))[0]) / wo[:, 2:]
-    f_oi = numpy3(bsdf.eval_pdf(interaction(wo), array3(wi))[0]) / wi[:, 2:]
+    f_io = numpy3(bsdf.eval_pdf(local_at(wi), array3(wo))[0]) / wo[:, 2:]
+    f_oi = numpy3(bsdf.eval_pdf(local_at(wo), array3(wi))[0]) / wi[:, 2:]
     assert np.count_nonzero(f_io[:, 0]) > N / 5
     # float32; dividing by a cosine near 1e-3 amplifies the rounding of the half vector.
     assert np.allclose(f_io, f_oi, rtol=1e-4, atol=1e-6)
@@ -194,7 +189,7 @@ def test06_per_lane_parameters():
     n = 3 * 512
     lane = np.arange(n) % 3
     wi, wo = directions(n, 12), directions(n, 13)
-    si = interaction(wi)
+    si = local_at(wi)
     si.shape = dr.arange(UInt32, n) % 3
     value, pdf = table.eval_pdf(si, array3(wo))
     u1, u2 = uniform(n, 14)
@@ -203,8 +198,8 @@ def test06_per_lane_parameters():
     alone = []
     for k, bsdf in enumerate((a, b, c)):
         m = lane == k
-        alone.append((m, *bsdf.eval_pdf(interaction(wi[m]), array3(wo[m])),
-                      *bsdf.sample(interaction(wi[m]), Float(u1[m]), Array2f(*u2[:, m]))))
+        alone.append((m, *bsdf.eval_pdf(local_at(wi[m]), array3(wo[m])),
+                      *bsdf.sample(local_at(wi[m]), Float(u1[m]), Array2f(*u2[:, m]))))
     dr.eval(value, pdf, bs, weight, alone)  # evaluated together: fewer kernels
     for m, v1, p1, bs1, w1 in alone:
         # The same float32 arithmetic, with parameters gathered instead of literals.
@@ -240,7 +235,7 @@ def test08_negative_alpha_rejected():
         rough(alpha=-0.1)
     wi, wo = directions(N, 15), directions(N, 16)
     for dist in ("beckmann", "ggx"):
-        zero = rough(alpha=0.0, distribution=dist).eval_pdf(interaction(wi), array3(wo))
-        clamped = rough(alpha=1e-4, distribution=dist).eval_pdf(interaction(wi), array3(wo))
+        zero = rough(alpha=0.0, distribution=dist).eval_pdf(local_at(wi), array3(wo))
+        clamped = rough(alpha=1e-4, distribution=dist).eval_pdf(local_at(wi), array3(wo))
         assert np.array_equal(numpy3(zero[0]), numpy3(clamped[0]))
         assert np.array_equal(np.asarray(zero[1]), np.asarray(clamped[1]))

@@ -14,8 +14,9 @@ from gptrace.materials.roughdielectric import RoughDielectric
 
 from ..adapters import (ALPHA, BSDFAdapter, array3, local_interaction, numpy3,
                         random_directions, uniform, unit)
+from ..agreement import DISCRETE, agreeing, assert_agree, assert_same
 from .glass import (CHECKER, TEXTURED, assert_table_matches_instances, both, directions,
-                    eval_pdf_both, interaction, sample_both, uniforms, worst)
+                    eval_pdf_both, interaction, sample_both, uniforms)
 
 N = 10_000
 
@@ -55,17 +56,15 @@ def test01_create_and_defaults():
 
 #: Relative tolerances against Mitsuba (see test02), and where directions graze.
 RTOL, RTOL_GRAZING, GRAZING = 5e-4, 1e-2, 1e-2
+#: Outlier budget of Beckmann's sampled directions: its Newton inversion is
+#: ill-conditioned in the far tails (``test_microfacet``).
+BECKMANN_TAILS = 5e-3
 
 
-def assert_close(ours, ref, grazing, what):
-    """|ours - ref| within the relative tolerance of each lane (plus 1e-7 absolute, for
-    values that vanish), its worst excess named in the failure."""
-    tol = np.where(grazing, RTOL_GRAZING, RTOL)
-    if ours.ndim == 2:
-        tol = tol[:, None]
-    bad = np.abs(ours - ref) > tol * np.abs(ref) + 1e-7
-    assert not bad.any(), (f"{what}: {bad.any(axis=-1).sum() if bad.ndim == 2 else bad.sum()}"
-                           f" lanes differ, worst {worst(ours, ref, 1e-7):.3g} relative")
+def rtol(grazing) -> np.ndarray:
+    """The relative tolerance of each lane: :data:`RTOL`, or where ``grazing``
+    :data:`RTOL_GRAZING` (with 1e-7 absolute, for values that vanish)."""
+    return np.where(grazing, RTOL_GRAZING, RTOL)
 
 
 @functools.lru_cache(maxsize=None)
@@ -95,11 +94,13 @@ def test02_samples_match_mitsuba(mi, case):
     samples, GGX's on all but 0.1 %."""
     d, ours, theirs, wi, uv, (a, b) = samples(mi, case)
     valid, valid_m = a.pdf > 0, np.any(b.weight > 0, axis=1)
-    assert np.mean(valid == valid_m) > 0.999
-    close = valid & valid_m & np.all(np.abs(a.wo - b.wo) < 1e-5, axis=1)
-    assert close.sum() >= (0.999 if d.get("distribution") == GGX else 0.995) * valid_m.sum()
+    assert_same(valid, valid_m, "failures", DISCRETE)
+    both = valid & valid_m
+    assert_agree(a.wo[both], b.wo[both], 0, 1e-5, "wo",
+                 DISCRETE if d.get("distribution") == GGX else BECKMANN_TAILS)
+    close = both & agreeing(a.wo, b.wo, 0, 1e-5)
     grazing = ((np.abs(wi[:, 2]) < GRAZING) | (np.abs(b.wo[:, 2]) < GRAZING))[close]
-    assert_close(a.pdf[close], b.pdf[close], grazing, "pdf")
+    assert_agree(a.pdf[close], b.pdf[close], rtol(grazing), 1e-7, "pdf")
     assert np.array_equal(a.eta[close], b.eta[close])
     assert not a.delta.any() and not a.null.any()
     if d.get("sample_visible", True):
@@ -110,7 +111,7 @@ def test02_samples_match_mitsuba(mi, case):
         # (test04), and is compared with Mitsuba's eval / pdf.
         (value_m, pdf_m) = eval_pdf_both(mi, ours, theirs, wi, b.wo, uv)[1]
         weight_m = value_m / np.where(pdf_m > 0, pdf_m, 1.0)[:, None]
-    assert_close(a.weight[close], weight_m[close], grazing, "weight")
+    assert_agree(a.weight[close], weight_m[close], rtol(grazing), 1e-7, "weight")
 
 
 @pytest.mark.parametrize("case", list(CASES))
@@ -121,9 +122,9 @@ def test03_eval_pdf_match_mitsuba(mi, case):
     for wo in (b.wo, directions(N, 11 + len(case))):
         (value, pdf), (value_m, pdf_m) = eval_pdf_both(mi, ours, theirs, wi, wo, uv)
         grazing = (np.abs(wi[:, 2]) < GRAZING) | (np.abs(wo[:, 2]) < GRAZING)
-        assert_close(pdf, pdf_m, grazing, "pdf")
-        assert_close(value, value_m, grazing, "eval")
-        assert np.mean((pdf > 0) == (pdf_m > 0)) > 0.999
+        assert_agree(pdf, pdf_m, rtol(grazing), 1e-7, "pdf")
+        assert_agree(value, value_m, rtol(grazing), 1e-7, "eval")
+        assert_same(pdf > 0, pdf_m > 0, "support", DISCRETE)
 
 
 CHI2_CASES = [  # (case, wi): both sides, grazing, both sampling modes, inverted indices
