@@ -210,7 +210,7 @@ def test_resized_sensors_cast_the_same_rays(tmp_path, mi):
 def test_pointwise_errors_are_relative_above_the_floor():
     """The pointwise table's figures: relative error only where Mitsuba's value is at
     least REL_FLOOR, absolute everywhere, non-finite reference values left out."""
-    from gptrace.validation.pointwise import REL_FLOOR, Err, Row, table
+    from tests.pointwise import REL_FLOOR, Err, Row, table
     e = Err()
     e.add([1.0, 2e-4, 5.0, 1.0], [1.001, 1e-4, np.nan, np.inf])
     assert e.rel == pytest.approx(0.001 / 1.001) and e.abs == pytest.approx(1e-3)

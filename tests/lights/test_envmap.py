@@ -33,7 +33,7 @@ def maps(tmp_path_factory):
 
 def make_maps(d) -> dict:
     """Write the test maps into the folder ``d``; their paths by name (the pointwise
-    error table of ``gptrace.validation.pointwise`` reads the same maps)."""
+    error table of ``tests/pointwise.py`` reads the same maps)."""
     rgb = (RNG.uniform(0, 1, (9, 16, 3)) ** 2 * 2).astype(np.float32)
     rgb[3, 5] = [40.0, 30.0, 20.0]
     write_exr(d / "env.exr", {c: rgb[..., k] for k, c in enumerate("RGB")})

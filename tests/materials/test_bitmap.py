@@ -35,7 +35,7 @@ def files(tmp_path_factory):
 
 def make_files(d) -> dict:
     """Write the test images into the folder ``d``; their paths by name (the pointwise
-    error table of ``gptrace.validation.pointwise`` reads the same files)."""
+    error table of ``tests/pointwise.py`` reads the same files)."""
     u8 = RNG.integers(0, 256, (5, 7, 4), dtype=np.uint8)
     hdr = (RNG.uniform(0, 1, (6, 5, 3)) ** 2 * 3).astype(np.float32)
     PILImage.fromarray(u8[..., :3]).save(d / "rgb.png")

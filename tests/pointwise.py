@@ -1,7 +1,7 @@
 """Pointwise agreement of every BSDF, texture and emitter with Mitsuba's own plugin.
 
-``python -m gptrace.validation.pointwise`` (from the repository root, which makes the
-tests' helpers importable as ``tests``) prints one Markdown table row per plugin: the
+``python -m tests.pointwise`` (from the repository root) prints one Markdown table row
+per plugin: the
 largest relative and absolute differences between gptrace and Mitsuba 3 (``llvm_ad_rgb``)
 of ``eval``, ``pdf`` and the ``sample`` outputs (direction, weight, density), over the
 cases and random inputs of that plugin's tests (``tests/materials``, ``tests/lights``;
@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .harness import mitsuba
+from gptrace.validation.harness import mitsuba
 
 #: Entries smaller than this are compared absolutely only.
 REL_FLOOR = 1e-3
@@ -96,12 +96,12 @@ class Row:
 
 def bsdf_case(mi, row: Row, ours, theirs, wi, wo, wi_sample, uv=None, geo=None,
               smooth_only=False, weight_from_eval=False, pdf_above=False) -> None:
-    """Compare one BSDF pair with the test helpers of ``tests/materials/test_mask.py``
+    """Compare one BSDF pair with the helpers of ``tests/materials/pairs.py``
     (full surface interactions; ``geo`` None: the flat frame). The intentional
     differences (docs/validation.md): ``smooth_only`` leaves delta-lobe samples out,
     ``weight_from_eval`` compares sample weights with Mitsuba's eval / pdf,
     ``pdf_above`` compares densities where wi and wo both lie above the surface."""
-    from tests.materials.test_mask import eval_pdf_both, interactions, sample_both
+    from tests.materials.pairs import eval_pdf_both, interactions, sample_both
     s, r = sample_both(mi, ours, theirs, interactions(mi, wi_sample, uv, geo))
     for wi_, wo_ in ((wi, wo), (wi_sample, r["wo"])):
         value, pdf, ref_value, ref_pdf = eval_pdf_both(mi, ours, theirs,
@@ -130,16 +130,17 @@ def bsdf_case(mi, row: Row, ours, theirs, wi, wo, wi_sample, uv=None, geo=None,
 def bsdf_rows(mi) -> list[Row]:
     from gptrace.loader import load_plugin
     from tests.adapters import random_directions
+    from tests.materials import pairs
     from tests.materials import (glass, test_blendbsdf, test_bumpmap, test_conductor,
                                  test_diffuse, test_dielectric, test_mask, test_normalmap,
                                  test_plastic, test_principled, test_principledthin,
                                  test_roughconductor, test_roughdielectric,
                                  test_roughplastic, test_thindielectric, test_twosided)
-    N = test_conductor.N
-    d_metal, uv_metal = test_conductor.directions, test_conductor.uv_points
+    N = pairs.N
+    d_metal, uv_metal = pairs.directions, pairs.uv_points
 
     def pair(d):
-        return load_plugin(d), test_conductor.mi_load(mi, d)
+        return load_plugin(d), pairs.mi_load(mi, d)
 
     rows = []
 
@@ -154,7 +155,7 @@ def bsdf_rows(mi) -> list[Row]:
     r = row("twosided")
     for make in (test_twosided.one_nested, test_twosided.front_back):
         # gptrace resolves the two sides in the shape's BSDF table.
-        bsdf_case(mi, r, test_twosided.table(make()), test_conductor.mi_load(mi, make()),
+        bsdf_case(mi, r, test_twosided.table(make()), pairs.mi_load(mi, make()),
                   random_directions(5000, 3), random_directions(5000, 4),
                   random_directions(5000, 5))
 
@@ -210,7 +211,7 @@ def bsdf_rows(mi) -> list[Row]:
 
     r = row("normalmap")
     for k, c in enumerate(test_normalmap.CASES.values()):
-        geo = test_mask.geometry(N, 10 + k)
+        geo = pairs.geometry(N, 10 + k)
         bsdf_case(mi, r, *pair({"type": "normalmap", **c}), d_metal(N, 1), d_metal(N, 2),
                   d_metal(N, 3), uv_metal(N, 4), geo)
     r = row("bumpmap")
@@ -225,7 +226,7 @@ def bsdf_rows(mi) -> list[Row]:
             ours = test_bumpmap.bumpmap(**c)
             theirs = mi.load_dict({"type": "bumpmap", "height": test_bumpmap.mi_ramp(mi), **c})
             bsdf_case(mi, r, ours, theirs, d_metal(N, 7), d_metal(N, 8), d_metal(N, 9),
-                      test_bumpmap.interior_uv(N, 5), test_mask.geometry(N, 6))
+                      test_bumpmap.interior_uv(N, 5), pairs.geometry(N, 6))
     finally:
         registry._plugins = saved
     return rows
@@ -417,7 +418,7 @@ def measure(kinds=("bsdf", "texture", "emitter")) -> list[Row]:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m gptrace.validation.pointwise",
+    ap = argparse.ArgumentParser(prog="python -m tests.pointwise",
                                  description=__doc__.split("\n\n")[0])
     ap.add_argument("--kinds", nargs="+", default=["bsdf", "texture", "emitter"],
                     choices=["bsdf", "texture", "emitter"])
