@@ -19,8 +19,8 @@ Format 2 (:data:`FORMAT`): an uncompressed NumPy ``.npz`` archive of
 The *fingerprint* names what the image depends on: gptrace's and Dr.Jit's versions, the
 backend, the scene file and the SHA-256 of every file it read (itself, its includes and
 the files its plugins name, :mod:`gptrace.scene_files`), the ``-D`` parameters, the film
-size, the seed, the budget, the lane budget and ``min_passes``. A checkpoint whose fingerprint differs
-in anything is refused with a list of the differences.
+size, the seed, the budget, the lane budget and ``min_passes``. A checkpoint whose
+fingerprint differs in anything is refused with a list of the differences.
 
 Writing is atomic: the archive goes to a temporary file in the same folder, is flushed
 and fsync'ed, renamed over the checkpoint (``os.replace``), and the folder is fsync'ed.

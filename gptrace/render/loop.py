@@ -22,12 +22,11 @@ once, under the first kind it has).
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 import math
 import signal
 import time
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -125,8 +124,8 @@ _frozen = FrozenPasses(_trace)
 def trace_pass(scene, spec: PassSpec, freeze: bool = True) -> PassSums:
     """Trace the pass ``spec``: the film sums of the image, then one buffer for every three
     AOV channels of an integrator that has them (``sample_aovs``), filtered alike.
-    With ``freeze``, a pass of the same size as an earlier one of the scene
-    replays its kernels instead of tracing them again (:mod:`gptrace.render.frozen_pass`)."""
+    With ``freeze``, a pass of the same size as an earlier one of the scene replays its
+    kernels instead of tracing them again (:mod:`gptrace.render.frozen_pass`)."""
     t0 = time.perf_counter()
     # The seed and the offset are inputs of a recording, not constants in it.
     args = (scene, dr.opaque(UInt32, spec.seed & 0xFFFFFFFF), spec.spp,
@@ -221,7 +220,7 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     if budget is None:
         budget = Budget(spp=int(spp if spp is not None else scene.sampler.sample_count))
     elif spp is not None:
-        budget = dataclasses.replace(budget, spp=int(spp))
+        budget = replace(budget, spp=int(spp))
     plan = None if budget.adaptive else plan_passes(W, H, budget.spp, max_lanes, min_passes)
     run = budget.start(plan, max_lanes // max(W * H, 1), min_passes)
     names = list(getattr(scene.integrator, "aov_names", list)())
