@@ -27,8 +27,7 @@ from gptrace.backend import Array3f, Bool, Float, UInt32, dr
 from gptrace.core.ray import LARGEST, Ray
 from gptrace.registry import register
 
-from .common import Integrator
-from .randomwalk import cosine_hemisphere_facing
+from .common import Integrator, cosine_hemisphere_facing
 
 
 @register("integrator", "ao")

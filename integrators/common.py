@@ -1,7 +1,11 @@
-"""The integrator interface and the pieces the integrators share."""
+"""The integrator interface and the pieces the integrators share: MIS heuristics,
+Russian roulette, the continuation of camera rays through emitters, the cosine-weighted
+direction of the walks, and Mitsuba's depth parameters. The loops stay in the
+integrators, so that each reads as its estimator."""
 from __future__ import annotations
 
-from gptrace.backend import Float, dr
+from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.plugin import Plugin
 
 UINT32_MAX = 2 ** 32 - 1
@@ -34,6 +38,48 @@ def balance_weight(pdf_a: Float, pdf_b: Float) -> Float:
 
 #: The MIS heuristics by name, for integrators' ``mis`` parameter.
 HEURISTICS = {"power": mis_weight, "balance": balance_weight}
+
+
+def russian_roulette(throughput, u: Float, rr_active, eta=None):
+    """Russian roulette (Arvo and Kirk 1990) on the lanes of ``rr_active``: the path
+    survives with probability q = min(max(β) η², 0.95) (``u < q``) and β is divided by
+    q, which keeps the estimator unbiased. η² undoes the 1/η² radiance scaling of
+    refraction, so that q follows the path's importance rather than the units of its
+    radiance (``eta`` None: no refraction, q = min(max(β), 0.95)). Returns (β', survived);
+    a path whose β is 0 does not survive."""
+    beta_max = dr.max(throughput)
+    q = dr.minimum(beta_max if eta is None else beta_max * eta * eta, 0.95)
+    survived = (~rr_active | (u < q)) & (beta_max != 0)
+    return dr.select(rr_active, throughput / q, throughput), survived
+
+
+@dr.syntax
+def skip_area_emitters(scene, ray, si, active=True):
+    """For ``hide_emitters``: continue camera rays (the lanes of ``active``) through
+    emitting shapes, so they show what lies behind them (Mitsuba's
+    ``Integrator::skip_area_emitters``)."""
+    skip = scene.emitters.is_emitter(si) & Bool(active)
+    while dr.hint(skip, label="skip_area_emitters"):
+        ray = si.spawn_ray(ray.d)
+        si = scene.ray_intersect(ray, skip)
+        skip = scene.emitters.is_emitter(si)
+    return si
+
+
+def cosine_hemisphere_facing(si, u):
+    """(ω, |cos θ|/π): a cosine-weighted direction in the local shading frame, on the
+    side of the shading normal that ``si.wi`` is on (the side a reflecting BSDF, one- or
+    two-sided, sends light to)."""
+    wo = square_to_cosine_hemisphere(u)
+    pdf = square_to_cosine_hemisphere_pdf(wo)
+    return Array3f(wo.x, wo.y, dr.mulsign(wo.z, si.wi.z)), pdf
+
+
+def path_options(props) -> tuple[int, int, bool]:
+    """Mitsuba's parameters of a path tracer: (``max_depth``, default -1, unbounded;
+    ``rr_depth``, default 5; ``hide_emitters``, default false)."""
+    return (parse_depth(props, "max_depth", -1, 0), parse_depth(props, "rr_depth", 5, 1),
+            props.bool("hide_emitters", False))
 
 
 def parse_depth(props, name: str, default: int, minimum: int) -> int:

@@ -42,8 +42,7 @@ from gptrace.backend import Array3f, Bool, UInt32, dr
 from gptrace.core.interaction import Interaction
 from gptrace.registry import register
 
-from .common import Integrator, mis_weight
-from .path import skip_area_emitters
+from .common import Integrator, mis_weight, skip_area_emitters
 
 
 @register("integrator", "direct")

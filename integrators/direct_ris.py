@@ -36,15 +36,10 @@ from __future__ import annotations
 
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
 from gptrace.lights.emitter import DirectionSample
-from gptrace.readers.image import LUMINANCE
+from gptrace.core.color import luminance
 from gptrace.registry import register
 
-from .common import Integrator
-from .path import skip_area_emitters
-
-
-def luminance(c: Array3f) -> Float:
-    return dr.fma(c.x, LUMINANCE[0], dr.fma(c.y, LUMINANCE[1], c.z * LUMINANCE[2]))
+from .common import Integrator, skip_area_emitters
 
 
 @register("integrator", "direct_ris")

@@ -30,15 +30,14 @@ from gptrace.backend import Array3f, Bool, Float, UInt32, dr
 from gptrace.core.interaction import Interaction
 from gptrace.registry import register
 
-from .common import HEURISTICS, Integrator, parse_depth
+from .common import (HEURISTICS, Integrator, path_options, russian_roulette,
+                     skip_area_emitters)
 
 
 @register("integrator", "path")
 class PathIntegrator(Integrator):
     def __init__(self, props):
-        self.max_depth = parse_depth(props, "max_depth", -1, 0)
-        self.rr_depth = parse_depth(props, "rr_depth", 5, 1)
-        self.hide_emitters = props.bool("hide_emitters", False)
+        self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
         mis = props.string("mis", "power")
         if mis not in HEURISTICS:
             raise props.error(f"mis '{mis}' is not one of {', '.join(HEURISTICS)}")
@@ -111,27 +110,11 @@ class PathIntegrator(Integrator):
 
             # -------------------- Stopping criterion --------------------
             # Russian roulette: survive with probability q and divide by it, which keeps
-            # the estimator unbiased. η² undoes the 1/η² radiance scaling of refraction,
-            # so q follows the path's importance rather than the units of its radiance.
+            # the estimator unbiased (q follows β η², the path's importance).
             depth = dr.select(si.valid, depth + 1, depth)
-            throughput_max = dr.max(throughput)
-            rr_prob = dr.minimum(throughput_max * eta * eta, 0.95)
-            rr_active = depth >= self.rr_depth
-            rr_continue = sampler.next_1d() < rr_prob
-            throughput = dr.select(rr_active, throughput / rr_prob, throughput)
-            active = active_next & (~rr_active | rr_continue) & (throughput_max != 0)
+            throughput, survived = russian_roulette(throughput, sampler.next_1d(),
+                                                    depth >= self.rr_depth, eta)
+            active = active_next & survived
 
         return dr.select(valid_ray, result, 0.0), valid_ray
 
-
-@dr.syntax
-def skip_area_emitters(scene, ray, si, active=True):
-    """For ``hide_emitters``: continue camera rays (the lanes of ``active``) through
-    emitting shapes, so they show what lies behind them (Mitsuba's
-    ``Integrator::skip_area_emitters``)."""
-    skip = scene.emitters.is_emitter(si) & Bool(active)
-    while dr.hint(skip, label="skip_area_emitters"):
-        ray = si.spawn_ray(ray.d)
-        si = scene.ray_intersect(ray, skip)
-        skip = scene.emitters.is_emitter(si)
-    return si

@@ -24,16 +24,13 @@ from __future__ import annotations
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
 from gptrace.registry import register
 
-from .common import Integrator, parse_depth
-from .path import skip_area_emitters
+from .common import Integrator, path_options, russian_roulette, skip_area_emitters
 
 
 @register("integrator", "path_bsdf")
 class PathBSDFIntegrator(Integrator):
     def __init__(self, props):
-        self.max_depth = parse_depth(props, "max_depth", -1, 0)
-        self.rr_depth = parse_depth(props, "rr_depth", 5, 1)
-        self.hide_emitters = props.bool("hide_emitters", False)
+        self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
 
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
@@ -80,14 +77,10 @@ class PathBSDFIntegrator(Integrator):
 
             # -------------------- Stopping criterion --------------------
             # Russian roulette: survive with probability q and divide by it, which keeps
-            # the estimator unbiased. η² undoes the 1/η² radiance scaling of refraction,
-            # so q follows the path's importance rather than the units of its radiance.
+            # the estimator unbiased (q follows β η², the path's importance).
             depth = dr.select(si.valid, depth + 1, depth)
-            throughput_max = dr.max(throughput)
-            rr_prob = dr.minimum(throughput_max * eta * eta, 0.95)
-            rr_active = depth >= self.rr_depth
-            rr_continue = sampler.next_1d() < rr_prob
-            throughput = dr.select(rr_active, throughput / rr_prob, throughput)
-            active = active_next & (~rr_active | rr_continue) & (throughput_max != 0)
+            throughput, survived = russian_roulette(throughput, sampler.next_1d(),
+                                                    depth >= self.rr_depth, eta)
+            active = active_next & survived
 
         return dr.select(valid_ray, result, 0.0), valid_ray

@@ -36,31 +36,19 @@ Parameters, with Mitsuba's meaning where ``path`` has them:
 from __future__ import annotations
 
 from gptrace.backend import Array3f, Bool, UInt32, dr
-from gptrace.core.warp import (square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf,
-                               square_to_uniform_sphere, square_to_uniform_sphere_pdf)
+from gptrace.core.warp import square_to_uniform_sphere, square_to_uniform_sphere_pdf
 from gptrace.registry import register
 
-from .common import Integrator, parse_depth
-from .path import skip_area_emitters
+from .common import (Integrator, cosine_hemisphere_facing, path_options, russian_roulette,
+                     skip_area_emitters)
 
 SAMPLING = ("uniform", "cosine")
-
-
-def cosine_hemisphere_facing(si, u):
-    """(ω, |cos θ|/π): a cosine-weighted direction in the local shading frame, on the
-    side of the shading normal that ``si.wi`` is on (the side a reflecting BSDF, one- or
-    two-sided, sends light to)."""
-    wo = square_to_cosine_hemisphere(u)
-    pdf = square_to_cosine_hemisphere_pdf(wo)
-    return Array3f(wo.x, wo.y, dr.mulsign(wo.z, si.wi.z)), pdf
 
 
 @register("integrator", "randomwalk")
 class RandomWalkIntegrator(Integrator):
     def __init__(self, props):
-        self.max_depth = parse_depth(props, "max_depth", -1, 0)
-        self.rr_depth = parse_depth(props, "rr_depth", 5, 1)
-        self.hide_emitters = props.bool("hide_emitters", False)
+        self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
         self.sampling = props.string("sampling", "uniform")
         if self.sampling not in SAMPLING:
             raise props.error(f"sampling '{self.sampling}' is not one of "
@@ -119,11 +107,8 @@ class RandomWalkIntegrator(Integrator):
             # Russian roulette: survive with probability q and divide by it, which keeps
             # the estimator unbiased.
             depth = dr.select(si.valid, depth + 1, depth)
-            throughput_max = dr.max(throughput)
-            rr_prob = dr.minimum(throughput_max, 0.95)
-            rr_active = depth >= self.rr_depth
-            rr_continue = sampler.next_1d() < rr_prob
-            throughput = dr.select(rr_active, throughput / rr_prob, throughput)
-            active = active_next & (~rr_active | rr_continue) & (throughput_max != 0)
+            throughput, survived = russian_roulette(throughput, sampler.next_1d(),
+                                                    depth >= self.rr_depth)
+            active = active_next & survived
 
         return dr.select(valid_ray, result, 0.0), valid_ray

@@ -55,16 +55,14 @@ from gptrace.core.ray import LARGEST, Ray
 from gptrace.media.medium import NO_MEDIUM, channel_of, transmittance_eval_pdf
 from gptrace.registry import register
 
-from .common import Integrator, mis_weight, parse_depth
-from .path import skip_area_emitters
+from .common import (Integrator, mis_weight, path_options, russian_roulette,
+                     skip_area_emitters)
 
 
 @register("integrator", "volpath")
 class VolpathIntegrator(Integrator):
     def __init__(self, props):
-        self.max_depth = parse_depth(props, "max_depth", -1, 0)
-        self.rr_depth = parse_depth(props, "rr_depth", 5, 1)
-        self.hide_emitters = props.bool("hide_emitters", False)
+        self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
 
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
@@ -94,11 +92,9 @@ class VolpathIntegrator(Integrator):
 
         while dr.hint(active, label="volpath"):
             # -------------------- Stopping criterion --------------------
-            active &= dr.any(throughput != 0)
-            rr_prob = dr.minimum(dr.max(throughput) * eta * eta, 0.95)
-            rr_active = depth > self.rr_depth
-            active &= (sampler.next_1d() < rr_prob) | ~rr_active
-            throughput = dr.select(rr_active, throughput / rr_prob, throughput)
+            throughput, survived = russian_roulette(throughput, sampler.next_1d(),
+                                                    depth > self.rr_depth, eta)
+            active &= survived
             active &= depth < self.max_depth
 
             active_medium = active & (medium != NO_MEDIUM)

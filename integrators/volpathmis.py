@@ -51,7 +51,7 @@ from gptrace.core.ray import LARGEST, Ray
 from gptrace.media.medium import NO_MEDIUM, channel_of, transmittance_eval_pdf
 from gptrace.registry import register
 
-from .common import Integrator, parse_depth
+from .common import Integrator, path_options
 
 N_CHANNELS = 3
 
@@ -89,9 +89,7 @@ def mis(P: tuple, Q: tuple | None = None) -> Array3f:
 @register("integrator", "volpathmis")
 class VolpathMisIntegrator(Integrator):
     def __init__(self, props):
-        self.max_depth = parse_depth(props, "max_depth", -1, 0)
-        self.rr_depth = parse_depth(props, "rr_depth", 5, 1)
-        self.hide_emitters = props.bool("hide_emitters", False)
+        self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
 
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):

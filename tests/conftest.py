@@ -1,8 +1,14 @@
 """Shared fixtures. ``gptrace`` is imported first: it finds a working libLLVM before
-Dr.Jit (used by Mitsuba too) initialises its LLVM backend."""
+Dr.Jit (used by Mitsuba too) initialises its LLVM backend, and applies
+``GPTRACE_LLVM_TARGET`` (the code generation target, README "Tests"), which the header of
+the run names."""
+import platform
+
 import gptrace  # noqa: F401  (must precede any mitsuba import)
 import pytest
 from pathlib import Path
+
+from gptrace import backend
 
 SHARED_SCENES = Path(__file__).resolve().parents[1].parent / "shared" / "scenes"
 
@@ -20,3 +26,17 @@ def shared_scenes():
     if not SHARED_SCENES.is_dir():
         pytest.skip("the shared scenes folder is not available")
     return SHARED_SCENES
+
+
+def pytest_report_header(config):
+    """The CPU and the code Dr.Jit generates for it: a tolerance holds for both."""
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    if backend.NAME != "llvm":
+        return f"gptrace: {cpu}, Dr.Jit {backend.NAME} backend"
+    target, _, width = backend.llvm_target()
+    return f"gptrace: {cpu}; Dr.Jit LLVM code for {target}, {width} lanes"

@@ -13,6 +13,15 @@ import numpy as np
 LUMINANCE = (0.212671, 0.715160, 0.072169)
 
 
+def luminance(rgb):
+    """Rec. 709 luminance of linear RGB: of a Dr.Jit 3-vector in a kernel, as Mitsuba
+    computes it (``r w_r + g w_g + b w_b`` in float32), or of a numpy array (..., 3) in
+    float64."""
+    if isinstance(rgb, (np.ndarray, list, tuple)):
+        return np.asarray(rgb, np.float64) @ np.asarray(LUMINANCE)
+    return rgb.x * LUMINANCE[0] + rgb.y * LUMINANCE[1] + rgb.z * LUMINANCE[2]
+
+
 def _colour():
     import warnings
 
