@@ -1,6 +1,6 @@
 """Which of a path's draws carry a sampler's error: RMSE with one draw made independent.
 
-A path draws its numbers in a fixed order (``gptrace/render.py``: the pixel position,
+A path draws its numbers in a fixed order (``gptrace/render/loop.py``: the pixel position,
 dimensions 0-1; ``integrators/path.py``, per bounce k = 0, 1, ...: the emitter sample
 at 2 + 6k (2D), the BSDF lobe at 4 + 6k (1D), the BSDF direction at 5 + 6k (2D),
 Russian roulette at 7 + 6k (1D)). For each draw named by its first dimension, the

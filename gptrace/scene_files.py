@@ -3,10 +3,10 @@
 A scene file reads three kinds of file: itself, the files it ``<include>``\\ s, and the
 files its plugins name in ``filename`` values (meshes, images, spectra). :func:`read_scene`
 parses the XML once and returns the scene dict with all of them and their SHA-256
-digests. Checkpoints fingerprint a render with the digests (:mod:`gptrace.checkpoint`);
+digests. Checkpoints fingerprint a render with the digests (:mod:`gptrace.render.checkpoint`);
 cluster workers that do not share the file system receive the data files' bytes and
 load the dict with its ``filename`` values pointing at their copies
-(:func:`relocated`, :mod:`gptrace.cluster`).
+(:func:`relocated`, :mod:`gptrace.render.cluster`).
 """
 from __future__ import annotations
 
