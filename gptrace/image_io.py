@@ -1,6 +1,7 @@
 """Image files written: linear OpenEXR (float32 channels, with header metadata), an 8-bit
 sRGB PNG preview (through Pillow, tone mapped by :mod:`gptrace.films.tonemap`) and
-Radiance RGBE. Reading image files is :mod:`gptrace.readers.image`.
+Radiance RGBE. Reading them is :mod:`gptrace.readers.image` (:mod:`gptrace.readers.exr`
+for OpenEXR).
 
 Every writer is atomic: it writes a temporary file in the destination folder and renames
 it over the destination (``os.replace``), so an interrupted or failed write leaves the
@@ -60,23 +61,6 @@ def write_exr(path, channels: dict[str, np.ndarray], half: bool = False,
     header.update({k: _exr_attribute(v) for k, v in (metadata or {}).items()})
     with atomic_path(path) as tmp, OpenEXR.File(header, data) as f:
         f.write(tmp)
-
-
-def read_exr(path) -> dict[str, np.ndarray]:
-    """All channels of an OpenEXR file as float32 (H, W) arrays."""
-    from .readers.image import exr_channels
-
-    return {k: v.astype(np.float32) for k, v in exr_channels(path).items()}
-
-
-def read_exr_metadata(path) -> dict:
-    """The header attributes of an OpenEXR file that :func:`save_render` wrote, without
-    their ``gptrace:`` prefix."""
-    import OpenEXR
-
-    with OpenEXR.File(os.fspath(path)) as f:  # the header is cleared when the file closes
-        return {k[len(METADATA_PREFIX):]: v for k, v in f.header().items()
-                if k.startswith(METADATA_PREFIX)}
 
 
 def write_png(path, pixels: np.ndarray) -> None:

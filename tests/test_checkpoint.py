@@ -15,7 +15,7 @@ import numpy as np
 
 from gptrace.render.checkpoint import Checkpoint, fingerprint, path_for
 from gptrace.cli import main
-from gptrace.image_io import read_exr
+from gptrace.readers.exr import read_exr
 from gptrace.loader import load_dict
 from gptrace.render import render
 from gptrace.scene_files import read_scene
@@ -212,7 +212,7 @@ def test02_resume_refuses_what_changed_and_continues_what_did_not(tmp_path, caps
 
 
 def test03_budgeted_render_states_its_errors_in_the_log_and_the_exr(tmp_path, capsys):
-    from gptrace.image_io import read_exr_metadata
+    from gptrace.readers.exr import read_exr_metadata
     xml = write_scene(tmp_path)
     out = tmp_path / "out.exr"
     assert main(["render", str(xml), "-o", str(out), "--no-png", "--target-error", "0.2",

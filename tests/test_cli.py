@@ -6,7 +6,7 @@ import sys
 
 import numpy as np
 
-from gptrace.image_io import read_exr
+from gptrace.readers.exr import read_exr
 from gptrace.loader import load
 from gptrace.render import render
 

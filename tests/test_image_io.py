@@ -6,8 +6,8 @@ import pytest
 
 from gptrace.core.color import srgb_encode
 from gptrace.films.tonemap import AGX_INSET, AGX_OUTSET, AGX_SIGMOID, OPERATORS, tonemap
-from gptrace.image_io import (preview_8bit, read_exr, read_exr_metadata, save_render, write_exr,
-                              write_png)
+from gptrace.image_io import preview_8bit, save_render, write_exr, write_png
+from gptrace.readers.exr import read_exr, read_exr_metadata
 
 GREY = np.repeat(np.geomspace(1e-4, 1e4, 200)[:, None], 3, axis=1)
 

@@ -408,6 +408,10 @@ def test_serialized_errors(tmp_path):
     p.write_bytes(good)
     with pytest.raises(ValueError, match=r"bad\.serialized.*shape_index 1"):
         read_serialized(p, 1)
+    p.write_bytes(good[:3])
+    for read in (read_serialized, mesh_count):
+        with pytest.raises(ValueError, match=r"bad\.serialized: truncated or corrupt serialized"):
+            read(p)
 
 
 def _serialized_stream(body: bytes) -> bytes:

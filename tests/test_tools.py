@@ -77,7 +77,7 @@ def test03_diff_errors_name_the_file(tmp_path, capsys):
     cases = [(tmp_path / "missing.exr", "missing.exr: file not found"),
              (small, "small.exr is 5x3 pixels"),
              (xyz, "xyz.exr: no R, G, B (or Y) channels (it has: U, V, X)"),
-             (junk, "junk.exr: not a readable OpenEXR file")]
+             (junk, "junk.exr: truncated or corrupt OpenEXR file")]
     for path, message in cases:
         rc, _, err = run(capsys, "diff", path, pb)
         assert rc == 2 and message in err, err

@@ -367,7 +367,7 @@ def test_cli_validate_one_scene_writes_the_report(tmp_path, mi):
     for f in ("a-gptrace.exr", "b-mitsuba.exr", "a-mean.png", "b-mean.png",
               "difference.png", "t-map.png", "report.html"):
         assert (scene / f).is_file(), f
-    from gptrace.image_io import read_exr
+    from gptrace.readers.exr import read_exr
     assert set(read_exr(scene / "a-gptrace.exr")) >= {"R", "G", "B", "stderr.R"}
     summary = json.loads((out / "summary.json").read_text())
     assert summary["scenes"][0]["name"] == "max-depth-2"

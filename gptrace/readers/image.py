@@ -2,8 +2,10 @@
 ``Bitmap`` reads them (``src/core/bitmap.cpp``).
 
 Formats, told apart by their first bytes as Mitsuba does: PNG, JPEG, BMP and TGA through
-Pillow; OpenEXR through the ``OpenEXR`` package (its first part); Radiance RGBE
-(``.hdr``) by :func:`read_rgbe` here, as no light, well-kept package reads it.
+Pillow; OpenEXR by :mod:`gptrace.readers.exr` (its first part); Radiance RGBE (``.hdr``)
+by :func:`read_rgbe` here, as no light, well-kept package reads it. A file that ends early
+or whose bytes are damaged is a ``ValueError`` naming it that says so
+(:func:`gptrace.readers.damage.damaged`).
 
 An :class:`Image` keeps the pixels as the file stores them: (H, W, C), row 0 at the top,
 in the file's component type (``uint8`` or ``uint16`` for 8- and 16-bit files, ``float16``
@@ -29,6 +31,9 @@ import numpy as np
 
 from ..core.color import LUMINANCE, srgb_decode
 from ..limits import check, check_file_size
+from .damage import cut_in_signature, damaged
+from .exr import SIGNATURE as EXR_SIGNATURE
+from .exr import read_exr_file
 
 
 #: CIE XYZ to linear sRGB (Mitsuba's ``xyz_to_srgb``, ``core/spectrum.h``).
@@ -109,9 +114,15 @@ def luminance(rgb: np.ndarray) -> np.ndarray:
     return np.asarray(rgb, np.float64) @ np.asarray(LUMINANCE)
 
 
+#: The first bytes of the formats told apart by them (a TGA file has none; Pillow reads
+#: whatever the others are not).
+SIGNATURES = {"OpenEXR": EXR_SIGNATURE, "Radiance RGBE": b"#?", "PNG": b"\x89PNG\r\n\x1a\n",
+              "JPEG": b"\xff\xd8\xff", "BMP": b"BM"}
+
+
 def read_image(path) -> Image:
     """The image stored at ``path``; ``ValueError`` naming the file if it is missing,
-    unreadable or of a layout that Mitsuba's ``Bitmap`` does not read."""
+    unreadable, truncated, corrupt or of a layout that Mitsuba's ``Bitmap`` does not read."""
     path = os.fspath(path)
     check_file_size(path, "image file")
     try:
@@ -119,21 +130,21 @@ def read_image(path) -> Image:
             head = f.read(64)
     except OSError as e:
         raise ValueError(f"image file '{path}': {e.strerror or e}") from None
-    from PIL import Image as PILImage
-
+    fmt = next((name for name, sig in SIGNATURES.items() if head.startswith(sig)), None)
+    cut = [name for name, sig in SIGNATURES.items() if cut_in_signature(head, sig)]
+    if fmt is None and cut:  # too short to hold the signature it begins
+        raise damaged(path, cut[0] if len(cut) == 1 else "image",
+                      f"{len(head)} bytes, fewer than its signature" if head else "empty")
     try:
-        if head.startswith(b"\x76\x2f\x31\x01"):
+        if fmt == "OpenEXR":
             return read_exr_image(path)
-        if head.startswith(b"#?"):
+        if fmt == "Radiance RGBE":
             return read_rgbe(path)
-        return _read_pillow(path, head)
-    except (OSError, EOFError, ValueError, KeyError, IndexError, RuntimeError,
-            SyntaxError, struct.error, zlib.error, PILImage.DecompressionBombError) as e:
-        # OpenEXR reports damaged files as RuntimeError, Pillow a broken PNG chunk as
-        # SyntaxError and an image past its own pixel limit as DecompressionBombError.
+        return _read_pillow(path, head, fmt)
+    except ValueError as e:
         msg = str(e)
         if path in msg:
-            raise ValueError(msg) from None
+            raise
         raise ValueError(f"image file '{path}': {msg}") from None
 
 
@@ -144,32 +155,52 @@ _PILLOW_MODES = {"L": ("Y", np.uint8), "LA": ("YA", np.uint8), "RGB": ("RGB", np
                  "RGBA": ("RGBA", np.uint8), "I;16": ("Y", np.uint16),
                  "I;16B": ("Y", np.uint16), "I;16L": ("Y", np.uint16)}
 
+#: What Pillow raises for data it cannot decode: a stream that ends early ("image file is
+#: truncated", "Truncated File Read"), a broken PNG chunk (SyntaxError), bad compressed data
+#: and the plugins' own parsing errors.
+_PILLOW_DECODE_ERRORS = (OSError, EOFError, SyntaxError, ValueError, IndexError, KeyError,
+                         TypeError, struct.error, zlib.error)
 
-def _read_pillow(path: str, head: bytes) -> Image:
+
+def _read_pillow(path: str, head: bytes, fmt: str | None) -> Image:
     from PIL import Image as PILImage
 
-    if head.startswith(b"\x89PNG\r\n\x1a\n") and head[24] == 16 and head[25] in (2, 4, 6):
+    if fmt == "PNG" and len(head) > 25 and head[24] == 16 and head[25] in (2, 4, 6):
         # IHDR: bit depth 16 with colour type RGB, grey + alpha or RGBA.
         raise ValueError("16-bit colour PNG files are not supported (Pillow reads them as "
                          "8-bit); store the texture as an 8-bit PNG or an OpenEXR file")
-    with PILImage.open(path) as im:
-        check("image_pixels", im.size[0] * im.size[1], f"image {im.size[0]}x{im.size[1]}")
+    try:
+        im = PILImage.open(path)
+    except PILImage.DecompressionBombError as e:  # past Pillow's own pixel limit
+        raise ValueError(str(e)) from None
+    except (OSError, SyntaxError, ValueError):
+        if fmt is not None:
+            raise damaged(path, fmt, "its header cannot be read") from None
+        raise ValueError("not an image file gptrace reads (PNG, JPEG, BMP, TGA, OpenEXR or "
+                         "Radiance RGBE), or one whose first bytes are corrupt") from None
+    with im:
+        w, h = im.size
+        check("image_pixels", w * h, f"image {w}x{h}")
         if im.format not in ("PNG", "JPEG", "BMP", "TGA"):
             raise ValueError(f"unsupported image format {im.format} (gptrace reads PNG, "
                              "JPEG, BMP, TGA, OpenEXR and Radiance RGBE)")
         mode = im.mode
         if mode == "1":
-            im, mode = im.convert("L"), "L"
+            mode = "L"
         elif mode in ("P", "PA"):  # a palette: its colours (Mitsuba expands it too)
             mode = "RGBA" if mode == "PA" or "transparency" in im.info else "RGB"
-            im = im.convert(mode)
         elif mode == "I" and im.format == "PNG":  # 16-bit grey in older Pillows
             mode = "I;16"
         if mode not in _PILLOW_MODES:
             raise ValueError(f"unsupported {im.format} pixel format '{mode}' (Mitsuba reads "
                              "grey, grey + alpha, RGB and RGBA)")
         layout, dtype = _PILLOW_MODES[mode]
-        pixels = np.asarray(im).astype(dtype)
+        try:
+            decoded = im.convert(mode) if im.mode in ("1", "P", "PA") else im
+            pixels = np.asarray(decoded).astype(dtype)
+        except _PILLOW_DECODE_ERRORS:
+            raise damaged(path, im.format, f"the pixels of its {w}x{h} image cannot be "
+                                           "decoded") from None
     if pixels.ndim == 2:
         pixels = pixels[..., None]
     return Image(np.ascontiguousarray(pixels), layout, True, path)
@@ -182,22 +213,10 @@ _EXR_LAYOUTS = {("R", "G", "B", "A"): "RGBA", ("R", "G", "B"): "RGB", ("Y", "A")
                 ("Y",): "Y", ("X", "Y", "Z", "A"): "XYZA", ("X", "Y", "Z"): "XYZ"}
 
 
-def exr_channels(path) -> dict[str, np.ndarray]:
-    """The channels of the first part of an OpenEXR file, (H, W) arrays as stored."""
-    import OpenEXR
-
-    with OpenEXR.File(os.fspath(path), separate_channels=True) as f:
-        return {k: np.asarray(c.pixels) for k, c in f.parts[0].channels.items()}
-
-
 def read_exr_image(path: str) -> Image:
-    import OpenEXR
-
-    with OpenEXR.File(path, header_only=True) as f:
-        lo, hi = f.header()["dataWindow"]
-    w, h = int(hi[0]) - int(lo[0]) + 1, int(hi[1]) - int(lo[1]) + 1
-    check("image_pixels", max(w, 0) * max(h, 0), f"OpenEXR image {w}x{h}")
-    channels = exr_channels(path)
+    """The first part of an OpenEXR file (:mod:`gptrace.readers.exr`) in one of Mitsuba's
+    layouts."""
+    channels = read_exr_file(path).channels
     if len({n.rpartition(".")[0] for n in channels}) == 1:
         # One layer ("diffuse.R", ...): its channels by their own names.
         channels = {n.rpartition(".")[2]: c for n, c in channels.items()}
@@ -210,6 +229,8 @@ def read_exr_image(path: str) -> Image:
     arrays = [channels[n] for n in order]
     if any(a.dtype.kind not in "f" for a in arrays):
         raise ValueError("integer OpenEXR channels are not supported")
+    if len({a.shape for a in arrays}) > 1:
+        raise ValueError("subsampled OpenEXR channels are not supported")
     dtype = np.float16 if all(a.dtype == np.float16 for a in arrays) else np.float32
     pixels = np.stack([a.astype(dtype) for a in arrays], axis=-1)
     return Image(pixels, layout, False, path)
@@ -236,9 +257,11 @@ def read_rgbe(path) -> Image:
     path = os.fspath(path)
     with open(path, "rb") as f:
         data = f.read()
+    if not data.startswith(b"#?"):
+        raise ValueError("not a Radiance RGBE file (it does not start with '#?')")
     end = data.find(b"\n\n")
-    if not data.startswith(b"#?") or end < 0:
-        raise ValueError("not a Radiance RGBE file (no '#?' header ending in an empty line)")
+    if end < 0:
+        raise damaged(path, "Radiance RGBE", "no empty line ends its header")
     fmt = b"32-bit_rle_rgbe"
     for line in data[:end].split(b"\n")[1:]:
         if line.startswith(b"FORMAT="):
@@ -246,7 +269,9 @@ def read_rgbe(path) -> Image:
     if fmt not in (b"32-bit_rle_rgbe", b"32-bit_rle_xyze"):
         raise ValueError(f"unsupported RGBE format {fmt.decode(errors='replace')!r}")
     eol = data.find(b"\n", end + 2)
-    m = _RESOLUTION.fullmatch(data[end + 2:eol if eol >= 0 else len(data)].strip())
+    if eol < 0:
+        raise damaged(path, "Radiance RGBE", "it ends in its resolution line")
+    m = _RESOLUTION.fullmatch(data[end + 2:eol].strip())
     if m is None:
         raise ValueError("unsupported RGBE resolution line (expected '-Y H +X W')")
     flip_y, h, flip_x, w = m.group(1) == b"+", int(m.group(2)), m.group(3) == b"-", int(m.group(4))
@@ -255,8 +280,9 @@ def read_rgbe(path) -> Image:
     # run of at most 127 pixels a byte pair per component: refuse sizes the file cannot hold.
     least = h * min(4 * w, 4 + 8 * -(-w // 127))
     if len(data) - eol - 1 < least:
-        raise ValueError(f"RGBE data end early ({w}x{h} pixels need at least {least} bytes)")
-    rgbe = _rgbe_scanlines(np.frombuffer(data, np.uint8, offset=eol + 1), h, w)
+        raise damaged(path, "Radiance RGBE", f"its {w}x{h} pixels need at least {least} "
+                                             f"bytes, {len(data) - eol - 1} follow its header")
+    rgbe = _rgbe_scanlines(path, np.frombuffer(data, np.uint8, offset=eol + 1), h, w)
     if flip_y:
         rgbe = rgbe[::-1]
     if flip_x:
@@ -267,8 +293,11 @@ def read_rgbe(path) -> Image:
                  False, path)
 
 
-def _rgbe_scanlines(b: np.ndarray, h: int, w: int) -> np.ndarray:
-    """(h, w, 4) RGBE bytes of the scanlines in ``b``."""
+def _rgbe_scanlines(path: str, b: np.ndarray, h: int, w: int) -> np.ndarray:
+    """(h, w, 4) RGBE bytes of the scanlines in ``b``, the data of the file ``path``."""
+    def ends_early(y: int) -> ValueError:
+        return damaged(path, "Radiance RGBE", f"scanline {y} of {h} ends early")
+
     out = np.empty((h, w, 4), np.uint8)
     pos = 0
     for y in range(h):
@@ -277,7 +306,7 @@ def _rgbe_scanlines(b: np.ndarray, h: int, w: int) -> np.ndarray:
         if not rle:  # flat from here on (Walter's reader falls back the same way)
             rest = b[pos:pos + (h - y) * w * 4]
             if len(rest) < (h - y) * w * 4:
-                raise ValueError(f"RGBE data end early (row {y} of {h})")
+                raise ends_early(y)
             out[y:] = rest.reshape(h - y, w, 4)
             return out
         pos += 4
@@ -285,17 +314,19 @@ def _rgbe_scanlines(b: np.ndarray, h: int, w: int) -> np.ndarray:
             x = 0
             while x < w:
                 if pos >= len(b):
-                    raise ValueError(f"RGBE data end early (row {y} of {h})")
+                    raise ends_early(y)
                 n = int(b[pos])
-                if n > 128:
+                run = n > 128
+                if run:
                     n -= 128
-                    if x + n > w:
-                        raise ValueError(f"bad RGBE run length in row {y}")
+                if n == 0 or x + n > w:
+                    raise damaged(path, "Radiance RGBE", f"a bad run length in scanline {y}")
+                if pos + (2 if run else 1 + n) > len(b):
+                    raise ends_early(y)
+                if run:
                     out[y, x:x + n, c] = b[pos + 1]
                     pos += 2
                 else:
-                    if n == 0 or x + n > w or pos + 1 + n > len(b):
-                        raise ValueError(f"bad RGBE run length in row {y}")
                     out[y, x:x + n, c] = b[pos + 1:pos + 1 + n]
                     pos += 1 + n
                 x += n

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..limits import check
+from .damage import cut_in_signature, damaged
 from .mesh import MeshData, read_bytes
 
 _TYPES = {
@@ -47,11 +48,13 @@ class _Element:
 
 def _parse_header(path: str, data: bytes) -> tuple[str, list[_Element], int]:
     """(format, elements, byte offset of the body)."""
+    if cut_in_signature(data, b"ply\n"):
+        raise damaged(path, "PLY", f"{len(data)} bytes, fewer than its 'ply' line")
     if not data.startswith(b"ply"):
         raise ValueError(f"{path}: not a PLY file (missing 'ply' magic)")
     end = data.find(b"end_header")
     if end < 0:
-        raise ValueError(f"{path}: PLY header has no 'end_header'")
+        raise damaged(path, "PLY", "its header has no 'end_header' line")
     nl = data.find(b"\n", end)
     body = len(data) if nl < 0 else nl + 1
     fmt = None
@@ -142,8 +145,8 @@ def _read_binary(path: str, data: bytes, body: int, elements: list[_Element], or
             dt = np.dtype([(p.name, order + p.dtype) for p in el.props])
             size = dt.itemsize * el.count
             if off + size > len(data):
-                raise ValueError(f"{path}: truncated PLY file (element {el.name!r} needs "
-                                 f"{size} bytes at offset {off}, file has {len(data)})")
+                raise damaged(path, "PLY", f"element {el.name!r} needs {size} bytes at "
+                                           f"offset {off}, the file has {len(data)}")
             rec = np.frombuffer(data, dtype=dt, count=el.count, offset=off)
             for p in el.props:
                 cols[p.name] = rec[p.name]
@@ -199,9 +202,8 @@ def _read_binary(path: str, data: bytes, body: int, elements: list[_Element], or
             # cannot hold is refused before anything of its size is allocated.
             least = sum(np.dtype(p.count_dtype or p.dtype).itemsize for p in el.props)
             if el.count * least > len(data) - off:
-                raise ValueError(f"{path}: truncated PLY file (element {el.name!r} has "
-                                 f"{el.count} rows of at least {least} bytes, "
-                                 f"{len(data) - off} left)")
+                raise damaged(path, "PLY", f"element {el.name!r} has {el.count} rows of at "
+                                           f"least {least} bytes, {len(data) - off} left")
             starts = {p.name: np.empty(el.count, np.int64) for p in el.props}
             counts = {p.name: np.empty(el.count, np.int64) for p in el.props}
             unpack = struct.unpack_from
@@ -221,8 +223,8 @@ def _read_binary(path: str, data: bytes, body: int, elements: list[_Element], or
                     if off > len(data):
                         raise struct.error
             except struct.error:
-                raise ValueError(f"{path}: truncated PLY file in element {el.name!r} "
-                                 f"row {row}") from None
+                raise damaged(path, "PLY", f"the data ends in element {el.name!r} "
+                                           f"row {row}") from None
             buf = np.frombuffer(data, np.uint8)
             for p in el.props:
                 sz = np.dtype(p.dtype).itemsize
@@ -250,8 +252,8 @@ def _read_ascii(path: str, data: bytes, body: int, elements: list[_Element]):
         if all(p.count_dtype is None for p in el.props):
             need = k * el.count
             if pos + need > len(tokens):
-                raise ValueError(f"{path}: truncated PLY file (element {el.name!r} needs "
-                                 f"{need} values, {len(tokens) - pos} left)")
+                raise damaged(path, "PLY", f"element {el.name!r} needs {need} values, "
+                                           f"{len(tokens) - pos} left")
             try:
                 arr = np.array(tokens[pos:pos + need], dtype=np.float64).reshape(el.count, k)
             except ValueError:
@@ -295,8 +297,8 @@ def _read_ascii(path: str, data: bytes, body: int, elements: list[_Element]):
                         cnts[p.name].append(n)
                         pos += 1 + n
         except IndexError:
-            raise ValueError(f"{path}: truncated PLY file in element {el.name!r} "
-                             f"row {row}") from None
+            raise damaged(path, "PLY", f"the data ends in element {el.name!r} "
+                                       f"row {row}") from None
         except ValueError:
             raise ValueError(f"{path}: could not parse element {el.name!r} row {row}") from None
         for p in el.props:

@@ -22,6 +22,7 @@ import zlib
 import numpy as np
 
 from ..limits import check
+from .damage import damaged
 from .mesh import MeshData, read_bytes
 
 MAGIC = 0x041C
@@ -33,7 +34,7 @@ DOUBLE_PRECISION = 0x2000
 
 def _mesh_offset(path: str, data: bytes, version: int, shape_index: int) -> int:
     if len(data) < 8:
-        raise ValueError(f"{path}: serialized file too short for its offset table")
+        raise damaged(path, "serialized", f"{len(data)} bytes, too few for its offset table")
     (count,) = struct.unpack_from("<I", data, len(data) - 4)
     if shape_index >= count:
         raise ValueError(f"{path}: shape_index {shape_index} out of range (file holds "
@@ -45,10 +46,12 @@ def _mesh_offset(path: str, data: bytes, version: int, shape_index: int) -> int:
         pos = len(data) - 4 * (count - shape_index + 1)
         fmt = "<I"
     if pos < 0:
-        raise ValueError(f"{path}: corrupt offset table (mesh count {count})")
+        raise damaged(path, "serialized", f"its offset table of {count} meshes does not fit "
+                                          f"in its {len(data)} bytes")
     (offset,) = struct.unpack_from(fmt, data, pos)
     if offset + 4 > len(data):
-        raise ValueError(f"{path}: mesh {shape_index} offset {offset} lies past the end of file")
+        raise damaged(path, "serialized", f"mesh {shape_index} starts at byte {offset}, past "
+                                          f"its end at {len(data)}")
     return int(offset)
 
 
@@ -56,6 +59,9 @@ def mesh_count(path: str | os.PathLike) -> int:
     """Number of meshes in a ``.serialized`` file (from its end-of-file table)."""
     path = os.fspath(path)
     with open(path, "rb") as f:
+        size = f.seek(0, os.SEEK_END)
+        if size < 8:
+            raise damaged(path, "serialized", f"{size} bytes, too few for its offset table")
         f.seek(-4, os.SEEK_END)
         return struct.unpack("<I", f.read(4))[0]
 
@@ -82,9 +88,9 @@ class _Inflater:
         while len(self.buf) < n and not self.dec.eof:
             try:
                 chunk = self.dec.decompress(self.tail, n - len(self.buf))
-            except zlib.error as e:
-                raise ValueError(f"{self.where}: corrupt compressed data while reading "
-                                 f"{what} ({e})") from None
+            except zlib.error:
+                raise damaged(self.where, "serialized", f"its compressed data cannot be "
+                                                        f"inflated while reading {what}") from None
             self.tail = self.dec.unconsumed_tail
             self.buf += chunk
             if not chunk and not self.tail:
@@ -100,8 +106,9 @@ class _Inflater:
         self._fill(n, what)
         if len(self.buf) < n:
             ends = "ends" if self.dec.eof else "is cut off"
-            raise ValueError(f"{self.where}: truncated mesh data while reading {what} "
-                             f"(the compressed stream {ends} {n - len(self.buf)} bytes short)")
+            raise damaged(self.where, "serialized", f"the compressed stream {ends} "
+                                                    f"{n - len(self.buf)} bytes short while "
+                                                    f"reading {what}")
         out = bytes(self.buf[:n])
         del self.buf[:n]
         return out
@@ -115,10 +122,11 @@ class _Inflater:
             if end >= 0:
                 name = self.read(end + 1, "the mesh name")[:-1]
                 return name.decode("utf-8", "replace")
-            if len(self.buf) < size or size >= self.MAX_NAME:
-                raise ValueError(f"{self.where}: unterminated mesh name"
-                                 + (f" (none in its first {self.MAX_NAME} bytes)"
-                                    if size >= self.MAX_NAME else ""))
+            if len(self.buf) < size:
+                raise damaged(self.where, "serialized", "the data ends within the mesh name")
+            if size >= self.MAX_NAME:
+                raise ValueError(f"{self.where}: unterminated mesh name (no NUL byte in its "
+                                 f"first {self.MAX_NAME} bytes)")
             size *= 4
 
 
@@ -132,7 +140,7 @@ def read_serialized(path: str | os.PathLike, shape_index: int = 0) -> MeshData:
     data = read_bytes(path, "serialized")
     where = f"{path} (mesh {shape_index})"
     if len(data) < 4:
-        raise ValueError(f"{path}: file too short to be a serialized mesh")
+        raise damaged(path, "serialized", f"{len(data)} bytes, fewer than its 4-byte header")
     magic, version = struct.unpack_from("<HH", data, 0)
     if magic != MAGIC:
         raise ValueError(f"{path}: invalid file format (magic 0x{magic:04X}, expected 0x041C)")

@@ -13,32 +13,36 @@ import struct
 
 import numpy as np
 
+from .damage import cut_in_signature, damaged
+
 HEADER = struct.Struct("<3sBiiiii6f")
+SIGNATURE = b"VOL\x03"
 
 
 def read_vol(path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(data (zres, yres, xres, channels) float32, bbox lower, bbox upper) of a ``.vol``
-    file; ValueError naming the file for anything it cannot read."""
+    file; ValueError naming the file for anything it cannot read (one that ends early or
+    whose sizes do not match its data says it is truncated or corrupt)."""
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise ValueError(f"volume file {path!r} not found")
     with open(path, "rb") as f:
         raw = f.read()
-    if len(raw) < HEADER.size:
-        raise ValueError(f"{path}: not a .vol file ({len(raw)} bytes, shorter than the "
-                         f"{HEADER.size}-byte header)")
-    magic, version, encoding, xres, yres, zres, channels, *box = HEADER.unpack_from(raw)
-    if magic != b"VOL" or version != 3:
+    if not raw.startswith(SIGNATURE) and not cut_in_signature(raw, SIGNATURE):
         raise ValueError(f"{path}: not a .vol file (header {raw[:4]!r}, expected b'VOL\\x03')")
+    if len(raw) < HEADER.size:
+        raise damaged(path, ".vol", f"{len(raw)} bytes, shorter than the {HEADER.size}-byte "
+                                    "header")
+    _, _, encoding, xres, yres, zres, channels, *box = HEADER.unpack_from(raw)
     if encoding != 1:
         raise ValueError(f"{path}: .vol encoding {encoding} is not supported (only 1, float32)")
     if min(xres, yres, zres, channels) < 1:
-        raise ValueError(f"{path}: .vol size {xres}x{yres}x{zres} with {channels} "
-                         "channel(s) is empty")
+        raise damaged(path, ".vol", f"its size {xres}x{yres}x{zres} with {channels} "
+                                    "channel(s) holds no values")
     count = xres * yres * zres * channels
     if len(raw) != HEADER.size + 4 * count:
-        raise ValueError(f"{path}: .vol file holds {len(raw) - HEADER.size} bytes of data, "
-                         f"expected {4 * count} for {xres}x{yres}x{zres}x{channels} float32")
+        raise damaged(path, ".vol", f"{len(raw) - HEADER.size} bytes of data, expected "
+                                    f"{4 * count} for {xres}x{yres}x{zres}x{channels} float32")
     data = np.frombuffer(raw, "<f4", count, HEADER.size).reshape(zres, yres, xres, channels)
     return data.astype(np.float32), np.array(box[:3]), np.array(box[3:])
 

@@ -42,15 +42,15 @@ class ImageError(ValueError):
 def read_layers(path) -> tuple[np.ndarray, np.ndarray | None]:
     """(H, W, 3) RGB of an OpenEXR file (a ``Y`` channel counts as grey) and its (H, W, 3)
     standard errors, or None where the file has no ``stderr.R/G/B`` layer."""
-    from gptrace.readers.image import exr_channels
+    from gptrace.readers.exr import read_exr_file
 
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise ImageError(f"{path}: file not found")
     try:
-        ch = exr_channels(path)
-    except Exception as e:  # OpenEXR reports damaged files with several exception types
-        raise ImageError(f"{path}: not a readable OpenEXR file ({e})") from None
+        ch = read_exr_file(path).channels
+    except ValueError as e:  # names the file, and says what is wrong with it
+        raise ImageError(str(e)) from None
     if all(c in ch for c in "RGB"):
         rgb = np.stack([ch[c] for c in "RGB"], -1)
     elif "Y" in ch:

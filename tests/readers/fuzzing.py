@@ -1,13 +1,16 @@
-"""Mutations of real inputs for the fuzz tests and ``benchmarks/fuzz.py``.
+"""Mutations of real inputs for the fuzz tests and ``benchmarks/fuzz.py``, and small files
+of the formats the committed corpus lacks.
 
 Every input, however broken, must end in a correct load or in gptrace's own
-:class:`~gptrace.errors.SceneError`; any other exception, a hang or an absurd allocation
+:class:`~gptrace.errors.SceneError`, whose message says what is wrong with the input rather
+than pass on a parser's exception text; any other exception, a hang or an absurd allocation
 is a failure. The mutators draw their choices from a ``random.Random`` so that
 hypothesis (``st.randoms``) can drive, replay and shrink them.
 """
 from __future__ import annotations
 
 import copy
+import functools
 import os
 import signal
 import warnings
@@ -29,6 +32,15 @@ XML_SCENES = sorted((ROOT / "scenes" / "validation").glob("*.xml")) + [
 MESHES = sorted((ROOT / "scenes" / "validation" / "meshes").iterdir()) + [
     p for p in (SHARED / "mi-tut-teapot/scenes/meshes/teapot.ply",) if p.is_file()]
 IMAGES = sorted((ROOT / "scenes" / "validation" / "images").iterdir())
+VOLUMES = sorted((ROOT / "scenes" / "validation" / "volumes").glob("*.vol"))
+
+#: Phrases of the exceptions raised inside parsers (Python's, numpy's, zlib's, Pillow's,
+#: OpenEXR's) that a reader must not pass on as its message: it says what is wrong with
+#: the file instead.
+INTERNAL_TEXT = ("index out of range", "codec can't decode", "unpack requires",
+                 "cannot reshape", "while decompressing", "Unable to open",
+                 "cannot identify image file", "Truncated File Read", "broken data stream",
+                 "image file is truncated", "broken PNG file", "cannot load this image")
 
 #: Attribute values that break parsers and constructors.
 BAD_TEXT = ["nan", "inf", "-inf", "1e39", "-1e39", "-1", "0", "-0", "1e308", "1e-45",
@@ -67,13 +79,16 @@ def time_limit(seconds: float):
 
 
 def must_load_or_refuse(fn, seconds: float = 60.0):
-    """Run ``fn()``: a result or a :class:`SceneError` pass; anything else propagates."""
+    """Run ``fn()``: a result or a :class:`SceneError` pass; anything else propagates, as
+    does a message that passes on a parser's own exception text."""
     with warnings.catch_warnings(), time_limit(seconds):
         warnings.simplefilter("ignore")
         try:
             return fn()
         except SceneError as e:
             assert str(e), "a SceneError without a message"
+            leaked = [t for t in INTERNAL_TEXT if t in str(e)]
+            assert not leaked, f"a parser's own message passed on: {e}"
             return e
 
 
@@ -239,6 +254,47 @@ def mutate_bytes(data: bytes, rng) -> bytes:
     new = rng.choice([b"nan", b"inf", b"1e39", b"-1", b"0", b"4294967296", b"99999999999",
                       b"2147483647", b"1000000000"])
     return data[:m.start()] + new + data[m.end():]
+
+
+def _rgbe_run_length(rgbe) -> bytes:
+    """(H, W, 4) RGBE bytes (8 <= W <= 128) as run-length encoded scanlines: each
+    component of a row one literal run."""
+    return b"".join(b"\x02\x02" + len(row).to_bytes(2, "big")
+                    + b"".join(bytes([len(row)]) + row[:, c].tobytes() for c in range(4))
+                    for row in rgbe)
+
+
+@functools.cache
+def generated_files() -> dict[str, bytes]:
+    """Small files of the formats and encodings the committed corpus lacks, by name: JPEG,
+    BMP and TGA (Pillow), a run-length encoded RGBE file, a half-float RGBA OpenEXR file of
+    several chunks and a render with a standard-error layer (gptrace's writers)."""
+    import io
+    import tempfile
+
+    import numpy as np
+    from PIL import Image
+
+    from gptrace.image_io import save_render, write_exr
+
+    rng = np.random.default_rng(5)
+    rgb = rng.integers(0, 256, (24, 40, 3), dtype=np.uint8)
+    out = {}
+    for name, fmt in (("noise.jpg", "JPEG"), ("noise.bmp", "BMP"), ("noise.tga", "TGA")):
+        buf = io.BytesIO()
+        Image.fromarray(rgb).save(buf, fmt)
+        out[name] = buf.getvalue()
+    rgbe = rng.integers(1, 256, (6, 20, 4), dtype=np.uint8)
+    out["rle.hdr"] = (b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 6 +X 20\n"
+                      + _rgbe_run_length(rgbe))
+    values = rng.uniform(0, 2, (40, 24, 4))
+    with tempfile.TemporaryDirectory() as tmp:
+        write_exr(Path(tmp) / "half.exr", {c: values[..., i] for i, c in enumerate("RGBA")},
+                  half=True)
+        save_render(Path(tmp) / "render.exr", values[..., :3], values[..., 1:], png=False)
+        for name in ("half.exr", "render.exr"):
+            out[name] = (Path(tmp) / name).read_bytes()
+    return out
 
 
 def write_bytes(folder: Path, name: str, data: bytes) -> Path:

@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 from PIL import Image as PILImage
 
-from gptrace.image_io import read_exr, save_render, write_exr, write_png, write_rgbe
 from gptrace.core.color import srgb_decode
+from gptrace.image_io import save_render, write_exr, write_png, write_rgbe
+from gptrace.readers.exr import read_exr
 from gptrace.readers.image import XYZ_TO_SRGB, read_image, read_rgbe
 
 RNG = np.random.default_rng(7)
@@ -180,7 +181,7 @@ def test09_rgbe_orientation_xyze_and_errors(tmp_path):
                                                header=b"#?RGBE\nFORMAT=32-bit_rle_xyze\n"))
     assert read_image(tmp_path / "x.hdr").layout == "XYZ"
     (tmp_path / "short.hdr").write_bytes(rgbe_file([rgbe.tobytes()[:-5]], 4, 3))
-    with pytest.raises(ValueError, match="short.hdr.*end early"):
+    with pytest.raises(ValueError, match="short.hdr: truncated or corrupt Radiance RGBE file"):
         read_image(tmp_path / "short.hdr")
     (tmp_path / "res.hdr").write_bytes(rgbe_file([rgbe.tobytes()], 4, 3, resolution=b"+X 4 -Y 3"))
     with pytest.raises(ValueError, match="res.hdr.*resolution"):

@@ -329,7 +329,8 @@ def make_reference(bench: Bench, outdir: str, integrator=None, spp: int = DEFAUL
                    log=None):
     """(image, info): the cached reference for ``bench`` in ``outdir``, rendered (two
     halves of ``spp / 2`` with the ``sobol`` sampler) if it is not there yet."""
-    from gptrace.image_io import read_exr, write_exr
+    from gptrace.image_io import write_exr
+    from gptrace.readers.exr import read_exr
     if integrator is None:
         integrator = (bench.scene_integrator if bench.scene_integrator["type"] == "path"
                       else {"type": "path"})
@@ -358,7 +359,7 @@ def make_reference(bench: Bench, outdir: str, integrator=None, spp: int = DEFAUL
 
 
 def read_reference(path: str, size) -> np.ndarray:
-    from gptrace.image_io import read_exr
+    from gptrace.readers.exr import read_exr
     ch = read_exr(path)
     if not {"R", "G", "B"} <= set(ch):
         raise ValueError(f"--reference {path}: no R, G, B channels (has {', '.join(ch)})")

@@ -1,0 +1,18 @@
+"""The message for a file that ends early or holds bytes its format does not allow, which
+every reader raises in the same words instead of the text of the exception its parser hit."""
+from __future__ import annotations
+
+import os
+
+
+def damaged(path, fmt: str, detail: str) -> ValueError:
+    """``ValueError('<path>: truncated or corrupt <fmt> file (<detail>)')``, for a file whose
+    bytes do not hold what its format needs where a reader cannot tell a file cut off
+    from one with bytes changed; ``detail`` says what was expected."""
+    return ValueError(f"{os.fspath(path)}: truncated or corrupt {fmt} file ({detail})")
+
+
+def cut_in_signature(data: bytes, signature: bytes) -> bool:
+    """Whether ``data`` is a proper beginning of ``signature`` (the empty file included):
+    a file cut off before its format's first bytes are whole."""
+    return len(data) < len(signature) and signature.startswith(data)
