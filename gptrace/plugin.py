@@ -7,12 +7,13 @@ emitters. :class:`PluginTable` runs each plugin's own kernel on the lanes that u
 - a group of one instance runs with that instance itself, its parameters compiled into
   the kernel as literals;
 - a larger group runs a *view*: a copy of the first instance in which every parameter
-  the class declares in :attr:`Plugin.PARAMS` is replaced by its per-lane value,
-  gathered from a buffer that packs the parameter of every instance of the group; a
-  nested plugin (a ``"plugin"`` parameter, such as the BSDFs a blend mixes) becomes a
+  the class declares (:mod:`gptrace.param`) is replaced by its per-lane value, packed
+  from the parameter of every instance of the group; a nested plugin becomes a
   :class:`LanePlugin` that dispatches each call over the instances' own nested plugins.
+  Every attribute the class does not declare is the first instance's, so the group
+  checks that it is the same in all of them, and fails naming it otherwise.
 
-Kernel methods take the lane mask as their last argument, ``active``.
+Kernel methods take the lane mask as their last parameter, named ``active``.
 
 An instance index outside the table selects no group, so it yields the default value
 (zero), never another plugin's result.
@@ -20,10 +21,12 @@ An instance index outside the table selects no group, so it yields the default v
 from __future__ import annotations
 
 import copy
+import inspect
 
 import numpy as np
 
-from .backend import Array2f, Array3f, Bool, Float, UInt32, device_array, dr
+from . import param
+from .backend import Array3f, Bool, UInt32, device_array, dr
 
 
 class Plugin:
@@ -31,18 +34,55 @@ class Plugin:
 
     kind: str = ""
     name: str = ""
-    #: Per-instance parameters gathered per lane: attribute name -> ``"texture"``,
-    #: ``"float"``, ``"vector"`` (3 floats), ``"index"`` (an unsigned integer) or
-    #: ``"plugin"`` (a nested plugin, dispatched per lane).
-    PARAMS: dict[str, str] = {}
+    #: Where the scene declares it (file:line), for messages; set by the loader.
+    where = param.host()
+    #: The declared parameters (:mod:`gptrace.param`) by attribute name, the base
+    #: classes' first: derived from the class attributes.
+    PARAMS: dict[str, param.Param] = {}
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if any(isinstance(v, str) for v in cls.__dict__.get("PARAMS", {}).values()):
+            raise TypeError(f"{cls.__name__}: declare parameters as gptrace.param class "
+                            "attributes, not in PARAMS")
+        declared = {}
+        for klass in reversed(cls.__mro__):
+            for name, value in vars(klass).items():
+                if isinstance(value, param.Param):
+                    value.name = name   # also where a class declares it by setattr
+                    declared[name] = value
+                elif name in declared:   # a subclass's plain attribute replaces it
+                    del declared[name]
+        cls.PARAMS = declared
+
+    def __init__(self, props=None):
+        """Read every declared parameter that names a property (a subclass sets the
+        derived ones after)."""
+        if props is None:
+            return
+        for name, p in self.PARAMS.items():
+            if p.prop is not None:
+                setattr(self, name, p.read(props))
+
+    def unset(self) -> list[str]:
+        """The declared parameters kernels read that this instance has not set."""
+        return [name for name, p in self.PARAMS.items() if p.packed and name not in vars(self)]
+
+    def state(self) -> dict:
+        """Everything the instance holds: its declared parameters and its static
+        attributes (what a frozen pass walks)."""
+        return vars(self)
 
     def static_key(self) -> tuple:
         """What, beyond the class, selects this instance's code; instances with equal
-        keys share one kernel (their :attr:`PARAMS` are gathered per lane)."""
+        keys share one kernel (their declared parameters are packed per lane)."""
         return ()
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}('{self.name}')"
+
+
+Plugin.PARAMS = {"where": Plugin.__dict__["where"]}
 
 
 def f32(x) -> float:
@@ -70,43 +110,6 @@ def apply_rows(rows, v: Array3f, w: float) -> Array3f:
     return Array3f(*[r[0] * v.x + r[1] * v.y + r[2] * v.z + r[3] * w for r in rows])
 
 
-class GatheredTexture:
-    """A texture parameter of a group, per lane: constants gathered from one buffer,
-    varying textures evaluated on the lanes of their own instance."""
-
-    def __init__(self, values: Float, slot: UInt32, varying: list):
-        self.values, self.slot, self.varying = values, slot, varying
-
-    def eval(self, si, active=True) -> Array3f:
-        active = Bool(active)
-        value = dr.gather(Array3f, self.values, self.slot, active)
-        for k, texture in self.varying:
-            here = active & (self.slot == k)
-            value = dr.select(here, texture.eval(si, here), value)
-        return value
-
-    def eval_1(self, si, active=True) -> Float:
-        active = Bool(active)
-        value = dr.gather(Array3f, self.values, self.slot, active)
-        value = (value.x + value.y + value.z) * (1.0 / 3.0)
-        for k, texture in self.varying:
-            here = active & (self.slot == k)
-            value = dr.select(here, texture.eval_1(si, here), value)
-        return value
-
-    def eval_1_grad(self, si, active=True) -> tuple[Float, Array2f]:
-        """(``eval_1``, its uv gradient): 0 where the lane's texture is a constant."""
-        active = Bool(active)
-        value = dr.gather(Array3f, self.values, self.slot, active)
-        value = (value.x + value.y + value.z) * (1.0 / 3.0)
-        grad = dr.zeros(Array2f, dr.width(value))
-        for k, texture in self.varying:
-            here = active & (self.slot == k)
-            v, g = texture.eval_1_grad(si, here)
-            value, grad = dr.select(here, v, value), dr.select(here, g, grad)
-        return value, grad
-
-
 def zeros_like(x):
     """Zeros of the type and width of a kernel result (an array, a struct or a tuple)."""
     if isinstance(x, tuple):
@@ -116,10 +119,85 @@ def zeros_like(x):
     return dr.zeros(type(x), dr.width(x))
 
 
+_MISSING = object()
+
+
+def agree(a, b, seen: set | None = None) -> bool:
+    """Whether a kernel that compiles in the static value ``a`` computes what it would
+    with ``b``: equal plain values, arrays (host or device) equal by value, containers
+    and other objects (plugins among them) equal in all they hold."""
+    if a is b:
+        return True
+    if type(a) is not type(b):
+        return False
+    if isinstance(a, (bool, int, float, complex, str, bytes)):
+        return a == b or (a != a and b != b)   # NaN agrees with NaN
+    if isinstance(a, np.ndarray) or dr.is_array_v(a):
+        a, b = np.asarray(a), np.asarray(b)
+        if a.shape != b.shape:
+            return False
+        return bool(np.array_equal(a, b, equal_nan=a.dtype.kind in "fc"))
+    if isinstance(a, (list, tuple)):
+        return len(a) == len(b) and all(agree(x, y, seen) for x, y in zip(a, b))
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(agree(a[k], b[k], seen) for k in a)
+    seen = set() if seen is None else seen
+    if (id(a), id(b)) in seen:   # a cycle: compared where it began
+        return True
+    seen.add((id(a), id(b)))
+    if hasattr(a, "__dict__"):
+        return agree(vars(a), vars(b), seen)
+    return bool(a == b)
+
+
+def _describe(p) -> str:
+    where = vars(p).get("where")
+    return f"{p!r} at {where}" if where else repr(p)
+
+
+def _show(v) -> str:
+    if v is _MISSING:
+        return "not set"
+    text = repr(v)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def check_static(instances: list) -> None:
+    """Fail unless the instances of one group agree in every attribute their class does
+    not declare: their kernel compiles in the first instance's."""
+    first = instances[0]
+    cls, mine = type(first), vars(first)
+    for other in instances[1:]:
+        theirs = vars(other)
+        for name in [*mine, *(n for n in theirs if n not in mine)]:
+            a, b = mine.get(name, _MISSING), theirs.get(name, _MISSING)
+            if name not in cls.PARAMS and not agree(a, b):
+                raise TypeError(
+                    f"{cls.__name__}.{name} differs between {_describe(first)} and "
+                    f"{_describe(other)} ({_show(a)} and {_show(b)}), which share one kernel "
+                    f"that compiles in the first one's value: declare '{name}' "
+                    "(gptrace.param) to pack it per lane, or make it part of static_key()")
+
+
+_signatures: dict[tuple[type, str], inspect.Signature] = {}
+
+
+def _signature(cls: type, name: str) -> inspect.Signature:
+    key = (cls, name)
+    if key not in _signatures:
+        sig = inspect.signature(getattr(cls, name))
+        if "active" not in sig.parameters:
+            raise TypeError(f"{cls.__name__}.{name} has no 'active' parameter: a call "
+                            "dispatched per lane passes the lane mask as 'active'")
+        _signatures[key] = sig
+    return _signatures[key]
+
+
 class LanePlugin:
     """A nested plugin parameter of a group, per lane: each method call runs on every
-    lane with the nested plugin of that lane's instance. Plain attributes (trace-time
-    flags) must agree across the instances."""
+    lane with the nested plugin of that lane's instance, its ``active`` parameter (by
+    position or by name; default all lanes) narrowed to the lanes of each. Plain
+    attributes (trace-time flags) must agree across the instances."""
 
     def __init__(self, table: "PluginTable", index: UInt32):
         self._table, self._index = table, index
@@ -127,65 +205,52 @@ class LanePlugin:
     def __getattr__(self, name):
         values = [getattr(p, name) for p in self._table.instances]
         if not callable(values[0]):
-            if any(v != values[0] for v in values[1:]):
+            if not all(agree(v, values[0]) for v in values[1:]):
                 raise TypeError(f"nested plugins differ in '{name}' ({values}); make it "
                                 "part of the outer plugin's static_key()")
             return values[0]
 
         def method(*args, **kwargs):
-            if "active" in kwargs:
-                active = kwargs.pop("active")
-            elif args and isinstance(args[-1], (Bool, bool)):
-                args, active = args[:-1], args[-1]
-            else:
-                active = True
-            return self._table.dispatch(
-                self._index, active, lambda p, here: getattr(p, name)(*args, here, **kwargs))
+            first = self._table.instances[0]
+            active = _signature(type(first), name).bind(first, *args, **kwargs)\
+                .arguments.get("active", True)
+
+            def call(p, here):
+                bound = _signature(type(p), name).bind(p, *args, **kwargs)
+                bound.arguments["active"] = here
+                return getattr(type(p), name)(*bound.args, **bound.kwargs)
+
+            return self._table.dispatch(self._index, active, call)
 
         return method
 
 
 class _Group:
+    """The instances of one class and static key: one kernel."""
+
     def __init__(self, instances: list):
         self.instances = instances
         self.proto = instances[0]
-        self.buffers = {}
+        self.packed, self.host = {}, []
         if len(instances) == 1:
             return
-        for attr, what in type(self.proto).PARAMS.items():
-            values = [getattr(p, attr) for p in instances]
-            if what == "texture":
-                rgb = [np.zeros(3) if t.constant is None else t.constant for t in values]
-                varying = [(k, t) for k, t in enumerate(values) if t.constant is None]
-                self.buffers[attr] = (what, device_array(Float, np.ravel(rgb)), varying)
-            elif what == "float":
-                self.buffers[attr] = (what, device_array(Float, values), None)
-            elif what == "vector":
-                self.buffers[attr] = (what, device_array(Float, np.ravel(values)), None)
-            elif what == "index":
-                self.buffers[attr] = (what, device_array(UInt32, values), None)
-            elif what == "plugin":
-                self.buffers[attr] = (what, None, PluginTable(values))
+        check_static(instances)
+        for name, p in type(self.proto).PARAMS.items():
+            if p.packed:
+                self.packed[name] = (p, p.pack([getattr(i, name) for i in instances]))
             else:
-                raise ValueError(f"{type(self.proto).__name__}.PARAMS['{attr}']: "
-                                 f"unknown parameter type {what!r}")
+                self.host.append(name)
 
     def view(self, slot: UInt32, active: Bool):
+        """The instance itself (a group of one), or a copy of the first one whose
+        declared parameters are each lane's (``slot``: the lane's instance)."""
         if len(self.instances) == 1:
             return self.proto
         view = copy.copy(self.proto)
-        for attr, (what, buf, extra) in self.buffers.items():
-            if what == "texture":
-                value = GatheredTexture(buf, slot, extra)
-            elif what == "plugin":
-                value = LanePlugin(extra, slot)  # nested instance k of slot k
-            elif what == "float":
-                value = dr.gather(Float, buf, slot, active)
-            elif what == "vector":
-                value = dr.gather(Array3f, buf, slot, active)
-            else:
-                value = dr.gather(UInt32, buf, slot, active)
-            setattr(view, attr, value)
+        for name in self.host:
+            vars(view).pop(name, None)
+        for name, (p, packed) in self.packed.items():
+            setattr(view, name, p.lane(packed, slot, active))
         return view
 
 

@@ -110,6 +110,10 @@ class SceneContext:
             raise props.error(str(e)) from None
         finally:
             self.building.discard(id(d))
+        unset = obj.unset()
+        if unset:  # a plugin's own mistake, not the scene's
+            raise TypeError(f"{cls.__name__}: declared parameter(s) {', '.join(unset)} "
+                            "not set by __init__")
         props.finish()
         obj.where = props.where
         if kind in self.SHARED_KINDS:
@@ -224,7 +228,7 @@ class Properties:
     def texture(self, name: str, default, kind: str = "reflectance"):
         """The texture plugin given for ``name``, or a constant texture of the value
         (a float, an rgb, a spectrum; ``kind`` as in :meth:`color`)."""
-        from gptrace.materials.texture import ConstantTexture
+        from gptrace.textures.texture import ConstantTexture
         v = self.d.get(name, default)
         if isinstance(v, dict):
             v = self.ctx.resolve(v)

@@ -26,24 +26,29 @@ KINDS = ("integrator", "sensor", "film", "rfilter", "sampler", "shape", "bsdf", 
 
 #: The packages whose modules define plugins.
 PACKAGES = ("gptrace.integrators", "gptrace.sensors", "gptrace.films", "gptrace.filters",
-            "gptrace.samplers", "gptrace.shapes", "gptrace.materials", "gptrace.lights",
-            "gptrace.media", "gptrace.phase", "gptrace.volumes")
+            "gptrace.samplers", "gptrace.shapes", "gptrace.materials", "gptrace.textures",
+            "gptrace.lights", "gptrace.media", "gptrace.phase", "gptrace.volumes")
 
-#: Mitsuba's plugins by kind, so that errors can name the kind of one gptrace does not
-#: implement yet (registered plugins are found first).
-MITSUBA_ONLY = {
-    "integrator": "direct volpath volpathmis aov depth moment ptracer prb stokes",
-    "bsdf": "conductor roughconductor dielectric roughdielectric thindielectric plastic "
-            "roughplastic principled principledthin blendbsdf mask null bumpmap normalmap "
-            "measured pplastic polarizer hair coating",
-    "emitter": "envmap spot directional projector directionalarea",
-    "shape": "cylinder sdfgrid bsplinecurve linearcurve ellipsoids instance shapegroup",
-    "sensor": "thinlens orthographic radiancemeter irradiancemeter distant batch",
-    "sampler": "stratified multijitter orthogonal ldsampler",
-    "rfilter": "mitchell catmullrom lanczos",
+#: Mitsuba 3.9.1's compiled plugins by kind, gptrace's among them (its spectra aside,
+#: which scenes give as values), so that errors can name the kind of one gptrace does
+#: not implement yet (:func:`mitsuba_only`).
+MITSUBA = {
+    "integrator": "aov depth direct moment path ptracer stokes volpath volpathmis",
+    "sensor": "batch distant irradiancemeter orthographic perspective radiancemeter thinlens",
+    "film": "hdrfilm specfilm",
+    "rfilter": "box catmullrom gaussian lanczos mitchell tent",
+    "sampler": "independent ldsampler multijitter orthogonal stratified",
+    "shape": "blender bsplinecurve cube cylinder disk ellipsoids ellipsoidsmesh instance "
+             "linearcurve merge obj ply rectangle sdfgrid serialized shapegroup sphere",
+    "bsdf": "blendbsdf bumpmap circular conductor dielectric diffuse hair mask measured "
+            "measured_polarized normalmap null plastic polarizer pplastic principled "
+            "principledthin retarder roughconductor roughdielectric roughplastic "
+            "thindielectric twosided",
     "texture": "bitmap checkerboard mesh_attribute volume",
-    "medium": "homogeneous heterogeneous",
-    "phase": "isotropic hg rayleigh sggx tabphase blendphase",
+    "emitter": "area constant directional directionalarea envmap point projector spot "
+               "sunsky timed_sunsky",
+    "medium": "heterogeneous homogeneous",
+    "phase": "blendphase hg isotropic rayleigh sggx tabphase",
     "volume": "constvolume gridvolume",
 }
 
@@ -63,11 +68,26 @@ def register(kind: str, name: str):
             raise ValueError(f"{kind} plugin '{name}' is defined twice: "
                              f"{other.__module__}.{other.__qualname__} and "
                              f"{cls.__module__}.{cls.__qualname__}")
+        if other is not None and other.__module__ != cls.__module__:
+            # One file imported under two names makes two classes, and instances of
+            # each, which agree in nothing (isinstance, class attributes).
+            raise ValueError(f"{kind} plugin '{name}' ({cls.__qualname__}) is registered "
+                             f"twice, by modules {other.__module__} and {cls.__module__}: "
+                             "one file imported under two names; import it as "
+                             f"{_canonical(other.__module__, cls.__module__)}")
         cls.kind, cls.name = kind, name
         _plugins[kind][name] = cls
         return cls
 
     return decorate
+
+
+def _canonical(*modules: str) -> str:
+    """The name under :data:`PACKAGES` among ``modules`` (the first if none is)."""
+    for m in modules:
+        if any(m.startswith(p + ".") for p in PACKAGES):
+            return m
+    return modules[0]
 
 
 _REGISTER = re.compile(r"""^@register\(\s*["'](\w+)["']\s*,\s*["'](\w+)["']\s*\)""", re.M)
@@ -137,11 +157,16 @@ def kind_of(name: str) -> str | None:
     for kind in KINDS:
         if name in _plugins[kind] or (kind, name) in _index:
             return kind
-    for kind, others in MITSUBA_ONLY.items():
-        if name in others.split():
+    for kind, plugins in MITSUBA.items():
+        if name in plugins.split():
             return kind
     return None
 
 
+def mitsuba_only(kind: str) -> list[str]:
+    """Mitsuba's ``kind`` plugins that gptrace does not implement, sorted."""
+    return sorted(set(MITSUBA.get(kind, "").split()) - set(names(kind)))
+
+
 def is_mitsuba_only(kind: str, name: str) -> bool:
-    return name in MITSUBA_ONLY.get(kind, "").split()
+    return name in mitsuba_only(kind)

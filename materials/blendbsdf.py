@@ -22,6 +22,7 @@ reports is the density with which the blend generated the direction:
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Bool, dr
 from gptrace.registry import register
 
@@ -30,9 +31,12 @@ from .composite import Composite, fraction, read_nested
 
 @register("bsdf", "blendbsdf")
 class BlendBSDF(Composite):
-    PARAMS = {"weight": "texture", "bsdf_0": "plugin", "bsdf_1": "plugin"}
+    weight = param.texture()
+    bsdf_0 = param.plugin()
+    bsdf_1 = param.plugin()
 
     def __init__(self, props):
+        super().__init__(props)
         if not props.has("weight"):
             raise props.error("missing required parameter 'weight' (a float or a texture)")
         self.weight = props.texture("weight", None, "unbounded")  # clamped where used

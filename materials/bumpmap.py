@@ -18,6 +18,7 @@ so that anisotropic nested BSDFs are oriented alike (isotropic ones do not see `
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import dr
 from gptrace.registry import register
 
@@ -26,11 +27,12 @@ from .composite import PerturbedBSDF, read_nested
 
 @register("bsdf", "bumpmap")
 class BumpMap(PerturbedBSDF):
-    PARAMS = {**PerturbedBSDF.PARAMS, "height": "texture", "scale": "float"}
+    height = param.texture()
+    scale = param.float("scale", 1.0)
 
     def __init__(self, props):
+        super().__init__(props)
         (bsdf,), (self.height,) = read_nested(props, 1, 1)
-        self.scale = props.float("scale", 1.0)
         self.read_common(props, bsdf)
 
     def perturbation(self, si, active):

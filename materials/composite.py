@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from gptrace import registry
+from gptrace import param, registry
 from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.core.frame import Frame
 
@@ -84,7 +84,7 @@ class PerturbedBSDF(Composite):
       multiplied by :func:`shadow_terminator`.
     """
 
-    PARAMS = {"nested": "plugin"}
+    nested = param.plugin()
 
     def read_common(self, props, bsdf: BSDF):
         self.nested = bsdf

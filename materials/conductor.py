@@ -11,13 +11,14 @@ the ideal mirror, ``F = 1``. :func:`read_complex_ior` reads them for ``roughcond
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.registry import register
+from gptrace.textures.texture import ConstantTexture
 
 from .bsdf import BSDF, BSDFSample
 from .fresnel import fresnel_conductor, reflect
 from .ior import conductor_ior
-from .texture import ConstantTexture
 
 
 def read_complex_ior(props):
@@ -44,11 +45,13 @@ def conductor_fresnel(bsdf, si, cos_theta, active) -> Array3f:
 
 @register("bsdf", "conductor")
 class Conductor(BSDF):
-    PARAMS = {"eta": "texture", "k": "texture", "specular_reflectance": "texture"}
+    eta = param.texture()
+    k = param.texture()
+    specular_reflectance = param.texture("specular_reflectance", 1.0, "reflectance")
     smooth = False  # a delta lobe only: emitter sampling cannot find its paths
 
     def __init__(self, props):
-        self.specular_reflectance = props.texture("specular_reflectance", 1.0, "reflectance")
+        super().__init__(props)
         self.eta, self.k = read_complex_ior(props)
 
     def eval_pdf(self, si, wo, active=True):

@@ -13,13 +13,14 @@ Mitsuba's ``src/bsdfs/dielectric.cpp``. The relative index is ``eta = int_ior / 
   Mitsuba applies when tracing radiance.
 
 The sample's ``pdf`` is the chosen lobe's probability, as in Mitsuba. ``eval`` and ``pdf``
-are 0: no direction is hit by chance. :func:`read_interface` reads what the glass BSDFs
-share, :class:`SmoothInterface` is what the delta ones share.
+are 0: no direction is hit by chance. :class:`GlassInterface` is what the glass BSDFs
+share, :class:`SmoothInterface` what the delta ones share.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.registry import register
 
@@ -27,34 +28,30 @@ from .bsdf import BSDF, BSDFSample
 from .fresnel import fresnel, reflect, refract
 from .ior import dielectric_ior
 
-#: The parameters of a glass interface, gathered per lane.
-INTERFACE_PARAMS = {"eta": "float", "specular_reflectance": "texture",
-                    "specular_transmittance": "texture"}
+class GlassInterface(BSDF):
+    """What the glass BSDFs share: ``eta``, ``int_ior`` (default bk7) over ``ext_ior``
+    (default air), numbers or names, and the two factors (textures, default 1).
+    ``distinct``: the indices must differ (a rough interface between equal indices has
+    no half-vector for refraction)."""
+
+    eta = param.float()
+    specular_reflectance = param.texture("specular_reflectance", 1.0, "reflectance")
+    specular_transmittance = param.texture("specular_transmittance", 1.0, "reflectance")
+
+    def __init__(self, props, distinct: bool = False):
+        super().__init__(props)
+        int_ior = np.float32(dielectric_ior(props, "int_ior", "bk7"))
+        ext_ior = np.float32(dielectric_ior(props, "ext_ior", "air"))
+        if distinct and int_ior == ext_ior:
+            raise props.error(f"'int_ior' and 'ext_ior' must differ (both {float(int_ior):g})")
+        # The quotient in float32, as Mitsuba computes it from its float32 indices.
+        self.eta = float(np.float32(int_ior / ext_ior))
 
 
-def read_interface(props, distinct: bool = False):
-    """``(eta, specular_reflectance, specular_transmittance)`` of a glass BSDF:
-    ``int_ior`` (default bk7) over ``ext_ior`` (default air), numbers or names, and the
-    two factors (textures, default 1). ``distinct``: the indices must differ (a rough
-    interface between equal indices has no half-vector for refraction)."""
-    int_ior = np.float32(dielectric_ior(props, "int_ior", "bk7"))
-    ext_ior = np.float32(dielectric_ior(props, "ext_ior", "air"))
-    if distinct and int_ior == ext_ior:
-        raise props.error(f"'int_ior' and 'ext_ior' must differ (both {float(int_ior):g})")
-    # The quotient in float32, as Mitsuba computes it from its float32 indices.
-    eta = float(np.float32(int_ior / ext_ior))
-    return (eta, props.texture("specular_reflectance", 1.0, "reflectance"),
-            props.texture("specular_transmittance", 1.0, "reflectance"))
-
-
-class SmoothInterface(BSDF):
+class SmoothInterface(GlassInterface):
     """A glass interface of delta lobes only (``dielectric``, ``thindielectric``)."""
 
-    PARAMS = INTERFACE_PARAMS
     smooth = False
-
-    def __init__(self, props):
-        self.eta, self.specular_reflectance, self.specular_transmittance = read_interface(props)
 
     def eval_pdf(self, si, wo, active=True):
         """(0, 0) on every lane: no direction is hit by chance."""

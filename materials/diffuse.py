@@ -5,6 +5,7 @@ Sampling is cosine-weighted (pdf ``cos θo / π``), so the sample weight is exac
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Bool, Float, dr
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.registry import register
@@ -14,10 +15,7 @@ from .bsdf import BSDF, BSDFSample
 
 @register("bsdf", "diffuse")
 class Diffuse(BSDF):
-    PARAMS = {"reflectance": "texture"}
-
-    def __init__(self, props):
-        self.reflectance = props.texture("reflectance", 0.5, "reflectance")
+    reflectance = param.texture("reflectance", 0.5, "reflectance")
 
     def eval_pdf(self, si, wo, active=True):
         ok = Bool(active) & (si.wi.z > 0) & (wo.z > 0)

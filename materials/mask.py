@@ -13,6 +13,7 @@ Mitsuba versions did not).
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.registry import register
 
@@ -22,10 +23,11 @@ from .composite import Composite, fraction, read_nested
 
 @register("bsdf", "mask")
 class Mask(Composite):
-    PARAMS = {"opacity": "texture", "nested": "plugin"}
+    opacity = param.texture("opacity", 0.5, "unbounded")  # clamped where used
+    nested = param.plugin()
 
     def __init__(self, props):
-        self.opacity = props.texture("opacity", 0.5, "unbounded")  # clamped where used
+        super().__init__(props)
         (self.nested,), _ = read_nested(props, 1, skip=("opacity",))
         self.smooth = self.nested.smooth
 

@@ -9,6 +9,7 @@ those of :class:`~.composite.PerturbedBSDF`.
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.registry import register
 
 from .composite import PerturbedBSDF, read_nested
@@ -16,9 +17,10 @@ from .composite import PerturbedBSDF, read_nested
 
 @register("bsdf", "normalmap")
 class NormalMap(PerturbedBSDF):
-    PARAMS = {**PerturbedBSDF.PARAMS, "normalmap": "texture"}
+    normalmap = param.texture()
 
     def __init__(self, props):
+        super().__init__(props)
         if not props.has("normalmap"):
             raise props.error("missing required parameter 'normalmap' (an RGB texture)")
         # Its channels are coordinates, not reflectances: a bitmap read raw may hold any

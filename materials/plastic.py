@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Bool, Float, dr
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.plugin import f32
@@ -41,18 +42,20 @@ class Coating(BSDF):
     ``diffuse_reflectance`` under a dielectric interface of relative index ``eta``, its
     specular reflection scaled by ``specular_reflectance``."""
 
-    PARAMS = {"diffuse_reflectance": "texture", "specular_reflectance": "texture",
-              "eta": "float", "inv_eta_2": "float", "specular_weight": "float"}
+    diffuse_reflectance = param.texture("diffuse_reflectance", 0.5, "reflectance")
+    specular_reflectance = param.texture("specular_reflectance", 1.0, "reflectance")
+    eta = param.float()
+    inv_eta_2 = param.float()
+    specular_weight = param.float()
 
     def __init__(self, props, distinct_iors: bool = False):
+        super().__init__(props)
         int_ior = dielectric_ior(props, "int_ior", "polypropylene")
         ext_ior = dielectric_ior(props, "ext_ior", "air")
         if distinct_iors and int_ior == ext_ior:
             raise props.error(f"'int_ior' and 'ext_ior' must differ (both {int_ior})")
         self.eta = f32(np.float32(int_ior) / np.float32(ext_ior))
         self.inv_eta_2 = f32(1.0 / (self.eta * self.eta))
-        self.diffuse_reflectance = props.texture("diffuse_reflectance", 0.5, "reflectance")
-        self.specular_reflectance = props.texture("specular_reflectance", 1.0, "reflectance")
         self.nonlinear = props.bool("nonlinear", False)
         # Lobe selection steered by the textures' means over their whole domain; a
         # texture's mean is the average of its channels' (as Mitsuba's RGB variants).
@@ -81,7 +84,7 @@ class Coating(BSDF):
 
 @register("bsdf", "plastic")
 class Plastic(Coating):
-    PARAMS = {**Coating.PARAMS, "fdr_int": "float"}
+    fdr_int = param.float()
 
     def __init__(self, props):
         super().__init__(props)

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.registry import register
@@ -56,7 +57,7 @@ class Principled(DisneyBSDF):
     RATES = (("diffuse_rate", "diffuse_reflectance_sampling_rate"),
              ("specular_rate", "main_specular_sampling_rate"),
              ("clearcoat_rate", "clearcoat_sampling_rate"))
-    PARAMS = {"eta": "float"}
+    eta = param.float()
 
     def __init__(self, props):
         super().__init__(props)

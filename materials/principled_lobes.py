@@ -18,8 +18,9 @@ Disney BRDF to a BSDF with Integrated Subsurface Scattering", 2015):
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
-from gptrace.core.color import LUMINANCE
+from gptrace.core.color import luminance
 
 from .bsdf import BSDF
 
@@ -49,7 +50,8 @@ def read_texture(props, name: str, default: float):
 class DisneyBSDF(BSDF):
     """What the principled plugins share: texture parameters (``TEXTURES``: name ->
     Mitsuba's default), lobes that exist where the scene gives their parameter
-    (``FLAGS``, the ``static_key``) and sampling rates (``RATES``: attribute, name)."""
+    (``FLAGS``, the ``static_key``) and sampling rates (``RATES``: attribute, name).
+    Each texture and rate is a declared parameter of the subclass (packed per lane)."""
 
     TEXTURES: dict[str, float] = {}
     FLAGS: tuple[str, ...] = ()
@@ -58,11 +60,21 @@ class DisneyBSDF(BSDF):
     HALVED: tuple[str, ...] = ()
 
     def __init_subclass__(cls, **kwargs):
+        # The textures and rates first, then the subclass's own parameters (eta): the
+        # order in which a group packs them and its kernel reads them.
+        own = {k: v for k, v in vars(cls).items() if isinstance(v, param.Param)}
+        for name in own:
+            delattr(cls, name)
+        for name in cls.TEXTURES:
+            setattr(cls, name, param.texture())
+        for attr, _ in cls.RATES:
+            setattr(cls, attr, param.float())
+        for name, declared in own.items():
+            setattr(cls, name, declared)
         super().__init_subclass__(**kwargs)
-        cls.PARAMS = {**{name: "texture" for name in cls.TEXTURES},
-                      **{attr: "float" for attr, _ in cls.RATES}, **cls.PARAMS}
 
     def __init__(self, props):
+        super().__init__(props)
         for name, default in self.TEXTURES.items():
             setattr(self, name, read_texture(props, name, default))
         self.has = {name: present(props, name) for name in self.FLAGS}
@@ -85,10 +97,6 @@ class DisneyBSDF(BSDF):
     def _optional(self, name: str, si, active):
         """A lobe's scalar parameter at ``si``, None where the scene leaves it out."""
         return getattr(self, name).eval_1(si, active) if self.has[name] else None
-
-
-def luminance(c: Array3f) -> Float:
-    return c.x * LUMINANCE[0] + c.y * LUMINANCE[1] + c.z * LUMINANCE[2]
 
 
 def tint(base_color: Array3f, lum: Float) -> Array3f:

@@ -17,6 +17,7 @@ of ``wo`` is the density of ``h`` over ``4 wo·h``: with visible normals
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Bool, Float, dr
 from gptrace.registry import register
 
@@ -28,16 +29,19 @@ from .microfacet import MicrofacetDistribution, read_distribution
 
 @register("bsdf", "roughconductor")
 class RoughConductor(BSDF):
-    PARAMS = {"alpha_u": "texture", "alpha_v": "texture", "eta": "texture", "k": "texture",
-              "specular_reflectance": "texture"}
+    alpha_u = param.texture()
+    alpha_v = param.texture()
+    eta = param.texture()
+    k = param.texture()
+    # Mitsuba applies specular_reflectance only when it is given; its default here, 1,
+    # multiplies exactly, which is the same.
+    specular_reflectance = param.texture("specular_reflectance", 1.0, "reflectance")
 
     def __init__(self, props):
+        super().__init__(props)
         self.eta, self.k = read_complex_ior(props)
         (self.distribution, self.alpha_u, self.alpha_v,
          self.sample_visible) = read_distribution(props)
-        # Mitsuba applies specular_reflectance only when it is given; its default here,
-        # 1, multiplies exactly, which is the same.
-        self.specular_reflectance = props.texture("specular_reflectance", 1.0, "reflectance")
         self.isotropic = self.alpha_u is self.alpha_v
 
     def static_key(self):

@@ -30,23 +30,24 @@ for every microfacet BSDF (:func:`materials.microfacet.read_distribution`).
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Bool, dr
 from gptrace.registry import register
 
-from .bsdf import BSDF, BSDFSample
-from .dielectric import INTERFACE_PARAMS, read_interface
+from .bsdf import BSDFSample
+from .dielectric import GlassInterface
 from .fresnel import fresnel, reflect, refract
 from .microfacet import MicrofacetDistribution, read_distribution
 
 
 @register("bsdf", "roughdielectric")
-class RoughDielectric(BSDF):
-    PARAMS = {**INTERFACE_PARAMS, "alpha_u": "texture", "alpha_v": "texture"}
+class RoughDielectric(GlassInterface):
+    alpha_u = param.texture()
+    alpha_v = param.texture()
     smooth = True
 
     def __init__(self, props):
-        self.eta, self.specular_reflectance, self.specular_transmittance = \
-            read_interface(props, distinct=True)
+        super().__init__(props, distinct=True)
         self.distribution, self.alpha_u, self.alpha_v, self.sample_visible = \
             read_distribution(props)
 

@@ -22,15 +22,16 @@ below the surface the value and density are 0 (Mitsuba leaves the density formul
 unmasked there; the sample weight is 0 in both).
 
 The tables depend on the distribution, ``alpha`` and ``η``, which are plain numbers
-(``alpha`` is not a texture, as in Mitsuba). Every table built lives in one buffer,
-:data:`TABLES`, and an instance keeps its offset there, so instances that differ in
-``alpha`` or ``η`` still share one kernel and read their own table per lane.
+(``alpha`` is not a texture, as in Mitsuba). Each instance holds its transmittance
+table (a :class:`~gptrace.param.Table`), so instances that differ in ``alpha`` or
+``η`` still share one kernel and read their own table per lane.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import Bool, Float, UInt32, device_array, dr
+from gptrace import param
+from gptrace.backend import Bool, Float, UInt32, dr
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.plugin import f32
 from gptrace.registry import register
@@ -42,35 +43,12 @@ from .microfacet_albedo import TABLE_SIZE, rough_interface
 from .plastic import Coating
 
 
-class PackedTables:
-    """Transmittance tables end to end in one device buffer, each stored once."""
-
-    def __init__(self):
-        self.offsets: dict[tuple, int] = {}
-        self.host: list[np.ndarray] = []
-        self._buffer = None
-
-    def offset(self, key: tuple, table: np.ndarray) -> int:
-        """Where ``table`` (known by ``key``) starts in :meth:`buffer`."""
-        if key not in self.offsets:
-            self.offsets[key] = TABLE_SIZE * len(self.host)
-            self.host.append(np.asarray(table, np.float32))
-            self._buffer = None
-        return self.offsets[key]
-
-    def buffer(self) -> Float:
-        if self._buffer is None:
-            self._buffer = device_array(Float, np.concatenate(self.host))
-        return self._buffer
-
-
-TABLES = PackedTables()
-
-
 @register("bsdf", "roughplastic")
 class RoughPlastic(Coating):
-    PARAMS = {**Coating.PARAMS, "alpha": "float", "internal_reflectance": "float",
-              "table": "index"}
+    alpha = param.float()
+    internal_reflectance = param.float()
+    #: ``t(μ)`` at the 64 cosines of ``microfacet_albedo.table_cosines``.
+    transmittance = param.table()
 
     def __init__(self, props):
         super().__init__(props, distinct_iors=True)
@@ -81,10 +59,9 @@ class RoughPlastic(Coating):
             raise props.error(f"anisotropic roughness is not supported (alpha_u "
                               f"{alpha_u.constant[0]}, alpha_v {alpha_v.constant[0]})")
         self.alpha = f32(alpha_u.constant[0])
-        key = (self.distribution, self.alpha, self.eta)
-        table, r_int = rough_interface(*key)
+        table, r_int = rough_interface(self.distribution, self.alpha, self.eta)
         self.internal_reflectance = f32(r_int)
-        self.table = TABLES.offset(key, table)
+        self.transmittance = param.Table(t=(Float, table))
 
     def static_key(self) -> tuple:
         return (self.distribution, self.sample_visible, self.nonlinear)
@@ -93,10 +70,7 @@ class RoughPlastic(Coating):
         """``t(μ)``, linear between the table's entries (Mitsuba's ``lerp_gather``)."""
         x = mu * float(TABLE_SIZE - 1)
         index = dr.minimum(UInt32(x), TABLE_SIZE - 2)
-        at = index + self.table
-        buffer = TABLES.buffer()
-        v0 = dr.gather(Float, buffer, at, active)
-        v1 = dr.gather(Float, buffer, at + 1, active)
+        v0, v1 = self.transmittance.gather("t", index, active, count=2)
         return dr.lerp(v0, v1, x - Float(index))
 
     def eval_pdf(self, si, wo, active=True):

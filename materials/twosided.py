@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from gptrace import param
 from gptrace.backend import Bool, dr
 from gptrace.registry import register
 
@@ -19,9 +20,11 @@ from .bsdf import BSDF, mirror
 
 @register("bsdf", "twosided")
 class TwoSided(BSDF):
-    PARAMS = {"front": "plugin", "back": "plugin"}
+    front = param.plugin()
+    back = param.plugin()
 
     def __init__(self, props):
+        super().__init__(props)
         nested = props.children()
         if len(nested) not in (1, 2):
             raise props.error(f"needs one or two nested BSDFs (got {len(nested)})")

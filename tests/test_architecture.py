@@ -1,11 +1,13 @@
-"""The walk-through of docs/architecture.md holds: a BSDF defined in one new file, as
-shown there, loads by its name and renders, its parameters gathered per lane."""
-import importlib.util
+"""The walk-through of docs/architecture.md holds: a BSDF defined in one new file of
+``materials/``, as shown there, is found by the registry, loads by its name and renders,
+its parameters gathered per lane."""
 import re
+import sys
 from pathlib import Path
 
 import numpy as np
 
+import gptrace.materials
 from gptrace import registry
 from gptrace.loader import load_dict
 from gptrace.render import render
@@ -27,15 +29,24 @@ def scene(bsdfs: dict) -> dict:
 
 
 def test01_documented_bsdf_is_one_new_file(tmp_path, monkeypatch):
-    # Register into a copy of the registry, so the example leaves no trace in others.
+    # The file goes into a folder that gptrace.materials spans for this test, and the
+    # registry into copies, so that the example leaves no trace in other tests.
     registry.supported()
     monkeypatch.setattr(registry, "_plugins", {k: dict(v) for k, v in registry._plugins.items()})
+    monkeypatch.setattr(registry, "_index", dict(registry._index))
+    monkeypatch.setattr(gptrace.materials, "__path__", [*gptrace.materials.__path__,
+                                                        str(tmp_path)])
     code = re.search(r"## Adding a BSDF.*?```python\n(.*?)```", DOC.read_text(), re.S).group(1)
-    module = tmp_path / "tinted.py"
-    module.write_text(code)
-    spec = importlib.util.spec_from_file_location("tinted_bsdf_example", module)
-    spec.loader.exec_module(importlib.util.module_from_spec(spec))
-    assert registry.plugin_class("bsdf", "tinted") is not None
+    (tmp_path / "tinted.py").write_text(code)
+    try:
+        cls = registry.plugin_class("bsdf", "tinted")   # found by scanning the package
+        assert cls.__module__ == "gptrace.materials.tinted" and "tinted" in registry.names("bsdf")
+        _render_both()
+    finally:
+        sys.modules.pop("gptrace.materials.tinted", None)
+
+
+def _render_both():
     tinted = {"left": {"type": "tinted", "tint": {"type": "rgb", "value": [0.8, 0.4, 0.2]},
                        "strength": 0.5},
               "right": {"type": "tinted", "tint": 0.9, "strength": 0.25}}
@@ -47,3 +58,4 @@ def test01_documented_bsdf_is_one_new_file(tmp_path, monkeypatch):
     # The same estimator with the same samples: equal up to float32 rounding order.
     assert np.allclose(a, b, rtol=1e-5, atol=1e-6)
     assert a[:, :8].mean() != a[:, 8:].mean()  # the two instances kept their own values
+    assert len(load_dict(scene(tinted)).bsdfs.table.groups) == 1   # gathered per lane

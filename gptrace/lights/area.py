@@ -7,6 +7,7 @@ emitter may be declared at the top level with an id and referenced from its shap
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Bool, dr
 from gptrace.core.interaction import SurfaceInteraction
 from gptrace.registry import register
@@ -17,13 +18,14 @@ from .emitter import Emitter, direction_sample
 @register("emitter", "area")
 class AreaLight(Emitter):
     on_shape = True
-    PARAMS = {"radiance": "texture", "shape": "index"}
+    radiance = param.texture("radiance", 1.0, "emission")
+    shape = param.index()   # the scene shape it sits on (attach)
 
     def __init__(self, props):
         if props.has("to_world"):
             raise props.error("an area emitter takes its placement from its shape; "
                               "it may not have a to_world")
-        self.radiance = props.texture("radiance", 1.0, "emission")
+        super().__init__(props)
         self.shape = -1
         self.shapes = None
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Bool, dr
 from gptrace.core.warp import square_to_uniform_sphere, square_to_uniform_sphere_pdf
 from gptrace.plugin import vector
@@ -20,10 +21,10 @@ from .emitter import Emitter, direction_sample
 @register("emitter", "constant")
 class ConstantLight(Emitter):
     environment = True
-    PARAMS = {"radiance": "texture"}
+    radiance = param.texture("radiance", 1.0, "emission")
 
     def __init__(self, props):
-        self.radiance = props.texture("radiance", 1.0, "emission")
+        super().__init__(props)
         if self.radiance.constant is None:
             raise props.error("'radiance' must be uniform (a spectrum, an rgb or a number); "
                               "for a textured environment use 'envmap'")

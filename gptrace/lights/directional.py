@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.plugin import vector
 from gptrace.registry import register
@@ -26,9 +27,11 @@ from .emitter import DeltaEmitter, DirectionSample, padded_bounding_sphere
 
 @register("emitter", "directional")
 class DirectionalLight(DeltaEmitter):
-    PARAMS = {"irradiance": "texture", "direction": "vector"}
+    irradiance = param.texture("irradiance", 1.0, "emission")
+    direction = param.vector()
 
     def __init__(self, props):
+        super().__init__(props)
         if props.has("direction") and props.has("to_world"):
             raise props.error("give either 'direction' or 'to_world', not both")
         if props.has("direction"):
@@ -43,7 +46,6 @@ class DirectionalLight(DeltaEmitter):
                 raise props.error("'to_world' must not scale the light's direction (it "
                                   f"maps +z to a vector of length {length:.6g})")
         self.direction = d / length
-        self.irradiance = props.texture("irradiance", 1.0, "emission")
         if self.irradiance.constant is None:
             raise props.error("'irradiance' cannot be spatially varying")
         # Until set_scene: the unit sphere, as in Mitsuba.

@@ -6,6 +6,7 @@ its irradiance at distance ``d`` is ``I / d²``.
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.plugin import vector
 from gptrace.registry import register
@@ -15,14 +16,15 @@ from .emitter import DeltaEmitter, direction_sample
 
 @register("emitter", "point")
 class PointLight(DeltaEmitter):
-    PARAMS = {"intensity": "texture", "position": "vector"}
+    intensity = param.texture("intensity", 1.0, "emission")
+    position = param.vector()
 
     def __init__(self, props):
         if props.has("position") and props.has("to_world"):
             raise props.error("give either 'position' or 'to_world', not both")
+        super().__init__(props)
         self.position = props.vector("position") if props.has("position") \
             else props.transform("to_world")[:3, 3]
-        self.intensity = props.texture("intensity", 1.0, "emission")
         if self.intensity.constant is None:
             raise props.error("'intensity' must be uniform (a spectrum, an rgb or a number): "
                               "a point light has no surface to map a texture on")

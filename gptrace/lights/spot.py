@@ -24,9 +24,10 @@ import math
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Array2f, Array3f, Bool, Float, dr
 from gptrace.core.interaction import SurfaceInteraction
-from gptrace.materials.texture import ConstantTexture
+from gptrace.textures.texture import ConstantTexture
 from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
@@ -35,18 +36,20 @@ from .emitter import DeltaEmitter, direction_sample
 
 @register("emitter", "spot")
 class SpotLight(DeltaEmitter):
-    PARAMS = {"intensity": "texture", "texture": "texture", "position": "vector",
-              "local_x": "vector", "local_y": "vector", "local_z": "vector",
-              "cutoff": "float", "cos_cutoff": "float", "cos_beam": "float",
-              "inv_transition": "float", "uv_factor": "float"}
+    intensity = param.texture("intensity", 1.0, "emission")
+    texture = param.texture()   # read only where given (see __init__)
+    position = param.vector()
+    #: Rows of the world-to-local linear map: a world vector v is (x·v, y·v, z·v).
+    local_x, local_y, local_z = param.vector(), param.vector(), param.vector()
+    cutoff, cos_cutoff, cos_beam = param.float(), param.float(), param.float()
+    inv_transition, uv_factor = param.float(), param.float()
 
     def __init__(self, props):
+        super().__init__(props)
         to_world = props.transform("to_world")
         self.position = to_world[:3, 3]
-        # Rows of the world-to-local linear map: a world vector v is (x·v, y·v, z·v).
         self.local_x, self.local_y, self.local_z = np.linalg.inv(to_world[:3, :3])
 
-        self.intensity = props.texture("intensity", 1.0, "emission")
         if self.intensity.constant is None:
             raise props.error("'intensity' cannot be spatially varying; project a "
                               "texture with the 'texture' parameter instead")

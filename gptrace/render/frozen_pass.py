@@ -8,8 +8,10 @@ the sample offset are inputs, so the later passes of a render, and the renders o
 same scene with other seeds, replay the recording.
 
 Dr.Jit must see every array a recording reads among its inputs. They are found by
-walking the scene (attributes, lists, tuples and dicts; Dr.Jit textures count as
-arrays) and the containers of the renderer's modules (tables built on first use). A
+walking the scene: its plugins' state (:meth:`~gptrace.plugin.Plugin.state`: the
+parameters they declare, their tables among them, and their static attributes; no
+plugin keeps device data in a module, :mod:`gptrace.param`) and the tables the loader
+builds (attributes, lists, tuples and dicts; Dr.Jit textures count as arrays). A
 Dr.Jit struct's array fields (``DRJIT_STRUCT``: a sampler's per-path state) are set by
 the pass, not scene data, and are left out. Everything else the walk sees (the types
 and identities of objects, plain values) is the scene's *signature*, which keys the
@@ -26,15 +28,14 @@ from __future__ import annotations
 
 import contextlib
 import itertools
-import sys
 import threading
 import weakref
 
 import numpy as np
 
 from ..backend import dr
+from ..plugin import Plugin
 
-PACKAGES = ("gptrace", "integrators", "materials")
 _PLAIN = frozenset({bool, int, float, str, bytes, type(None)})
 _tokens = itertools.count()
 
@@ -67,7 +68,7 @@ def walk(root) -> tuple[list, tuple]:
             arrays.append(o)
         else:
             note((t, id(o)))
-            d = getattr(o, "__dict__", None)
+            d = o.state() if isinstance(o, Plugin) else getattr(o, "__dict__", None)
             if d is None:
                 continue
             state = getattr(t, "DRJIT_STRUCT", None)
@@ -78,25 +79,9 @@ def walk(root) -> tuple[list, tuple]:
     return arrays, tuple(signature)
 
 
-_tables: list = [-1, []]   # (modules loaded, their containers), see module_tables()
-
-
-def module_tables() -> list:
-    """The module-level containers, arrays and objects of the renderer's modules,
-    looked up again when a module was imported since the last call."""
-    if _tables[0] != len(sys.modules):
-        _tables[:] = [len(sys.modules), [
-            v for name, m in list(sys.modules.items()) if name.split(".")[0] in PACKAGES
-            for v in vars(m).values() if not isinstance(v, (type, FrozenPasses)) and (
-                isinstance(v, (list, tuple, dict)) or dr.is_array_v(v)
-                or type(v).__module__.split(".")[0] in PACKAGES)]]
-    return _tables[1]
-
-
 def scene_inputs(scene) -> tuple[list, tuple]:
     """The arrays a pass of ``scene`` may read (evaluated), and the scene's signature."""
     arrays, signature = walk(scene)
-    arrays = walk(module_tables())[0] + arrays
     dr.eval(arrays)   # a pending expression's own inputs would be hidden from dr.freeze
     return arrays, signature
 

@@ -28,11 +28,13 @@ tile of its own: one randomised Halton sequence per pixel.
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Array2f, Float, UInt32, dr
 from gptrace.registry import register
 
 from .hashing import hash_words
-from .radical_inverse import PRIME_COUNT, inverse_radical_inverse, scrambled_radical_inverse
+from .radical_inverse import (PRIME_COUNT, base_table, inverse_radical_inverse,
+                              scrambled_radical_inverse)
 from .sequence import SequenceSampler, read_randomization
 
 #: pbrt-v4's ``MaxHaltonResolution``: the pixel tile that one run of indices covers.
@@ -51,10 +53,13 @@ def _scale(extent: int, base: int) -> tuple[int, int]:
 @register("sampler", "halton")
 class HaltonSampler(SequenceSampler):
     CONFIG = ("randomization", "width", "scales", "exponents", "inverses")
+    #: The prime bases and their digit counts (:func:`~.radical_inverse.base_table`).
+    bases = param.table()
 
     def configure(self, props) -> None:
         self.randomization = read_randomization(props, "permutedigits",
                                                 ("permutedigits", "owen"))
+        self.bases = base_table()
         self.set_film_size(None, None)
 
     def set_film_size(self, width, height) -> None:
@@ -96,7 +101,7 @@ class HaltonSampler(SequenceSampler):
         s3, e2 = self.scales[1], self.exponents[0]
         a = dr.select(d == 0, self.index >> e2, dr.select(d == 1, self.index // s3, self.index))
         base_index = dr.select(d < PRIME_COUNT, d, 2 + (d - 2) % (PRIME_COUNT - 2))
-        return scrambled_radical_inverse(a, base_index, self.dimension_seed(d),
+        return scrambled_radical_inverse(self.bases, a, base_index, self.dimension_seed(d),
                                          self.randomization == "owen")
 
     def sample_1d(self, d: UInt32) -> Float:

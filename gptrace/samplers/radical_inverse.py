@@ -27,7 +27,8 @@ import math
 
 import numpy as np
 
-from gptrace.backend import Float, UInt32, device_array, dr
+from gptrace import param
+from gptrace.backend import Float, UInt32, dr
 
 from .hashing import hash_words, permute
 
@@ -53,30 +54,27 @@ BLOCK = np.array([int(b) ** int(n) for b, n in zip(PRIMES, DIGITS)], np.uint32)
 SCALE = np.array([2.0 ** 24 / int(q) for q in BLOCK], np.float64)
 
 Float64 = dr.float64_array_t(Float)
-_tables = {}
 
 
-def _table(name):
-    """The device copy of a table (made on first use, after the backend is set up)."""
-    if name not in _tables:
-        _tables["primes"] = device_array(UInt32, PRIMES)
-        _tables["digits"] = device_array(UInt32, DIGITS)
-        _tables["block"] = device_array(UInt32, BLOCK)
-        _tables["scale"] = Float64(SCALE)
-    return _tables[name]
+def base_table() -> param.Table:
+    """The bases on the device, a row each: ``primes``, ``digits``, ``block``, ``scale``
+    (:data:`PRIMES`, :data:`DIGITS`, :data:`BLOCK`, :data:`SCALE`)."""
+    return param.Table(primes=(UInt32, PRIMES), digits=(UInt32, DIGITS),
+                       block=(UInt32, BLOCK), scale=(Float64, SCALE))
 
 
 @dr.syntax
-def scrambled_radical_inverse(a: UInt32, base_index: UInt32, seed: UInt32,
-                              owen: bool) -> Float:
-    """``phi_b(a)`` with permuted digits, b the prime number ``base_index`` (per lane);
-    ``owen`` selects nested permutations (trace-time)."""
+def scrambled_radical_inverse(bases: param.Table, a: UInt32, base_index: UInt32,
+                              seed: UInt32, owen: bool) -> Float:
+    """``phi_b(a)`` with permuted digits, b the prime number ``base_index`` (per lane)
+    of ``bases`` (:func:`base_table`); ``owen`` selects nested permutations
+    (trace-time)."""
     # Lanes a symbolic loop has masked off gather 0, and Dr.Jit's LLVM kernels divide
     # whole packets, lanes past the array's end included: none may divide by 0.
-    base = dr.maximum(dr.gather(UInt32, _table("primes"), base_index), 2)
-    count = dr.gather(UInt32, _table("digits"), base_index)
-    block = dr.maximum(dr.gather(UInt32, _table("block"), base_index), 2)
-    scale = dr.gather(Float64, _table("scale"), base_index)
+    base = dr.maximum(bases.gather("primes", base_index), 2)
+    count = bases.gather("digits", base_index)
+    block = dr.maximum(bases.gather("block", base_index), 2)
+    scale = bases.gather("scale", base_index)
     a = UInt32(a)
     high = a // block
     a = a - high * block

@@ -18,6 +18,7 @@ class Sampler(Plugin):
     kind = "sampler"
 
     def __init__(self, props=None):
+        super().__init__(props)
         if props is None:  # a bare instance, as Dr.Jit makes when it copies loop state
             return
         self.sample_count = props.int("sample_count", 4)

@@ -5,8 +5,9 @@ Per lane they carry a 32-bit key (a hash of the seed and, for per-pixel sequence
 pixel), the sample index and the dimension counter, all ``UInt32`` loop state; a number
 is a pure function of the four, so a render does not depend on its pass plan.
 Dr.Jit rebuilds loop state from a bare instance and copies only what ``DRJIT_STRUCT``
-names, so the plain settings a subclass reads while drawing (its ``CONFIG``) are listed
-there too; Dr.Jit copies such non-array values as they are.
+names, so the plain settings a subclass reads while drawing (its ``CONFIG``) and its
+declared tables (:func:`gptrace.param.table`) are listed there too; Dr.Jit copies such
+non-array values as they are (a table is an object that holds its arrays).
 
 Seeds: the pass seed plus the plugin's ``seed`` is hashed into every key, and every
 randomisation (permutation, scramble, jitter) is drawn from a hash of the key, so each
@@ -31,7 +32,8 @@ class SequenceSampler(Sampler):
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
-        cls.DRJIT_STRUCT = {**cls.STATE, **{name: object for name in cls.CONFIG}}
+        tables = [name for name, p in cls.PARAMS.items() if p.packed]
+        cls.DRJIT_STRUCT = {**cls.STATE, **{name: object for name in (*cls.CONFIG, *tables)}}
 
     def __init__(self, props=None):
         super().__init__(props)

@@ -32,18 +32,21 @@ by 1-4% on the Cornell boxes and by 12-23% on ``mi-matpreview`` at 64-256 spp
 """
 from __future__ import annotations
 
+from gptrace import param
 from gptrace.backend import Array2f, Float, UInt32, dr
 from gptrace.registry import register
 
 from .hashing import unit_float
 from .owen import nested_uniform_scramble, scramble
 from .sequence import SequenceSampler, read_randomization
-from .sobol_matrices import MATRICES, sobol_bits, sobol_bits_lanes
+from .sobol_matrices import MATRICES, byte_table, sobol_bits, sobol_bits_lanes
 
 
 @register("sampler", "sobol")
 class SobolSampler(SequenceSampler):
     CONFIG = ("randomization", "dimensions")
+    #: The generator matrices by byte, for the joint dimensions (``dimensions`` > 2).
+    matrices = param.table()
 
     def configure(self, props) -> None:
         self.randomization = read_randomization(props, "fastowen")
@@ -51,6 +54,7 @@ class SobolSampler(SequenceSampler):
         if not 2 <= self.dimensions <= MATRICES.shape[0]:
             raise props.error(f"dimensions must be in [2, {MATRICES.shape[0]}] "
                               f"(got {self.dimensions})")
+        self.matrices = byte_table() if self.dimensions > 2 else None
 
     def shuffled(self, d: UInt32) -> UInt32:
         return nested_uniform_scramble(self.index, self.dimension_seed(d, 0))
@@ -65,7 +69,7 @@ class SobolSampler(SequenceSampler):
         k = self.dimensions
         i = self.shuffled(UInt32(0))
         jj = dr.minimum(j, k - 1)
-        bits = scramble(sobol_bits_lanes(i, jj), self.dimension_seed(UInt32(0), 1 + jj),
+        bits = scramble(sobol_bits_lanes(self.matrices, i, jj), self.dimension_seed(UInt32(0), 1 + jj),
                         self.randomization)
         return dr.select(j < k, unit_float(bits), padded)
 

@@ -19,7 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import UInt32, device_array, dr
+from gptrace import param
+from gptrace.backend import UInt32, dr
 
 #: (s, a, (m_1, ..., m_s)) of dimensions 1, 2, ... (Joe and Kuo's lines d = 2, 3, ...).
 JOE_KUO = [(1, 0, (1,)), (2, 1, (1, 3)), (3, 1, (1, 3, 1)), (3, 2, (1, 1, 1)),
@@ -74,18 +75,18 @@ def byte_tables() -> np.ndarray:
     return out
 
 
-_tables = []
+def byte_table() -> param.Table:
+    """:func:`byte_tables` on the device, for :func:`sobol_bits_lanes`."""
+    return param.Table(bits=(UInt32, byte_tables()))
 
 
-def sobol_bits_lanes(a: UInt32, dim: UInt32) -> UInt32:
+def sobol_bits_lanes(table: param.Table, a: UInt32, dim: UInt32) -> UInt32:
     """Dimension ``dim`` (per lane, < ``MATRICES.shape[0]``) of Sobol' point ``a``, by
-    four gathers from :func:`byte_tables` (a matrix of literals per dimension would
-    compute every dimension a lane may ask for)."""
-    if not _tables:
-        _tables.append(device_array(UInt32, byte_tables().ravel()))
-    table, a = _tables[0], UInt32(a)
+    four gathers from ``table`` (:func:`byte_table`; a matrix of literals per dimension
+    would compute every dimension a lane may ask for)."""
+    a = UInt32(a)
     row = UInt32(dim) * 1024
-    v = dr.gather(UInt32, table, row + (a & 0xFF))
+    v = table.gather("bits", row + (a & 0xFF))
     for b in range(1, 4):
-        v ^= dr.gather(UInt32, table, row + (b << 8) + ((a >> (8 * b)) & 0xFF))
+        v ^= table.gather("bits", row + (b << 8) + ((a >> (8 * b)) & 0xFF))
     return v

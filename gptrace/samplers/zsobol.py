@@ -29,7 +29,8 @@ import warnings
 
 import numpy as np
 
-from gptrace.backend import Array2f, Float, UInt32, device_array, dr
+from gptrace import param
+from gptrace.backend import Array2f, Float, UInt32, dr
 from gptrace.registry import register
 
 from .hashing import hash_words, unit_float
@@ -41,13 +42,6 @@ UInt64 = dr.uint64_array_t(UInt32)
 
 #: The 24 permutations of a base-4 digit, row p maps digit i to PERMUTATIONS[p][i].
 PERMUTATIONS = np.array(list(itertools.permutations(range(4))), dtype=np.uint32)
-_table = []
-
-
-def _permutations() -> UInt32:
-    if not _table:
-        _table.append(device_array(UInt32, PERMUTATIONS.ravel()))
-    return _table[0]
 
 
 def spread_bits(v: UInt32) -> UInt32:
@@ -69,9 +63,12 @@ def morton(x: UInt32, y: UInt32) -> UInt32:
 class ZSobolSampler(SequenceSampler):
     STATE = {**SequenceSampler.STATE, "morton_index": UInt64}
     CONFIG = ("randomization", "log2_spp", "log2_res", "width")
+    #: :data:`PERMUTATIONS` on the device, row after row.
+    permutations = param.table()
 
     def configure(self, props) -> None:
         self.randomization = read_randomization(props, "fastowen")
+        self.permutations = param.Table(digit=(UInt32, PERMUTATIONS))
         self.log2_spp = (self.sample_count - 1).bit_length()
         if self.sample_count != 1 << self.log2_spp:
             warnings.warn(f"{props.where}: sampler 'zsobol': non power-of-two sample count "
@@ -111,7 +108,7 @@ class ZSobolSampler(SequenceSampler):
             higher = m >> (shift + 2)
             h = hash_words(self.key, d, UInt32(higher), UInt32(higher >> 32))
             digit = UInt32(m >> shift) & 3
-            digit = dr.gather(UInt32, _permutations(), (h % 24) * 4 + digit)
+            digit = self.permutations.gather("digit", (h % 24) * 4 + digit)
             index |= UInt64(digit) << shift
         if odd:
             higher = m >> 1

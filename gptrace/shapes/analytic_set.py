@@ -1,7 +1,7 @@
 """The analytic shapes of a scene (spheres, disks) on the device: ray queries, surface
 interactions and sampling, addressed by scene shape index.
 
-A shape's kernels read only the parameters it declares in ``PARAMS``. The set runs them
+A shape's kernels read only its declared parameters and static attributes. The set runs them
 through a :class:`~gptrace.plugin.PluginTable`: shapes of one class and static key share
 one kernel whose parameters are gathered per lane, and a lone shape's parameters are
 literals, so the code does not grow with the number of shapes.

@@ -8,14 +8,15 @@ own frame, ``r = |x.xy|`` and ``φ = atan2(x.y, x.x)``, ``uv = (r, φ / 2π)`` w
 3.9.1 returns it).
 Position samples are uniform by area (concentric map, Shirley and Chiu 1997).
 
-The kernels read the disk's :attr:`PARAMS` only (literals for one disk, gathered per
-lane for many): the columns ``w_x, w_y, w_z, w_o`` of ``to_world`` and ``l_x, l_y, l_z,
-l_o`` of its inverse, the ``normal`` and ``inv_area``.
+The kernels read the disk's declared parameters (and ``flip_normals``; literals for one
+disk, gathered per lane for many): the columns ``w_x, w_y, w_z, w_o`` of ``to_world``
+and ``l_x, l_y, l_z, l_o`` of its inverse, the ``normal`` and ``inv_area``.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Array2f, Array3f, Float, dr
 from gptrace.core.transform import Transform
 from gptrace.core.warp import square_to_uniform_disk_concentric
@@ -27,9 +28,11 @@ from .shape import Shape, affine, linear, scalar
 
 @register("shape", "disk")
 class Disk(Shape):
-    PARAMS = {"normal": "vector", "inv_area": "float",
-              "w_x": "vector", "w_y": "vector", "w_z": "vector", "w_o": "vector",
-              "l_x": "vector", "l_y": "vector", "l_z": "vector", "l_o": "vector"}
+    normal = param.vector()
+    inv_area = param.float()
+    w_x, w_y, w_z, w_o = param.vector(), param.vector(), param.vector(), param.vector()
+    l_x, l_y, l_z, l_o = param.vector(), param.vector(), param.vector(), param.vector()
+    to_world = param.host()   # read by bbox() and surface_area()
 
     def __init__(self, props):
         super().__init__(props)

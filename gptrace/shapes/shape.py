@@ -3,8 +3,9 @@
 A shape owns its intersection, its surface interaction (point, normals, uv, ∂p/∂u,
 ∂p/∂v) and its sampling. Triangle meshes (:class:`~gptrace.shapes.mesh.Mesh`) are merged
 into one accelerated set; every other shape is *analytic*: its kernels read only the
-parameters it declares in ``PARAMS``, which are literals for a lone instance and values
-gathered per lane where several share one kernel (:mod:`gptrace.shapes.analytic_set`).
+parameters it declares (:mod:`gptrace.param`) and its static attributes; the parameters
+are literals for a lone instance and values gathered per lane where several share one
+kernel (:mod:`gptrace.shapes.analytic_set`).
 
 ``flip_normals`` is applied by the shape itself, to the geometric and shading normals of
 its interactions and to the normals of its position samples.
@@ -13,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gptrace import registry
+from gptrace import param, registry
 from gptrace.backend import Array2f, Array3f, Float, dr
 from gptrace.plugin import Plugin, f32, vector
 
@@ -55,12 +56,16 @@ class Shape(Plugin):
 
     kind = "shape"
     is_mesh = False
+    bsdf = param.host()      # its BSDF dict entry, built by the loader
+    emitter = param.host()   # its emitter dict entry, built by the loader
+    media = param.host()     # "interior"/"exterior" -> medium dict entry, built by the loader
 
     def __init__(self, props):
+        super().__init__(props)
         self.flip_normals = props.bool("flip_normals", False)
-        self.bsdf = None      # its BSDF dict entry, built by the loader
-        self.emitter = None   # its emitter dict entry, built by the loader
-        self.media = {}       # "interior"/"exterior" -> medium dict entry, built by the loader
+        self.bsdf = None
+        self.emitter = None
+        self.media = {}
         for key, child in props.children():
             kind = registry.kind_of(child.get("type"))
             if kind == "bsdf":
@@ -88,8 +93,7 @@ class Shape(Plugin):
         raise NotImplementedError
 
     # --- kernels of analytic shapes --------------------------------------------------
-    #: 1 / surface area; a float parameter (in ``PARAMS``) of every analytic shape.
-    inv_area: float = 0.0
+    # Each analytic shape declares ``inv_area`` (1 / surface area), a float.
 
     def ray_t(self, ray, maxt: Float) -> Float:
         """Distance to the nearest hit in (0, maxt), or inf."""

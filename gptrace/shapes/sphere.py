@@ -10,15 +10,17 @@ Seen from outside, the sphere is sampled uniformly in the cone of directions it
 subtends (pdf ``1 / (2π (1 - cos θmax))``, pbrt-v3 §14.2.2); from inside, uniformly by
 area.
 
-The kernels read the sphere's :attr:`PARAMS` only, as literals for one sphere or as
-values gathered per lane for many (``analytic_set``): ``center``, ``radius``, the
-columns ``r_x, r_y, r_z`` of the rotation, ``m_x, m_y, m_z`` of the rotation times the
-radius, and ``inv_area``.
+The kernels read the sphere's declared parameters (and ``flip_normals``), as literals for
+one sphere or as values gathered per lane for many (``analytic_set``): ``center``,
+``radius``, the columns ``r_x, r_y, r_z`` of the rotation, ``m_x, m_y, m_z`` of the
+rotation times the radius, and ``inv_area``, all derived from ``center``, ``radius``
+and ``to_world``.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Array2f, Array3f, Float, dr
 from gptrace.core.frame import Frame
 from gptrace.core.ray import RAY_EPSILON
@@ -31,9 +33,14 @@ from .shape import Shape, area_to_solid_angle, linear, linear_transposed, scalar
 
 @register("shape", "sphere")
 class Sphere(Shape):
-    PARAMS = {"center": "vector", "radius": "float", "inv_area": "float",
-              "r_x": "vector", "r_y": "vector", "r_z": "vector",
-              "m_x": "vector", "m_y": "vector", "m_z": "vector"}
+    center = param.vector()
+    radius = param.float()
+    inv_area = param.float()
+    r_x, r_y, r_z = param.vector(), param.vector(), param.vector()
+    m_x, m_y, m_z = param.vector(), param.vector(), param.vector()
+    #: Object (unit sphere) to world: the rotation and scale of ``to_world``, times the
+    #: radius, then the centre.
+    to_world = param.host()
 
     def __init__(self, props):
         super().__init__(props)
@@ -49,13 +56,12 @@ class Sphere(Shape):
                               "translate")
         self.center = lin @ center + m[:3, 3]
         self.radius = radius * s[0]
-        # Object (unit sphere) to world: rotation and scale of to_world, times the radius.
-        self.rotation = lin / s[0]
+        rotation = lin / s[0]
         to_world = np.eye(4)
-        to_world[:3, :3] = self.rotation * self.radius
+        to_world[:3, :3] = rotation * self.radius
         to_world[:3, 3] = self.center
         self.to_world = to_world
-        self.r_x, self.r_y, self.r_z = self.rotation.T
+        self.r_x, self.r_y, self.r_z = rotation.T
         self.m_x, self.m_y, self.m_z = to_world[:3, :3].T
         self.inv_area = 1.0 / self.surface_area()
 

@@ -9,7 +9,7 @@ from gptrace.backend import Float
 from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 from gptrace.materials.microfacet_albedo import TABLE_SIZE, rough_interface, table_cosines
-from gptrace.materials.roughplastic import TABLES, RoughPlastic
+from gptrace.materials.roughplastic import RoughPlastic
 
 from ..adapters import ALPHA, BSDFAdapter, array3, chi2_p_value, numpy3
 from .test_plastic import (CHECKER, RGB, albedo, assert_matches_mitsuba, assert_per_lane,
@@ -20,7 +20,7 @@ GGX = {"type": "roughplastic", "distribution": "ggx"}
 
 def test01_create_and_defaults():
     """Mitsuba's defaults: Beckmann, α 0.1, visible normals, polypropylene in air, ρ 0.5;
-    instances with one (distribution, α, η) share one table."""
+    instances with one (distribution, α, η) have one table."""
     b = load_plugin({"type": "roughplastic"})
     assert isinstance(b, RoughPlastic) and b.smooth and b.sides() == (b, None)
     assert (b.distribution, b.alpha, b.sample_visible, b.nonlinear) == ("beckmann",
@@ -28,14 +28,19 @@ def test01_create_and_defaults():
                                                                         True, False)
     assert b.eta == pytest.approx(1.49 / 1.000277, rel=1e-7)
     assert b.static_key() == ("beckmann", True, False)
+
+    def table(p):
+        return np.asarray(p.transmittance.columns["t"])
+
     again = load_plugin({"type": "roughplastic", "diffuse_reflectance": 0.2})
-    assert again.table == b.table and again.internal_reflectance == b.internal_reflectance
+    assert np.array_equal(table(again), table(b))
+    assert again.internal_reflectance == b.internal_reflectance
     other = load_plugin({"type": "roughplastic", "alpha": 0.2})
-    assert other.table != b.table
-    assert len(TABLES.buffer()) == TABLE_SIZE * len(TABLES.host)
+    assert not np.array_equal(table(other), table(b))
+    assert b.transmittance.rows == TABLE_SIZE
     # Equal alpha_u and alpha_v are isotropic, and accepted (as by Mitsuba).
     iso = load_plugin({"type": "roughplastic", "alpha_u": 0.2, "alpha_v": 0.2})
-    assert iso.table == other.table
+    assert np.array_equal(table(iso), table(other))
 
 
 def mitsuba_tables(mi, d: dict, mu: np.ndarray):

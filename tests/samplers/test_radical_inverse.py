@@ -7,14 +7,15 @@ import pytest
 
 from gptrace.backend import UInt32, dr
 from gptrace.samplers.hashing import mix32
-from gptrace.samplers.radical_inverse import (PRIMES, inverse_radical_inverse,
+from gptrace.samplers.radical_inverse import (PRIMES, base_table, inverse_radical_inverse,
                                               scrambled_radical_inverse)
 from gptrace.validation.stats import chi2_test
 
 
 def ri(a, base_index, seed, owen):
     a = np.asarray(a, np.uint32)
-    return np.asarray(scrambled_radical_inverse(UInt32(a), UInt32(np.full(len(a), base_index, np.uint32)),
+    return np.asarray(scrambled_radical_inverse(base_table(), UInt32(a),
+                                                UInt32(np.full(len(a), base_index, np.uint32)),
                                                 UInt32(seed), owen), np.float64)
 
 

@@ -13,7 +13,7 @@ from gptrace.backend import UInt32, dr
 from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 from gptrace.samplers.sobol import SobolSampler
-from gptrace.samplers.sobol_matrices import MATRICES, sobol_bits, sobol_bits_lanes
+from gptrace.samplers.sobol_matrices import MATRICES, byte_table, sobol_bits, sobol_bits_lanes
 
 from .sequences import (SMOOTH_INTEGRAL, check_error_slope, draw, is_net, lanes, make,
                         slope, smooth, strata_1d)
@@ -33,7 +33,8 @@ def test01_matrices_match_scipy():
     ref = qmc.Sobol(d=dims, scramble=False).random_base2(16)
     gray = UInt32(k ^ (k >> 1))
     literal = [sobol_bits(gray, dim) for dim in range(dims)]
-    tables = [sobol_bits_lanes(gray, UInt32(np.full(len(k), dim, np.uint32)))
+    table = byte_table()
+    tables = [sobol_bits_lanes(table, gray, UInt32(np.full(len(k), dim, np.uint32)))
               for dim in range(dims)]
     dr.eval(literal, tables)  # one kernel
     for dim in range(dims):

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Array2f, Bool, dr
 from gptrace.registry import register
 
@@ -21,9 +22,11 @@ from .texture import Texture
 
 @register("texture", "checkerboard")
 class Checkerboard(Texture):
+    color0 = param.texture("color0", 0.4, "reflectance")
+    color1 = param.texture("color1", 0.2, "reflectance")
+
     def __init__(self, props):
-        self.color0 = props.texture("color0", 0.4, "reflectance")
-        self.color1 = props.texture("color1", 0.2, "reflectance")
+        super().__init__(props)
         self.to_uv = np.asarray(props.transform("to_uv"), np.float64)[np.ix_([0, 1, 3], [0, 1, 3])]
 
     def _first(self, si) -> Bool:

@@ -34,7 +34,8 @@ from pathlib import Path
 import numpy as np
 
 from gptrace.backend import NAME, Array2f, Array3f, Bool, Float, dr
-from gptrace.readers.image import LUMINANCE, luminance, read_image
+from gptrace.core.color import LUMINANCE, luminance
+from gptrace.readers.image import read_image
 from gptrace.registry import register
 
 from .texture import Texture

@@ -5,7 +5,7 @@ here, evaluated at a :class:`~gptrace.core.interaction.SurfaceInteraction` (its 
 A float, an ``rgb`` or a ``spectrum`` becomes a :class:`ConstantTexture`; a texture
 plugin (``<texture type="...">``) is built by the registry. The per-lane dispatch packs
 constant textures of many instances into one buffer (``Texture.constant``) and runs
-varying ones on their own lanes (:class:`gptrace.plugin.GatheredTexture`).
+varying ones on their own lanes (:class:`gptrace.param.GatheredTexture`).
 """
 from __future__ import annotations
 

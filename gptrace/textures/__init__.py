@@ -1,0 +1,1 @@
+"""Textures: the texture interface and the constant texture; checkerboard, bitmap."""
