@@ -236,7 +236,7 @@ def bsdf_rows(mi) -> list[Row]:
 
 def texture_case(mi, row: Row, ours, theirs, uv) -> None:
     """eval (3 channels) and eval_1 at the points ``uv`` (2, N) of both textures."""
-    from tests.materials.test_bitmap import interactions
+    from tests.textures.test_bitmap import interactions
     si, si_mi = interactions(mi, uv)
     row.errs["eval"].add(np.array(ours.eval(si)), np.array(theirs.eval(si_mi)))
     row.errs["eval"].add(np.array(ours.eval_1(si)), np.array(theirs.eval_1(si_mi)))
@@ -246,7 +246,7 @@ def texture_case(mi, row: Row, ours, theirs, uv) -> None:
 
 def texture_rows(mi, tmp) -> list[Row]:
     from gptrace.loader import load_plugin
-    from tests.materials import test_bitmap, test_checkerboard
+    from tests.textures import test_bitmap, test_checkerboard
     r = Row("checkerboard", "texture")
     for k, d in enumerate(test_checkerboard.CASES):
         texture_case(mi, r, load_plugin(d, "texture"), test_bitmap.both(mi, d)[1],
