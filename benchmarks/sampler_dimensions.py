@@ -148,7 +148,7 @@ def main(argv=None) -> int:
 
 
 def timing(args) -> int:
-    from gptrace.validation.convergence import label, parse_specs
+    from gptrace.validation.convergence.specs import label, parse_specs
     specs = parse_specs(args.samplers, "--samplers")
     for name in args.scenes.split(","):
         path, params = SCENES[name]

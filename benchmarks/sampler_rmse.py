@@ -68,7 +68,7 @@ class Mitsuba:
     """Mitsuba 3 rendering one scene text with each sampler."""
 
     def __init__(self, text: str, folder: Path, params: dict, clock: str):
-        from gptrace.validation.convergence import CLOCKS
+        from gptrace.validation.convergence.bench import CLOCKS
         from gptrace.validation.harness import mitsuba
         self.clock = CLOCKS[clock]
         self.mi = mitsuba()
@@ -91,19 +91,19 @@ class Gptrace:
 
     def __init__(self, text: str, folder: Path, params: dict, clock: str):
         from gptrace.readers.xml import load_xml_string
-        from gptrace.validation.convergence import Bench
+        from gptrace.validation.convergence.bench import Bench
         d = load_xml_string(text, str(folder), sampler="independent", spp="4", **params)
         self.bench = Bench(d, clock=clock)
         self.integrator = self.bench.scene_integrator
 
     def render(self, sampler: str, spp: int, seed: int):
-        from gptrace.validation.convergence import render_equal_spp
+        from gptrace.validation.convergence.equal_time import render_equal_spp
         img, seconds, _, _ = render_equal_spp(self.bench, self.integrator, sampler, spp, seed)
         return img, seconds
 
     def render_for(self, sampler: str, budget: float, seed: int):
         """(image, seconds, spp) of ``budget`` seconds of rendering."""
-        from gptrace.validation.convergence import render_equal_time
+        from gptrace.validation.convergence.equal_time import render_equal_time
         img, seconds, spp, _ = render_equal_time(self.bench, self.integrator, sampler,
                                                  budget, seed)
         return img, seconds, spp
@@ -142,7 +142,7 @@ def run_scene(name, path, params, args, out):
           f"(own RMSE {math.sqrt(ref_mse):.3g}, mean {ref.mean():.4g}) in "
           f"{time.perf_counter() - t0:.0f} s")
     rec = {"reference_rmse": math.sqrt(ref_mse), "equal_spp": {}, "equal_time": {}}
-    from gptrace.validation.convergence import label, parse_specs
+    from gptrace.validation.convergence.specs import label, parse_specs
     ours = parse_specs(args.gptrace_samplers, "--gptrace-samplers")
     theirs = args.mitsuba_samplers.split(",")
     for who, r, samplers in (("gptrace", g, ours), ("mitsuba", m, theirs)):

@@ -241,7 +241,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_validate_parser(sub)
     diff.add_parser(sub)
     info.add_parser(sub)
-    from gptrace.validation.convergence import add_compare_parser
+    from gptrace.validation.convergence.cli import add_compare_parser
     add_compare_parser(sub)
 
     return parser

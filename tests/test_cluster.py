@@ -100,7 +100,7 @@ class ClusterSide:
 
 def test03_cluster_render_passes_validation_against_mitsuba(client, scene, mi):
     from gptrace.validation.harness import MitsubaSide
-    from gptrace.validation.run import validate
+    from gptrace.validation.validate import validate
     xml = str(scene[0])
     v = validate(xml, sides=(ClusterSide(client, scene), MitsubaSide(xml)), spp=4, passes=8)
     assert v.passed, v.comparison.summary()

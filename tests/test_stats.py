@@ -37,7 +37,7 @@ CHI2_SF = {
 }
 T_QUANTILE2 = {(0.01, 3.0): 5.840909309733355, (0.01, 30.0): 2.7499956535672228,
                (1e-5, 15.0): 6.501746289709452, (0.05, 1e6): 1.959966356600101}
-# compare.compare on seeded synthetic passes: (seed, scale) -> (p_value, p_image,
+# compare.two_sample on seeded synthetic passes: (seed, scale) -> (p_value, p_image,
 # min_p_block, passed, rel_ci99, rejected_blocks).
 COMPARE = {
     (11, 1.0): (1.0, 0.6270725776807498, 0.028077487854867977, True,
@@ -78,7 +78,7 @@ def test03_verdicts_of_the_former_implementation():
 
     for (seed, scale), (p, p_image, min_p, passed, ci, rejected) in COMPARE.items():
         rng = np.random.default_rng(seed)
-        c = compare.compare(passes(rng, 16, scale), passes(rng, 20))
+        c = compare.two_sample(passes(rng, 16, scale), passes(rng, 20))
         assert (c.passed, c.rejected_blocks) == (passed, rejected)
         np.testing.assert_allclose([c.p_value, c.p_image, c.min_p_block, c.rel_ci99],
                                    [p, p_image, min_p, ci], rtol=1e-9)

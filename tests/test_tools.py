@@ -8,7 +8,7 @@ import pytest
 
 from gptrace.cli import main
 from gptrace.image_io import write_exr
-from gptrace.tools.diff import RELMSE_EPSILON, compare
+from gptrace.tools.diff import RELMSE_EPSILON, diff_files
 
 RNG = np.random.default_rng(7)
 B = RNG.uniform(0.0, 2.0, (6, 5, 3))
@@ -49,7 +49,7 @@ def test01_diff_figures_match_their_definitions(tmp_path, capsys):
     assert r["outside_3sigma"] == pytest.approx(np.mean(np.abs(z) > 3))
     assert 0 < r["outside_3sigma"] < 1
     # Identical images: every figure 0.
-    same = compare(pb, pb)
+    same = diff_files(pb, pb)
     assert same["mae"] == same["mse"] == same["relmse"] == same["outside_3sigma"] == 0
 
 
@@ -90,10 +90,10 @@ def test04_flip_when_the_package_is_installed(tmp_path, monkeypatch):
     and different ones more."""
     pa, pb = exr(tmp_path / "a.exr", A), exr(tmp_path / "b.exr", B)
     monkeypatch.setitem(sys.modules, "flip_evaluator", None)
-    assert compare(pa, pb)["flip"] is None
+    assert diff_files(pa, pb)["flip"] is None
     monkeypatch.delitem(sys.modules, "flip_evaluator")
     pytest.importorskip("flip_evaluator")
-    assert compare(pb, pb)["flip"] == 0 and compare(pa, pb)["flip"] > 0
+    assert diff_files(pb, pb)["flip"] == 0 and diff_files(pa, pb)["flip"] > 0
 
 
 SCENE = """<scene version="3.0.0">

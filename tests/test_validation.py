@@ -36,7 +36,7 @@ def test_false_rejection_rate_on_synthetic_null():
     """Same distribution on both sides: the scene p-value is (close to) uniform, so the
     rejection rate at α stays near α (at most twice it)."""
     rng = np.random.default_rng(1)
-    ps = [compare.compare(_synthetic(rng), _synthetic(rng)).p_value for _ in range(300)]
+    ps = [compare.two_sample(_synthetic(rng), _synthetic(rng)).p_value for _ in range(300)]
     for a in (0.05, 0.1, 0.2):
         assert np.mean(np.asarray(ps) <= a) <= 2 * a + 0.03, a
 
@@ -44,7 +44,7 @@ def test_false_rejection_rate_on_synthetic_null():
 def test_detects_a_two_percent_scale_and_reports_it():
     rng = np.random.default_rng(2)
     a, b = _synthetic(rng, K=32, scale=1.02), _synthetic(rng, K=32)
-    c = compare.compare(a, b)
+    c = compare.two_sample(a, b)
     assert not c.passed and c.p_value < 1e-3
     assert abs(c.rel_diff - 0.02) < c.rel_ci99 + 0.005
     assert c.summary()["tests"] == 48 and c.t_map.shape == (4, 4, 3)
@@ -53,8 +53,8 @@ def test_detects_a_two_percent_scale_and_reports_it():
 
 def test_zero_spread_blocks_compare_exactly_up_to_float32():
     const = np.ones((8, 16, 16, 3))
-    assert compare.compare(const, const * (1 + 1e-7)).passed
-    assert not compare.compare(const, const * (1 + 1e-4)).passed
+    assert compare.two_sample(const, const * (1 + 1e-7)).passed
+    assert not compare.two_sample(const, const * (1 + 1e-4)).passed
 
 
 def test_one_sample_against_known_expectation():
@@ -248,7 +248,7 @@ def _power_cases():
 def test_power_quick(variant, expectation, mi):
     from tests.biased import POWER_SCENE, VARIANTS
     from gptrace.validation.harness import make_side
-    from gptrace.validation.run import validate
+    from gptrace.validation.validate import validate
     e = suite.BY_NAME[POWER_SCENE]
     s = e.settings("quick")
     side = make_side("gptrace", str(e.path), s["params"], None, s["res"])

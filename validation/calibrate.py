@@ -31,8 +31,8 @@ from . import sequential as seq
 from .compare import DEFAULT_ALPHA
 from .harness import make_side
 from .report import machine
-from .run import validate
 from .suite import BY_NAME
+from .validate import validate
 
 ALPHAS = (0.01, 0.05, 0.1, 0.2)
 CALIBRATION_SCENES = ("cbox", "max-depth-unbounded", "filter-gaussian")

@@ -80,6 +80,7 @@ def add_validate_parser(subparsers):
 
 def cmd_validate(args) -> int:
     from gptrace.cli import _parse_defines
+
     from . import report, suite
 
     if args.list:
@@ -116,7 +117,8 @@ def cmd_validate(args) -> int:
         return 0 if ok else 1
 
     from gptrace.errors import SceneError
-    from .run import validate
+
+    from .validate import validate
     s = dict(suite.QUICK if not args.full else suite.FULL)
     s.update({k: v for k, v in overrides.items() if v is not None})
     try:
@@ -138,6 +140,7 @@ def cmd_validate(args) -> int:
 def _validate_to_precision(args, params, integ, ref_integ, log) -> int:
     """One scene (a file, a built-in or a suite entry) at the precision it reaches."""
     from gptrace.errors import SceneError
+
     from . import report, suite
     from .sequential import validate_to_precision
     kw = dict(integrator=integ, ref_integrator=ref_integ, params=params,

@@ -200,7 +200,7 @@ def _jsonable(x):
     return x
 
 
-def compare(a: np.ndarray, b: np.ndarray, block: int = DEFAULT_BLOCK,
+def two_sample(a: np.ndarray, b: np.ndarray, block: int = DEFAULT_BLOCK,
             alpha: float = DEFAULT_ALPHA, spp=(None, None)) -> Comparison:
     """Test whether pass images ``a`` (K_a, H, W, 3) and ``b`` (K_b, H, W, 3) have the
     same expectation; ``b`` is the reference for relative figures."""

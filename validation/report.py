@@ -57,7 +57,7 @@ def machine() -> str:
 
 
 def write_scene(v, outdir) -> dict:
-    """Write one :class:`~gptrace.validation.run.Validation`; returns its record."""
+    """Write one :class:`~gptrace.validation.validate.Validation`; returns its record."""
     out = Path(outdir) / v.name.replace("/", "_")
     out.mkdir(parents=True, exist_ok=True)
     rec = v.record()

@@ -6,7 +6,7 @@ the comparison can resolve small biases: the 99% CI half-width of the image mean
 ``mean_target`` (0.5%) and that of the median block test within ``block_target`` (1%),
 both relative (``compare.Precision``), or until the time budget is spent.
 
-**Looks and levels.** After every round the scene is tested (``compare.compare``, its
+**Looks and levels.** After every round the scene is tested (``compare.two_sample``, its
 scene p-value p_r). The family-wise error α (0.01) is split in advance:
 
 * interim looks: round r < final rejects when p_r ≤ α_r = α_I 2^{-r}, with α_I = α/10,
@@ -155,7 +155,7 @@ def run_looks(side_a, side_b, *, spp: int = SPP, first_passes: int = FIRST_PASSE
         k = a.count
         # The scene p-value does not depend on the level; the comparison's rejection
         # maps do, and are those of the final level unless an interim look rejects.
-        c = cmp.compare(a.images, b.images, block=block, alpha=final_level(alpha),
+        c = cmp.two_sample(a.images, b.images, block=block, alpha=final_level(alpha),
                         spp=(spp, spp))
         prec = cmp.Precision(c.mean_ci99, c.block_ci99)
         elapsed = clock() - start
@@ -171,7 +171,7 @@ def run_looks(side_a, side_b, *, spp: int = SPP, first_passes: int = FIRST_PASSE
         level = final_level(alpha) if final else interim_level(len(looks) + 1, alpha)
         rejected = c.p_value <= level     # compare's verdict at that level
         if rejected and not final:
-            c = cmp.compare(a.images, b.images, block=block, alpha=level, spp=(spp, spp))
+            c = cmp.two_sample(a.images, b.images, block=block, alpha=level, spp=(spp, spp))
         looks.append(Look(k, prec.mean_ci99, prec.block_ci99, c.p_value, level, final,
                           elapsed))
         if log:
@@ -217,10 +217,10 @@ def validate_to_precision(scene, *, integrator=None, ref_integrator="same", ref_
                           mean_target: float = MEAN_TARGET, block_target: float = BLOCK_TARGET,
                           seed: int = 0, renderer: str = "gptrace", reference: str = "mitsuba",
                           name: str | None = None, log=None):
-    """:func:`run_looks` on ``scene`` (arguments as ``run.validate``; the film is fitted
+    """:func:`run_looks` on ``scene`` (arguments as ``validate.validate``; the film is fitted
     to ``short_side`` pixels on its short side, at the scene's aspect ratio). Returns a
-    ``run.Validation`` whose ``outcome`` holds the verdict."""
-    from .run import Validation, describe, make_sides, scene_name
+    ``validate.Validation`` whose ``outcome`` holds the verdict."""
+    from .validate import Validation, describe, make_sides, scene_name
     t0 = time.perf_counter()
     if ref_integrator == "same":
         ref_integrator = integrator if isinstance(integrator, (str, dict)) else None

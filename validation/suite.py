@@ -14,9 +14,9 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .compare import DEFAULT_ALPHA, DEFAULT_BLOCK
-
 from gptrace.scenes import HERE as _BUILTIN
+
+from .compare import DEFAULT_ALPHA, DEFAULT_BLOCK
 
 REPO = Path(__file__).resolve().parents[1]
 SCENES = _BUILTIN / "validation"  # package data of gptrace.scenes
@@ -287,6 +287,7 @@ def plugins_in(entry: Entry, mode: str = "quick") -> set[str]:
     gaussian, diffuse)."""
     from gptrace import registry
     from gptrace.readers.xml import load_xml
+
     from .harness import scene_params
     s = entry.settings(mode)
     d = load_xml(str(entry.path), **scene_params(str(entry.path), s["params"], s["res"]))
@@ -330,7 +331,7 @@ def run_entry(entry: Entry, mode: str = "quick", alpha: float = DEFAULT_ALPHA, s
               integrator=None, ref_integrator="same", **overrides):
     """Validate one entry (gptrace against Mitsuba); ``overrides`` replace settings
     (res, spp, passes, block)."""
-    from .run import validate
+    from .validate import validate
     s = entry.settings(mode)
     s.update({k: v for k, v in overrides.items() if v is not None})
     if integrator is None and ref_integrator == "same":

@@ -9,7 +9,6 @@ from __future__ import annotations
 import os
 import time
 from dataclasses import dataclass
-
 from pathlib import Path
 
 from . import compare as cmp
@@ -62,7 +61,7 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
              seed: int = 0, ref_seed: int | None = None, renderer: str = "gptrace",
              reference: str = "mitsuba", name: str | None = None, sides=None) -> Validation:
     """Render ``scene`` ``passes`` times at ``spp`` in ``renderer`` and in ``reference``
-    and compare them with :func:`gptrace.validation.compare.compare`.
+    and compare them with :func:`gptrace.validation.compare.two_sample`.
 
     ``scene``: XML path, built-in name or dict; ``ref_scene`` (default: the same) is the
     reference side's scene. ``integrator``: ``None`` for the scene's own, a type name or a
@@ -90,7 +89,7 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
                          f"{reference} {side_b.size}")
     a = render_passes(side_a, passes, spp, seed)
     b = render_passes(side_b, ref_passes, ref_spp, ref_seed)
-    c = cmp.compare(a.images, b.images, block=block, alpha=alpha, spp=(spp, ref_spp))
+    c = cmp.two_sample(a.images, b.images, block=block, alpha=alpha, spp=(spp, ref_spp))
     settings = describe(scene, ref_scene, renderer, reference, integrator, ref_integrator,
                         params, ref_params, res=res, size=list(side_a.size), spp=spp,
                         passes=passes, ref_spp=ref_spp, ref_passes=ref_passes, block=block,

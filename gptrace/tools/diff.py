@@ -64,11 +64,18 @@ def read_layers(path) -> tuple[np.ndarray, np.ndarray | None]:
     return rgb.astype(np.float64), err
 
 
+def relative_squared_error(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``(a - b)² / (b + 0.01)²`` per element, the terms of pbrt-v4's relMSE; infinite
+    or NaN where that is."""
+    d = np.asarray(a, np.float64) - b
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        return d * d / (np.asarray(b, np.float64) + RELMSE_EPSILON) ** 2
+
+
 def metrics(a: np.ndarray, b: np.ndarray) -> dict:
     """MAE, MSE, RMSE and relMSE of ``a`` against the reference ``b`` (same shape)."""
     d = a - b
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        rel = d * d / (b + RELMSE_EPSILON) ** 2
+    rel = relative_squared_error(a, b)
     rel = rel[np.isfinite(rel)]
     mse = float(np.mean(d * d))
     return {"mae": float(np.mean(np.abs(d))), "mse": mse, "rmse": float(np.sqrt(mse)),
@@ -96,7 +103,7 @@ def z_scores(a, b, sa, sb) -> np.ndarray:
     return np.where(np.isfinite(s), z, np.nan)
 
 
-def compare(path_a, path_b) -> dict:
+def diff_files(path_a, path_b) -> dict:
     """Every figure of the module docstring for ``path_a`` against ``path_b``, and the
     arrays the images are drawn from (keys ``a``, ``b``, ``z``)."""
     a, sa = read_layers(path_a)
@@ -156,7 +163,7 @@ def report(result: dict, name_a: str, name_b: str) -> str:
 
 def cmd_diff(args) -> int:
     try:
-        result = compare(args.a, args.b)
+        result = diff_files(args.a, args.b)
         written = []
         if args.output:
             if not args.output.lower().endswith(".png"):

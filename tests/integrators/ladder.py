@@ -15,7 +15,7 @@ from gptrace.scenes import HERE
 from gptrace.validation import analytic
 from gptrace.validation.compare import one_sample
 from gptrace.validation.harness import GptraceSide, render_passes
-from gptrace.validation.run import validate
+from gptrace.validation.validate import validate
 from gptrace.validation.suite import SCENES
 
 from ..adapters import array3

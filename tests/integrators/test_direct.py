@@ -12,7 +12,7 @@ from gptrace.render import render
 from gptrace.validation import analytic
 from gptrace.validation.compare import one_sample
 from gptrace.validation.harness import GptraceSide, render_passes
-from gptrace.validation.run import validate
+from gptrace.validation.validate import validate
 from gptrace.validation.suite import SCENES
 
 
