@@ -1,8 +1,8 @@
 """What the composite BSDFs share: reading their nested plugins, nested two-sided BSDFs,
 and the perturbed shading frame of normal and bump maps.
 
-A composite (``mask``, ``blendbsdf``, ``normalmap``, ``bumpmap``) holds its nested BSDFs
-as ``"plugin"`` parameters, so that the per-lane dispatch runs each lane's own nested
+A composite (``mask``, ``blendbsdf``, ``normalmap``, ``bumpmap``) declares its nested
+BSDFs as ``param.plugin()``, so that the per-lane dispatch runs each lane's own nested
 BSDF (:class:`gptrace.plugin.LanePlugin`). Whether it has a non-delta lobe follows from
 its children: ``smooth`` is an instance attribute, part of :meth:`static_key`.
 """

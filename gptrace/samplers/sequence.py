@@ -32,8 +32,8 @@ class SequenceSampler(Sampler):
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
-        tables = [name for name, p in cls.PARAMS.items() if p.packed]
-        cls.DRJIT_STRUCT = {**cls.STATE, **{name: object for name in (*cls.CONFIG, *tables)}}
+        declared = [name for name, p in cls.PARAMS.items() if p.packed]   # its tables
+        cls.DRJIT_STRUCT = {**cls.STATE, **{name: object for name in (*cls.CONFIG, *declared)}}
 
     def __init__(self, props=None):
         super().__init__(props)
