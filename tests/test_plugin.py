@@ -195,6 +195,9 @@ def test07_tables_per_lane(scaled):
     assert len(table.groups) == 1
     pdf = table.dispatch(index, True, lambda b, m: b.eval_pdf(si, wo, m))[1]
     assert np.array(pdf).tolist() == expected
+    view = table.groups[0].view(index, Bool(True))   # consecutive rows, as lerps read
+    pairs = view.values.gather("v", UInt32([0, 0, 0, 1, 1]), True, count=2)
+    assert [np.array(v).tolist() for v in pairs] == [[1, 1, 10, 20, 20], [2, 2, 20, 30, 30]]
     lone = PluginTable(bsdfs[1:]).dispatch(UInt32([0, 0]), True,
                                            lambda b, m: b.eval_pdf(*_lanes(2), m))[1]
     assert np.array(lone).tolist() == [10.0, 10.0]
