@@ -15,7 +15,7 @@ from gptrace.loader import load_dict  # noqa: E402
 from gptrace.render import render  # noqa: E402
 from gptrace.scene_files import read_scene  # noqa: E402
 
-from .test_checkpoint import MESHES, write_scene  # noqa: E402
+from .small_scene import MESHES, write_scene  # noqa: E402
 
 PLAN = dict(spp=12, max_lanes=16 * 16 * 2)    # six passes of 2 spp at 16x16
 

@@ -24,3 +24,15 @@ def test_package_never_imports_the_tests():
                        for folder in PACKAGE for p in (ROOT / folder).rglob("*.py")
                        for m in imported_modules(p) if m == "tests" or m.startswith("tests."))
     assert not offenders, offenders
+
+
+def test_test_modules_share_helpers_not_each_other():
+    """What tests share lives in helper modules (``adapters``, ``agreement``,
+    ``materials/pairs``, ...), so a test module never imports another test module."""
+    offenders = []
+    for p in (ROOT / "tests").rglob("test_*.py"):
+        for node in ast.walk(ast.parse(p.read_text(), str(p))):
+            if isinstance(node, ast.ImportFrom) and node.module and \
+                    node.module.split(".")[-1].startswith("test_"):
+                offenders.append(f"{p.relative_to(ROOT)} imports {node.module}")
+    assert not offenders, offenders

@@ -11,8 +11,8 @@ from gptrace.loader import load_plugin
 from gptrace.materials.principledthin import PrincipledThin
 
 from .glass import CHECKER, both
-from .test_principled import (FURNACE_COSINES, RGB, albedo, assert_matches_mitsuba,
-                              assert_per_lane, assert_sampling_matches_pdf, both_ways, checker)
+from .principled_family import (FURNACE_COSINES, RGB, albedo, assert_matches_mitsuba,
+                                assert_per_lane, assert_sampling_matches_pdf, both_ways, checker)
 
 
 def thin(**params):

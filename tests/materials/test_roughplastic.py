@@ -12,8 +12,9 @@ from gptrace.materials.microfacet_albedo import TABLE_SIZE, rough_interface, tab
 from gptrace.materials.roughplastic import RoughPlastic
 
 from ..adapters import ALPHA, BSDFAdapter, array3, chi2_p_value, numpy3
-from .test_plastic import (CHECKER, RGB, albedo, assert_matches_mitsuba, assert_per_lane,
-                           assert_reciprocal, both, eval_pdf_both)
+from .pairs import eval_pdf_local
+from .plastics import (CHECKER, RGB, albedo, assert_matches_mitsuba, assert_per_lane,
+                       assert_reciprocal, both)
 
 GGX = {"type": "roughplastic", "distribution": "ggx"}
 
@@ -57,7 +58,7 @@ def mitsuba_tables(mi, d: dict, mu: np.ndarray):
     for nonlinear in (False, True):
         ours, theirs = both(mi, {**d, "diffuse_reflectance": rho, "specular_reflectance": 0.0,
                                  "nonlinear": nonlinear})
-        values.append(eval_pdf_both(mi, ours, theirs, wi, wo, uv)[2][:, 0])
+        values.append(eval_pdf_local(mi, ours, theirs, wi, wo, uv)[2][:, 0])
     r = values[0] / values[1]
     r_int = float(np.median((1 - r) / (rho - r)))
     eta = float(mi.traverse(theirs)["eta"][0])

@@ -307,3 +307,12 @@ def cleanup(folder: Path) -> None:
     for p in folder.iterdir():
         if p.is_file():
             os.remove(p)
+
+
+def fuzz(examples: int):
+    """Hypothesis settings of the CI budget: derandomized, so every run tries the same
+    inputs."""
+    from hypothesis import HealthCheck, settings
+    return settings(max_examples=examples, derandomize=True, database=None, deadline=None,
+                    print_blob=True, suppress_health_check=[
+                        HealthCheck.too_slow, HealthCheck.function_scoped_fixture])

@@ -15,7 +15,7 @@ from gptrace.loader import load_file, load_plugin
 from gptrace.readers.exr import read_exr_file
 
 from . import fuzzing
-from .test_fuzz_scenes import fuzz
+from .fuzzing import fuzz
 
 #: What each reader calls its format in its messages, by file suffix.
 FORMATS = {".exr": "OpenEXR", ".hdr": "Radiance RGBE", ".png": "PNG", ".jpg": "JPEG",

@@ -5,7 +5,7 @@ Short, derandomized budgets (CI); ``benchmarks/fuzz.py`` runs the long campaign 
 same mutators (``fuzzing.py``), and ``docs/reliability.md`` holds its figures.
 """
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from gptrace.errors import SceneError
@@ -13,13 +13,7 @@ from gptrace.loader import load_dict, load_file
 from gptrace.readers.xml import load_xml
 
 from . import fuzzing
-
-def fuzz(examples: int):
-    """Hypothesis settings of the CI budget: derandomized, so every run tries the same
-    inputs."""
-    return settings(max_examples=examples, derandomize=True, database=None, deadline=None,
-                    print_blob=True, suppress_health_check=[
-                        HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+from .fuzzing import fuzz
 
 
 @fuzz(100)
