@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.color import LUMINANCE, srgb_decode
+from ..core.color import srgb_decode
 from ..limits import check, check_file_size
 from .damage import cut_in_signature, damaged
 from .exr import SIGNATURE as EXR_SIGNATURE
@@ -107,11 +107,6 @@ class Image:
             for k in range(c.shape[2]):
                 counts[k] += np.bincount(block[:, k], minlength=counts.shape[1])
         return counts
-
-
-def luminance(rgb: np.ndarray) -> np.ndarray:
-    """Luminance of linear RGB (..., 3), in float64."""
-    return np.asarray(rgb, np.float64) @ np.asarray(LUMINANCE)
 
 
 #: The first bytes of the formats told apart by them (a TGA file has none; Pillow reads
