@@ -2,8 +2,8 @@ r"""The figures of ``gptrace compare``: ``grid.png`` and ``convergence.png``.
 
 ``grid.png``: each combination's images and false-colour error maps ``sqrt(mean_c (x -
 ref)^2 / (ref + 0.01)^2)`` (the root of relMSE's terms per pixel) on one scale.
-``convergence.png``: the plotted figure (relMSE, or RMSE) against spp and against
-seconds on log-log axes, each combination labelled with its fitted slope and standard
+``convergence.png``: the plotted figure (relMSE, or RMSE) against spp and against the
+time budget on log-log axes, each combination labelled with its fitted slope and standard
 error, the reference's own error dashed.
 """
 from __future__ import annotations
@@ -90,15 +90,16 @@ def write_grid(images: dict, ref: np.ndarray, budgets, outdir: str) -> str:
 
 
 def write_plot(rows: list, slopes: list, ref_info: dict, metric: str, outdir: str) -> str:
-    """``convergence.png``: log-log ``metric`` against spp and against seconds, one line
-    per combination, labelled with its fitted slope; the reference's own error dashed."""
+    """``convergence.png``: log-log ``metric`` against spp and against the time budget,
+    one line per combination, labelled with its fitted slope; the reference's own error
+    dashed."""
     plt = _pyplot()
     from matplotlib.ticker import NullFormatter, ScalarFormatter
     name = METRIC_NAMES[metric]
     modes = [m for m in ("spp", "time") if any(r["mode"] == m for r in rows)]
     fig, axes = plt.subplots(1, len(modes), squeeze=False, figsize=(4.6 * len(modes), 3.6))
     for ax, mode in zip(axes[0], modes):
-        x = "spp" if mode == "spp" else "seconds"
+        x = "spp" if mode == "spp" else "budget"
         for s in (s for s in slopes if s["mode"] == mode and s["metric"] == metric):
             sel = [r for r in rows if r["mode"] == mode and r["integrator"] == s["integrator"]
                    and r["sampler"] == s["sampler"]]
@@ -111,7 +112,7 @@ def write_plot(rows: list, slopes: list, ref_info: dict, metric: str, outdir: st
         ax.set_xticks(sorted({r["budget"] for r in rows if r["mode"] == mode}))
         ax.xaxis.set_major_formatter(ScalarFormatter())
         ax.xaxis.set_minor_formatter(NullFormatter())
-        ax.set_xlabel("samples per pixel" if mode == "spp" else "seconds (equal time)")
+        ax.set_xlabel("samples per pixel" if mode == "spp" else "time budget, seconds")
         ax.set_ylabel(name)
         ax.grid(True, which="both", lw=0.3)
         ax.legend(fontsize=6)

@@ -7,7 +7,7 @@ the residual variance and ``S_xx = Σ (log x_i - mean log x)^2``; two points fit
 exactly and leave no residual to estimate it from (None).
 
 Independent Monte Carlo samples with finite variance give ``MSE ∝ 1/N``: slope -1 for
-relMSE (a mean squared error), -1/2 for RMSE, against spp and against seconds alike,
+relMSE (a mean squared error), -1/2 for RMSE, against spp and against time alike,
 once the error is in its asymptotic regime. A slope steeper than that by more than its
 standard error is flagged: stratified and quasi-random samplers can do better than
 independent samples, but with independent ones it means the renders are not yet

@@ -11,8 +11,10 @@ Each image x is measured against the reference over all pixels and channels with
 With a rendered reference, whose own error is known (``reference``), ``rmse_corrected =
 sqrt(max(0, MSE - MSE_ref))`` and ``relmse_corrected = max(0, relMSE - relMSE_ref)``
 are the error of x alone. Slopes (``slopes``) are fitted to both figures against spp
-(equal spp) and against seconds (equal time); a slope steeper than Monte Carlo's rate by
-more than its standard error is warned of.
+(equal spp) and against the budget (equal time): a render's error depends on the spp
+the budget bought, and the seconds its own render measured (in the rows) would add the
+clock's noise to the fit. A slope steeper than Monte Carlo's rate by more than its
+standard error is warned of.
 
 Writes to the output folder: ``numbers.json`` and ``numbers.csv`` (one row per
 combination and budget), ``grid.png`` and ``convergence.png`` (``figures``) and the EXR
@@ -118,7 +120,7 @@ def fit_slopes(rows: list) -> list:
     out = []
     combos = dict.fromkeys((r["integrator"], r["sampler"]) for r in rows)
     for integ, samp in combos:
-        for mode, x in (("spp", "spp"), ("time", "seconds")):
+        for mode, x in (("spp", "spp"), ("time", "budget")):
             sel = [r for r in rows if (r["integrator"], r["sampler"], r["mode"]) ==
                    (integ, samp, mode)]
             if not sel:
@@ -135,8 +137,9 @@ def fit_slopes(rows: list) -> list:
 
 def steep_message(s: dict) -> str:
     """The warning of a slope steeper than Monte Carlo's rate."""
+    against = "spp" if s["mode"] == "spp" else "the time budget"
     return (f"{s['integrator']} / {s['sampler']}: the {METRIC_NAMES[s['metric']]} slope "
-            f"against {s['x']} is {slope_text(s['slope'], s['stderr'])}, steeper than the "
+            f"against {against} is {slope_text(s['slope'], s['stderr'])}, steeper than the "
             f"{MONTE_CARLO_RATE[s['metric']]:+g} of independent samples by more than its "
             "standard error (stratified samples can be; independent ones are not yet in "
             "their asymptotic regime)")
