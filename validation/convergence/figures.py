@@ -79,8 +79,12 @@ def write_grid(images: dict, ref: np.ndarray, budgets, outdir: str) -> str:
         axes[i, 0].text(-0.05, 0.5, f"{integ}\n{samp}", transform=axes[i, 0].transAxes,
                         fontsize=6, ha="right", va="center")
     if mappable is not None:
-        cb = fig.colorbar(mappable, ax=axes[0, len(budgets):].tolist(),
-                          orientation="horizontal", fraction=0.25, aspect=30)
+        # In the reference row's empty cells above the error maps, clear of the titles
+        # of the row below.
+        p0, p1 = axes[0, len(budgets)].get_position(), axes[0, -1].get_position()
+        cax = fig.add_axes([p0.x0, p0.y0 + 0.45 * p0.height, p1.x1 - p0.x0,
+                            0.12 * p0.height])
+        cb = fig.colorbar(mappable, cax=cax, orientation="horizontal")
         cb.ax.tick_params(labelsize=6)
         cb.ax.xaxis.set_label_position("top")
         cb.set_label("error: sqrt(mean_c (x - ref)^2 / (ref + 0.01)^2)", fontsize=7)
@@ -97,7 +101,9 @@ def write_plot(rows: list, slopes: list, ref_info: dict, metric: str, outdir: st
     from matplotlib.ticker import NullFormatter, ScalarFormatter
     name = METRIC_NAMES[metric]
     modes = [m for m in ("spp", "time") if any(r["mode"] == m for r in rows)]
-    fig, axes = plt.subplots(1, len(modes), squeeze=False, figsize=(4.6 * len(modes), 3.6))
+    lines = len({(r["integrator"], r["sampler"]) for r in rows}) + 1
+    fig, axes = plt.subplots(1, len(modes), squeeze=False,
+                             figsize=(4.6 * len(modes), 3.4 + 0.12 * lines))
     for ax, mode in zip(axes[0], modes):
         x = "spp" if mode == "spp" else "budget"
         for s in (s for s in slopes if s["mode"] == mode and s["metric"] == metric):
@@ -115,6 +121,8 @@ def write_plot(rows: list, slopes: list, ref_info: dict, metric: str, outdir: st
         ax.set_xlabel("samples per pixel" if mode == "spp" else "time budget, seconds")
         ax.set_ylabel(name)
         ax.grid(True, which="both", lw=0.3)
-        ax.legend(fontsize=6)
+        # Below the axes: inside, a legend of many combinations hides their curves.
+        ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(0.0, -0.2),
+                  borderaxespad=0.0)
     fig.tight_layout()
-    return _save(fig, os.path.join(outdir, "convergence.png"))
+    return _save(fig, os.path.join(outdir, "convergence.png"), bbox_inches="tight")
