@@ -4,7 +4,8 @@ a Dask LocalCluster of 1 and of 2 worker processes; one run, the same plan of pa
 Every mode first renders once untimed (scene loading and kernel compilation, in this
 process or on every worker), then the best of ``--repeat`` timed renders counts. Each
 local worker gets ``cores / workers`` Dr.Jit threads, so every mode uses all the cores.
-The images of all modes are compared bit for bit with the plain render's.
+The images of all modes are compared bit for bit with the plain render's. The film gets
+``--res`` pixels on its short side, its aspect ratio kept.
 
     python benchmarks/cluster.py [--res 128] [--spp 64] [--passes 8] [--repeat 3]
 """
@@ -29,7 +30,7 @@ def best_of(repeat, fn):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scene", default=None, help="scene file (default: the built-in Cornell box)")
-    ap.add_argument("--res", type=int, default=128)
+    ap.add_argument("--res", type=int, default=128, help="pixels on the film's short side")
     ap.add_argument("--spp", type=int, default=64)
     ap.add_argument("--passes", type=int, default=8)
     ap.add_argument("--repeat", type=int, default=3)
@@ -45,9 +46,11 @@ def main(argv=None) -> int:
     from gptrace.render import render
     from gptrace.scene_files import read_scene
     from gptrace.scenes import resolve
+    from render import resized
 
     path = resolve(args.scene)
-    source = read_scene(path, res=args.res)
+    source = read_scene(path)
+    source.scene = resized(source.scene, args.res)   # what the workers are sent too
     scene = load_dict(source.scene, source=path)
     W, H = scene.film.size
     plan = dict(spp=args.spp, max_lanes=W * H * args.spp // args.passes, seed=1)

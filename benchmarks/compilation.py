@@ -6,7 +6,8 @@ render launches is compiled. Dr.Jit's kernel history gives, for that first rende
 kernels launched, how many were compiled (not found in a cache), and the seconds spent
 generating their LLVM IR (``codegen``) and compiling it (``backend``); "first" is the
 render's wall time, compilation included, and "warm" the best of ``--repeat`` further
-renders in the same process.
+renders in the same process. Every film gets ``--res`` pixels on its short side, its
+aspect ratio kept.
 
     python benchmarks/compilation.py [--res 64] [--spp 16] [--repeat 2] [--spheres 100]
 """
@@ -29,13 +30,16 @@ def scene_list(res: int, spheres: int, folder: Path):
     """(name, path, parameters) of the scenes measured."""
     from gptrace.scenes import default_scene_path
     from many_shapes import write_spheres_scene
+    from render import fitted_params
 
-    yield "built-in cornell-box", default_scene_path(), {"res": str(res)}
-    yield "mi-cbox", SHARED / "mi-cbox/scenes/cbox/cbox.xml", {"res": str(res)}
-    yield ("mi-matpreview", SHARED / "mi-matpreview/scenes/matpreview/matpreview.xml",
-           {"width": str(res), "height": str(res)})
-    yield (f"{spheres} spheres", write_spheres_scene(folder / f"spheres-{spheres}.xml", spheres),
-           {"res": str(res)})
+    for name, path, *size in (
+            ("built-in cornell-box", default_scene_path()),
+            ("mi-cbox", SHARED / "mi-cbox/scenes/cbox/cbox.xml"),
+            ("mi-matpreview", SHARED / "mi-matpreview/scenes/matpreview/matpreview.xml",
+             "width", "height"),
+            (f"{spheres} spheres",
+             write_spheres_scene(folder / f"spheres-{spheres}.xml", spheres))):
+        yield name, path, fitted_params(path, res, *size)
 
 
 def measure(renderer: str, path: str, params: dict, spp: int, repeat: int) -> dict:
@@ -95,7 +99,7 @@ def run_cold(renderer: str, path, params: dict, spp: int, repeat: int) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--res", type=int, default=64)
+    ap.add_argument("--res", type=int, default=64, help="pixels on the film's short side")
     ap.add_argument("--spp", type=int, default=16)
     ap.add_argument("--repeat", type=int, default=2)
     ap.add_argument("--spheres", type=int, default=100)
@@ -109,7 +113,7 @@ def main(argv=None) -> int:
     import gptrace  # noqa: F401
     from gptrace.backend import dr
 
-    print(f"{args.res}x{args.res}, {args.spp} spp, {dr.thread_count()} threads, "
+    print(f"short side {args.res} px, {args.spp} spp, {dr.thread_count()} threads, "
           "empty kernel caches")
     print(f"{'scene':22s} {'renderer':8s} {'kernels':>7s} {'compiled':>8s} {'codegen':>8s} "
           f"{'backend':>8s} {'first':>7s} {'warm':>7s}")

@@ -52,7 +52,8 @@ def scene(bsdfs: list[dict], res: int, spp: int, to_matrix) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--res", type=int, default=128)
+    ap.add_argument("--res", type=int, default=128,
+                    help="pixels on the film's short side (the film is square)")
     ap.add_argument("--spp", type=int, default=64)
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args(argv)

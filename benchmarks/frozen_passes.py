@@ -20,7 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--res", type=int, default=128)
+    ap.add_argument("--res", type=int, default=128, help="pixels on the film's short side")
     ap.add_argument("--spp", type=int, default=32)
     ap.add_argument("--repeat", type=int, default=4)
     ap.add_argument("--only", nargs="*", default=["mi-tut-teapot", "bitterli-cornell-box"])

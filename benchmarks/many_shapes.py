@@ -60,7 +60,8 @@ def main(argv=None) -> int:
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--counts", type=int, nargs="+", default=[1, 10, 100, 1000])
-    ap.add_argument("--res", type=int, default=64)
+    ap.add_argument("--res", type=int, default=64,
+                    help="pixels on the film's short side (the film is square)")
     ap.add_argument("--spp", type=int, default=16)
     ap.add_argument("--repeat", type=int, default=2)
     args = ap.parse_args(argv)

@@ -20,7 +20,8 @@ The phases:
 - ``own``: the scene's own integrator (for ``path``: ``+shadow`` with Russian roulette
   from depth 5 instead of at most 6 segments).
 
-Mitsuba's own render of the same scene gives the reference row (its one launch).
+Mitsuba's own render of the same scene gives the reference row (its one launch). Every
+film gets ``--res`` pixels on its short side, its aspect ratio kept.
 
 ``--baseline DIR`` measures another checkout's gptrace (``git archive COMMIT | tar -x
 -C DIR``) just before this one, row by row, so old and new are measured in one run.
@@ -65,6 +66,8 @@ SCENES = {
     "mi-tut-teapot": SHARED / "mi-tut-teapot/scenes/simple.xml",
     "lajolla-blender-test": SHARED / "lajolla-blender-test/scenes/test/untitled.xml",
 }
+#: The ``$`` parameters of the non-square films' width and height (the others: ``$res``).
+FILM_PARAMS = {"mi-matpreview": ("width", "height"), "lajolla-blender-test": ("resx", "resy")}
 PHASES = ["trace", "hit", "+emission", "+bsdf", "+emitter", "+shadow", "own"]
 
 
@@ -136,13 +139,11 @@ def path_kernels(history, renderer: str) -> tuple[list, list]:
             [k for k in jit if k["operation_count"] != ops])
 
 
-def child(renderer: str, name: str, phase: str, res: int, spp: int, repeat: int,
+def child(renderer: str, name: str, phase: str, params: dict, spp: int, repeat: int,
           bvh: bool = False) -> None:
-    """Render scene ``name`` with the stub ``phase``; print the path kernel's figures.
-    ``bvh``: every mesh set gets a BVH, however few its triangles."""
-    params = {"mi-matpreview": {"width": str(res), "height": str(res)},
-              "lajolla-blender-test": {"resx": str(res), "resy": str(res)}}.get(
-                  name, {"res": str(res)})
+    """Render scene ``name`` with the stub ``phase`` and the ``$`` parameters ``params``;
+    print the path kernel's figures. ``bvh``: every mesh set gets a BVH, however few its
+    triangles."""
     if renderer == "gptrace":
         from gptrace.loader import load_file
         from gptrace.render import render
@@ -184,10 +185,12 @@ def child(renderer: str, name: str, phase: str, res: int, spp: int, repeat: int,
     print(json.dumps(out))
 
 
-def run(renderer, name, phase, args, bvh=False, root=ROOT) -> dict:
+def run(renderer, name, phase, params, args, bvh=False, root=ROOT) -> dict:
     env = {**os.environ, "DRJIT_CACHE_DIR": tempfile.mkdtemp(prefix="drjit-cache-"),
            "PATH_KERNEL_CHECKOUT": str(root)}
-    cmd = [sys.executable, __file__, "--child", renderer, name, phase, "--res", str(args.res),
+    # The parameters are worked out here, by this checkout: a --baseline one may predate
+    # the code that fits a film.
+    cmd = [sys.executable, __file__, "--child", renderer, name, phase, json.dumps(params),
            "--spp", str(args.spp), "--repeat", str(args.repeat)] + (["--bvh"] if bvh else [])
     p = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=root)
     if p.returncode != 0:
@@ -197,7 +200,7 @@ def run(renderer, name, phase, args, bvh=False, root=ROOT) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--res", type=int, default=128)
+    ap.add_argument("--res", type=int, default=128, help="pixels on the film's short side")
     ap.add_argument("--spp", type=int, default=32)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--only", nargs="*", default=None)
@@ -207,18 +210,21 @@ def main(argv=None) -> int:
                     help="also render with a BVH for meshes small enough to be unrolled")
     ap.add_argument("--baseline", type=Path, default=None,
                     help="another checkout of gptrace, measured just before this one")
-    ap.add_argument("--child", nargs=3, help=argparse.SUPPRESS)
+    ap.add_argument("--child", nargs=4, help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child:
-        child(*args.child, args.res, args.spp, args.repeat, args.bvh)
+        renderer, name, phase, params = args.child
+        child(renderer, name, phase, json.loads(params), args.spp, args.repeat, args.bvh)
         return 0
-    print(f"{args.res}x{args.res} px, {args.spp} spp, run = best of {args.repeat} warm "
+    from render import fitted_params
+    print(f"short side {args.res} px, {args.spp} spp, run = best of {args.repeat} warm "
           f"renders, {os.cpu_count()} CPUs, empty kernel caches")
     print(f"{'scene':22s} {'phase':10s} | path kernel: {'ops':>5s} {'backend':>8s} "
           f"{'run':>7s} launches | other kernels: {'backend':>8s} {'run':>7s} | render")
     for name in SCENES:
         if args.only and name not in args.only:
             continue
+        params = fitted_params(SCENES[name], args.res, *FILM_PARAMS.get(name, ()))
         rows = []
         for p in args.phases:
             rows += [("gptrace", p, False, args.baseline)] if args.baseline else []
@@ -226,7 +232,7 @@ def main(argv=None) -> int:
             rows += [("gptrace", p, True, ROOT)] if args.bvh else []
         rows += [] if args.no_mitsuba else [("mitsuba", "own", False, ROOT)]
         for renderer, phase, bvh, root in rows:
-            r = run(renderer, name, phase, args, bvh, root)
+            r = run(renderer, name, phase, params, args, bvh, root)
             label = "Mitsuba" if renderer == "mitsuba" else phase + (" bvh" if bvh else "") \
                 + (" old" if root != ROOT else "")
             print(f"{name:22s} {label:10s} | {r['ops']:17d} {r['backend']:7.3f}s "

@@ -61,22 +61,53 @@ def _is(d, tag: str) -> bool:
     return isinstance(d, dict) and d.get("__tag__") == tag
 
 
-def _resized(d: dict, res) -> dict:
-    """``d`` with every film's short side set to ``res`` pixels (aspect ratio kept), or
-    with every film ``res = (width, height)`` pixels."""
+def _film_size(v: dict) -> tuple[int, int]:
+    """(width, height) of the film dict ``v`` (hdrfilm's 768 x 576 where it gives none)."""
+    return int(v.get("width", 768)), int(v.get("height", 576))
+
+
+def resized(d: dict, res) -> dict:
+    """``d`` with every film's short side set to ``res`` pixels (aspect ratio kept,
+    ``harness.fitted_size``), or with every film ``res = (width, height)`` pixels."""
+    from gptrace.validation.harness import fitted_size
     out = {}
     for k, v in d.items():
         if _is(v, "film"):
-            w, h = int(v.get("width", 768)), int(v.get("height", 576))
-            if isinstance(res, tuple):
-                v = {**v, "width": res[0], "height": res[1]}
-            else:
-                long_ = max(1, round(res * max(w, h) / min(w, h)))
-                v = {**v, "width": long_ if w >= h else res, "height": res if w >= h else long_}
+            w, h = res if isinstance(res, tuple) else fitted_size(_film_size(v), res)
+            v = {**v, "width": w, "height": h}
         elif isinstance(v, dict):
-            v = _resized(v, res)
+            v = resized(v, res)
         out[k] = v
     return out
+
+
+def fitted_params(path, res: int, width: str = "res", height: str = "res",
+                  params: dict | None = None) -> dict:
+    """The ``$`` parameters (``params`` and the film-size ones named ``width`` and
+    ``height``, one name for both on a square film) that give the film of the scene file
+    ``path`` ``res`` pixels on its short side, its aspect ratio kept."""
+    from gptrace.readers.xml import load_xml
+    from gptrace.validation.harness import fitted_size
+
+    def size(**p):
+        films = [v for v in _walk(load_xml(str(path), **p)) if _is(v, "film")]
+        return _film_size(films[0])
+
+    W, H = size(**(params or {}))
+    w, h = fitted_size((W, H), res)
+    out = {**(params or {}), width: str(w), height: str(h)}
+    if size(**out) != (w, h):
+        raise ValueError(f"{path}: ${width} and ${height} do not give its {W} x {H} film "
+                         f"{w} x {h} pixels")
+    return out
+
+
+def _walk(d: dict):
+    """The dicts nested in ``d``, depth first."""
+    for v in d.values():
+        if isinstance(v, dict):
+            yield v
+            yield from _walk(v)
 
 
 def _diffuse(d: dict) -> dict:
@@ -112,9 +143,9 @@ def _to_json(x):
 
 def scene_json(path, params: dict, res, variant: str) -> dict:
     """The scene dict both renderers load, in JSON form (transforms as 4x4 lists); ``res``
-    as :func:`_resized` takes it."""
+    as :func:`resized` takes it."""
     from gptrace.readers.xml import load_xml
-    d = _resized(load_xml(str(path), **params), res)
+    d = resized(load_xml(str(path), **params), res)
     if variant == "diffuse":
         d = _diffuse(d)
     return _to_json(_plain_names(d))

@@ -37,7 +37,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from sampler_rmse import SCENES, Gptrace, Mitsuba, measure, reference, scene_text  # noqa: E402
+from sampler_rmse import (Gptrace, Mitsuba, measure, reference, scene_params,  # noqa: E402
+                          scene_text)
 
 #: Names of the draws of the first bounce, by their first dimension.
 DRAWS = {"0": "pixel 2D", "2": "emitter 2D", "4": "BSDF lobe 1D", "5": "BSDF dir 2D",
@@ -101,7 +102,7 @@ def independent_variant(base: str) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--res", type=int, default=64)
+    ap.add_argument("--res", type=int, default=64, help="pixels on the film's short side")
     ap.add_argument("--spp", type=int, default=64)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--ref-spp", type=int, default=4096)
@@ -116,14 +117,14 @@ def main(argv=None) -> int:
     if args.timing:
         return timing(args)
     for name in args.scenes.split(","):
-        path, params = SCENES[name]
-        params = {k: v.format(res=args.res) for k, v in params.items()}
+        path, params = scene_params(name, args.res)
         text = scene_text(path)
         g = Gptrace(text, path.parent, params, "cpu")
         m = Mitsuba(text, path.parent, params, "cpu")
         t0 = time.perf_counter()
         ref, ref_mse = reference(g, m, args.ref_spp)
-        print(f"\n{name}: {args.res}x{args.res}, {args.spp} spp, {args.repeats} repeats, "
+        W, H = g.bench.size
+        print(f"\n{name}: {W}x{H}, {args.spp} spp, {args.repeats} repeats, "
               f"reference {args.ref_spp} spp (own RMSE {math.sqrt(ref_mse):.3g}) "
               f"in {time.perf_counter() - t0:.0f} s")
         for base in args.samplers.split(","):
@@ -151,8 +152,7 @@ def timing(args) -> int:
     from gptrace.validation.convergence.specs import label, parse_specs
     specs = parse_specs(args.samplers, "--samplers")
     for name in args.scenes.split(","):
-        path, params = SCENES[name]
-        params = {k: v.format(res=args.res) for k, v in params.items()}
+        path, params = scene_params(name, args.res)
         g = Gptrace(scene_text(path), path.parent, params, "cpu")
         for s in specs:
             g.render(s, args.spp, 0)  # compile
@@ -160,7 +160,8 @@ def timing(args) -> int:
         for r in range(args.timing):
             for k, s in enumerate(specs):
                 best[k] = min(best[k], g.render(s, args.spp, 1 + r)[1])
-        print(f"{name}: {args.res}x{args.res}, {args.spp} spp, best of {args.timing} "
+        W, H = g.bench.size
+        print(f"{name}: {W}x{H}, {args.spp} spp, best of {args.timing} "
               f"(CPU s, interleaved)")
         for s, t in zip(specs, best):
             print(f"  {label(s):24s} {t:.3f} s  x{t / best[0]:.3f}")

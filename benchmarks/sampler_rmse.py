@@ -10,7 +10,8 @@ mean squared error is estimated from the difference of the halves, ``mean (a - b
 ``E (x - ref)^2 = MSE(x) + MSE(ref)`` for a render x independent of the reference.
 Each figure is the mean MSE of ``--repeats`` renders with distinct seeds. Times are CPU
 seconds of the process (all threads of either renderer), which other jobs on a shared
-machine do not inflate, or with ``--clock wall`` elapsed seconds.
+machine do not inflate, or with ``--clock wall`` elapsed seconds. Every film
+gets ``--res`` pixels on its short side, its aspect ratio kept.
 
 Equal spp: every sampler at every ``--spp``. Equal time: Mitsuba's best sampler renders
 each ``--spp`` (warm), and right after each such render gptrace's best sampler renders for
@@ -42,17 +43,26 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "scenes"
 
+#: name: (scene file, ``$`` parameters, the names of its film's width and height).
 SCENES = {
-    "mi-cbox": (SHARED / "mi-cbox/scenes/cbox/cbox.xml", {"res": "{res}"}),
+    "mi-cbox": (SHARED / "mi-cbox/scenes/cbox/cbox.xml", {}, ("res", "res")),
     "bitterli-cornell-box": (SHARED / "bitterli-cornell-box/scenes/cornell-box/scene.xml",
-                             {"integrator": "path", "resx": "{res}", "resy": "{res}"}),
-    "mi-matpreview": (SHARED / "mi-matpreview/scenes/matpreview/matpreview.xml",
-                      {"width": "{res}", "height": "{res}"}),
+                             {"integrator": "path"}, ("resx", "resy")),
+    "mi-matpreview": (SHARED / "mi-matpreview/scenes/matpreview/matpreview.xml", {},
+                      ("width", "height")),
 }
 GPTRACE_SAMPLERS = ("independent", "stratified", "multijitter", "ldsampler", "sobol", "zsobol")
 MITSUBA_SAMPLERS = ("independent", "multijitter", "ldsampler")
 REF_SEED = 50000
 REF_CHUNK = 1024  # spp per reference render (Mitsuba holds a whole render in memory)
+
+
+def scene_params(name: str, res: int) -> tuple[Path, dict]:
+    """(scene file, ``$`` parameters) of scene ``name`` with ``res`` pixels on its film's
+    short side."""
+    from render import fitted_params
+    path, params, (width, height) = SCENES[name]
+    return path, fitted_params(path, res, width, height, params)
 
 
 def scene_text(path: Path) -> str:
@@ -138,7 +148,8 @@ def run_scene(name, path, params, args, out):
     m = Mitsuba(text, path.parent, params, args.clock)
     t0 = time.perf_counter()
     ref, ref_mse = reference(g, m, args.ref_spp)
-    print(f"\n{name}: {args.res}x{args.res}, reference {args.ref_spp} spp "
+    W, H = g.bench.size
+    print(f"\n{name}: {W}x{H}, reference {args.ref_spp} spp "
           f"(own RMSE {math.sqrt(ref_mse):.3g}, mean {ref.mean():.4g}) in "
           f"{time.perf_counter() - t0:.0f} s")
     rec = {"reference_rmse": math.sqrt(ref_mse), "equal_spp": {}, "equal_time": {}}
@@ -194,7 +205,7 @@ def run_scene(name, path, params, args, out):
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--res", type=int, default=64)
+    ap.add_argument("--res", type=int, default=64, help="pixels on the film's short side")
     ap.add_argument("--spp", default="16,64,256")
     ap.add_argument("--repeats", type=int, default=4)
     ap.add_argument("--ref-spp", type=int, default=8192)
@@ -216,11 +227,11 @@ def main(argv=None) -> int:
     print(f"{dr.thread_count()} threads, {args.repeats} repeats per figure")
     out = {}
     for name in args.scenes.split(","):
-        path, params = SCENES[name]
+        path = SCENES[name][0]
         if not path.is_file():
             print(f"{name}: scene file not found ({path})")
             continue
-        run_scene(name, path, {k: v.format(res=args.res) for k, v in params.items()}, args, out)
+        run_scene(name, *scene_params(name, args.res), args, out)
     if args.json:
         Path(args.json).write_text(json.dumps(out, indent=1))
     return 0

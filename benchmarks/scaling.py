@@ -65,7 +65,8 @@ def slope(x, y) -> float:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--res", type=int, default=64)
+    ap.add_argument("--res", type=int, default=64,
+                    help="pixels on the film's short side (the film is square)")
     ap.add_argument("--spp", type=int, default=16)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--sizes", default="9,18,37,73,146,289",

@@ -73,7 +73,8 @@ def measure(mi, text: str, integrator: str, res: int, spp: int, renders: int):
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--res", type=int, default=64)
+    ap.add_argument("--res", type=int, default=64,
+                    help="pixels on the film's short side (the film is square)")
     ap.add_argument("--spp", type=int, default=64)
     ap.add_argument("--renders", type=int, default=16)
     ap.add_argument("--contrast", type=float, default=10.0)

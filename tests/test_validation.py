@@ -121,18 +121,29 @@ def test_quick_suite_against_mitsuba(entry, mi):
 
 
 # --------------------------------------------------------------------------------------
-# Film size: res= on scenes whose file fixes it
+# Film size: res pixels on the film's short side
 # --------------------------------------------------------------------------------------
 
-def _fixed_film_scene(tmp_path, sampler="independent", declare_res=False):
-    """A scene file whose film is 24 x 16 (or ``$res`` x ``$res``) inside the file, with
-    a mirrored camera, clip planes, a fov on the smaller axis and a tent filter."""
-    size = ('<integer name="width" value="$res"/><integer name="height" value="$res"/>'
-            if declare_res else
-            '<integer name="width" value="24"/><integer name="height" value="16"/>')
-    p = tmp_path / f"fixed-{sampler}-{declare_res}.xml"
+_FILMS = {
+    "fixed": ("", '<integer name="width" value="24"/><integer name="height" value="16"/>'),
+    "declared": ('<default name="width" value="24"/><default name="height" value="16"/>',
+                 '<integer name="width" value="$width"/>'
+                 '<integer name="height" value="$height"/>'),
+    "res": ('<default name="res" value="16"/>',
+            '<integer name="width" value="$res"/><integer name="height" value="$res"/>'),
+}
+
+
+def _film_scene(tmp_path, film="fixed", sampler="independent"):
+    """A scene file whose film is 24 x 16 inside the file (``film="fixed"``), 24 x 16 by
+    its parameters ``$width`` and ``$height`` ("declared") or ``$res`` x ``$res``
+    ("res"), with a mirrored camera, clip planes, a fov on the smaller axis and a tent
+    filter."""
+    defaults, size = _FILMS[film]
+    p = tmp_path / f"film-{film}-{sampler}.xml"
     p.write_text(f"""<scene version="3.0.0">
-  {'<default name="res" value="16"/>' if declare_res else ''}
+  {defaults}
+  <integrator type="path"/>
   <sensor type="perspective">
     <string name="fov_axis" value="smaller"/><float name="fov" value="35"/>
     <float name="near_clip" value="0.5"/><float name="far_clip" value="40"/>
@@ -147,6 +158,16 @@ def _fixed_film_scene(tmp_path, sampler="independent", declare_res=False):
     return str(p)
 
 
+def _dict_scene(width=None, height=None) -> dict:
+    """A dict scene for both renderers, its film ``width`` x ``height`` (hdrfilm's
+    768 x 576 when None)."""
+    film = {"type": "hdrfilm", "rfilter": {"type": "box"}}
+    if width is not None:
+        film.update(width=width, height=height)
+    return {"type": "scene", "sensor": {"type": "perspective", "fov": 40, "film": film},
+            "ball": {"type": "sphere", "center": [0, 0, 5]}, "light": {"type": "constant"}}
+
+
 def test_fitted_size_keeps_the_aspect_ratio():
     from gptrace.validation.harness import fitted_size
     assert fitted_size((768, 512), 64) == (96, 64)
@@ -158,53 +179,99 @@ def test_fitted_size_keeps_the_aspect_ratio():
         fitted_size((64, 64), 0)
 
 
-def test_res_prefers_the_declared_parameters(tmp_path):
-    from gptrace.validation.harness import make_side, needs_resize, scene_params
-    declared = _fixed_film_scene(tmp_path, declare_res=True)
-    assert scene_params(declared, {}, 8) == {"res": 8} and not needs_resize(declared, 8)
-    assert make_side("gptrace", declared, None, None, 8).size == (8, 8)
-    fixed = _fixed_film_scene(tmp_path)
-    assert scene_params(fixed, {"x": 1}, 8) == {"x": 1} and needs_resize(fixed, 8)
-    assert not needs_resize(fixed, None)
+@pytest.mark.parametrize("scene,params,res,size", [
+    ("fixed", None, 9, (14, 9)),                       # 24 x 16 -> 13.5 x 9
+    ("declared", None, 9, (14, 9)),                    # not res into $width and $height
+    ("declared", {"width": 10, "height": 30}, 5, (5, 15)),
+    ("declared", None, None, (24, 16)),                # None: the scene's own film
+    ("res", None, 8, (8, 8)),
+    ("res", {"res": 20}, 8, (8, 8)),                   # the scene's own $res is its own
+    ("dict", (30, 20), 10, (15, 10)),
+    ("dict", (20, 30), 10, (10, 15)),
+    ("dict", (None, None), 12, (16, 12)),              # hdrfilm's 768 x 576
+], ids=lambda x: str(x))
+def test_res_is_the_short_side_on_both_sides(tmp_path, mi, scene, params, res, size):
+    """``res`` is the number of pixels on the film's short side and the long side follows
+    the scene's aspect ratio, whatever sets the film (a file's fixed values, its
+    parameters, a dict), on gptrace's side and Mitsuba's alike."""
+    from gptrace.validation.harness import make_side
+    if scene == "dict":
+        src, params = _dict_scene(*params), None
+    else:
+        src = _film_scene(tmp_path, scene)
+    ours, theirs = (make_side(r, src, params, None, res) for r in ("gptrace", "mitsuba"))
+    assert ours.size == theirs.size == size
+    assert tuple(ours.scene.film.size) == tuple(theirs.sensor.film().crop_size()) == size
 
 
-def test_resized_sensors_cast_the_same_rays(tmp_path, mi):
-    """res= on a file with a fixed film: both sides get the film's aspect ratio with res
-    pixels on the short side, keep the horizontal fov (not the file's fov along the
-    smaller axis recomputed for the new shape), transform, clip planes, filter and
-    sampler, and cast the same ray through every film position. Mitsuba's rebuilt sensor
-    at the file's own size renders what the file's sensor renders."""
+@pytest.mark.parametrize("scene", ["fixed", "declared", "dict"])
+def test_resized_sensors_cast_the_same_rays(tmp_path, mi, scene):
+    """A resized film, on a file's fixed film, on one its parameters set and on a dict's:
+    both sides keep the horizontal fov (not the fov along the smaller axis recomputed for
+    the new shape), transform, clip planes, filter and sampler, and cast the same ray
+    through every film position."""
     from gptrace.backend import Array2f
-    from gptrace.validation.harness import make_side, mitsuba_sensor_resized
-    path = _fixed_film_scene(tmp_path)
-    ours, theirs = make_side("gptrace", path, res=9), make_side("mitsuba", path, res=9)
-    assert ours.size == theirs.size == (14, 9)          # 24 x 16 -> 13.5 x 9
-    original = mi.load_file(path).sensors()[0]
+    from gptrace.validation.harness import make_side
+    src = _dict_scene(30, 20) if scene == "dict" else _film_scene(tmp_path, scene)
+    ours, theirs = make_side("gptrace", src, res=9), make_side("mitsuba", src, res=9)
+    assert ours.size == theirs.size == (14, 9)          # 3:2 -> 13.5 x 9
+    original = (mi.load_dict(src) if scene == "dict" else mi.load_file(src)).sensors()[0]
     x_fov = float(mi.traverse(original)["x_fov"][0])
     assert np.isclose(ours.scene.camera.fov_x, x_fov, rtol=1e-6)
     assert float(mi.traverse(theirs.sensor)["x_fov"][0]) == x_fov
-    assert (ours.scene.camera.near_clip, ours.scene.camera.far_clip) == (0.5, 40.0)
+    if scene != "dict":
+        assert (ours.scene.camera.near_clip, ours.scene.camera.far_clip) == (0.5, 40.0)
+        assert "TentFilter" in str(theirs.sensor.film().rfilter())
+        assert type(ours.scene.film.rfilter).__name__ == "TentFilter"
     assert theirs.sensor.sampler().class_name() == "IndependentSampler"
-    assert "TentFilter" in str(theirs.sensor.film().rfilter())
-    assert type(ours.scene.film.rfilter).__name__ == "TentFilter"
     uv = np.random.default_rng(4).random((2, 4096))
     ray = ours.scene.camera.sample_ray(Array2f(*uv))
     ref, _ = theirs.sensor.sample_ray(0.0, 0.5, mi.Point2f(*uv), mi.Point2f(0.5, 0.5))
     for a, b in ((ray.o, ref.o), (ray.d, ref.d)):
         assert np.allclose(np.array(a), np.array(b), atol=2e-5)
     assert np.allclose(np.array(ray.maxt), np.array(ref.maxt), rtol=1e-4)
-    # The same sensor rebuilt at its own size: the same depth image up to the rounding
-    # of its transform's inverse (a matrix instead of a look-at).
-    scene = mi.load_file(path)
-    depth = mi.load_dict({"type": "depth"})
-    rebuilt = mitsuba_sensor_resized(mi, scene.sensors()[0], 24, 16)
-    a, b = (np.asarray(mi.render(scene, sensor=s, spp=4, seed=1, integrator=depth))
-            for s in (scene.sensors()[0], rebuilt))
-    assert a.shape == b.shape == (16, 24, 3) and np.allclose(a, b, rtol=1e-5, atol=1e-6)
-    assert 0.1 < np.mean(a > 0) < 0.9  # the sphere and its silhouette are in view
     # Samplers that span the image learn the new size.
-    halton = make_side("gptrace", _fixed_film_scene(tmp_path, "halton"), res=9)
-    assert halton.scene.sampler.width == 14 and halton.size == (14, 9)
+    if scene == "fixed":
+        halton = make_side("gptrace", _film_scene(tmp_path, "fixed", "halton"), res=9)
+        assert halton.scene.sampler.width == 14 and halton.size == (14, 9)
+
+
+def test_a_film_resized_at_its_aspect_ratio_renders_as_loaded_at_that_size(tmp_path, mi):
+    """Resizing keeps everything but the film's size: at the file's own aspect ratio,
+    Mitsuba's resized sensor renders what the file loaded at that size renders, up to
+    the order of its threads' atomic film sums (a sensor inside a medium included), and
+    gptrace's camera casts the same rays, bit for bit."""
+    from gptrace.backend import Array2f
+    from gptrace.loader import load_file
+    from gptrace.scenes import HERE
+    from gptrace.validation.harness import make_side
+    path = _film_scene(tmp_path, "declared")
+    medium = str(HERE / "validation" / "medium-sensor.xml")     # $res 32
+    for src, res, native in ((path, 24, {"width": "36", "height": "24"}),
+                             (medium, 16, {"res": "16"})):
+        theirs = make_side("mitsuba", src, res=res)
+        loaded = mi.load_file(src, **native)
+        a, b = (np.asarray(mi.render(s, sensor=s.sensors()[0], spp=2, seed=1))
+                for s in (theirs.scene, loaded))
+        assert a.shape[:2] == tuple(reversed(theirs.size)), src
+        np.testing.assert_allclose(a, b, rtol=1e-5, atol=1e-6, err_msg=src)
+    ours, loaded = make_side("gptrace", path, res=24), load_file(path, width=36, height=24)
+    assert ours.size == tuple(loaded.film.size) == (36, 24)
+    uv = Array2f(*np.random.default_rng(5).random((2, 1024)))
+    a, b = ours.scene.camera.sample_ray(uv), loaded.camera.sample_ray(uv)
+    assert np.array_equal(np.array(a.d), np.array(b.d))
+    assert np.array_equal(np.array(a.o), np.array(b.o))
+
+
+def test_suite_films_at_both_settings():
+    """The fov scenes keep fov.xml's 3:2 film, 48 x 32, at quick and full settings; a
+    square scene gets res x res."""
+    from gptrace.validation.harness import make_side
+    for name, mode, size in (("fov-x", "quick", (48, 32)), ("fov-larger", "full", (48, 32)),
+                             ("cbox", "quick", (32, 32)), ("cbox", "full", (64, 64))):
+        e = suite.BY_NAME[name]
+        s = e.settings(mode)
+        assert make_side("gptrace", str(e.path), s["params"], None, s["res"]).size == size
 
 
 def test_pointwise_errors_are_relative_above_the_floor():
@@ -339,11 +406,11 @@ def test_planted_albedo_bias_fails_and_the_scene_passes_against_itself(mi):
     from gptrace.validation import sequential as sq
     from gptrace.validation.harness import make_side
     low, ref = (str(HERE / "validation" / f"albedo-{n}.xml") for n in ("2pct", "ref"))
-    ours = make_side("gptrace", low, short_side=32)
+    ours = make_side("gptrace", low, res=32)
     assert ours.size == (48, 32)
     kw = dict(spp=128, first_passes=16, mean_target=0.01, block_target=0.012, seed=3)
     for reference, verdict in ((ref, sq.FAIL), (low, sq.PASS)):
-        out, c, _, _ = sq.run_looks(ours, make_side("mitsuba", reference, short_side=32),
+        out, c, _, _ = sq.run_looks(ours, make_side("mitsuba", reference, res=32),
                                     **kw)
         assert out.verdict == verdict, (reference, out.reason, c.p_value, c.max_abs_t)
         assert (c.p_value <= out.looks[-1].level) == (verdict == sq.FAIL)

@@ -141,10 +141,10 @@ def power(variants: dict, scene: str, trials: int = 10, mode: str = "quick",
     return out
 
 
-#: The sequential calibration's settings: a 48 x 32 film (64 block tests), passes of
+#: The sequential calibration's settings: a 32 x 32 film (48 block tests), passes of
 #: 4 spp and targets that a few dozen passes reach, so that trials stop after different
 #: numbers of rounds within minutes.
-SEQUENTIAL = {"scene": "max-depth-3", "short_side": 32, "spp": 4, "first_passes": 16,
+SEQUENTIAL = {"scene": "max-depth-3", "res": 32, "spp": 4, "first_passes": 16,
               "mean_target": 0.025, "block_target": 0.04, "max_passes": 160}
 
 
@@ -162,8 +162,7 @@ def calibrate_sequential(renderer: str = "gptrace", trials: int = 200, settings=
     a suite scene, trials with disjoint seeds (``SEQUENTIAL`` by default)."""
     s = dict(SEQUENTIAL, **(settings or {}))
     e = BY_NAME[s["scene"]]
-    side = make_side(renderer, str(e.path), e.settings("quick")["params"], None,
-                     short_side=s["short_side"])
+    side = make_side(renderer, str(e.path), e.settings("quick")["params"], None, s["res"])
     cap = s["max_passes"]
     if 2 * cap * trials > 1 << 16 and renderer == "gptrace":
         raise ValueError(f"{trials} trials of up to {cap} passes per side exceed gptrace's "

@@ -5,19 +5,19 @@ import json
 import sys
 
 from .compare import DEFAULT_ALPHA, DEFAULT_BLOCK
-from .sequential import EXIT_CODES, FIRST_PASSES, SHORT_SIDE, SPP, TIME
+from .sequential import EXIT_CODES, FIRST_PASSES, RES, SPP, TIME
 
 HELP = "test that gptrace agrees with Mitsuba 3 in expectation (one scene or the suite)"
 DESCRIPTION = """\
 Render a scene K times in gptrace and in Mitsuba 3 (llvm_ad_rgb) with distinct seeds and
 test, block by block (Welch's t, Holm over blocks and channels) and on the whole-image
-mean, whether the two agree in expectation. One scene without --quick/--full: the film
-is fitted to 64 px on its short side and passes are added in rounds until the 99%
-interval of the image mean is within 0.5% and the median block's within 1%, or --time
-runs out (then INCONCLUSIVE, unless a look rejected). Without SCENE, runs the validation suite
-(--full by default). Writes a JSON record, EXRs of both means with standard errors, PNGs
-and an HTML report. Exit status: 0 PASS, 1 FAIL (any scene of the suite without a known
-issue), 2 error, 3 INCONCLUSIVE."""
+mean, whether the two agree in expectation. The film keeps the scene's aspect ratio with
+--res pixels on its short side. One scene without --quick/--full: passes are added in
+rounds until the 99% interval of the image mean is within 0.5% and the median block's
+within 1%, or --time runs out (then INCONCLUSIVE, unless a look rejected). Without SCENE,
+runs the validation suite (--full by default). Writes a JSON record, EXRs of both means
+with standard errors, PNGs and an HTML report. Exit status: 0 PASS, 1 FAIL (any scene of
+the suite without a known issue), 2 error, 3 INCONCLUSIVE."""
 
 
 def _integrator(text):
@@ -44,9 +44,11 @@ def add_validate_parser(subparsers):
     v.add_argument("--list", action="store_true", help="list the suite's scenes and exit")
     mode = v.add_mutually_exclusive_group()
     mode.add_argument("--quick", action="store_true",
-                      help="fixed small settings for CI (32 px, 16 passes x 32 spp)")
+                      help="fixed small settings for CI (32 px on the short side, 16 "
+                           "passes x 32 spp)")
     mode.add_argument("--full", action="store_true",
-                      help="fixed full settings (64 px, 32 passes x 64 spp; suite default)")
+                      help="fixed full settings (64 px on the short side, 32 passes x 64 "
+                           "spp; suite default)")
     v.add_argument("--time", type=float, default=None, metavar="SECONDS",
                    help="one scene without --quick/--full: time budget "
                         f"(default {TIME:g} s)")
@@ -60,8 +62,8 @@ def add_validate_parser(subparsers):
     from gptrace.cli import add_define_argument
     add_define_argument(v)
     v.add_argument("--res", type=int, default=None,
-                   help="film width and height (--quick/--full), or the short side of the "
-                        f"film at the scene's aspect ratio (default {SHORT_SIDE})")
+                   help="pixels on the film's short side; the long side keeps the scene's "
+                        f"aspect ratio (default {RES}; 32 with --quick)")
     v.add_argument("--spp", type=int, default=None,
                    help=f"samples per pixel of each pass (default {SPP} for one scene)")
     v.add_argument("--passes", type=int, default=None,
@@ -123,8 +125,8 @@ def cmd_validate(args) -> int:
     s.update({k: v for k, v in overrides.items() if v is not None})
     try:
         v = validate(args.scene, integrator=integ, ref_integrator=ref_integ,
-                     ref_scene=args.ref_scene, params=params, res=s["res"] if args.res or
-                     _has_res(args.scene) else None, spp=s["spp"], passes=s["passes"],
+                     ref_scene=args.ref_scene, params=params, res=s["res"], spp=s["spp"],
+                     passes=s["passes"],
                      block=s.get("block") or DEFAULT_BLOCK, alpha=args.alpha, seed=args.seed)
     except (SceneError, FileNotFoundError, ValueError) as e:
         print(f"gptrace validate: error: {e}", file=sys.stderr)
@@ -163,7 +165,7 @@ def _validate_to_precision(args, params, integ, ref_integ, log) -> int:
     log(f"{kw.get('name') or scene}: adding passes until the image mean is within "
         f"±0.5% and the median block within ±1% (99% CI), or {budget:g} s")
     try:
-        v = validate_to_precision(scene, short_side=args.res or SHORT_SIDE,
+        v = validate_to_precision(scene, res=args.res or RES,
                                   first_passes=args.passes or FIRST_PASSES,
                                   time_budget=budget, alpha=args.alpha,
                                   seed=args.seed, log=log, **kw)
@@ -184,12 +186,3 @@ def _validate_to_precision(args, params, integ, ref_integ, log) -> int:
         f"  -> {args.output}/{rec['dir']}/report.html")
     return EXIT_CODES[o.verdict]
 
-
-def _has_res(scene) -> bool:
-    """Whether ``scene`` declares a film-size parameter (so the mode's res applies)."""
-    from .harness import RES_PARAMS, declared_params, resolve_scene
-    try:
-        src = resolve_scene(scene)
-    except (FileNotFoundError, TypeError):
-        return False
-    return isinstance(src, str) and bool(declared_params(src) & set(RES_PARAMS))

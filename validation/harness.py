@@ -11,56 +11,31 @@ Scenes are given as an XML path, a Mitsuba-style dict, or a name: a built-in sce
 (``cornell-box``) or a validation scene (``validation/cbox``). Integrators are given as
 ``None`` (the scene's own), a plugin type name (``"path"``), a plugin dict
 (``{"type": "path", "max_depth": 3}``), or, for gptrace only, an integrator object.
+
+``res`` is the number of pixels on the film's short side; the long side follows the
+scene's aspect ratio (:func:`fitted_size`). Each side loads the scene as it is, its own
+parameters (``$res`` too) left to the file, and then gives the film that size, so that
+both sides render the same one (:meth:`gptrace.scene.Scene.resize_film`,
+:func:`resize_mitsuba_film`).
 """
 from __future__ import annotations
 
 import copy
 import math
-import re
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
 import gptrace  # noqa: F401  (sets up libLLVM before Mitsuba initialises Dr.Jit)
 
 MITSUBA_VARIANT = "llvm_ad_rgb"
-#: Parameter names that set the film size, in the order they are tried by ``res=``.
-RES_PARAMS = ("res", "resx", "resy", "width", "height")
 
 
 def resolve_scene(scene):
     """An XML path (str) or a dict for ``scene`` (``gptrace.scenes.resolve``)."""
     from gptrace.scenes import resolve
     return resolve(scene)
-
-
-def declared_params(path: str) -> set[str]:
-    """Names of the ``<default>`` parameters declared in the scene file ``path``."""
-    text = Path(path).read_text(encoding="utf-8", errors="replace")
-    return set(re.findall(r"<default\s+name\s*=\s*[\"']([^\"']+)[\"']", text))
-
-
-def scene_params(scene, params: dict | None = None, res: int | None = None) -> dict:
-    """The ``$name`` parameters for loading ``scene`` (a path): ``params``, plus ``res``
-    written into every film-size parameter the file declares (res, resx, resy, width,
-    height) that ``params`` does not set already. A file that declares none of them is
-    resized after loading instead (:func:`needs_resize`)."""
-    out = dict(params or {})
-    if res is not None and isinstance(scene, str):
-        for n in RES_PARAMS:
-            if n in declared_params(scene):
-                out.setdefault(n, res)
-    return out
-
-
-def needs_resize(scene, res: int | None) -> bool:
-    """Whether ``res`` must replace the film size of the scene file ``scene`` once loaded:
-    the file declares no film-size parameter to write it into (dicts get ``res`` as
-    their film's width and height)."""
-    return (res is not None and isinstance(scene, str)
-            and not declared_params(scene) & set(RES_PARAMS))
 
 
 def fitted_size(size, res: int) -> tuple[int, int]:
@@ -73,42 +48,15 @@ def fitted_size(size, res: int) -> tuple[int, int]:
     return (long_, res) if W >= H else (res, long_)
 
 
-def mitsuba_sensor_resized(mi, sensor, width: int, height: int):
-    """A Mitsuba ``perspective`` sensor equal to ``sensor`` but with a ``width`` x
-    ``height`` film: the same horizontal field of view (``x_fov``, so the view keeps its
-    width and the new aspect ratio sets its height), world transform, clip planes,
-    principal point, reconstruction filter and sampler."""
-    if sensor.class_name() != "PerspectiveCamera":
-        raise ValueError(f"cannot resize the film of a {sensor.class_name()} sensor "
-                         "(only perspective)")
+def resize_mitsuba_film(mi, sensor, width: int, height: int) -> None:
+    """Give the film of the Mitsuba ``sensor`` ``width`` x ``height`` pixels in place.
+    Everything else of the sensor stays (medium, filter, sampler, clip planes); a
+    ``perspective`` keeps its horizontal field of view (``x_fov``), so the new aspect
+    ratio sets its vertical extent, as ``Scene.resize_film`` does in gptrace."""
     p = mi.traverse(sensor)
-    m = np.asarray(sensor.world_transform().matrix, dtype=np.float64).reshape(4, 4)
-    film = sensor.film()
-    return mi.load_dict({
-        "type": "perspective", "fov_axis": "x", "fov": float(p["x_fov"][0]),
-        "near_clip": float(sensor.near_clip()), "far_clip": float(sensor.far_clip()),
-        "principal_point_offset_x": float(p["principal_point_offset_x"][0]),
-        "principal_point_offset_y": float(p["principal_point_offset_y"][0]),
-        "to_world": mi.ScalarTransform4f(m.tolist()),
-        "sampler": sensor.sampler(),
-        "film": {"type": "hdrfilm", "width": int(width), "height": int(height),
-                 "rfilter": film.rfilter()}})
-
-
-def _check_sizes(res, short_side) -> None:
-    if res is not None and short_side is not None:
-        raise ValueError("give res or short_side, not both")
-
-
-def _dict_with_res(scene: dict, res: int | None) -> dict:
-    scene = copy.deepcopy(scene)
-    if res is None:
-        return scene
-    for v in scene.values():
-        if isinstance(v, dict) and v.get("type") in ("perspective",):
-            film = v.setdefault("film", {"type": "hdrfilm"})
-            film["width"] = film["height"] = int(res)
-    return scene
+    p["film.size"] = p["film.crop_size"] = [int(width), int(height)]
+    p["film.crop_offset"] = [0, 0]
+    p.update()
 
 
 def _integrator_dict(spec) -> dict | None:
@@ -127,18 +75,15 @@ class GptraceSide:
     name = "gptrace"
 
     def __init__(self, scene, params: dict | None = None, integrator=None,
-                 res: int | None = None, short_side: int | None = None):
+                 res: int | None = None):
         from gptrace.loader import load_dict, load_file
-        _check_sizes(res, short_side)
         src = resolve_scene(scene)
         if isinstance(src, dict):
-            self.scene = load_dict(_dict_with_res(src, res))
+            self.scene = load_dict(copy.deepcopy(src))
         else:
-            self.scene = load_file(src, **scene_params(src, params, res))
-            if needs_resize(src, res):
-                self.scene.resize_film(*fitted_size(self.scene.film.size, res))
-        if short_side is not None:
-            size = fitted_size(self.scene.film.size, short_side)
+            self.scene = load_file(src, **(params or {}))
+        if res is not None:
+            size = fitted_size(self.scene.film.size, res)
             if size != tuple(self.scene.film.size):
                 self.scene.resize_film(*size)
         self.source = src if isinstance(src, str) else "<dict>"
@@ -173,29 +118,25 @@ class MitsubaSide:
     name = "mitsuba"
 
     def __init__(self, scene, params: dict | None = None, integrator=None,
-                 res: int | None = None, short_side: int | None = None):
-        _check_sizes(res, short_side)
+                 res: int | None = None):
         mi = mitsuba()
         self.mi = mi
         src = resolve_scene(scene)
         if isinstance(src, dict):
-            self.scene = mi.load_dict(_dict_with_res(src, res))
+            self.scene = mi.load_dict(copy.deepcopy(src))
         else:
             self.scene = mi.load_file(src, **{k: str(v) if not isinstance(v, str) else v
-                                               for k, v in scene_params(src, params, res).items()})
+                                               for k, v in (params or {}).items()})
         self.source = src if isinstance(src, str) else "<dict>"
         d = _integrator_dict(integrator)
         if integrator is not None and d is None:
             raise TypeError("the Mitsuba integrator must be a type name or a plugin dict")
         self.integrator = mi.load_dict(d) if d is not None else None
         self.sensor = self.scene.sensors()[0]
-        if needs_resize(src, res):
+        if res is not None:
             size = fitted_size(self.sensor.film().crop_size(), res)
-            self.sensor = mitsuba_sensor_resized(mi, self.sensor, *size)
-        if short_side is not None:
-            size = fitted_size(self.sensor.film().crop_size(), short_side)
             if size != tuple(int(s) for s in self.sensor.film().crop_size()):
-                self.sensor = mitsuba_sensor_resized(mi, self.sensor, *size)
+                resize_mitsuba_film(mi, self.sensor, *size)
         self.size = tuple(int(s) for s in self.sensor.film().crop_size())
 
     def render(self, spp: int, seed: int) -> np.ndarray:
@@ -207,16 +148,14 @@ class MitsubaSide:
 SIDES = {"gptrace": GptraceSide, "mitsuba": MitsubaSide}
 
 
-def make_side(renderer: str, scene, params=None, integrator=None, res=None,
-              short_side=None):
-    """A side by renderer name, ``"gptrace"`` or ``"mitsuba"``. ``res`` sets the film
-    size as :func:`scene_params` says; ``short_side`` instead fits the scene's own film to
-    that many pixels on its short side, keeping its aspect ratio (:func:`fitted_size`)."""
+def make_side(renderer: str, scene, params=None, integrator=None, res=None):
+    """A side by renderer name, ``"gptrace"`` or ``"mitsuba"``; ``res``: pixels on the
+    film's short side, the scene's aspect ratio kept (None: the scene's own film)."""
     try:
         cls = SIDES[renderer]
     except KeyError:
         raise ValueError(f"unknown renderer {renderer!r} (expected one of {', '.join(SIDES)})")
-    return cls(scene, params=params, integrator=integrator, res=res, short_side=short_side)
+    return cls(scene, params=params, integrator=integrator, res=res)
 
 
 @dataclass

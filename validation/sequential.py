@@ -64,7 +64,7 @@ from .harness import render_passes
 
 MEAN_TARGET = 0.005
 BLOCK_TARGET = 0.01
-SHORT_SIDE = 64
+RES = 64                   # pixels on the film's short side
 SPP = 32
 FIRST_PASSES = 16
 TIME = 120.0
@@ -211,28 +211,28 @@ def _typical(seconds: list) -> float:
 
 def validate_to_precision(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
                           params: dict | None = None, ref_params: dict | None = None,
-                          short_side: int = SHORT_SIDE, spp: int = SPP,
+                          res: int = RES, spp: int = SPP,
                           first_passes: int = FIRST_PASSES, block: int = cmp.DEFAULT_BLOCK,
                           alpha: float = cmp.DEFAULT_ALPHA, time_budget: float = TIME,
                           mean_target: float = MEAN_TARGET, block_target: float = BLOCK_TARGET,
                           seed: int = 0, renderer: str = "gptrace", reference: str = "mitsuba",
                           name: str | None = None, log=None):
-    """:func:`run_looks` on ``scene`` (arguments as ``validate.validate``; the film is fitted
-    to ``short_side`` pixels on its short side, at the scene's aspect ratio). Returns a
+    """:func:`run_looks` on ``scene`` (arguments as ``validate.validate``: the film gets
+    ``res`` pixels on its short side, at the scene's aspect ratio). Returns a
     ``validate.Validation`` whose ``outcome`` holds the verdict."""
     from .validate import Validation, describe, make_sides, scene_name
     t0 = time.perf_counter()
     if ref_integrator == "same":
         ref_integrator = integrator if isinstance(integrator, (str, dict)) else None
     side_a, side_b = make_sides(scene, ref_scene, renderer, reference, params, ref_params,
-                                integrator, ref_integrator, short_side=short_side)
+                                integrator, ref_integrator, res)
     ref_seed = seed + MAX_PASSES if renderer == reference else seed
     outcome, c, a, b = run_looks(side_a, side_b, spp=spp, first_passes=first_passes,
                                  seed=seed, ref_seed=ref_seed, block=block, alpha=alpha,
                                  mean_target=mean_target, block_target=block_target,
                                  time_budget=time_budget, log=log)
     settings = describe(scene, ref_scene, renderer, reference, integrator, ref_integrator,
-                        params, ref_params, mode="precision", short_side=short_side,
+                        params, ref_params, mode="precision", res=res,
                         size=list(side_a.size), spp=spp, passes=a.count, ref_spp=spp,
                         ref_passes=b.count, block=block, alpha=alpha, seed=seed,
                         ref_seed=ref_seed, time=time_budget)

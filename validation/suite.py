@@ -21,6 +21,7 @@ from .compare import DEFAULT_ALPHA, DEFAULT_BLOCK
 REPO = Path(__file__).resolve().parents[1]
 SCENES = _BUILTIN / "validation"  # package data of gptrace.scenes
 
+#: ``res``: pixels on the film's short side, the scene's aspect ratio kept (harness).
 QUICK = {"res": 32, "spp": 32, "passes": 16}
 FULL = {"res": 64, "spp": 64, "passes": 32}
 
@@ -64,8 +65,6 @@ class Entry:
 
 _CORE = ["path", "perspective", "hdrfilm", "independent", "diffuse"]
 _VOLPATH = ["volpath"] + _CORE[1:]
-_FOV = {"width": 48, "height": 32, "res": None}
-_FOV_FULL = {"width": 96, "height": 64, "res": None}
 
 #: Mitsuba 3.9.1's ``direct`` gives each of its n emitter samples of a delta light (the
 #: scene's point light) weight 1 instead of 1/n, so with n > 1 it adds that light n
@@ -104,8 +103,9 @@ SUITE: list[Entry] = [
           params={"filter": f})
     for f in ("box", "tent", "gaussian")
 ] + [
+    # fov.xml's 48 x 32 film at full settings too, the size their full results are from.
     Entry(f"fov-{a}", "fov.xml", _CORE + ["cube", "sphere"], params={"fov_axis": a},
-          quick=dict(_FOV), full=dict(_FOV_FULL))
+          full={"res": 32})
     for a in ("x", "y", "diagonal", "smaller", "larger")
 ] + [
     Entry("emitter-default-bsdf", "emitter-default-bsdf.xml",
@@ -257,6 +257,8 @@ SUITE: list[Entry] = [
           ("volpathmis-grid", "medium-grid",
            ["heterogeneous", "gridvolume", "constvolume", "hg", "null", "area"], {}),
           ("volpathmis-sensor", "medium-sensor", ["homogeneous", "null", "area"], {}))],
+    # Real scenes: films of 683 x 512 (mi-matpreview), 960 x 540 (lajolla), 768 x 512
+    # (veach-mis), 960 x 720 (normalmap), the others square; res pixels on the short side.
     Entry("mi-cbox", "../shared/scenes/mi-cbox/scenes/cbox/cbox.xml",
           _CORE + ["obj", "area", "gaussian"]),
     Entry("mi-matpreview", "../shared/scenes/mi-matpreview/scenes/matpreview/matpreview.xml",
@@ -267,7 +269,6 @@ SUITE: list[Entry] = [
     Entry("bitterli-cornell-box", "../shared/scenes/bitterli-cornell-box/scenes/cornell-box/scene.xml",
           _CORE + ["twosided", "rectangle", "cube", "area", "tent"],
           params={"integrator": "path"}),
-    # Fixed film sizes (768 x 512, 960 x 720): res sets the short side (harness.fitted_size).
     Entry("mi-docs-veach-mis", "../shared/scenes/mi-docs-veach-mis/docs/scenes/integrator_direct_both.xml",
           ["direct", "perspective", "hdrfilm", "independent", "gaussian", "sphere", "obj",
            "area", "diffuse", "roughplastic"]),
@@ -288,9 +289,7 @@ def plugins_in(entry: Entry, mode: str = "quick") -> set[str]:
     from gptrace import registry
     from gptrace.readers.xml import load_xml
 
-    from .harness import scene_params
-    s = entry.settings(mode)
-    d = load_xml(str(entry.path), **scene_params(str(entry.path), s["params"], s["res"]))
+    d = load_xml(str(entry.path), **entry.settings(mode)["params"])
     found = set()
 
     def visit(x):

@@ -67,9 +67,9 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
     reference side's scene. ``integrator``: ``None`` for the scene's own, a type name or a
     plugin dict (or a gptrace integrator object); ``ref_integrator`` defaults to the same
     spec when that is a name or dict, else to the scene's own. ``params`` are ``$name``
-    overrides for both sides (``ref_params`` replaces them for the reference), ``res``
-    sets every film-size parameter the file declares, or, in a file that declares none,
-    the short side of its film (``harness.fitted_size``). Seeds: ``seed, seed+1, ...``; the
+    overrides for both sides (``ref_params`` replaces them for the reference); ``res`` is
+    the number of pixels on the film's short side, the scene's aspect ratio kept
+    (``harness.fitted_size``; None: the scene's own film). Seeds: ``seed, seed+1, ...``; the
     reference uses ``ref_seed`` (default: ``seed``, or ``seed + passes`` when both sides
     are the same renderer, so their passes are disjoint). ``sides`` may pass two already
     loaded sides to skip loading."""
@@ -82,7 +82,7 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
         ref_seed = seed + passes if renderer == reference else seed
     if sides is None:
         sides = make_sides(scene, ref_scene, renderer, reference, params, ref_params,
-                           integrator, ref_integrator, res=res)
+                           integrator, ref_integrator, res)
     side_a, side_b = sides
     if side_a.size != side_b.size:
         raise ValueError(f"film sizes differ: {renderer} {side_a.size}, "
@@ -98,12 +98,12 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
 
 
 def make_sides(scene, ref_scene, renderer, reference, params, ref_params, integrator,
-               ref_integrator, **size):
-    """The two sides of a validation (arguments as :func:`validate`; ``size``: ``res`` or
-    ``short_side`` for ``harness.make_side``); their film sizes must agree."""
-    a = make_side(renderer, scene, params, integrator, **size)
+               ref_integrator, res=None):
+    """The two sides of a validation (arguments as :func:`validate`); their film sizes
+    must agree."""
+    a = make_side(renderer, scene, params, integrator, res)
     b = make_side(reference, scene if ref_scene is None else ref_scene,
-                  params if ref_params is None else ref_params, ref_integrator, **size)
+                  params if ref_params is None else ref_params, ref_integrator, res)
     if a.size != b.size:
         raise ValueError(f"film sizes differ: {renderer} {a.size}, {reference} {b.size}")
     return a, b

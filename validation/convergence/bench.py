@@ -65,10 +65,11 @@ class Bench:
         film = _child(sensor_d, "film")
         film_d = film[1] if film else sensor_d.setdefault("film", {"type": "hdrfilm"})
         if res is not None:
-            # Width ``res``, the height keeping the film's aspect ratio (Mitsuba's
+            # ``res`` pixels on the short side, the film's aspect ratio kept (Mitsuba's
             # defaults 768 x 576 where the file gives none).
-            w, h = int(film_d.get("width", 768)), int(film_d.get("height", 576))
-            film_d["width"], film_d["height"] = int(res), max(1, round(res * h / w))
+            from ..harness import fitted_size
+            film_d["width"], film_d["height"] = fitted_size(
+                (film_d.get("width", 768), film_d.get("height", 576)), res)
         sampler = _child(sensor_d, "sampler")
         self.scene_sampler = {k: v for k, v in (sampler[1] if sampler else
                                                 {"type": "independent"}).items()

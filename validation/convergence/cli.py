@@ -53,7 +53,8 @@ def add_compare_parser(subparsers):
     from gptrace.cli import add_define_argument
     add_define_argument(c)
     c.add_argument("--res", type=int, default=None,
-                   help="film width in pixels (the height keeps the aspect ratio)")
+                   help="pixels on the film's short side (the long side keeps the "
+                        "aspect ratio)")
     c.add_argument("-o", "--output", default="compare", help="output folder (default ./compare)")
     c.set_defaults(func=cmd_compare)
     return c
