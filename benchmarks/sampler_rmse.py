@@ -15,9 +15,9 @@ gets ``--res`` pixels on its short side, its aspect ratio kept.
 
 Equal spp: every sampler at every ``--spp``. Equal time: Mitsuba's best sampler renders
 each ``--spp`` (warm), and right after each such render gptrace's best sampler renders for
-as long as it took (``validation.convergence.equal_time.render_equal_time``: compilation excluded,
-one render of the largest whole sample set the budget fits, with one seed), so both see
-the same load on a shared machine.
+as long as it took (``validation.convergence.equal_time.render_equal_time``: compilation
+excluded, one render of the largest whole sample set the budget fits, with one seed), so
+both see the same load on a shared machine.
 "Best" is the lowest RMSE at the largest spp.
 
     python benchmarks/sampler_rmse.py [--res 64] [--spp 16,64,256] [--repeats 4]
