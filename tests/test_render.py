@@ -364,3 +364,45 @@ def test16_the_callers_budget_and_checkpoint_are_inputs(tmp_path):
     assert len(r.checkpoint.read()[1]["passes"]) == r.passes
     with pytest.raises(dataclasses.FrozenInstanceError):
         budget.spp = 3
+
+
+GARBAGE_DURING_RECORDING = """
+import gc
+import gptrace.loader, gptrace.render
+from gptrace.render import loop
+
+garbage = []
+traced = loop._frozen.trace
+
+def collect_inside(scene, *args):
+    # An earlier scene, held only by a reference cycle, becomes garbage, and automatic
+    # collections run while this scene's pass is being recorded.
+    if garbage:
+        garbage.clear()
+        gc.set_threshold(1, 1, 1)
+        _ = [[] for _ in range(100)]
+        gc.set_threshold(700, 10, 10)
+    return traced(scene, *args)
+
+loop._frozen.trace = collect_inside      # the recordings of scenes made from now on
+a = gptrace.loader.load(None, spp=4)
+for seed in range(2):
+    gptrace.render.render(a, seed=seed)  # a: traced, then recorded
+b = gptrace.loader.load(None, spp=4)
+gptrace.render.render(b, seed=0)         # b: its first pass traced
+cycle = [a]
+cycle.append(cycle)
+garbage.append(cycle)
+del a, cycle
+gptrace.render.render(b, seed=1, spp=8)  # b: recorded, a collected meanwhile
+print("rendered")
+"""
+
+
+def test17_garbage_is_not_collected_inside_a_recording():
+    """A collection inside a recording that frees an earlier scene's host-backed arrays
+    would terminate the process (Dr.Jit cannot record their release): the collector is
+    paused while a pass is recorded. Run in a subprocess, which such a failure kills."""
+    out = subprocess.run([sys.executable, "-c", GARBAGE_DURING_RECORDING],
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0 and "rendered" in out.stdout, out.stderr[-2000:]

@@ -27,6 +27,7 @@ pass that another thread's pass would wait for is traced.
 from __future__ import annotations
 
 import contextlib
+import gc
 import itertools
 import threading
 import weakref
@@ -86,6 +87,22 @@ def scene_inputs(scene) -> tuple[list, tuple]:
     return arrays, signature
 
 
+@contextlib.contextmanager
+def _no_collection():
+    """Python's cyclic garbage collector paused: a collection inside a recording that
+    frees garbage holding host-backed Dr.Jit arrays (an earlier scene's buffers) makes
+    Dr.Jit enqueue their release, which a recording cannot hold, and it terminates the
+    process ("enqueue_host_func(): this function cannot be recorded"). The garbage is
+    collected after the pass instead."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
 class _Scene:
     """The recordings of one scene."""
 
@@ -137,7 +154,8 @@ class FrozenPasses:
         s.inputs = inputs if key in self._rendering else None
         before = s.fn.n_recordings
         try:
-            out = s.fn(seed, spp, offset, arrays, s.token(signature))
+            with _no_collection():
+                out = s.fn(seed, spp, offset, arrays, s.token(signature))
         except RuntimeError:   # Dr.Jit could not record it: traced as usual
             s.failures, s.inputs = s.failures + 1, None
             return self.trace(scene, seed, spp, offset)
