@@ -115,6 +115,8 @@ def main() -> None:
     ap.add_argument("--only", choices=sorted(MESHES), help="only this mesh (triangles)")
     args, mi = parse_and_set_up(ap)
     first, second = first_build()
+    from gptrace.backend import describe
+    print(describe())
     print(f"first BVH of a process (200 triangles): {first:.3f} s, the next {second * 1e3:.1f} ms "
           f"(numba import and kernel cache load: {first - second:.3f} s)")
     for n_grid in [MESHES[args.only]] if args.only else MESHES.values():

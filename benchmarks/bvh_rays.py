@@ -179,6 +179,8 @@ def parse_and_set_up(ap: argparse.ArgumentParser):
     import mitsuba as mi
 
     mi.set_variant("llvm_ad_rgb")
+    from gptrace.backend import describe
+    print(describe())
     print(f"threads: {dr.thread_count()}")
     return args, mi
 

@@ -55,6 +55,8 @@ def main(argv=None) -> int:
     W, H = scene.film.size
     plan = dict(spp=args.spp, max_lanes=W * H * args.spp // args.passes, seed=1)
     samples = W * H * args.spp
+    from gptrace.backend import describe
+    print(describe())
     print(f"{os.path.basename(path)} {W}x{H}, {args.spp} spp in {args.passes} passes, "
           f"{os.cpu_count()} cores, {dr.thread_count()} Dr.Jit threads here")
 

@@ -113,6 +113,8 @@ def main(argv=None) -> int:
     import gptrace  # noqa: F401
     from gptrace.backend import dr
 
+    from gptrace.backend import describe
+    print(describe())
     print(f"short side {args.res} px, {args.spp} spp, {dr.thread_count()} threads, "
           "empty kernel caches")
     print(f"{'scene':22s} {'renderer':8s} {'kernels':>7s} {'compiled':>8s} {'codegen':>8s} "

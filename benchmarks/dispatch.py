@@ -77,6 +77,8 @@ def main(argv=None) -> int:
             times.append(time.perf_counter() - t)
         return min(times)
 
+    from gptrace.backend import describe
+    print(describe())
     print(f"{args.res}x{args.res}, {args.spp} spp, {dr.thread_count()} threads")
     rows = {}
     for name, bsdfs in (("one type", one), ("ten types", TYPES)):

@@ -34,6 +34,8 @@ def main(argv=None) -> int:
 
     frozen = R.trace_pass
     trace = {"frozen": frozen, "traced": lambda scene, spec: frozen(scene, spec, freeze=False)}
+    from gptrace.backend import describe
+    print(describe())
     print(f"short side {args.res} px, {args.spp} spp, best of {args.repeat}")
     print(f"{'scene':22s} {'frozen':>8s} {'traced':>8s} {'ratio':>6s}  identical")
     for name, path, params in bench.scenes():

@@ -82,6 +82,8 @@ def main(argv=None) -> int:
     ap.add_argument("--target", default=",".join(TARGETS))
     ap.add_argument("--out", default=None, help="folder for reproducing inputs")
     args = ap.parse_args(argv)
+    from gptrace.backend import describe
+    print(describe())
     out = Path(args.out or tempfile.mkdtemp(prefix="gptrace-fuzz-"))
     out.mkdir(parents=True, exist_ok=True)
     failures: dict[str, tuple[str, int]] = {}

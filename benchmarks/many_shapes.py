@@ -69,6 +69,8 @@ def main(argv=None) -> int:
     import gptrace  # noqa: F401
     from gptrace.backend import dr
 
+    from gptrace.backend import describe
+    print(describe())
     print(f"{args.res}x{args.res}, {args.spp} spp, path max_depth 4, "
           f"{dr.thread_count()} threads, empty kernel caches")
     print(f"{'spheres':>7s} {'gptrace first':>13s} {'compile':>8s} {'warm':>7s} "

@@ -217,6 +217,8 @@ def main(argv=None) -> int:
         child(renderer, name, phase, json.loads(params), args.spp, args.repeat, args.bvh)
         return 0
     from render import fitted_params
+    from gptrace.backend import describe
+    print(describe())
     print(f"short side {args.res} px, {args.spp} spp, run = best of {args.repeat} warm "
           f"renders, {os.cpu_count()} CPUs, empty kernel caches")
     print(f"{'scene':22s} {'phase':10s} | path kernel: {'ops':>5s} {'backend':>8s} "

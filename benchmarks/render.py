@@ -262,6 +262,8 @@ def main(argv=None) -> int:
         env["DRJIT_CACHE_DIR"] = tempfile.mkdtemp(prefix="drjit-cache-")
     res = tuple(int(x) for x in args.size.split("x")) if args.size else args.res
     sides = f"film {args.size}" if args.size else f"short side {args.res}"
+    from gptrace.backend import describe
+    print(describe())
     print(f"{sides} px, {args.spp} spp, warm = best of {args.repeat}, "
           f"{os.cpu_count()} CPUs{', empty kernel cache' if args.cold else ''}")
     print(f"{'scene':22s} {'variant':7s} {'size':>9s} | {'gptrace process':>15s} {'load':>6s} "

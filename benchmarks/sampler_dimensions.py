@@ -114,6 +114,8 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
 
     import gptrace  # noqa: F401  (sets up libLLVM before Mitsuba initialises Dr.Jit)
+    from gptrace.backend import describe
+    print(describe())
     if args.timing:
         return timing(args)
     for name in args.scenes.split(","):

@@ -224,6 +224,8 @@ def main(argv=None) -> int:
 
     import gptrace  # noqa: F401  (sets up libLLVM before Mitsuba initialises Dr.Jit)
     from gptrace.backend import dr
+    from gptrace.backend import describe
+    print(describe())
     print(f"{dr.thread_count()} threads, {args.repeats} repeats per figure")
     out = {}
     for name in args.scenes.split(","):

@@ -79,6 +79,8 @@ def main() -> None:
     from gptrace.render import render
 
     rows = []
+    from gptrace.backend import describe
+    print(describe())
     print(f"{args.res}x{args.res}, {args.spp} spp, path max_depth 4, best of {args.repeat}")
     print(f"{'triangles':>10s} | {'gptrace load':>12s} {'warm':>8s} | {'Mitsuba load':>12s} "
           f"{'warm':>8s} | {'ratio warm':>10s}")

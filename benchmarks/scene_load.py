@@ -135,6 +135,8 @@ def main(argv=None) -> int:
     sys.path.insert(0, str(ROOT))
     import gptrace  # noqa: F401  (sets DRJIT_LIBLLVM_PATH, which the children inherit)
     env = dict(os.environ)
+    from gptrace.backend import describe
+    print(describe())
     print(f"scene load only, short side {args.res} px, best of {args.repeat}, "
           f"{os.cpu_count()} CPUs")
     print(f"{'scene':26s} | {'gptrace process':>15s} {'import':>6s} {'load':>6s} {'RSS':>6s} | "

@@ -83,6 +83,8 @@ def main() -> None:
     import mitsuba as mi
     mi.set_variant("llvm_ad_rgb")
     mi.file_resolver().prepend(SCENES)
+    from gptrace.backend import describe
+    print(describe())
     print(f"{args.res}x{args.res}, {args.spp} spp, {args.renders} renders per integrator")
     print(f"{'scene':48s} {'renderer':9s} {'integrator':11s} {'mean':>9s} {'var':>10s} "
           f"{'time':>8s} {'efficiency':>11s}")

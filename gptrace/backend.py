@@ -13,11 +13,23 @@ the Python environment's ``lib/`` folder and the system's LLVM installations.
 Code generation target: Dr.Jit's LLVM backend compiles for the host CPU (like
 ``-march=native``), and float results may differ in the last bit between CPUs: its
 reciprocals and square roots use ``rcp14``/``rsqrt14`` with AVX-512 and the 12-bit
-AVX forms without it, each refined by a Newton step. ``GPTRACE_LLVM_TARGET`` picks the
-target instead, for the whole process (Mitsuba, sharing Dr.Jit, compiles for it too):
-``native`` (the default), ``avx2`` (the x86-64-v3 level at 8 lanes, the code an AVX2
-CPU such as AMD Zen 3 runs), ``avx512`` (16 lanes), or ``CPU:FEATURES:WIDTH`` in LLVM's
-terms (e.g. ``haswell:+avx,+avx2,+fma:8``). A target must be one the host can execute.
+AVX forms without it, each refined by a Newton step.
+
+Gathers: Dr.Jit emits a gather (``llvm.masked.gather``) for every per-lane table read.
+LLVM compiles it to the hardware gather only for CPUs whose tuning says gathers are
+fast (Intel's since Skylake, and every AVX-512 CPU); for the others, AMD's Zen 1-3 and
+the generic x86-64 levels among them, it expands each gather into one branch and scalar
+load per lane. On an AVX2 AMD EPYC (Zen 3) the hardware gather renders the Cornell
+boxes about twice as fast (docs/benchmarks.md), with bit-identical results: a load
+reads the same value either way. So on a host with AVX2 and without AVX-512, gptrace
+adds LLVM's ``+fast-gather`` tuning to the host target.
+
+``GPTRACE_LLVM_TARGET`` picks the target instead, for the whole process (Mitsuba,
+sharing Dr.Jit, compiles for it too): ``auto`` (the default: the host, with hardware
+gathers as above), ``native`` (Dr.Jit's host target as it is), ``avx2`` (the x86-64-v3
+level at 8 lanes with hardware gathers, the code an AVX2 CPU such as AMD Zen 3 runs),
+``avx512`` (16 lanes), or ``CPU:FEATURES:WIDTH`` in LLVM's terms (e.g.
+``haswell:+avx,+avx2,+fma:8``). A target must be one the host can execute.
 
 Everything uses the non-differentiable array types: gptrace renders forward only.
 """
@@ -95,7 +107,7 @@ NAME = _pick_backend()
 LLVM_TARGETS = {
     "avx2": ("x86-64-v3", "+sse2,+sse3,+ssse3,+sse4.1,+sse4.2,+popcnt,+cx16,+avx,+avx2,"
              "+fma,+f16c,+bmi,+bmi2,+lzcnt,+movbe,+xsave,-avx512f,-avx512vl,-avx512bw,"
-             "-avx512dq,-avx512cd", 8),
+             "-avx512dq,-avx512cd,+fast-gather", 8),
     "avx512": ("x86-64-v4", "+sse2,+sse3,+ssse3,+sse4.1,+sse4.2,+popcnt,+cx16,+avx,+avx2,"
                "+fma,+f16c,+bmi,+bmi2,+lzcnt,+movbe,+xsave,+avx512f,+avx512vl,+avx512bw,"
                "+avx512dq,+avx512cd", 16),
@@ -129,12 +141,14 @@ def set_llvm_target(spec: str) -> None:
     another target are not reused."""
     import ctypes
 
-    if spec in LLVM_TARGETS:
+    if spec == "auto":
+        cpu, features, width = auto_target()
+    elif spec in LLVM_TARGETS:
         cpu, features, width = LLVM_TARGETS[spec]
     else:
         parts = spec.split(":")
         if len(parts) != 3 or not parts[2].isdigit() or int(parts[2]) not in (1, 2, 4, 8, 16, 32):
-            raise ValueError(f"GPTRACE_LLVM_TARGET={spec!r}: expected native, "
+            raise ValueError(f"GPTRACE_LLVM_TARGET={spec!r}: expected auto, native, "
                              f"{', '.join(LLVM_TARGETS)} or CPU:FEATURES:WIDTH with a "
                              "power-of-two width")
         cpu, features, width = parts[0], parts[1], int(parts[2])
@@ -143,8 +157,51 @@ def set_llvm_target(spec: str) -> None:
     fn(cpu.encode(), features.encode() or None, width)
 
 
-if NAME == "llvm" and os.environ.get("GPTRACE_LLVM_TARGET", "native") != "native":
-    set_llvm_target(os.environ["GPTRACE_LLVM_TARGET"])
+_HOST = llvm_target() if NAME == "llvm" else None   # Dr.Jit's own choice for the host
+
+
+def auto_target() -> tuple[str, str, int]:
+    """The host target, with LLVM's ``+fast-gather`` tuning where the host has AVX2 and no
+    AVX-512 (see the module docstring: gathers)."""
+    cpu, features, width = _HOST
+    flags = set(features.split(","))
+    if "+avx2" in flags and "+avx512f" not in flags and "+fast-gather" not in flags:
+        features = ",".join([f for f in features.split(",") if f != "-fast-gather"]
+                            + ["+fast-gather"])
+    return cpu, features, width
+
+
+def cpu_model() -> str:
+    """The host CPU's model name (``/proc/cpuinfo``), else the platform's processor."""
+    import platform
+
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def describe() -> str:
+    """One line for benchmarks and test runs: the CPU, its widest vector instructions and
+    the code Dr.Jit generates for it."""
+    if NAME != "llvm":
+        return f"{cpu_model()}; Dr.Jit {NAME} backend"
+    host = set(_HOST[1].split(","))
+    isa = next((name for flag, name in (("+avx512f", "AVX-512"), ("+avx2", "AVX2"),
+                                         ("+avx", "AVX"), ("+neon", "NEON")) if flag in host),
+               "scalar SIMD")
+    cpu, features, width = llvm_target()
+    gathers = ", hardware gathers" if "+fast-gather" in features.split(",") else ""
+    return (f"{cpu_model()} ({isa}); Dr.Jit LLVM code for {cpu}, {width} lanes{gathers} "
+            f"(GPTRACE_LLVM_TARGET={os.environ.get('GPTRACE_LLVM_TARGET', 'auto')})")
+
+
+if NAME == "llvm" and os.environ.get("GPTRACE_LLVM_TARGET", "auto") != "native":
+    set_llvm_target(os.environ.get("GPTRACE_LLVM_TARGET", "auto"))
 
 if NAME == "cuda":
     import drjit.cuda as _m

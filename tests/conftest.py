@@ -2,8 +2,6 @@
 Dr.Jit (used by Mitsuba too) initialises its LLVM backend, and applies
 ``GPTRACE_LLVM_TARGET`` (the code generation target, README "Tests"), which the header of
 the run names."""
-import platform
-
 import gptrace  # noqa: F401  (must precede any mitsuba import)
 import pytest
 from pathlib import Path
@@ -30,13 +28,4 @@ def shared_scenes():
 
 def pytest_report_header(config):
     """The CPU and the code Dr.Jit generates for it: a tolerance holds for both."""
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    if backend.NAME != "llvm":
-        return f"gptrace: {cpu}, Dr.Jit {backend.NAME} backend"
-    target, _, width = backend.llvm_target()
-    return f"gptrace: {cpu}; Dr.Jit LLVM code for {target}, {width} lanes"
+    return f"gptrace: {backend.describe()}"
