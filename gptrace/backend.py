@@ -157,17 +157,18 @@ def set_llvm_target(spec: str) -> None:
     fn(cpu.encode(), features.encode() or None, width)
 
 
-_HOST = llvm_target() if NAME == "llvm" else None   # Dr.Jit's own choice for the host
+#: (CPU, features, vector width) that Dr.Jit chose for the host, before any override.
+HOST = llvm_target() if NAME == "llvm" else None
 
 
 def auto_target() -> tuple[str, str, int]:
     """The host target, with LLVM's ``+fast-gather`` tuning where the host has AVX2 and no
-    AVX-512 (see the module docstring: gathers)."""
-    cpu, features, width = _HOST
-    flags = set(features.split(","))
-    if "+avx2" in flags and "+avx512f" not in flags and "+fast-gather" not in flags:
-        features = ",".join([f for f in features.split(",") if f != "-fast-gather"]
-                            + ["+fast-gather"])
+    AVX-512 (see the module docstring: gathers). The host's feature list names only
+    instruction sets, never tuning."""
+    cpu, features, width = HOST
+    flags = features.split(",")
+    if "+avx2" in flags and "+avx512f" not in flags:
+        features += ",+fast-gather"
     return cpu, features, width
 
 
@@ -190,7 +191,7 @@ def describe() -> str:
     the code Dr.Jit generates for it."""
     if NAME != "llvm":
         return f"{cpu_model()}; Dr.Jit {NAME} backend"
-    host = set(_HOST[1].split(","))
+    host = HOST[1].split(",")
     isa = next((name for flag, name in (("+avx512f", "AVX-512"), ("+avx2", "AVX2"),
                                          ("+avx", "AVX"), ("+neon", "NEON")) if flag in host),
                "scalar SIMD")

@@ -64,23 +64,25 @@ def describe(ours, ref, lanes, n: int = 3) -> str:
 
 
 def assert_agree(ours, ref, rtol=0.0, atol=0.0, what: str = "values",
-                 outliers: float = 0.0, against: str = "Mitsuba") -> None:
+                 outliers: float = 0.0, against: str = "Mitsuba") -> np.ndarray:
     """``ours`` agrees with ``ref`` row by row within ``atol + rtol |ref|``, except on at
-    most ``outliers`` (a fraction) of the rows, each of which is reported."""
+    most ``outliers`` (a fraction) of the rows, each of which is reported. Returns the
+    indices of those rows."""
     a, b = _rows(ours), _rows(ref)
     assert a.shape == b.shape, f"{what}: shapes {a.shape} and {b.shape}"
     bad = outlier_lanes(a, b, rtol, atol)
     if len(bad) == 0:
-        return
+        return bad
     share = len(bad) / len(a)
     text = (f"{what}: {len(bad)} of {len(a)} lanes ({share:.3%}) differ from {against} "
             f"(budget {outliers:.3%}); {describe(a, b, bad)}")
     assert share <= outliers, text
     warnings.warn(Outliers(text), stacklevel=2)
+    return bad
 
 
 def assert_same(ours, ref, what: str = "mask", outliers: float = 0.0,
-                against: str = "Mitsuba") -> None:
+                against: str = "Mitsuba") -> np.ndarray:
     """Discrete per-lane outcomes (booleans, lobe indices) are equal, except on at most
-    ``outliers`` of the lanes, each of which is reported."""
-    assert_agree(ours, ref, 0.0, 0.0, what, outliers, against)
+    ``outliers`` of the lanes, each of which is reported (their indices are returned)."""
+    return assert_agree(ours, ref, 0.0, 0.0, what, outliers, against)

@@ -32,16 +32,9 @@ def probe(target: str) -> list[str]:
     return out.stdout.split()
 
 
-def host_has_avx2() -> bool:
-    try:
-        with open("/proc/cpuinfo") as f:
-            return any(line.startswith("flags") and " avx2" in line for line in f)
-    except OSError:
-        return False
-
-
 pytestmark = [pytest.mark.skipif(backend.NAME != "llvm", reason="the LLVM backend's setting"),
-              pytest.mark.skipif(not host_has_avx2(), reason="the targets need AVX2")]
+              pytest.mark.skipif(backend.NAME == "llvm" and "+avx2" not in
+                                 backend.HOST[1].split(","), reason="the targets need AVX2")]
 
 
 def test_named_and_explicit_targets():

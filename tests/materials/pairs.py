@@ -20,7 +20,7 @@ from gptrace.core.frame import Frame
 from gptrace.materials.bsdf import BSDFTable
 
 from ..adapters import array3, chi2_p_value, columns, local_interaction, numpy3, uniform, unit
-from ..agreement import DISCRETE, assert_agree, assert_same, outlier_lanes
+from ..agreement import DISCRETE, assert_agree, assert_same
 
 N = 10_000
 
@@ -215,11 +215,11 @@ def same_sample(s, r, atol: float, what: str, outliers: float) -> np.ndarray:
     def rows(x):
         return np.column_stack([x["wo"][ok]] + [x[f][ok].astype(np.float64) for f in flags])
 
-    ours, ref = rows(s), rows(r)
-    assert_agree(ours, ref, 0.0, atol, f"{what}: wo and {', '.join(flags)}", outliers)
+    flipped = assert_agree(rows(s), rows(r), 0.0, atol, f"{what}: wo and {', '.join(flags)}",
+                           outliers)
     same = np.zeros(len(s["ok"]), bool)
     same[ok] = True
-    same[ok[outlier_lanes(ours, ref, 0.0, atol)]] = False
+    same[ok[flipped]] = False
     return same
 
 
