@@ -13,6 +13,10 @@ def _film(w, h, rfilter):
 
 @pytest.mark.parametrize("rfilter,tol", [
     ({"type": "box"}, 1e-5), ({"type": "tent"}, 1e-5), ({"type": "tent", "radius": 1.5}, 1e-5),
+    # Filters with negative lobes: the weight sums and the ratio stay Mitsuba's.
+    ({"type": "mitchell"}, 1e-5), ({"type": "mitchell", "B": 0.2, "C": 0.7}, 1e-5),
+    ({"type": "catmullrom"}, 1e-5), ({"type": "lanczos"}, 1e-5),
+    ({"type": "lanczos", "lobes": 2}, 1e-5),
     # Mitsuba evaluates the Gaussian's exponential with a polynomial on the CPU.
     ({"type": "gaussian", "stddev": 0.5}, 2e-3)])
 def test01_splat_matches_mitsuba(mi, rfilter, tol):

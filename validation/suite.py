@@ -101,7 +101,7 @@ SUITE: list[Entry] = [
 ] + [
     Entry(f"filter-{f}", "filters.xml", _CORE + [f, "sphere", "rectangle", "area"],
           params={"filter": f})
-    for f in ("box", "tent", "gaussian")
+    for f in ("box", "tent", "gaussian", "mitchell", "catmullrom", "lanczos")
 ] + [
     # fov.xml's 48 x 32 film at full settings too, the size their full results are from.
     Entry(f"fov-{a}", "fov.xml", _CORE + ["cube", "sphere"], params={"fov_axis": a},

@@ -4,7 +4,8 @@ Pixel (i, j) has its centre at (i + 0.5, j + 0.5) in film coordinates (x right, 
 origin at the top-left corner). A sample at film position ``p`` adds ``w L`` and ``w`` to
 every pixel whose centre lies within the filter radius, ``w = w(cx - p.x) w(cy - p.y)``;
 pixels outside the film receive nothing. The developed pixel is ``Σ w L / Σ w`` (0 where
-no weight arrived). With the box filter every sample lands in its own pixel with weight 1,
+the weights sum to 0; filters with negative lobes may make the sum negative, and Mitsuba
+divides by it then too). With the box filter every sample lands in its own pixel with weight 1,
 so a pixel is the plain mean of its samples.
 """
 from __future__ import annotations
@@ -127,4 +128,4 @@ class Film(Plugin):
         w = b[..., 3:4]
         out = np.zeros(b.shape[:-1] + (3,))
         # In float64 (the inputs cast in the ufunc's buffers, not copied first).
-        return np.divide(b[..., :3], w, out=out, where=w > 0, dtype=np.float64)
+        return np.divide(b[..., :3], w, out=out, where=w != 0, dtype=np.float64)

@@ -1,4 +1,5 @@
-"""``box``: weight 1 on [-0.5, 0.5]: each sample lands in exactly the pixel that holds it."""
+"""``box``: weight 1 on [-0.5, 0.5) (Mitsuba's half-open interval): each sample lands in
+exactly the pixel that holds it."""
 from __future__ import annotations
 
 from gptrace.backend import dr
@@ -14,4 +15,4 @@ class BoxFilter(Plugin):
         pass
 
     def eval(self, x):
-        return dr.select(dr.abs(x) <= 0.5, 1.0, 0.0)
+        return dr.select((x >= -0.5) & (x < 0.5), 1.0, 0.0)

@@ -1,11 +1,19 @@
 """The passes of a render merged in pass order: the image and its standard errors.
 
 :class:`Accumulator` adds each pass's filtered film sums in float64; the image is the
-ratio of the sums, the same estimator as one big render. Each pass's own developed image
-also updates a per-pixel running mean and sum of squared deviations, weighted by the
-pass's spp (West 1979), from which the standard error of every pixel is estimated.
-Because the passes are merged in order whatever order they finish in, the same passes
-give a bit-identical image however they ran (here, on a cluster, stopped and resumed).
+ratio of the sums, ``R = ΣA / ΣB`` per pixel (``A_k`` = Σ w L, ``B_k`` = Σ w of pass
+``k``), the same estimator as one big render. Its standard error is the ratio
+estimator's (the delta method): the passes are independent, so with the residuals
+``e_k = A_k - R B_k``, ``Var(R) ≈ Var(Σ e_k) / (ΣB)²``, and ``Σ_k e_k²`` estimates
+``Var(Σ e_k)`` up to the factor ``N / (N - Σ n_k² / N)`` (``n_k`` the passes' spp,
+``N = Σ n_k``). It uses the passes' sums, never their ratios: a pass's ``B_k`` may come
+near 0 where a filter has negative lobes, and a pass image ``A_k / B_k`` would then carry
+a spread that the whole render's ratio does not have. ``Σ e_k²`` is kept about the
+current ``R`` and updated as each pass arrives (with ``Σ B_k e_k`` and ``Σ B_k²``, the
+terms that move it when ``R`` moves), so no raw moments cancel. With the box filter
+(``B_k = n_k``) it is the spp-weighted spread of the pass images. Because the passes are
+merged in order whatever order they finish in, the same passes give a bit-identical
+image however they ran (here, on a cluster, stopped and resumed).
 """
 from __future__ import annotations
 
@@ -24,11 +32,11 @@ class Accumulator:
         self.film = film
         W, H = film.width, film.height
         self.sums = np.zeros((buffers, H * W * 4), dtype=np.float64)
-        # The pass images' spp-weighted mean and sum of squared deviations from it,
-        # updated as in West (1979): float32 is enough for a standard error, and unlike
-        # raw moments the deviations do not cancel.
-        self.mean = np.zeros((H, W, 3), dtype=np.float32)
-        self.m2 = np.zeros((H, W, 3), dtype=np.float32)
+        # Σ e_k², Σ B_k e_k (e_k = A_k - R B_k about the current ratio R) and Σ B_k²:
+        # float32 is enough for a standard error, and these centred sums do not cancel.
+        self.resid = np.zeros((H, W, 3), dtype=np.float32)
+        self.cross = np.zeros((H, W, 3), dtype=np.float32)
+        self.wsq = np.zeros((H, W, 1), dtype=np.float32)
         self.bad = np.zeros((len(BAD_KINDS), H * W), dtype=np.uint32)
         self.passes: list[list[int]] = []     # [seed, spp, offset] per merged pass
         self.means: list[float] = []          # each pass image's mean
@@ -48,19 +56,26 @@ class Accumulator:
         if b.shape != self.sums.shape:
             raise RuntimeError(f"pass {s.index} has film sums of shape {b.shape}, "
                                f"expected {self.sums.shape}")
-        np.add(self.sums, b, out=self.sums)   # in float64, without a float64 copy of b
         total = 0.0
-        share = s.spp / (self.spp + s.spp)
+        W = self.film.width
         for rows, flat in self._blocks():      # O(width) temporaries, not O(pixels)
-            img = self.film.develop(b[0, flat])
-            total += float(img.sum())
-            delta = img - self.mean[rows]
-            self.mean[rows] += share * delta
-            self.m2[rows] += s.spp * delta * (img - self.mean[rows])
+            total += float(self.film.develop(b[0, flat]).sum())
+            before = self.film.develop(self.sums[0, flat])
+            # In float64, without a float64 copy of b.
+            np.add(self.sums[:, flat], b[:, flat], out=self.sums[:, flat])
+            ratio = self.film.develop(self.sums[0, flat])
+            ab = b[0, flat].reshape(-1, W, 4)
+            a, w = ab[..., :3], ab[..., 3:4].astype(np.float64)
+            # Moving R by d changes Σ e_k² by 2 d Σ B_k e_k + d² Σ B_k², and Σ B_k e_k
+            # by d Σ B_k²; then the new pass's residual joins.
+            d, e = before - ratio, a - ratio * w
+            self.resid[rows] += 2.0 * d * self.cross[rows] + d * d * self.wsq[rows] + e * e
+            self.cross[rows] += d * self.wsq[rows] + w * e
+            self.wsq[rows] += w * w
         if p.bad.any():   # the counts' pages are not touched while there is nothing to count
             self.bad += p.bad
         self.passes.append([s.seed, s.spp, s.offset])
-        self.means.append(total / self.mean.size)
+        self.means.append(total / self.resid.size)
 
     def _blocks(self, rows: int = 64):
         """(rows, film buffer elements) of consecutive blocks of film rows."""
@@ -86,10 +101,13 @@ class Accumulator:
         return out
 
     def _stderr(self, rows: slice) -> np.ndarray:
-        K, N = len(self.passes), self.spp
+        N = self.spp
+        n2 = sum(p[1] * p[1] for p in self.passes)
         # Rounding can leave a sum of squares a few ulps below 0.
-        var = np.maximum(self.m2[rows].astype(np.float64), 0.0) / (K - 1)  # per sample
-        return np.sqrt(var / N)
+        var = np.maximum(self.resid[rows].astype(np.float64), 0.0) * (N / (N - n2 / N))
+        W = self.film.width
+        weight = np.abs(self.sums[0].reshape(-1, W, 4)[rows, :, 3:4])
+        return np.divide(np.sqrt(var), weight, out=np.zeros(var.shape), where=weight > 0)
 
     def errors(self) -> tuple[float, float]:
         """Relative standard errors of the image mean (over pixels and channels) and of
@@ -105,8 +123,8 @@ class Accumulator:
         mu = float(np.dot(n, mu_k) / N)
         se = math.sqrt(float(np.dot(n, (mu_k - mu) ** 2)) / (K - 1) / N)
         rel = np.empty((self.film.height, self.film.width))
-        for rows, _ in self._blocks():
-            value = np.linalg.norm(self.mean[rows], axis=2)
+        for rows, flat in self._blocks():
+            value = np.linalg.norm(self.film.develop(self.sums[0, flat]), axis=2)
             err = np.linalg.norm(self._stderr(rows), axis=2)
             rel[rows] = np.divide(err, value, out=np.where(err > 0, np.inf, 0.0),
                                   where=value > 0)
@@ -116,7 +134,8 @@ class Accumulator:
     # -- checkpoints ---------------------------------------------------------------
 
     def arrays(self) -> dict[str, np.ndarray]:
-        return {"sums": self.sums, "mean": self.mean, "m2": self.m2, "bad": self.bad}
+        return {"sums": self.sums, "resid": self.resid, "cross": self.cross,
+                "wsq": self.wsq, "bad": self.bad}
 
     def state(self) -> dict:
         return {"passes": self.passes, "means": self.means, "history": self.history}

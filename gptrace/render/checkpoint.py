@@ -6,14 +6,15 @@ merged pass. Resuming loads it and renders the remaining passes; the accumulator
 arrays are stored bit for bit, so a resumed render is bit-identical to one that was
 never stopped (same seed, same plan).
 
-Format 2 (:data:`FORMAT`): an uncompressed NumPy ``.npz`` archive of
+Format 3 (:data:`FORMAT`): an uncompressed NumPy ``.npz`` archive of
 
-- ``meta``: UTF-8 JSON as a uint8 array: ``{"format": 2, "fingerprint": {...},
+- ``meta``: UTF-8 JSON as a uint8 array: ``{"format": 3, "fingerprint": {...},
   "state": {...}}``, the state holding the plan, the passes merged (seed, spp, first
   sample index), the per-pass image means, the seconds spent and the per-pass history;
 - the accumulator's arrays (:data:`ARRAYS`): ``sums`` (film and AOV filtered sums,
-  float64), ``mean`` and ``m2`` (the pass images' spp-weighted running mean and sum of
-  squared deviations from it, float32) and ``bad`` (bad samples per kind and pixel,
+  float64), ``resid``, ``cross`` and ``wsq`` (the sums of the passes' squared residuals,
+  of their products with the passes' weights and of the squared weights, from which the
+  standard errors come, float32) and ``bad`` (bad samples per kind and pixel,
   uint32).
 
 The *fingerprint* names what the image depends on: gptrace's and Dr.Jit's versions, the
@@ -37,9 +38,9 @@ import tempfile
 
 import numpy as np
 
-FORMAT = 2
+FORMAT = 3
 SUFFIX = ".checkpoint"
-ARRAYS = ("sums", "mean", "m2", "bad")
+ARRAYS = ("sums", "resid", "cross", "wsq", "bad")
 
 
 class CheckpointError(ValueError):
@@ -148,13 +149,16 @@ class Checkpoint:
         try:
             with np.load(self.path, allow_pickle=False) as z:
                 meta = json.loads(bytes(z["meta"]).decode())
+                if meta.get("format") != FORMAT:
+                    raise CheckpointError(f"{self.path}: checkpoint format "
+                                          f"{meta.get('format')}, this gptrace reads "
+                                          f"format {FORMAT}")
                 arrays = {k: z[k] for k in ARRAYS}
         except (OSError, ValueError, KeyError) as e:
+            if isinstance(e, CheckpointError):
+                raise
             raise CheckpointError(f"{self.path}: not a readable gptrace checkpoint ({e})") \
                 from None
-        if meta.get("format") != FORMAT:
-            raise CheckpointError(f"{self.path}: checkpoint format {meta.get('format')}, "
-                                  f"this gptrace reads format {FORMAT}")
         diff = differences(meta["fingerprint"], self.fingerprint)
         if diff:
             raise CheckpointError(f"{self.path} is from a different render; nothing was "

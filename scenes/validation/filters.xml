@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- High-contrast edges (a visible lamp, a sphere, a panel) for the reconstruction filter given as a parameter: box, tent or gaussian. -->
+<!-- High-contrast edges (a visible lamp, a sphere, a panel) for the reconstruction filter given as a parameter: box, tent, gaussian, mitchell, catmullrom or lanczos. -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
     <default name="res" value="32"/>
