@@ -102,6 +102,13 @@ def cmd_render(args) -> int:
         load_s = time.perf_counter() - t0
     except SceneError as e:
         return fail(str(e))
+    try:
+        scene = scene.for_sensor(args.sensor)
+    except IndexError as e:
+        return fail(f"--sensor {args.sensor}: {e}")
+    if args.sensor and args.cluster:
+        # The workers load the scene themselves, and render its sensor 0.
+        return fail("--sensor other than 0 cannot be combined with --cluster yet")
     budgeted = args.time is not None or args.target_error is not None
     spp = args.spp if args.spp is not None or budgeted else scene.sampler.sample_count
     if spp is not None and spp < 1:
@@ -116,7 +123,10 @@ def cmd_render(args) -> int:
                     "(the PNG preview is written beside it)")
     if not os.path.isdir(os.path.dirname(os.path.abspath(out))):
         return fail(f"-o {out}: folder {os.path.dirname(os.path.abspath(out))} does not exist")
-    checkpoint = None if args.no_checkpoint else Checkpoint(path_for(out), fingerprint(source))
+    scene_fp = fingerprint(source)
+    if args.sensor:   # only then: checkpoints of sensor 0 stay as they were
+        scene_fp["sensor"] = args.sensor
+    checkpoint = None if args.no_checkpoint else Checkpoint(path_for(out), scene_fp)
     if args.resume and (checkpoint is None or not checkpoint.exists()):
         return fail(f"--resume: there is no checkpoint {path_for(out)} to resume from")
     if not args.resume and checkpoint is not None and checkpoint.exists():
@@ -205,6 +215,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="scene XML file, or the name of a built-in scene "
                         "(default: the built-in Cornell box)")
     add_define_argument(r)
+    r.add_argument("--sensor", type=int, default=0, metavar="N",
+                   help="render the scene's sensor N, in the order the scene declares them "
+                        "(a shape's sensor where the shape is), as mi.render(scene, "
+                        "sensor=N) (default 0)")
     r.add_argument("--spp", type=int, default=None,
                    help="samples per pixel (default: the scene sampler's sample_count)")
     r.add_argument("--seed", type=int, default=0,

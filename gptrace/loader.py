@@ -73,7 +73,10 @@ class _Assembly:
 
     def __init__(self, ctx: SceneContext):
         self.ctx = ctx
-        self.sensor = self.integrator = None
+        self.integrator = None
+        self.sensors = []       # in the scene's order, those nested in shapes included
+        self.meters = []        # (sensor, shape index) of the sensors shapes carry
+        self.top_declared = []  # top-level films, samplers, rfilters: (kind, key, dict)
         self.shapes, self.shape_bsdf, self.emitters, self.shape_emitter = [], [], [], []
         self.bsdfs = []
         self.media, self.medium_index = [], {}  # media; id(dict) -> index, shared by refs
@@ -87,9 +90,11 @@ class _Assembly:
         if kind is None and d.get("type") == "ref":
             return
         if kind == "sensor":
-            if self.sensor is not None:
-                raise SceneError(f"{where(d, source)}: only one sensor is supported")
-            self.sensor = ctx.build(d, "sensor", key)
+            sensor = ctx.build(d, "sensor", key)
+            if getattr(sensor, "on_shape", False):
+                raise SceneError(f"{where(d, source)}: a '{d.get('type')}' sensor must be "
+                                 "nested in the shape it measures")
+            self.sensors.append(sensor)
         elif kind == "integrator":
             self.integrator = ctx.build(d, "integrator", key)
         elif kind == "shape":
@@ -106,7 +111,7 @@ class _Assembly:
         elif kind == "medium":
             self.medium((key, d))  # declared for reference by id
         elif kind in ("film", "sampler", "rfilter"):
-            raise SceneError(f"{where(d, source)}: a {kind} must be nested in the sensor")
+            self.top_declared.append((kind, key, d))  # built where a sensor references it
         else:
             raise SceneError(f"{where(d, source)}: unknown plugin type '{d.get('type')}'")
 
@@ -132,6 +137,11 @@ class _Assembly:
                 raise SceneError(f"{where(d, ctx.source)}: {e}") from None
             self.shape_emitter[-1] = len(self.emitters)
             self.emitters.append(emitter)
+        if shape.sensor is not None:
+            sensor = ctx.build(shape.sensor[1], "sensor", shape.sensor[0])
+            if getattr(sensor, "on_shape", False):
+                self.meters.append((sensor, len(self.shapes)))
+            self.sensors.append(sensor)
         self.shapes.append(shape)
         self.shape_bsdf.append(bsdf)
         self.shape_media.append(tuple(self.medium(shape.media.get(side))
@@ -156,6 +166,12 @@ class _Assembly:
                                  f"'{d.get('id', key)}' is not attached to any shape: nest "
                                  "it in a shape, or reference it from one by its id")
             self.ctx.build(d, "emitter", key)  # its parameters are checked all the same
+        for kind, key, d in self.top_declared:
+            if d.get("id", key) not in self.ctx.referenced:
+                raise SceneError(f"{where(d, self.ctx.source)}: the {kind} "
+                                 f"'{d.get('id', key)}' is not used: nest it in a "
+                                 f"{'film' if kind == 'rfilter' else 'sensor'}, or "
+                                 "reference it from one by its id")
 
 
 def load_dict(scene: dict, source: str = "<dict>") -> Scene:
@@ -184,25 +200,31 @@ def load_dict(scene: dict, source: str = "<dict>") -> Scene:
         a.add(key, value)
     a.check_top_area()
     # Mitsuba's defaults: a perspective sensor at the origin, the path integrator.
-    sensor = a.sensor or ctx.build({"type": "perspective"}, "sensor", "sensor")
+    sensors = a.sensors or [ctx.build({"type": "perspective"}, "sensor", "sensor")]
     integrator = a.integrator or ctx.build({"type": "path"}, "integrator", "integrator")
 
     shapes = ShapeGroup(a.shapes)
     for shape_index, e_index in enumerate(a.shape_emitter):
         if e_index >= 0:
             a.emitters[e_index].attach(shape_index, shapes)
+    for meter, shape_index in a.meters:
+        meter.attach(shape_index, shapes)
     bbox = shapes.bbox()
     for e in a.emitters:
         e.set_scene(bbox)
+    for s in sensors:
+        s.set_scene(bbox)
     try:
         emitters = EmitterTable(a.emitters, a.shape_emitter)
     except ValueError as e:
         raise SceneError(f"{source}: {e}") from None
-    return Scene(camera=sensor, film=sensor.film, sampler=sensor.sampler,
+    sensor_media = [a.medium(s.medium) for s in sensors]
+    return Scene(camera=sensors[0], film=sensors[0].film, sampler=sensors[0].sampler,
                  integrator=integrator, shapes=shapes,
                  bsdfs=BSDFTable(a.bsdfs + a.shape_bsdf, a.shape_bsdf),
                  emitters=emitters, source=source,
-                 media=MediumTable(a.media, a.shape_media, a.medium(sensor.medium)))
+                 media=MediumTable(a.media, a.shape_media, sensor_media[0]),
+                 sensors=sensors, sensor_media=sensor_media)
 
 
 def load_plugin(d: dict, kind: str | None = None, source: str = "<dict>"):

@@ -5,7 +5,8 @@ Mitsuba's ``Scene`` so that integrators read the same in both renderers.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+import copy
+from dataclasses import dataclass, field, replace
 
 from .backend import Array2f, Array3f, Bool, Float, dr
 from .core.interaction import Interaction, SurfaceInteraction
@@ -23,11 +24,29 @@ class Scene:
     emitters: object       # gptrace.lights.emitter.EmitterTable
     source: str = "<dict>"
     media: object = None   # gptrace.media.medium.MediumTable (shapes' and sensor's media)
+    sensors: list = field(default_factory=list)       # every sensor, in the scene's order
+    sensor_media: list = field(default_factory=list)  # the medium index of each
+
+    def for_sensor(self, index: int) -> "Scene":
+        """The scene as rendered by its sensor ``index`` (in the scene's order, a
+        shape's sensor where the shape is; negative counts from the end, as
+        ``mi.render(scene, sensor=index)``); sensor 0 is the one it renders by default."""
+        sensors = self.sensors or [self.camera]
+        count = len(sensors)
+        if isinstance(index, bool) or not isinstance(index, int) or not -count <= index < count:
+            raise IndexError(f"{self.source}: sensor {index!r} does not exist: the scene has "
+                             f"{count} sensor{'s' if count != 1 else ''} (0 to {count - 1})")
+        sensor = sensors[index]
+        media = copy.copy(self.media)
+        if media is not None and self.sensor_media:
+            media.camera = self.sensor_media[index]
+        return replace(self, camera=sensor, film=sensor.film, sampler=sensor.sampler,
+                       media=media)
 
     def resize_film(self, width: int, height: int) -> None:
         """Render ``width`` x ``height`` pixels instead of the film's own size; the
         camera keeps its horizontal field of view, transform, clip planes, filter and
-        sampler (``PerspectiveCamera.set_film_size``)."""
+        sampler (``Sensor.set_film_size``)."""
         self.camera.set_film_size(width, height)
 
     # --- geometry ----------------------------------------------------------------------

@@ -89,11 +89,16 @@ def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
     sampler.start(seed, pixel, idx % n + offset)
     x, y = pixel % W, pixel // W
     pos = Array2f(x, y) + sampler.next_2d()
-    ray = camera.sample_ray(Array2f(pos.x / W, pos.y / H))
+    # The aperture sample is the path's second 2D sample, drawn only for sensors that
+    # read one (gptrace/sensors/sensor.py), as in Mitsuba.
+    aperture = sampler.next_2d() if camera.needs_aperture_sample else None
+    ray, weight = camera.sample(Array2f(pos.x / W, pos.y / H), aperture)
     if hasattr(scene.integrator, "sample_aovs"):
         L, _, aovs = scene.integrator.sample_aovs(scene, sampler, ray)
     else:
         (L, _), aovs = scene.integrator.sample(scene, sampler, ray), []
+    if weight is not None:   # a meter's factor (the radiance, not the AOVs, as Mitsuba)
+        L = Array3f(L) * weight
     L, masks = _scrub(Array3f(L))
     aovs = list(aovs) + [Float(0.0)] * (-len(aovs) % 3)
     values = [L] + [Array3f(*aovs[k:k + 3]) for k in range(0, len(aovs), 3)]

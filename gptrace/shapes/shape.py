@@ -59,12 +59,13 @@ class Shape(Plugin):
     bsdf = param.host()      # its BSDF dict entry, built by the loader
     emitter = param.host()   # its emitter dict entry, built by the loader
     media = param.host()     # "interior"/"exterior" -> medium dict entry, built by the loader
+    sensor = param.host()    # its sensor dict entry (an irradiance meter), built by the loader
 
     def __init__(self, props):
         super().__init__(props)
         self.flip_normals = props.bool("flip_normals", False)
         self.bsdf = None
-        self.emitter = None
+        self.emitter = self.sensor = None
         self.media = {}
         for key, child in props.children():
             kind = registry.kind_of(child.get("type"))
@@ -72,6 +73,8 @@ class Shape(Plugin):
                 self.bsdf = (key, child)
             elif kind == "emitter":
                 self.emitter = (key, child)
+            elif kind == "sensor":
+                self.sensor = (key, child)
             elif kind == "medium":
                 if key not in ("interior", "exterior"):
                     raise props.error(f"a medium is bound as 'interior' or 'exterior' "

@@ -1,0 +1,71 @@
+"""The ``batch`` sensor: several sensors side by side in one film (Mitsuba's ``batch``).
+
+With ``n`` nested sensors the film's width must be a multiple of ``n``; sensor ``k``
+gets the ``k``-th vertical strip, of ``width / n`` x ``height`` pixels (its own film is
+resized to that, and its sampler is not used: the batch's film and sampler are). A film
+sample ``(u, v)`` goes to sensor ``k = min(floor(n u), n - 1)`` as ``(n u - floor(n u),
+v)``, with the aperture sample unchanged; the batch draws an aperture sample when any of
+its sensors needs one.
+"""
+from __future__ import annotations
+
+from gptrace import registry
+from gptrace.backend import Array2f, Float, UInt32, dr
+from gptrace.core.ray import Ray
+from gptrace.registry import register
+
+from .sensor import Sensor
+
+
+@register("sensor", "batch")
+class BatchSensor(Sensor):
+    """The sensors of a batch, its film and its sampler."""
+
+    NESTED_KINDS = ("sensor", "shape")
+
+    def __init__(self, props):
+        super().__init__(props)
+        self.sensors = []
+        for key, child in self.nested:
+            if registry.kind_of(child.get("type")) == "shape":
+                raise props.error(f"nested shape '{key}': a shape's sensor in a batch is "
+                                  "not supported")
+            self.sensors.append(props.ctx.build(child, "sensor", key))
+        if not self.sensors:
+            raise props.error("at least one nested sensor is needed")
+        count = len(self.sensors)
+        if self.width % count:
+            raise props.error(f"the film's width ({self.width}) must be a multiple of the "
+                              f"number of nested sensors ({count})")
+        self.film_resized()
+        self.needs_aperture_sample = any(s.needs_aperture_sample for s in self.sensors)
+
+    def film_resized(self) -> None:
+        for s in self.sensors:
+            s.set_film_size(self.width // len(self.sensors), self.height)
+
+    def set_scene(self, bbox) -> None:
+        for s in self.sensors:
+            s.set_scene(bbox)
+
+    def sample(self, film_uv: Array2f, aperture_uv: Array2f | None = None):
+        """(ray, weight) of the nested sensor whose strip ``film_uv`` falls in."""
+        count = len(self.sensors)
+        x = film_uv.x * float(count)
+        whole = UInt32(x)
+        index = dr.minimum(whole, count - 1)
+        local = Array2f(x - Float(whole), film_uv.y)
+        ray, weight = self.sensors[0].sample(local, aperture_uv)
+        for k, s in enumerate(self.sensors[1:], start=1):
+            ray_k, weight_k = s.sample(local, aperture_uv)
+            here = index == k
+            ray = Ray(dr.select(here, ray_k.o, ray.o), dr.select(here, ray_k.d, ray.d),
+                      dr.select(here, ray_k.maxt, ray.maxt))
+            if weight is not None or weight_k is not None:
+                weight = dr.select(here, Float(1.0 if weight_k is None else weight_k),
+                                   Float(1.0 if weight is None else weight))
+        return ray, weight
+
+    def sample_ray(self, film_uv: Array2f, aperture_uv: Array2f | None = None) -> Ray:
+        return self.sample(film_uv, aperture_uv)[0]
+
