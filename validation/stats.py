@@ -12,7 +12,14 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import stats as _dist
+
+
+def _dist():
+    """``scipy.stats``, imported on first use: it costs about 1 s, which every
+    ``gptrace`` command would otherwise pay when the validation commands are registered."""
+    from scipy import stats
+
+    return stats
 
 
 def _out(x):
@@ -23,22 +30,22 @@ def _out(x):
 
 def chi2_sf(x, dof):
     """P(χ²_dof > x)."""
-    return _out(_dist.chi2.sf(x, dof))
+    return _out(_dist().chi2.sf(x, dof))
 
 
 def t_sf2(t, dof):
     """Two-sided tail P(|T_dof| > |t|) of Student's t distribution (0 for infinite t)."""
-    return _out(2.0 * _dist.t.sf(np.abs(np.asarray(t, np.float64)), dof))
+    return _out(2.0 * _dist().t.sf(np.abs(np.asarray(t, np.float64)), dof))
 
 
 def normal_sf2(z):
     """Two-sided tail P(|Z| > |z|) of the standard normal."""
-    return _out(2.0 * _dist.norm.sf(np.abs(np.asarray(z, np.float64))))
+    return _out(2.0 * _dist().norm.sf(np.abs(np.asarray(z, np.float64))))
 
 
 def t_quantile2(p, dof):
     """|t| with two-sided tail probability ``p``: P(|T_dof| > |t|) = p."""
-    return _out(_dist.t.isf(np.asarray(p, np.float64) / 2.0, dof))
+    return _out(_dist().t.isf(np.asarray(p, np.float64) / 2.0, dof))
 
 
 # -------------------------------------------------------------------------------------
