@@ -65,6 +65,9 @@ class Entry:
 
 _CORE = ["path", "perspective", "hdrfilm", "independent", "diffuse"]
 _VOLPATH = ["volpath"] + _CORE[1:]
+#: What the sensor scenes share (sensors-stage.xml), their sensor aside.
+_STAGE = ["path", "hdrfilm", "independent", "diffuse", "box", "rectangle", "cube", "sphere",
+          "area", "constant"]
 
 #: Mitsuba 3.9.1's ``direct`` gives each of its n emitter samples of a delta light (the
 #: scene's point light) weight 1 instead of 1/n, so with n > 1 it adds that light n
@@ -107,6 +110,18 @@ SUITE: list[Entry] = [
     Entry(f"fov-{a}", "fov.xml", _CORE + ["cube", "sphere"], params={"fov_axis": a},
           full={"res": 32})
     for a in ("x", "y", "diagonal", "smaller", "larger")
+] + [
+    # Mitsuba's thinlens does not follow a film resized after loading (its
+    # parameters_changed is a TODO in 3.9.1): full settings keep the scene's 48 x 32.
+    Entry("thinlens", "thinlens.xml", _STAGE + ["thinlens"], full={"res": 32}),
+    Entry("orthographic", "orthographic.xml", _STAGE + ["orthographic"]),
+    # One pixel per meter: many samples per pass instead of many pixels.
+    Entry("meters", "meters.xml", _STAGE + ["batch", "radiancemeter", "irradiancemeter"],
+          quick={"res": 1, "spp": 1024}, full={"res": 1, "spp": 4096}),
+    Entry("distant", "distant.xml", _STAGE + ["distant"],
+          quick={"res": 1, "spp": 1024}, full={"res": 1, "spp": 4096}),
+    Entry("irradiancemeter", "irradiancemeter.xml", _STAGE + ["irradiancemeter"],
+          quick={"res": 1, "spp": 1024}, full={"res": 1, "spp": 4096}),
 ] + [
     Entry("emitter-default-bsdf", "emitter-default-bsdf.xml",
           _CORE + ["sphere", "rectangle", "cube", "area", "constant"]),

@@ -5,7 +5,8 @@ gets the ``k``-th vertical strip, of ``width / n`` x ``height`` pixels (its own 
 resized to that, and its sampler is not used: the batch's film and sampler are). A film
 sample ``(u, v)`` goes to sensor ``k = min(floor(n u), n - 1)`` as ``(n u - floor(n u),
 v)``, with the aperture sample unchanged; the batch draws an aperture sample when any of
-its sensors needs one.
+its sensors needs one. A nested shape stands for the sensor nested in it (an irradiance
+meter then measures on that shape alone, which is not part of the scene).
 """
 from __future__ import annotations
 
@@ -27,10 +28,20 @@ class BatchSensor(Sensor):
         super().__init__(props)
         self.sensors = []
         for key, child in self.nested:
-            if registry.kind_of(child.get("type")) == "shape":
-                raise props.error(f"nested shape '{key}': a shape's sensor in a batch is "
-                                  "not supported")
-            self.sensors.append(props.ctx.build(child, "sensor", key))
+            if registry.kind_of(child.get("type")) == "sensor":
+                self.sensors.append(props.ctx.build(child, "sensor", key))
+                continue
+            # A shape stands for the sensor it carries, which measures on it alone (the
+            # shape is not part of the scene).
+            shape = props.ctx.build(child, "shape", key)
+            if shape.sensor is None:
+                raise props.error(f"nested shape '{key}' carries no sensor: a batch takes "
+                                  "sensors, or shapes with a sensor nested in them")
+            sensor = props.ctx.build(shape.sensor[1], "sensor", shape.sensor[0])
+            if getattr(sensor, "on_shape", False):
+                from gptrace.shapes.group import ShapeGroup
+                sensor.attach(0, ShapeGroup([shape]))
+            self.sensors.append(sensor)
         if not self.sensors:
             raise props.error("at least one nested sensor is needed")
         count = len(self.sensors)
