@@ -4,7 +4,7 @@ import os
 import numpy as np
 import pytest
 
-from gptrace.core.color import srgb_encode
+from gptrace.core.color import srgb_decode, srgb_encode
 from gptrace.films.tonemap import AGX_INSET, AGX_OUTSET, AGX_SIGMOID, OPERATORS, tonemap
 from gptrace.image_io import preview_8bit, save_render, write_exr, write_png
 from gptrace.readers.exr import read_exr, read_exr_metadata
@@ -58,6 +58,26 @@ def test03_srgb_encoding_is_iec_61966_2_1():
     assert preview_8bit(np.full((1, 1, 3), 0.18), exposure=1.0)[0, 0, 0] == round(
         255 * float(srgb_encode(0.36)))
 
+
+
+def test03b_srgb_curves_are_colour_sciences():
+    """Both directions equal colour-science's ``eotf_inverse_sRGB`` / ``eotf_sRGB`` on
+    random values, around both knees, and out of [0, 1] (decoding is sign-preserving)."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # colour warns when matplotlib is missing
+        import colour
+    rng = np.random.default_rng(5)
+    knees = np.array([0.0031308, 0.040449936])
+    x = np.concatenate([rng.uniform(0, 1, 4000), rng.uniform(-2, 3, 1000),
+                        knees, np.nextafter(knees, 0), np.nextafter(knees, 1), [0.0, 1.0]])
+    assert np.allclose(srgb_encode(x), colour.models.eotf_inverse_sRGB(np.clip(x, 0, 1)),
+                       rtol=1e-13, atol=1e-15)
+    assert np.allclose(srgb_decode(x), colour.models.eotf_sRGB(x), rtol=1e-13, atol=1e-15)
+    # The two pieces miss each other by 3e-8 at the knee, so the round trip skips it.
+    y = x[np.abs(x - knees[0]) > 1e-6]
+    assert np.allclose(srgb_decode(srgb_encode(y)), np.clip(y, 0, 1), rtol=1e-12, atol=1e-15)
 
 def test04_exr_keeps_linear_values_and_metadata(tmp_path):
     """``save_render``: the EXR holds the linear image (not tone mapped) and the spp,

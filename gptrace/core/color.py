@@ -22,27 +22,29 @@ def luminance(rgb):
     return rgb.x * LUMINANCE[0] + rgb.y * LUMINANCE[1] + rgb.z * LUMINANCE[2]
 
 
-def _colour():
-    import warnings
+#: The sRGB transfer function's knee (IEC 61966-2-1): linear below it, a power above.
+_KNEE = 0.0031308
 
-    with warnings.catch_warnings():
-        # colour-science warns on import that matplotlib, which gptrace does not use,
-        # is missing.
-        warnings.simplefilter("ignore")
-        import colour
-    return colour
+
+def _spow(x: np.ndarray, p: float) -> np.ndarray:
+    """Sign-preserving power ``sign(x) |x|^p``, as colour-science's ``spow``."""
+    return np.sign(x) * np.abs(x) ** p
 
 
 def srgb_encode(linear: np.ndarray) -> np.ndarray:
     """The sRGB encoding (IEC 61966-2-1, the inverse EOTF: linear segment below
-    0.0031308) of ``linear`` clipped to [0, 1], by ``colour.cctf_encoding``."""
+    0.0031308) of ``linear`` clipped to [0, 1], in float64.
+
+    The formula of colour-science's ``eotf_inverse_sRGB`` (the tests hold the two equal);
+    importing colour-science costs 1 to 2.5 s (it loads scipy, and matplotlib where
+    installed), which every render would pay for its PNG preview.
+    """
     x = np.clip(np.asarray(linear, dtype=np.float64), 0.0, 1.0)
-    return np.asarray(_colour().cctf_encoding(x, function="sRGB"), np.float64)
+    return np.where(x <= _KNEE, x * 12.92, 1.055 * _spow(x, 1 / 2.4) - 0.055)
 
 
 def srgb_decode(encoded: np.ndarray) -> np.ndarray:
-    """The sRGB decoding (IEC 61966-2-1, the EOTF: linear segment below 0.04045) of
-    ``encoded``, by ``colour.cctf_decoding``, in float64."""
+    """The sRGB decoding (IEC 61966-2-1, the EOTF: linear segment up to the encoded
+    knee, 12.92 x 0.0031308) of ``encoded``, in float64: colour-science's ``eotf_sRGB``."""
     v = np.asarray(encoded, dtype=np.float64)
-    return np.asarray(_colour().cctf_decoding(v, function="sRGB"), np.float64)
-
+    return np.where(v <= 12.92 * _KNEE, v / 12.92, _spow((v + 0.055) / 1.055, 2.4))
