@@ -132,7 +132,7 @@ def cmd_render(args) -> int:
     if not args.resume and checkpoint is not None and checkpoint.exists():
         return fail(f"{checkpoint.path} exists: a render to {out} was stopped before it "
                     "finished. Continue it with --resume, or delete that file to start over")
-    W, H = scene.film.size
+    W, H = scene.film.crop_size
     if not args.quiet:
         what = ", ".join(x for x in (
             f"{spp} spp" if spp is not None else "",
@@ -163,7 +163,10 @@ def cmd_render(args) -> int:
     if args.bad_samples_layer:
         aovs.update({f"bad.{k}": result.bad_samples[i].astype("float32")
                      for i, k in enumerate(BAD_KINDS)})
+    film = scene.film
     preview = dict(tonemap=args.tonemap, exposure=args.exposure,
+                   names=film.color_channels,
+                   preview=film.preview_rgb(result.image),
                    metadata={"spp": result.spp, "seed": args.seed, "passes": result.passes,
                              "render_seconds": result.seconds, "scene": str(path),
                              "rel_stderr_mean": result.error_mean,

@@ -110,24 +110,28 @@ def preview_8bit(linear: np.ndarray, exposure: float = 0.0,
 
 def save_render(path, image: np.ndarray, stderr: np.ndarray | None = None,
                 png: bool = True, aovs: dict | None = None, metadata: dict | None = None,
-                tonemap: str = "clamp", exposure: float = 0.0) -> list[str]:
+                tonemap: str = "clamp", exposure: float = 0.0,
+                names: tuple = ("R", "G", "B"), preview: np.ndarray | None = None) -> list[str]:
     """Write ``image`` (H, W, 3) and its standard error as ``R, G, B, stderr.R, ...`` to an
     EXR at ``path``, linear, with the (H, W) ``aovs`` as channels of their names and
     ``metadata`` (name -> int, float or str: spp, seed, render_seconds, ...) and the gptrace
     version as ``gptrace:<name>`` header attributes; and a PNG preview beside it, tone
-    mapped (``tonemap``, ``exposure`` in EV). Returns the paths written."""
+    mapped (``tonemap``, ``exposure`` in EV), of ``preview`` (linear RGB; ``image`` by
+    default). ``names`` are the image's channels in order (a film's pixel format:
+    ``X, Y, Z``, or ``Y`` alone for the first). Returns the paths written."""
     from . import __version__
 
     path = os.fspath(path)
-    channels = {c: image[..., i] for i, c in enumerate("RGB")}
+    channels = {c: image[..., i] for i, c in enumerate(names)}
     if stderr is not None:
-        channels.update({f"stderr.{c}": stderr[..., i] for i, c in enumerate("RGB")})
+        channels.update({f"stderr.{c}": stderr[..., i] for i, c in enumerate(names)})
     channels.update(aovs or {})
     meta = {"version": __version__, **(metadata or {})}
     write_exr(path, channels, metadata={METADATA_PREFIX + k: v for k, v in meta.items()})
     written = [path]
     if png:
         png_path = os.path.splitext(path)[0] + ".png"
-        write_png(png_path, preview_8bit(image, exposure, tonemap))
+        write_png(png_path, preview_8bit(image if preview is None else preview, exposure,
+                                         tonemap))
         written.append(png_path)
     return written

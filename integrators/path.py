@@ -58,7 +58,8 @@ class PathIntegrator(Integrator):
         prev_si = dr.zeros(Interaction, n)         # the vertex the ray left
         prev_bsdf_pdf = dr.full(Float, 1.0, n)     # its BSDF-sampling density
         prev_bsdf_delta = dr.full(Bool, True, n)   # ... a delta lobe (camera: yes)
-        valid_ray = dr.full(Bool, not self.hide_emitters, n)
+        # Mitsuba's start: a ray that meets nothing counts only if an environment lights it.
+        valid_ray = dr.full(Bool, not self.hide_emitters and scene.emitters.env >= 0, n)
         active = dr.full(Bool, True, n) & Bool(active)
 
         while dr.hint(active, label="path"):

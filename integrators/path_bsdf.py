@@ -44,7 +44,8 @@ class PathBSDFIntegrator(Integrator):
         result = dr.zeros(Array3f, n)              # L: accumulated radiance
         eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
         depth = dr.zeros(UInt32, n)                # surface vertices reached
-        valid_ray = dr.full(Bool, not self.hide_emitters, n)
+        # Mitsuba's start: a ray that meets nothing counts only if an environment lights it.
+        valid_ray = dr.full(Bool, not self.hide_emitters and scene.emitters.env >= 0, n)
         active = dr.full(Bool, True, n) & Bool(active)
 
         while dr.hint(active, label="path_bsdf"):

@@ -49,7 +49,8 @@ class PathNEEIntegrator(Integrator):
         eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
         depth = dr.zeros(UInt32, n)                # surface vertices reached
         prev_bsdf_delta = dr.full(Bool, True, n)   # the ray left a delta lobe (camera: yes)
-        valid_ray = dr.full(Bool, not self.hide_emitters, n)
+        # Mitsuba's start: a ray that meets nothing counts only if an environment lights it.
+        valid_ray = dr.full(Bool, not self.hide_emitters and scene.emitters.env >= 0, n)
         active = dr.full(Bool, True, n) & Bool(active)
 
         while dr.hint(active, label="path_nee"):

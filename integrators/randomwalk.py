@@ -72,7 +72,8 @@ class RandomWalkIntegrator(Integrator):
         throughput = dr.full(Array3f, 1.0, n)      # β: path weight so far
         result = dr.zeros(Array3f, n)              # L: accumulated radiance
         depth = dr.zeros(UInt32, n)                # surface vertices reached
-        valid_ray = dr.full(Bool, not self.hide_emitters, n)
+        # Mitsuba's start: a ray that meets nothing counts only if an environment lights it.
+        valid_ray = dr.full(Bool, not self.hide_emitters and scene.emitters.env >= 0, n)
         active = dr.full(Bool, True, n) & Bool(active)
 
         while dr.hint(active, label="randomwalk"):

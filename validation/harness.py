@@ -82,9 +82,11 @@ class GptraceSide:
             self.scene = load_dict(copy.deepcopy(src))
         else:
             self.scene = load_file(src, **(params or {}))
-        if res is not None:
-            size = fitted_size(self.scene.film.size, res)
-            if size != tuple(self.scene.film.size):
+        film = self.scene.film
+        # A cropped film renders at its own size: its crop window is in its pixels.
+        if res is not None and film.crop_size == film.size:
+            size = fitted_size(film.size, res)
+            if size != tuple(film.size):
                 self.scene.resize_film(*size)
         self.source = src if isinstance(src, str) else "<dict>"
         d = _integrator_dict(integrator)
@@ -92,7 +94,7 @@ class GptraceSide:
             self.scene.integrator = load_dict({"type": "scene", "integrator": d}).integrator
         elif integrator is not None:
             self.scene.integrator = integrator
-        self.size = tuple(self.scene.film.size)  # (W, H)
+        self.size = tuple(self.scene.film.crop_size)  # (W, H) of the image
 
     def render(self, spp: int, seed: int) -> np.ndarray:
         """One independent pass (H, W, 3), float64."""
@@ -133,9 +135,10 @@ class MitsubaSide:
             raise TypeError("the Mitsuba integrator must be a type name or a plugin dict")
         self.integrator = mi.load_dict(d) if d is not None else None
         self.sensor = self.scene.sensors()[0]
-        if res is not None:
-            size = fitted_size(self.sensor.film().crop_size(), res)
-            if size != tuple(int(s) for s in self.sensor.film().crop_size()):
+        film = self.sensor.film()
+        if res is not None and tuple(film.crop_size()) == tuple(film.size()):
+            size = fitted_size(film.crop_size(), res)
+            if size != tuple(int(s) for s in film.crop_size()):
                 resize_mitsuba_film(mi, self.sensor, *size)
         self.size = tuple(int(s) for s in self.sensor.film().crop_size())
 

@@ -12,6 +12,13 @@ import numpy as np
 #: Rec. 709 luminance weights of linear RGB (Mitsuba's ``luminance``, ``core/spectrum.h``).
 LUMINANCE = (0.212671, 0.715160, 0.072169)
 
+#: Linear sRGB (Rec. 709 primaries, D65) to CIE 1931 XYZ, rows X, Y, Z: Mitsuba's
+#: ``srgb_to_xyz`` (``core/spectrum.h``), with which its films write XYZ. Its Y row is
+#: :data:`LUMINANCE`; colour-science's sRGB matrix differs from it by at most 3e-4.
+SRGB_TO_XYZ = ((0.412453, 0.357580, 0.180423),
+               LUMINANCE,
+               (0.019334, 0.119193, 0.950227))
+
 
 def luminance(rgb):
     """Rec. 709 luminance of linear RGB: of a Dr.Jit 3-vector in a kernel, as Mitsuba

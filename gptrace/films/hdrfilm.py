@@ -1,12 +1,28 @@
 """The ``hdrfilm`` film: filtered reconstruction with weight normalisation, as Mitsuba does.
 
-Pixel (i, j) has its centre at (i + 0.5, j + 0.5) in film coordinates (x right, y down,
-origin at the top-left corner). A sample at film position ``p`` adds ``w L`` and ``w`` to
-every pixel whose centre lies within the filter radius, ``w = w(cx - p.x) w(cy - p.y)``;
-pixels outside the film receive nothing. The developed pixel is ``Σ w L / Σ w`` (0 where
-the weights sum to 0; filters with negative lobes may make the sum negative, and Mitsuba
-divides by it then too). With the box filter every sample lands in its own pixel with weight 1,
-so a pixel is the plain mean of its samples.
+The film is ``width`` x ``height`` pixels (:attr:`size`: what a sensor's field of view
+and aspect ratio refer to); the image rendered is its crop window, :attr:`crop_size`
+pixels from :attr:`crop_offset` on (``crop_offset_x/y``, ``crop_width/height``; the whole
+film by default). Image pixel (i, j) has its centre at (i + 0.5, j + 0.5) in image
+coordinates (x right, y down, origin at the crop window's top-left corner); a sensor
+sees the film position ``(p + crop_offset) / size`` (:meth:`film_uv`). A sample at ``p``
+adds ``w L`` and ``w`` to every image pixel whose centre lies within the filter radius,
+``w = w(cx - p.x) w(cy - p.y)``; pixels outside the image receive nothing. The samples
+cover the image's pixels, and with ``sample_border`` also a border of
+``ceil(radius - 0.5)`` pixels around it (:attr:`border`), whose samples reach the image's
+edge pixels through the filter. The developed pixel is ``Σ w L / Σ w`` (0 where the
+weights sum to 0; filters with negative lobes may make the sum negative, and Mitsuba
+divides by it then too). With the box filter every sample lands in its own pixel with
+weight 1, so a pixel is the plain mean of its samples.
+
+``pixel_format`` names what is recorded, as Mitsuba writes it: ``rgb`` (R, G, B),
+``xyz`` (X, Y, Z: CIE 1931 of the linear sRGB radiance, :data:`gptrace.core.color.SRGB_TO_XYZ`),
+``luminance`` (Y); with ``_alpha`` / ``a`` (``luminance_alpha``, ``rgba``, ``xyza``) an
+alpha channel A as well, the filtered mean of the integrator's ``valid`` (1 where a path
+found something, 0 where it escaped to no environment or hit only hidden emitters). The
+colour is converted sample by sample before filtering, so the filtered sums, the image
+and its standard errors are those of the output channels (the conversion is linear: the
+same image as converting after).
 """
 from __future__ import annotations
 
@@ -16,11 +32,21 @@ import numpy as np
 
 from gptrace.backend import Array2f, Array3f, Array4f, Float, Int32, UInt32, dr
 from gptrace import limits
+from gptrace.core.color import SRGB_TO_XYZ
 from gptrace.filters.box import BoxFilter
 from gptrace.plugin import Plugin
 from gptrace.registry import register
 
 CHANNELS = 4  # R, G, B, filter weight
+
+#: The output channels of each ``pixel_format`` (without alpha), as Mitsuba names them.
+COLOR_CHANNELS = {"rgb": ("R", "G", "B"), "xyz": ("X", "Y", "Z"), "luminance": ("Y",)}
+#: Each pixel format: (its colour channels' format, whether it has alpha).
+PIXEL_FORMATS = {"luminance": ("luminance", False), "luminance_alpha": ("luminance", True),
+                 "rgb": ("rgb", False), "rgba": ("rgb", True),
+                 "xyz": ("xyz", False), "xyza": ("xyz", True)}
+#: The name of the alpha channel (an AOV of the render, ``valid`` filtered).
+ALPHA = "A"
 
 
 #: The most pixels a film may have (``gptrace.limits``, ``film_pixels``, 2^28 by default):
@@ -36,49 +62,126 @@ class Film(Plugin):
             raise props.error(f"width and height must be >= 1 (got {width}x{height})")
         limits.check("film_pixels", width * height, f"{width}x{height}")
         fmt = props.string("pixel_format", "rgb").lower()
-        if fmt not in ("rgb", "rgba"):
-            raise props.error(f"pixel_format '{fmt}' is not supported (rgb, rgba)")
+        if fmt not in PIXEL_FORMATS:
+            raise props.error(f"pixel_format '{fmt}' is not one of "
+                              f"{', '.join(PIXEL_FORMATS)}")
+        self.pixel_format = fmt
+        self.color, self.alpha = PIXEL_FORMATS[fmt]
         comp = props.string("component_format", "float16").lower()
         if comp not in ("float16", "float32"):
             raise props.error(f"component_format '{comp}' is not supported (float16, float32)")
         ff = props.string("file_format", "openexr").lower()
         if ff not in ("openexr", "exr"):
             raise props.error(f"file_format '{ff}' is not supported (gptrace writes OpenEXR)")
-        for name in ("crop_offset_x", "crop_offset_y"):
-            if props.has(name) and props.int(name) != 0:
-                raise props.error(f"'{name}' (film cropping) is not supported")
-        for name, full in (("crop_width", width), ("crop_height", height)):
-            if props.has(name) and props.int(name) != full:
-                raise props.error(f"'{name}' (film cropping) is not supported")
-        if props.has("sample_border") and props.bool("sample_border"):
-            raise props.error("sample_border=true is not supported")
+        crop = [props.int(name, default) for name, default in (
+            ("crop_offset_x", 0), ("crop_offset_y", 0), ("crop_width", width),
+            ("crop_height", height))]
+        ox, oy, cw, ch = crop
+        if min(ox, oy) < 0 or min(cw, ch) < 1 or ox + cw > width or oy + ch > height:
+            raise props.error(f"crop window offset ({ox}, {oy}) size ({cw}, {ch}) does not "
+                              f"lie within the {width}x{height} film (offsets >= 0, sizes "
+                              ">= 1, offset + size <= the film's)")
+        # None: the whole film, whatever size it is given later (Sensor.set_film_size).
+        self._crop = None if crop == [0, 0, width, height] else tuple(crop)
+        self.sample_border = props.bool("sample_border", False)
         self.rfilter = None
         for key, child in props.children():
             self.rfilter = props.ctx.build(child, "rfilter", key)
         if self.rfilter is None:
             self.rfilter = props.ctx.build({"type": "gaussian"}, "rfilter", "rfilter")
-        # pixel_format and component_format only shape Mitsuba's output file; gptrace
-        # checks them and always writes RGB float32 EXR with standard errors.
+        # component_format only shapes Mitsuba's output file: gptrace writes float32.
         self.width, self.height = width, height
 
     @property
+    def color_channels(self) -> tuple:
+        """The names of the image's colour channels (the first 1 or 3 of its 3)."""
+        return COLOR_CHANNELS[self.color]
+
+    @property
+    def channels(self) -> tuple:
+        """The output channels, colour first, then A if the format has alpha."""
+        return self.color_channels + ((ALPHA,) if self.alpha else ())
+
+    @property
+    def crop_offset(self) -> tuple[int, int]:
+        return (0, 0) if self._crop is None else self._crop[:2]
+
+    @property
+    def crop_size(self) -> tuple[int, int]:
+        """(width, height) of the image: the crop window."""
+        return (self.width, self.height) if self._crop is None else self._crop[2:]
+
+    @property
+    def border(self) -> int:
+        """Pixels sampled beyond each edge of the image: ``ceil(radius - 0.5)`` with
+        ``sample_border`` (Mitsuba's ``border_size``), else 0."""
+        return math.ceil(self.rfilter.radius - 0.5) if self.sample_border else 0
+
+    @property
+    def sample_grid(self) -> tuple[int, int]:
+        """(width, height) of the pixels that are sampled: the image and its border."""
+        W, H = self.crop_size
+        return W + 2 * self.border, H + 2 * self.border
+
+    def sample_position(self, pixel: UInt32, u: Array2f) -> Array2f:
+        """Image position of the sample ``u`` in [0, 1)² of sample-grid pixel ``pixel``
+        (row-major over :attr:`sample_grid`; outside the image in the border)."""
+        GW = self.sample_grid[0]
+        x, y = pixel % GW, pixel // GW
+        return Array2f(Float(x) - self.border, Float(y) - self.border) + u
+
+    def grid_pixel(self, pixel: UInt32) -> UInt32:
+        """The sample-grid pixel of image pixel ``pixel`` (row-major over the image)."""
+        W = self.crop_size[0]
+        b, GW = self.border, self.sample_grid[0]
+        return (pixel // W + b) * GW + pixel % W + b
+
+    def film_uv(self, pos: Array2f) -> Array2f:
+        """The film position in [0, 1]² (of the whole film) of image position ``pos``."""
+        ox, oy = self.crop_offset
+        return Array2f((pos.x + ox) * (1.0 / self.width), (pos.y + oy) * (1.0 / self.height))
+
+    def record(self, L: Array3f) -> Array3f:
+        """What the film records of radiance ``L`` (linear sRGB): itself, its CIE XYZ, or
+        its luminance in all three slots."""
+        if self.color == "rgb":
+            return L
+        m = SRGB_TO_XYZ
+        if self.color == "luminance":
+            y = L.x * m[1][0] + L.y * m[1][1] + L.z * m[1][2]
+            return Array3f(y, y, y)
+        return Array3f(*(L.x * r[0] + L.y * r[1] + L.z * r[2] for r in m))
+
+    def preview_rgb(self, image: np.ndarray) -> np.ndarray:
+        """Linear sRGB of a developed image of the film's colour channels, for a preview."""
+        if self.color == "xyz":
+            return image @ np.linalg.inv(np.asarray(SRGB_TO_XYZ)).T
+        return image
+
+    @property
     def size(self):
+        """(width, height) of the whole film (the crop window is :attr:`crop_size`)."""
         return self.width, self.height
 
     def accumulate(self, pos: Array2f, L, spp: int) -> Float:
-        """Filtered sums of one pass, as an (H*W*4,) buffer of (Σ w L, Σ w) per pixel; for a
-        list of values at the same positions, the list of their buffers.
+        """Filtered sums of one pass, as an (H*W*4,) buffer of (Σ w L, Σ w) per image
+        pixel; for a list of values at the same positions, the list of their buffers.
+        ``L`` (or the list's first value) is the radiance, recorded as the pixel format
+        says (:meth:`record`).
 
-        Lane ``i`` holds sample ``i % spp`` of pixel ``i // spp``. Instead of scattering
+        Lane ``i`` holds sample ``i % spp`` of sample-grid pixel ``i // spp``
+        (:attr:`sample_grid`), at image position ``pos`` (:meth:`sample_position`). Instead of scattering
         each sample to its neighbours (floating-point atomics add in a run-dependent
         order), every pixel gathers the samples of the neighbouring pixels that can reach
         it, sample by sample and one neighbour offset at a time, in a fixed order: the
         same seed then gives a bit-identical image. All of it is one kernel of one lane
         per pixel (a loop over the samples, ``spp`` opaque so that passes of any size
         share it), written straight into the interleaved buffer."""
-        W, H = self.width, self.height
+        W, H = self.crop_size
+        border, GW = self.border, self.sample_grid[0]
         f = self.rfilter
         values = [Array3f(v) for v in L] if isinstance(L, (list, tuple)) else [Array3f(L)]
+        values[0] = self.record(values[0])
         dr.eval(pos, values)
         n = dr.opaque(UInt32, spp)
         pixel = dr.arange(UInt32, W * H)
@@ -94,9 +197,9 @@ class Film(Plugin):
         def body(s, acc):
             acc = list(acc)
             for dx, dy in offsets:
-                qx, qy = px + dx, py + dy
-                ok = (qx >= 0) & (qy >= 0) & (qx < W) & (qy < H)
-                lane = (UInt32(qy) * W + UInt32(qx)) * n + s
+                qx, qy = px + dx + border, py + dy + border   # in the sample grid
+                ok = (qx >= 0) & (qy >= 0) & (qx < GW) & (qy < H + 2 * border)
+                lane = (UInt32(qy) * GW + UInt32(qx)) * n + s
                 if isinstance(f, BoxFilter):
                     w = Float(1.0)
                 else:
@@ -124,7 +227,7 @@ class Film(Plugin):
     def develop(self, buffer: np.ndarray) -> np.ndarray:
         """Normalised (H, W, 3) image from an accumulated (H*W*4,) buffer (or the
         (rows, W, 3) image of a buffer of whole rows)."""
-        b = np.asarray(buffer).reshape(-1, self.width, CHANNELS)
+        b = np.asarray(buffer).reshape(-1, self.crop_size[0], CHANNELS)
         w = b[..., 3:4]
         out = np.zeros(b.shape[:-1] + (3,))
         # In float64 (the inputs cast in the ufunc's buffers, not copied first).

@@ -30,7 +30,7 @@ class Accumulator:
 
     def __init__(self, film, buffers: int):
         self.film = film
-        W, H = film.width, film.height
+        W, H = film.crop_size
         self.sums = np.zeros((buffers, H * W * 4), dtype=np.float64)
         # Σ e_k², Σ B_k e_k (e_k = A_k - R B_k about the current ratio R) and Σ B_k²:
         # float32 is enough for a standard error, and these centred sums do not cancel.
@@ -57,7 +57,7 @@ class Accumulator:
             raise RuntimeError(f"pass {s.index} has film sums of shape {b.shape}, "
                                f"expected {self.sums.shape}")
         total = 0.0
-        W = self.film.width
+        W = self.film.crop_size[0]
         for rows, flat in self._blocks():      # O(width) temporaries, not O(pixels)
             total += float(self.film.develop(b[0, flat]).sum())
             before = self.film.develop(self.sums[0, flat])
@@ -79,7 +79,7 @@ class Accumulator:
 
     def _blocks(self, rows: int = 64):
         """(rows, film buffer elements) of consecutive blocks of film rows."""
-        W, H = self.film.width, self.film.height
+        W, H = self.film.crop_size
         for y in range(0, H, rows):
             yield slice(y, y + rows), slice(y * W * 4, min(y + rows, H) * W * 4)
 
@@ -87,14 +87,15 @@ class Accumulator:
         return self.film.develop(self.sums[0])
 
     def aovs(self, names: list[str]) -> dict:
-        W, H = self.film.width, self.film.height
+        W, H = self.film.crop_size
         values = np.concatenate([self.film.develop(b) for b in self.sums[1:]], axis=2) \
             if names else np.zeros((H, W, 0))
         return {n: values[..., k] for k, n in enumerate(names)}
 
     def stderr(self) -> np.ndarray:
         """Per-pixel standard error from the spread of the pass images, weighted by spp."""
-        out = np.full((self.film.height, self.film.width, 3), np.nan)
+        W, H = self.film.crop_size
+        out = np.full((H, W, 3), np.nan)
         if len(self.passes) >= 2:
             for rows, _ in self._blocks():
                 out[rows] = self._stderr(rows)
@@ -105,7 +106,7 @@ class Accumulator:
         n2 = sum(p[1] * p[1] for p in self.passes)
         # Rounding can leave a sum of squares a few ulps below 0.
         var = np.maximum(self.resid[rows].astype(np.float64), 0.0) * (N / (N - n2 / N))
-        W = self.film.width
+        W = self.film.crop_size[0]
         weight = np.abs(self.sums[0].reshape(-1, W, 4)[rows, :, 3:4])
         return np.divide(np.sqrt(var), weight, out=np.zeros(var.shape), where=weight > 0)
 
@@ -122,7 +123,8 @@ class Accumulator:
         mu_k = np.array(self.means)
         mu = float(np.dot(n, mu_k) / N)
         se = math.sqrt(float(np.dot(n, (mu_k - mu) ** 2)) / (K - 1) / N)
-        rel = np.empty((self.film.height, self.film.width))
+        W, H = self.film.crop_size
+        rel = np.empty((H, W))
         for rows, flat in self._blocks():
             value = np.linalg.norm(self.film.develop(self.sums[0, flat]), axis=2)
             err = np.linalg.norm(self._stderr(rows), axis=2)

@@ -30,7 +30,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ..backend import Array2f, Array3f, Array3u, Float, UInt32, dr
+from ..backend import Array3f, Array3u, Float, UInt32, dr
+from ..films.hdrfilm import ALPHA
 from .accumulator import Accumulator
 from .budget import Budget, BudgetState
 from .checkpoint import Checkpoint, CheckpointError
@@ -82,25 +83,27 @@ def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
     """The device side of a pass (two kernels: the paths, then the film's sums with the
     bad-sample counts): its film buffers and its per-pixel counts of bad samples."""
     film, camera, sampler = scene.film, scene.camera, scene.sampler
-    W, H = film.width, film.height
+    W, H = film.crop_size
+    GW, GH = film.sample_grid   # the image's pixels and, with sample_border, its border
     n = dr.opaque(UInt32, spp)
-    idx = dr.arange(UInt32, W * H * spp)
+    idx = dr.arange(UInt32, GW * GH * spp)
     pixel = idx // n
     sampler.start(seed, pixel, idx % n + offset)
-    x, y = pixel % W, pixel // W
-    pos = Array2f(x, y) + sampler.next_2d()
+    pos = film.sample_position(pixel, sampler.next_2d())
     # The aperture sample is the path's second 2D sample, drawn only for sensors that
     # read one (gptrace/sensors/sensor.py), as in Mitsuba.
     aperture = sampler.next_2d() if camera.needs_aperture_sample else None
-    ray, weight = camera.sample(Array2f(pos.x / W, pos.y / H), aperture)
+    ray, weight = camera.sample(film.film_uv(pos), aperture)
     if hasattr(scene.integrator, "sample_aovs"):
-        L, _, aovs = scene.integrator.sample_aovs(scene, sampler, ray)
+        L, valid, aovs = scene.integrator.sample_aovs(scene, sampler, ray)
     else:
-        (L, _), aovs = scene.integrator.sample(scene, sampler, ray), []
+        (L, valid), aovs = scene.integrator.sample(scene, sampler, ray), []
     if weight is not None:   # a meter's factor (the radiance, not the AOVs, as Mitsuba)
         L = Array3f(L) * weight
     L, masks = _scrub(Array3f(L))
-    aovs = list(aovs) + [Float(0.0)] * (-len(aovs) % 3)
+    # Mitsuba's alpha: valid as 1 or 0, filtered like the radiance.
+    aovs = list(aovs) + ([dr.select(valid, 1.0, 0.0)] if film.alpha else [])
+    aovs = aovs + [Float(0.0)] * (-len(aovs) % 3)
     values = [L] + [Array3f(*aovs[k:k + 3]) for k in range(0, len(aovs), 3)]
     # One kernel traces the paths: the film gathers from its outputs, which would
     # otherwise each trace the whole path again.
@@ -108,7 +111,8 @@ def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
     buffers = film.accumulate(pos, values, spp)
     # The counts: one lane per pixel looping over its samples, like the film's sums,
     # so both are one kernel whatever the pass size (spp is opaque).
-    first = dr.arange(UInt32, W * H) * n
+    # (Bad samples of the border reach the image only through the filter: not counted.)
+    first = film.grid_pixel(dr.arange(UInt32, W * H)) * n
 
     def count(s, counts):
         return s + 1, tuple(c + dr.select(dr.gather(type(m), m, first + s), 1, 0)
@@ -221,14 +225,17 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     ``clock`` gives the seconds budgets see. The result's ``history`` has the relative
     errors after every pass if there is a target error."""
     film = scene.film
-    W, H = film.width, film.height
+    W, H = film.crop_size
+    lanes_per_spp = math.prod(film.sample_grid)
     if budget is None:
         budget = Budget(spp=int(spp if spp is not None else scene.sampler.sample_count))
     elif spp is not None:
         budget = replace(budget, spp=int(spp))
-    plan = None if budget.adaptive else plan_passes(W, H, budget.spp, max_lanes, min_passes)
-    run = budget.start(plan, max_lanes // max(W * H, 1), min_passes)
-    names = list(getattr(scene.integrator, "aov_names", list)())
+    plan = None if budget.adaptive else plan_passes(lanes_per_spp, 1, budget.spp, max_lanes,
+                                                    min_passes)
+    run = budget.start(plan, max_lanes // lanes_per_spp, min_passes)
+    names = list(getattr(scene.integrator, "aov_names", list)()) + \
+        ([ALPHA] if film.alpha else [])
     acc = Accumulator(film, 1 + (len(names) + 2) // 3)
     executor = executor if executor is not None else LocalPasses(scene)
 
