@@ -106,6 +106,9 @@ SUITE: list[Entry] = [
           params={"filter": f})
     for f in ("box", "tent", "gaussian", "mitchell", "catmullrom", "lanczos")
 ] + [
+    # A cropped film renders at its own size (the harness does not refit it).
+    Entry("film-crop", "crop.xml", _CORE + ["gaussian", "sphere", "rectangle", "area"]),
+] + [
     # fov.xml's 48 x 32 film at full settings too, the size their full results are from.
     Entry(f"fov-{a}", "fov.xml", _CORE + ["cube", "sphere"], params={"fov_axis": a},
           full={"res": 32})
