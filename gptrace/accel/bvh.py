@@ -7,6 +7,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 from ..backend import Array3f, Bool, Float, UInt32, device_array, dr
+from . import bvh_cache
 from .bvh_build import build_boxes, compiled, kernel, tree_sah_cost
 from .bvh_layout import _layout, _triangles
 from .bvh_traversal import traverse_triangles
@@ -67,16 +68,29 @@ class BVH:
         rec = np.empty((len(tri), 6), np.float32)
         if len(tri):
             compiled(globals(), "_soup_boxes")(tri, rec)
-        self._build(rec, lambda perm: tri[perm], n_bins, max_leaf, cost_trav, cost_isect)
+        self._upload(self._build(rec, lambda perm: tri[perm], n_bins, max_leaf, cost_trav,
+                                 cost_isect))
 
     @classmethod
     def from_mesh(cls, positions: np.ndarray, faces: np.ndarray, **kw) -> "BVH":
         """BVH of an indexed mesh: ``positions`` (V, 3), ``faces`` (F, 3) vertex indices
-        in ``[0, V)``. The same BVH as of ``positions[faces]``, without that copy."""
+        in ``[0, V)``. The same BVH as of ``positions[faces]``, without that copy; read
+        from the BVH cache (``bvh_cache``) where it holds this mesh's."""
         pos = np.ascontiguousarray(positions, dtype=np.float32).reshape(-1, 3)
         faces = np.ascontiguousarray(faces, dtype=np.int64).reshape(-1, 3)
         if faces.size and (faces.min() < 0 or faces.max() >= len(pos)):
             raise IndexError(f"face vertex index outside [0, {len(pos)})")
+        bvh = cls.__new__(cls)
+        name = bvh_cache.key((pos, faces), kw) if bvh_cache.enabled() else None
+        entry = bvh_cache.load(name) if name else None
+        if entry is None:
+            entry = bvh._build_mesh(pos, faces, **kw)
+            if name:
+                bvh_cache.store(name, entry)
+        bvh._upload(entry)
+        return bvh
+
+    def _build_mesh(self, pos, faces, **kw) -> dict:
         rec = np.empty((len(faces), 6), np.float32)
         if len(faces):
             compiled(globals(), "_mesh_boxes")(pos, faces, rec)
@@ -86,15 +100,14 @@ class BVH:
             compiled(globals(), "_mesh_corners")(pos, faces, perm, out)
             return out
 
-        bvh = cls.__new__(cls)
-        bvh._build(rec, corners, **kw)
-        return bvh
+        return self._build(rec, corners, **kw)
 
-    def _build(self, rec, corners, n_bins=32, max_leaf=4, cost_trav=1.0, cost_isect=1.0):
+    def _build(self, rec, corners, n_bins=32, max_leaf=4, cost_trav=1.0,
+               cost_isect=1.0) -> dict:
         """Build over the triangle boxes ``rec`` (F, 6); ``corners(perm)``: the
-        (F, 3, 3) triangles of the faces ``perm``."""
-        self.n_tris = len(rec)
-        built, self.sah_cost = None, 0.0
+        (F, 3, 3) triangles of the faces ``perm``. Returns the host arrays and scalars
+        of ``bvh_cache.ARRAYS`` and ``SCALARS``."""
+        built, sah = None, [0.0]
         if len(rec):
             box, left, right, count, first, prims, depth = build_boxes(
                 rec, n_bins, max_leaf, cost_trav, cost_isect)
@@ -103,17 +116,25 @@ class BVH:
 
         def rows():  # the triangle rows and the SAH cost, on a thread beside the layout
             if built:
-                self.sah_cost = tree_sah_cost(box, left, count, cost_trav, cost_isect)
+                sah[0] = tree_sah_cost(box, left, count, cost_trav, cost_isect)
             return _triangles(corners(perm) if len(perm) else np.zeros((0, 3, 3), np.float32))
 
         with ThreadPoolExecutor(1) as pool:
             tris = pool.submit(rows)
             # rec is in BVH order now; _layout reads only its overall bounds.
-            nodes, _, self.depth = _layout(rec[:, :3], rec[:, 3:], built)
-            self.n_nodes = len(nodes)
-            self.nodes = device_array(Float, nodes)
-            self.tris = device_array(Float, tris.result())
-        self.perm = device_array(UInt32, np.append(perm, 0))
+            nodes, _, depth = _layout(rec[:, :3], rec[:, 3:], built)
+            tris = tris.result()
+        return {"nodes": nodes, "tris": tris, "perm": np.asarray(perm, np.uint32),
+                "depth": int(depth), "sah_cost": float(sah[0])}
+
+    def _upload(self, entry: dict) -> None:
+        """Take a build's host arrays (``_build``) as the device buffers."""
+        self.n_tris = len(entry["perm"])
+        self.n_nodes = len(entry["nodes"])
+        self.depth, self.sah_cost = int(entry["depth"]), float(entry["sah_cost"])
+        self.nodes = device_array(Float, entry["nodes"])
+        self.tris = device_array(Float, entry["tris"])
+        self.perm = device_array(UInt32, np.append(entry["perm"], 0))
 
     def intersect(self, o: Array3f, d: Array3f, tmax: Float, active: Bool = True):
         """Closest hit with ``0 < t < tmax``: ``(hit, t, prim, u, v)``, ``prim`` the input face.
