@@ -17,6 +17,7 @@ recorded from that builder on the same meshes.
 from __future__ import annotations
 
 import argparse
+import os
 import subprocess
 import sys
 
@@ -27,6 +28,9 @@ from gptrace.accel import BVH
 from gptrace.backend import dr
 
 from bvh_rays import best_times, bumpy_sphere, parse_and_set_up
+
+# Builds are measured: the BVH cache (gptrace.accel.bvh_cache) would skip them.
+os.environ["GPTRACE_BVH_CACHE"] = "0"
 
 #: (binary SAH cost, 4-wide SAH cost, 4-wide nodes) of the previous builder (commit
 #: e1cdbf8) on ``bumpy_sphere(n)``, keyed by n.

@@ -14,6 +14,7 @@ best of ``--repeat`` interleaved runs. Build times: ``bvh_build.py``.
 from __future__ import annotations
 
 import argparse
+import os
 import time
 
 import numpy as np
@@ -21,6 +22,9 @@ import numpy as np
 import gptrace  # noqa: F401  (sets up the LLVM backend before mitsuba loads)
 from gptrace.backend import Array3f, Float, dr
 from gptrace.accel import BVH
+
+# Builds are measured: the BVH cache (gptrace.accel.bvh_cache) would skip them.
+os.environ["GPTRACE_BVH_CACHE"] = "0"
 
 
 def bumpy_sphere(n: int) -> tuple[np.ndarray, np.ndarray]:

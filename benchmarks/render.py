@@ -16,7 +16,9 @@ gptrace with the BVH build), "first" the first render, "warm" the best of ``--re
 further renders (the first with ``--repeat 0``), and "RSS" the subprocess's peak
 resident memory (``os.wait4``). gptrace and Mitsuba alternate, scene by scene.
 ``--cold`` points Dr.Jit's kernel cache (both renderers') at an empty folder, so first
-runs include compilation; otherwise first runs find their kernels on disk.
+runs include compilation; otherwise first runs find their kernels on disk. gptrace's BVH
+cache is off (every load builds its BVHs, as Mitsuba builds Embree's); ``cli.py``
+measures whole-process renders with it, as a user runs them.
 
     python benchmarks/render.py [--res 128 | --size WxH] [--spp 64] [--repeat 3] [--cold]
         [--only NAME ...] [--variants own diffuse] [--max-lanes N] [--baseline DIR]
@@ -257,7 +259,7 @@ def main(argv=None) -> int:
 
     sys.path.insert(0, str(ROOT))
     import gptrace  # noqa: F401  (sets DRJIT_LIBLLVM_PATH, which the children inherit)
-    env = dict(os.environ)
+    env = {**os.environ, "GPTRACE_BVH_CACHE": "0"}
     if args.cold:
         env["DRJIT_CACHE_DIR"] = tempfile.mkdtemp(prefix="drjit-cache-")
     res = tuple(int(x) for x in args.size.split("x")) if args.size else args.res

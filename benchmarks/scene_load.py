@@ -32,6 +32,9 @@ import tempfile
 import time
 from pathlib import Path
 
+# Builds are measured: the BVH cache (gptrace.accel.bvh_cache) would skip them.
+os.environ["GPTRACE_BVH_CACHE"] = "0"
+
 ROOT = Path(__file__).resolve().parents[1]
 HEAVY = ("colour", "scipy", "matplotlib", "numba", "PIL", "OpenEXR")
 
