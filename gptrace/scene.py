@@ -27,7 +27,7 @@ class Scene:
     sensors: list = field(default_factory=list)       # every sensor, in the scene's order
     sensor_media: list = field(default_factory=list)  # the medium index of each
 
-    def for_sensor(self, index: int) -> "Scene":
+    def for_sensor(self, index: int) -> Scene:
         """The scene as rendered by its sensor ``index`` (in the scene's order, a
         shape's sensor where the shape is; negative counts from the end, as
         ``mi.render(scene, sensor=index)``); sensor 0 is the one it renders by default."""

@@ -98,7 +98,7 @@ def test04_flip_when_the_package_is_installed(tmp_path, monkeypatch):
 
 SCENE = """<scene version="3.0.0">
   <sensor type="thinlens">
-    <float name="fov" value="40"/>
+    <float name="fov" value="40"/><float name="aperture_radius" value="0.1"/>
     <transform name="to_world"><lookat origin="0,0,5" target="0,0,0" up="0,1,0"/></transform>
     <film type="hdrfilm"><integer name="width" value="64"/><integer name="height" value="32"/></film>
   </sensor>
@@ -114,7 +114,7 @@ SCENE = """<scene version="3.0.0">
 
 def test05_info_describes_a_scene_gptrace_cannot_render(tmp_path, capsys):
     """Plugin counts; what is unsupported, with file:line; the triangles and bounds of
-    what can be built; the camera read from the dict of an unsupported sensor."""
+    what can be built; the camera."""
     path = tmp_path / "s.xml"
     path.write_text(SCENE)
     rc, out, _ = run(capsys, "info", path, "--json")
@@ -122,8 +122,7 @@ def test05_info_describes_a_scene_gptrace_cannot_render(tmp_path, capsys):
     info = json.loads(out)
     assert info["plugins"] == {"bsdf hair": 1, "film hdrfilm": 1, "sensor thinlens": 1,
                                "shape cube": 2, "shape sphere": 1, "shape teapot": 1}
-    assert info["unsupported"] == [f"{path}:2 <sensor type=\"thinlens\">: sensor 'thinlens'",
-                                   f"{path}:7 <bsdf type=\"hair\">: bsdf 'hair'",
+    assert info["unsupported"] == [f"{path}:7 <bsdf type=\"hair\">: bsdf 'hair'",
                                    f"{path}:8 <shape type=\"teapot\">: shape 'teapot'"]
     assert info["triangles"] == 12 and info["analytic_shapes"] == 1
     assert np.allclose(info["bbox"], [[-2, -2, -2], [6, 2, 2]])

@@ -50,7 +50,7 @@ def parse_fov(props, width: int, height: int) -> float:
     else:
         fl = str(props.raw("focal_length", "50mm")).strip()
         try:
-            f_mm = float(fl[:-2] if fl.endswith("mm") else fl)
+            f_mm = float(fl.removesuffix("mm"))
         except ValueError:
             raise props.error(f"focal_length {fl!r} is not a length like '50mm'") from None
         fov = float(np.degrees(2 * np.arctan(np.hypot(36.0, 24.0) / (2 * f_mm))))

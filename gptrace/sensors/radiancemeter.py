@@ -44,6 +44,7 @@ class RadianceMeter(Sensor):
         else:
             m = np.eye(4)
         one_pixel(props, self.film)
+        self.to_world = m
         self.origin, self.direction = m[:3, 3], m[:3, 2]
 
     def sample_ray(self, film_uv: Array2f, aperture_uv: Array2f | None = None) -> Ray:

@@ -49,9 +49,9 @@ def _camera(d: dict, sensor=None) -> dict:
     """The camera of sensor dict ``d``: from the built ``sensor`` where gptrace supports
     it, else from the dict's own entries (local +z is the viewing direction)."""
     from gptrace.core.transform import Transform
-    if sensor is not None:
-        m, fov, axis = sensor.to_world, sensor.fov_x, "x"
-        film = [sensor.width, sensor.height]
+    if sensor is not None:   # a meter or a batch has no transform or field of view
+        m, fov = getattr(sensor, "to_world", np.eye(4)), getattr(sensor, "fov_x", None)
+        axis, film = "x", [sensor.width, sensor.height]
     else:
         try:
             m = Transform.coerce(d["to_world"]).matrix if "to_world" in d else np.eye(4)

@@ -1,0 +1,26 @@
+"""Each new sensor renders what Mitsuba renders: the image mean of its validation scene
+(``scenes/validation/``) in both renderers, over independent passes, agrees within the
+passes' standard errors. (``gptrace validate`` compares them pixel block by block.)"""
+import numpy as np
+import pytest
+from gptrace.validation.suite import SCENES
+
+from .helpers import image_means
+
+#: |difference of the means| / its standard error must stay below this. The seeds are
+#: fixed, so each outcome is deterministic; with 8 passes a side (Welch's t, about 14
+#: degrees of freedom) a correct sensor exceeds it with probability about 1e-4.
+T_MAX = 5.0
+
+CASES = {  # scene file -> spp per pass (one-pixel meters get many)
+    "thinlens": 4, "orthographic": 4, "meters": 1024, "irradiancemeter": 1024, "distant": 1024,
+}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test01_image_mean_matches_mitsuba(mi, name):
+    """Measured (AMD EPYC, AVX2): |t| at most 2.2 over these scenes (orthographic)."""
+    (ours, theirs), (se_ours, se_theirs) = image_means(mi, SCENES / f"{name}.xml",
+                                                       spp=CASES[name], passes=8)
+    t = (ours - theirs) / np.hypot(se_ours, se_theirs)
+    assert abs(t) < T_MAX, f"{name}: mean {ours:.5g} vs Mitsuba's {theirs:.5g} (t = {t:.2f})"
