@@ -13,10 +13,14 @@ import numpy as np
 from . import registry
 from .core.transform import Transform
 from .errors import SceneError
-from .core.spectrum import constant_spectrum_to_rgb, d65_to_rgb, read_spd, spectrum_to_rgb
+from .core.spectrum import (NOT_IN_RGB, constant_spectrum_to_rgb, d65_to_rgb, read_spd,
+                            spectrum_to_rgb, srgb_to_rgb, uniform_to_rgb, unsupported_spectrum)
 
 #: Dict types that are values, not plugins.
-VALUE_TYPES = {"rgb", "spectrum", "ref", "d65"}
+#: Value plugins: reduced to one colour on loading, as Mitsuba's RGB variants do
+#: (``blackbody``, ``regular`` and ``irregular`` only to be refused: Mitsuba's RGB
+#: variants load them and cannot evaluate them).
+VALUE_TYPES = {"rgb", "spectrum", "ref", "d65", "uniform", "srgb"} | set(NOT_IN_RGB)
 
 
 def where(d: dict, default: str) -> str:
@@ -66,16 +70,30 @@ class SceneContext:
                     return constant_spectrum_to_rgb(float(value), kind)
                 pairs = np.asarray(value, np.float64).reshape(-1, 2)
                 return spectrum_to_rgb(pairs[:, 0], pairs[:, 1], kind)
-            if t == "d65":
-                unknown = sorted(k for k in v if k not in ("type", "scale", "color", "id")
-                                 and not k.startswith("__"))
-                if unknown:
-                    raise ValueError(f"d65: unsupported parameter(s) {unknown}")
-                color = v.get("color")
-                return d65_to_rgb(float(v.get("scale", 1.0)),
-                                  None if color is None else self.color(color, "reflectance"))
-            raise SceneError(f"{where(v, self.source)}: spectrum type {t!r} is not "
-                             "supported (gptrace supports rgb, spectrum, d65 and floats)")
+            if t in NOT_IN_RGB:
+                raise unsupported_spectrum(t)
+            params = {"d65": ("scale", "color"), "uniform": ("value",),
+                      "srgb": ("color", "unbounded")}.get(t)
+            if params is None:
+                raise SceneError(f"{where(v, self.source)}: spectrum type {t!r} is not "
+                                 "supported (gptrace supports rgb, spectrum, d65, uniform, "
+                                 "srgb and floats)")
+            unknown = sorted(k for k in v if k not in ("type", "id") + params
+                             and not k.startswith("__"))
+            if unknown:
+                raise ValueError(f"{t}: unsupported parameter(s) {unknown}")
+            if t == "uniform":
+                if "value" not in v:
+                    raise ValueError("a uniform spectrum needs a 'value'")
+                return uniform_to_rgb(v["value"])
+            color = v.get("color")
+            if t == "srgb":
+                if color is None:
+                    raise ValueError("an srgb spectrum needs a 'color'")
+                return srgb_to_rgb(self.color(color, "reflectance"),
+                                   bool(v.get("unbounded", False)))
+            return d65_to_rgb(float(v.get("scale", 1.0)),
+                              None if color is None else self.color(color, "reflectance"))
         a = np.asarray(v, dtype=np.float64).reshape(-1)
         if a.size == 1:
             return np.repeat(a, 3)

@@ -218,3 +218,73 @@ def test_conductor_presets_use_no_d65(material):
     for part in ("eta", "k"):
         wl, val = read_spd(data / f"{material}.{part}.spd")
         _close(spectrum_to_rgb(wl, val, "emission"), _mi_value(ref, f"{part}.value"))
+
+
+def _ours(d, key):
+    from gptrace.loader import load_plugin
+    return getattr(load_plugin(d), key).constant
+
+
+# The three kinds of property a spectrum plugin meets: an emitter's radiance, a bounded
+# reflectance, an unbounded conductor eta (plugin dict, its parameter, Mitsuba's key).
+_KINDS = [("area", "radiance"), ("diffuse", "reflectance"), ("conductor", "eta")]
+
+
+@pytest.mark.parametrize("plugin,param", _KINDS)
+def test_uniform_and_srgb_plugins_match_mitsuba(plugin, param):
+    """``uniform`` is its grey value for every kind of property (an emitter's too, unlike
+    a constant ``spectrum``), unchecked; ``srgb`` is its colour, in [0, 1] unless
+    ``unbounded``: on 20 random values each, equal to Mitsuba's to float32 rounding."""
+    rng = np.random.default_rng(7)
+    specs = [{"type": "uniform", "value": float(x)} for x in rng.uniform(0, 4, 10)]
+    specs += [{"type": "srgb", "color": c.tolist()} for c in rng.random((10, 3))]
+    specs += [{"type": "srgb", "color": c.tolist(), "unbounded": True}
+              for c in rng.uniform(0, 5, (10, 3))]
+    specs += [{"type": "srgb", "color": {"type": "rgb", "value": [0.1, 0.2, 0.3]}}]
+    for spec in specs:
+        d = {"type": plugin, param: spec}
+        _close(_ours(d, param), _mi_value(mi.traverse(mi.load_dict(d)), f"{param}.value"))
+
+
+@pytest.mark.parametrize("spec,message", [
+    ({"type": "srgb", "color": [1.5, 0.2, 0.1]}, r"color must lie in \[0, 1\] unless unbounded"),
+    ({"type": "srgb"}, "needs a 'color'"),
+    ({"type": "uniform"}, "needs a 'value'"),
+    ({"type": "uniform", "value": 1.0, "lambda_min": 400}, r"unsupported parameter\(s\) \['lambda_min'\]")])
+def test_uniform_and_srgb_bad_input_rejected_as_by_mitsuba(spec, message):
+    from gptrace.errors import SceneError
+    from gptrace.loader import load_plugin
+    d = {"type": "area", "radiance": spec}
+    with pytest.raises(Exception):
+        mi.load_dict(d)
+    with pytest.raises(SceneError, match=r"emitter 'area': parameter 'radiance': .*" + message):
+        load_plugin(d)
+
+
+@pytest.mark.parametrize("spec", [
+    {"type": "blackbody", "temperature": 5000.0},
+    {"type": "regular", "wavelength_min": 400.0, "wavelength_max": 700.0,
+     "values": "0.1, 0.5, 0.9"},
+    {"type": "irregular", "wavelengths": "400, 500, 700", "values": "0.1, 0.5, 0.9"}],
+    ids=lambda s: s["type"])
+def test_spectral_only_plugins_refused_where_mitsuba_cannot_evaluate_them(tmp_path, spec):
+    """Mitsuba's RGB variant loads ``blackbody``, ``regular`` and ``irregular`` and fails
+    when it evaluates them; gptrace refuses them on loading, naming file, element and
+    parameter."""
+    from gptrace.errors import SceneError
+    from gptrace.loader import load_file
+    emitter = mi.load_dict({"type": "area", "radiance": spec})
+    si = mi.SurfaceInteraction3f()
+    si.wi, si.uv = mi.Vector3f(0, 0, 1), mi.Point2f(0.5, 0.5)
+    with pytest.raises(Exception, match="[Nn]ot implemented"):
+        emitter.eval(si)
+    params = "".join(f'<{"float" if isinstance(v, float) else "string"} name="{k}" value="{v}"/>'
+                     for k, v in spec.items() if k != "type")
+    path = tmp_path / "spectral.xml"
+    path.write_text(f'<scene version="3.0.0"><shape type="sphere"><emitter type="area">'
+                    f'<spectrum name="radiance" type="{spec["type"]}">{params}</spectrum>'
+                    '</emitter></shape></scene>')
+    with pytest.raises(SceneError, match=rf"spectral.xml:1 .*emitter 'area': parameter "
+                                         rf"'radiance': spectrum plugin '{spec['type']}' "
+                                         "cannot be evaluated in an RGB variant"):
+        load_file(path)

@@ -213,6 +213,31 @@ def d65_to_rgb(scale: float = 1.0, color=None) -> np.ndarray:
     return np.asarray(color, np.float64).reshape(3) * float(scale)
 
 
+def uniform_to_rgb(value) -> np.ndarray:
+    """Linear sRGB (3,) of Mitsuba's ``uniform`` spectrum plugin in RGB variants: the grey
+    ``value`` for every kind of property, an emitter's too (unlike a constant
+    ``spectrum`` property), with no bound check."""
+    if np.ndim(value) != 0:
+        raise ValueError(f"a uniform spectrum's value must be a float (got {value!r})")
+    return np.full(3, float(value))
+
+
+def srgb_to_rgb(color, unbounded: bool = False) -> np.ndarray:
+    """Linear sRGB (3,) of Mitsuba's ``srgb`` spectrum plugin in RGB variants: ``color``
+    itself, which must lie in [0, 1] unless ``unbounded`` (for emitters too)."""
+    rgb = np.asarray(color, np.float64).reshape(-1)
+    if rgb.size != 3:
+        raise ValueError(f"an srgb spectrum's color needs 3 values (got {color!r})")
+    if not unbounded and (np.any(rgb < 0) or np.any(rgb > 1)):
+        raise ValueError(f"an srgb spectrum's color must lie in [0, 1] unless unbounded "
+                         f"is true (got {np.round(rgb, 6).tolist()})")
+    return rgb
+
+
+#: Spectrum plugins that Mitsuba's RGB variants load but cannot evaluate.
+NOT_IN_RGB = ("blackbody", "regular", "irregular")
+
+
 def unsupported_spectrum(plugin: str) -> ValueError:
     """Error for spectrum plugins that Mitsuba's RGB variants cannot evaluate either.
 
