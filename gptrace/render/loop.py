@@ -204,8 +204,10 @@ def _cancelling(executor):
 def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAULT_MAX_LANES,
            progress=None, min_passes: int = 4, *, budget: Budget | None = None,
            checkpoint: Checkpoint | None = None, resume: bool = False, executor=None,
-           clock=time.perf_counter, budget_progress=None) -> RenderResult:
-    """Render ``scene`` progressively.
+           clock=time.perf_counter, budget_progress=None,
+           sensor: int | None = None) -> RenderResult:
+    """Render ``scene`` progressively; with ``sensor``, its sensor of that number
+    (``Scene.for_sensor``, as ``mi.render(scene, sensor=N)``) instead of sensor 0.
 
     ``spp`` defaults to the scene sampler's ``sample_count``; every pass uses ``seed``,
     and distinct ``seed`` values give independent images. ``progress(done_spp,
@@ -224,6 +226,12 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     (default :class:`LocalPasses`; see :class:`gptrace.render.cluster.ClusterPasses`).
     ``clock`` gives the seconds budgets see. The result's ``history`` has the relative
     errors after every pass if there is a target error."""
+    if sensor is not None:
+        if executor is not None and sensor != 0:
+            # An executor traces the scene it was given (a cluster's workers load theirs).
+            raise ValueError("render(sensor=...) cannot be combined with an executor, "
+                             "which traces the scene it holds")
+        scene = scene.for_sensor(sensor)
     film = scene.film
     W, H = film.crop_size
     lanes_per_spp = math.prod(film.sample_grid)

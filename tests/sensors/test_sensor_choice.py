@@ -8,6 +8,7 @@ import pytest
 from gptrace import cli
 from gptrace.loader import load_file
 from gptrace.readers.exr import read_exr
+from gptrace.render import render
 
 SCENE = """<scene version="3.0.0">
     <sensor type="perspective">
@@ -55,6 +56,14 @@ def test02_for_sensor(scene_file):
             scene.for_sensor(bad)
 
 
+def test03_render_takes_a_sensor_number(scene_file):
+    """As ``mi.render(scene, sensor=N)``."""
+    scene = load_file(scene_file)
+    assert render(scene, spp=1, sensor=2, min_passes=1).image.shape == (5, 4, 3)
+    with pytest.raises(IndexError, match="sensor 3 does not exist"):
+        render(scene, spp=1, sensor=3)
+
+
 def run_cli(*args) -> int:
     formatwarning = warnings.formatwarning   # the command line sets its own
     try:
@@ -63,7 +72,7 @@ def run_cli(*args) -> int:
         warnings.formatwarning = formatwarning
 
 
-def test03_cli_renders_the_chosen_sensor(scene_file, tmp_path, capsys):
+def test04_cli_renders_the_chosen_sensor(scene_file, tmp_path, capsys):
     out = tmp_path / "one.exr"
     assert run_cli("render", str(scene_file), "--sensor", "2", "-o", str(out), "-q",
                    "--no-png") == 0
@@ -79,7 +88,7 @@ def test03_cli_renders_the_chosen_sensor(scene_file, tmp_path, capsys):
     assert np.allclose(read_exr(meter)["R"], np.pi, rtol=1e-5)
 
 
-def test04_cli_out_of_range_sensor(scene_file, tmp_path, capsys):
+def test05_cli_out_of_range_sensor(scene_file, tmp_path, capsys):
     assert run_cli("render", str(scene_file), "--sensor", "3", "-o",
                    str(tmp_path / "x.exr")) == 2
     err = capsys.readouterr().err
