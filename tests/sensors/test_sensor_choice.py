@@ -1,5 +1,8 @@
 """Scenes with several sensors: the order they are numbered in (Mitsuba's), the one
-``Scene.for_sensor`` and ``gptrace render --sensor N`` render, and out-of-range numbers."""
+``Scene.for_sensor``, ``render(sensor=N)`` and ``gptrace render --sensor N`` render,
+out-of-range numbers, and checkpoints that remember the sensor."""
+import os
+import signal
 import warnings
 
 import numpy as np
@@ -9,6 +12,8 @@ from gptrace import cli
 from gptrace.loader import load_file
 from gptrace.readers.exr import read_exr
 from gptrace.render import render
+from gptrace.render.checkpoint import Checkpoint, fingerprint, path_for
+from gptrace.scene_files import read_scene
 
 SCENE = """<scene version="3.0.0">
     <sensor type="perspective">
@@ -94,3 +99,26 @@ def test05_cli_out_of_range_sensor(scene_file, tmp_path, capsys):
     err = capsys.readouterr().err
     assert "--sensor 3" in err and "has 3 sensors (0 to 2)" in err and str(scene_file) in err
     assert not (tmp_path / "x.exr").exists()
+
+
+def test06_resume_needs_the_same_sensor(scene_file, tmp_path, capsys):
+    """A checkpoint of sensor 2's render resumes with ``--sensor 2`` only."""
+    out = tmp_path / "two.exr"
+    source = read_scene(scene_file)
+    scene = load_file(scene_file)
+
+    def stop_after_first_pass(done, total, elapsed):
+        if done == 2:
+            os.kill(os.getpid(), signal.SIGINT)   # as Ctrl-C would
+
+    fp = {**fingerprint(source), "sensor": 2}
+    r = render(scene, spp=8, sensor=2, checkpoint=Checkpoint(path_for(out), fp),
+               progress=stop_after_first_pass)
+    assert r.interrupted
+    capsys.readouterr()
+    assert run_cli("render", str(scene_file), "-o", str(out), "-q", "--no-png", "--spp", "8",
+                   "--resume") == 2
+    assert "sensor: 2 -> (not set)" in capsys.readouterr().err
+    assert run_cli("render", str(scene_file), "-o", str(out), "-q", "--no-png", "--spp", "8",
+                   "--resume", "--sensor", "2") == 0
+    assert read_exr(out)["R"].shape == (5, 4) and not os.path.exists(path_for(out))
