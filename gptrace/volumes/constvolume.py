@@ -1,5 +1,6 @@
 """``constvolume``: the same value everywhere (Mitsuba's ``src/volumes/const.cpp``);
-``value`` is a float, an ``rgb`` or a ``spectrum`` (default 0.75). Its ``to_world`` only
+``value`` is a float, an ``rgb`` or a ``spectrum`` (default 1, as Mitsuba 3.9.1 gives it;
+its documentation says 0.75). Its ``to_world`` only
 places its bounding box (the region a heterogeneous medium of it fills)."""
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ from .volume import Volume
 @register("volume", "constvolume")
 class ConstVolume(Volume):
     def __init__(self, props):
-        self.constant = props.color("value", 0.75, "reflectance")
+        self.constant = props.color("value", 1.0, "reflectance")
         self.to_world = Transform(props.transform("to_world"))
 
     @classmethod

@@ -1,0 +1,54 @@
+"""``rawconstant`` against Mitsuba's: its values taken as given, and its bad input."""
+import numpy as np
+import pytest
+
+from gptrace.backend import dr
+from gptrace.core.interaction import SurfaceInteraction
+from gptrace.errors import SceneError
+from gptrace.loader import load_plugin
+
+
+@pytest.mark.parametrize("value", [0.3, -2.0, 7.5, [0.3, 0.2, 1.5], [-1.0, 0.0, 4.0]])
+@pytest.mark.parametrize("host,param", [("diffuse", "reflectance"), ("area", "radiance"),
+                                        ("conductor", "eta")])
+def test01_value_as_given_in_every_kind_of_parameter(mi, value, host, param):
+    """No bound check, no colour conversion, for a reflectance, a radiance and an index
+    of refraction alike: the value Mitsuba holds (``mi.traverse``), to float32 rounding."""
+    d = {"type": host, param: {"type": "rawconstant", "value": value}}
+    ours = getattr(load_plugin(d), param)
+    theirs = np.array(mi.traverse(mi.load_dict(d))[f"{param}.value"]).ravel()
+    np.testing.assert_allclose(ours.mean(), np.broadcast_to(theirs, (3,)), rtol=1e-7)
+
+
+@pytest.mark.parametrize("value", [0.3, [0.3, 0.2, 1.5]])
+def test02_eval_and_eval_1_match_mitsuba(mi, value):
+    """``eval`` (and ``eval_1`` of a float) equal Mitsuba's at random uv; a 3-vector has
+    no ``eval_1`` in either renderer."""
+    d = {"type": "rawconstant", "value": value}
+    ours, theirs = load_plugin(d, "texture"), mi.load_dict(d)
+    uv = np.random.default_rng(0).random((2, 64))
+    si = dr.zeros(SurfaceInteraction, 64)
+    si_mi = dr.zeros(mi.SurfaceInteraction3f, 64)
+    si_mi.uv = mi.Point2f(*uv)
+    np.testing.assert_array_equal(np.broadcast_to(np.array(ours.eval(si)), (3, 64)),
+                                  np.broadcast_to(np.array(theirs.eval(si_mi)), (3, 64)))
+    if np.ndim(value) == 0:
+        assert np.array(ours.eval_1(si)).ravel()[0] == np.array(theirs.eval_1(si_mi)).ravel()[0]
+    else:
+        with pytest.raises(Exception, match="3D-valued"):
+            theirs.eval_1(si_mi)
+        with pytest.raises(ValueError, match="3-vector value .* no single value"):
+            ours.eval_1(si)
+
+
+@pytest.mark.parametrize("d,message", [
+    ({"type": "rawconstant"}, "missing required parameter 'value'"),
+    ({"type": "rawconstant", "value": {"type": "rgb", "value": [0.1, 0.2, 0.3]}},
+     "parameter 'value' must be a finite float or 3-vector"),
+    ({"type": "rawconstant", "value": [0.1, 0.2]},
+     r"parameter 'value' must be a finite float or 3-vector \(got \[0.1, 0.2\]\)")])
+def test03_bad_value_rejected_as_by_mitsuba(mi, d, message):
+    with pytest.raises(Exception):
+        mi.load_dict({"type": "diffuse", "reflectance": d})
+    with pytest.raises(SceneError, match=r"'reflectance': texture 'rawconstant': " + message):
+        load_plugin({"type": "diffuse", "reflectance": d})
