@@ -38,7 +38,8 @@ def kill():
 
 
 class HalfWritten:
-    """A file that takes the first half of what is written to it, then kills the process."""
+    """A file that takes what is written to it up to the first large write (an array's
+    data, past the archive's headers), the first half of that, then kills the process."""
 
     def __init__(self, f):
         self.f = f
@@ -49,7 +50,12 @@ class HalfWritten:
     def __exit__(self, *exc):
         self.f.close()
 
+    def __getattr__(self, name):   # seek, tell, flush: the archive writer's file calls
+        return getattr(self.f, name)
+
     def write(self, data):
+        if len(data) < 1024:
+            return self.f.write(data)
         self.f.write(data[:len(data) // 2])
         self.f.flush()
         kill()

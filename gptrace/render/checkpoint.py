@@ -31,7 +31,6 @@ partial file under the checkpoint's name; stray temporary files are removed on r
 from __future__ import annotations
 
 import glob
-import io
 import json
 import os
 import tempfile
@@ -121,16 +120,15 @@ class Checkpoint:
         """Replace the checkpoint atomically by ``arrays`` (:data:`ARRAYS`) and ``state``."""
         meta = json.dumps({"format": FORMAT, "fingerprint": self.fingerprint,
                            "state": state}).encode()
-        buf = io.BytesIO()
-        np.savez(buf, meta=np.frombuffer(meta, dtype=np.uint8),
-                 **{k: np.ascontiguousarray(arrays[k]) for k in ARRAYS})
-        data = buf.getbuffer()
         folder = os.path.dirname(os.path.abspath(self.path))
         fd, tmp = tempfile.mkstemp(prefix=os.path.basename(self.path) + ".", suffix=".tmp",
                                    dir=folder)
         try:
             with os.fdopen(fd, "wb") as f:
-                f.write(data)
+                # Straight to the file: an archive built in memory first would hold a
+                # second copy of the accumulator (150 MB at 1920 x 1080).
+                np.savez(f, meta=np.frombuffer(meta, dtype=np.uint8),
+                         **{k: np.ascontiguousarray(arrays[k]) for k in ARRAYS})
                 f.flush()
                 os.fsync(f.fileno())
             os.replace(tmp, self.path)
