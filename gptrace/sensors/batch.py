@@ -44,16 +44,16 @@ class BatchSensor(Sensor):
             self.sensors.append(sensor)
         if not self.sensors:
             raise props.error("at least one nested sensor is needed")
-        count = len(self.sensors)
-        if self.width % count:
-            raise props.error(f"the film's width ({self.width}) must be a multiple of the "
-                              f"number of nested sensors ({count})")
         self.film_resized()
         self.needs_aperture_sample = any(s.needs_aperture_sample for s in self.sensors)
 
     def film_resized(self) -> None:
+        count = len(self.sensors)
+        if self.width % count:
+            raise ValueError(f"the film's width ({self.width}) must be a multiple of the "
+                             f"number of nested sensors ({count})")
         for s in self.sensors:
-            s.set_film_size(self.width // len(self.sensors), self.height)
+            s.set_film_size(self.width // count, self.height)
 
     def set_scene(self, bbox) -> None:
         for s in self.sensors:

@@ -37,7 +37,7 @@ class DistantSensor(Sensor):
 
     def __init__(self, props):
         super().__init__(props)
-        one_pixel(props, self.film)
+        one_pixel(self.film)
         if props.has("direction"):
             if props.has("to_world"):
                 raise props.error("give either 'direction' or 'to_world', not both")
@@ -60,6 +60,9 @@ class DistantSensor(Sensor):
                 raise props.error(f"'target' must be a point or a nested shape (got {v!r})")
             self.target_point = props.vector("target")
         self.center, self.radius = np.zeros(3), RAY_EPSILON
+
+    def film_resized(self) -> None:
+        one_pixel(self.film)
 
     def set_scene(self, bbox) -> None:
         lo, hi = (np.asarray(c, np.float64) for c in bbox)

@@ -19,11 +19,11 @@ from gptrace.registry import register
 from .sensor import Sensor, frame_along, unit_vector
 
 
-def one_pixel(props, film) -> None:
+def one_pixel(film) -> None:
     """Mitsuba's rule for the meters that measure one quantity: a 1 x 1 film."""
     if tuple(film.size) != (1, 1):
-        raise props.error(f"this sensor only supports films of 1 x 1 pixels "
-                          f"(got {film.width} x {film.height})")
+        raise ValueError(f"this sensor only supports films of 1 x 1 pixels "
+                         f"(got {film.width} x {film.height})")
 
 
 @register("sensor", "radiancemeter")
@@ -43,9 +43,12 @@ class RadianceMeter(Sensor):
             m = look_at(origin, origin + props.vector("direction"), up).matrix
         else:
             m = np.eye(4)
-        one_pixel(props, self.film)
+        one_pixel(self.film)
         self.to_world = m
         self.origin, self.direction = m[:3, 3], m[:3, 2]
+
+    def film_resized(self) -> None:
+        one_pixel(self.film)
 
     def sample_ray(self, film_uv: Array2f, aperture_uv: Array2f | None = None) -> Ray:
         """The meter's ray, on every lane."""

@@ -74,12 +74,18 @@ class Sensor(Plugin):
         width, height = int(width), int(height)
         if width < 1 or height < 1:
             raise ValueError(f"film size must be at least 1x1 (got {width}x{height})")
+        before = self.film.size
         self.film.width, self.film.height = width, height
+        try:
+            self.film_resized()
+        except ValueError:
+            self.film.width, self.film.height = before   # a size the sensor refuses
+            raise
         self.sampler.set_film_size(width, height)
-        self.film_resized()
 
     def film_resized(self) -> None:
-        """Called after :meth:`set_film_size`: nothing for most sensors."""
+        """Called by :meth:`set_film_size` with the film resized; a ``ValueError``
+        refuses the size. Nothing for most sensors."""
 
     def set_scene(self, bbox: tuple[np.ndarray, np.ndarray]) -> None:
         """The scene's bounds (lower, upper corners), before the first ray: nothing for

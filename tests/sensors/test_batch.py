@@ -32,6 +32,11 @@ def test02_strips_and_samples():
     batch = load_plugin(BATCH)
     assert [s.film.size for s in batch.sensors] == [(32, 32)] * 3
     assert batch.needs_aperture_sample
+    batch.set_film_size(48, 16)   # as gptrace validate --res does
+    assert [s.film.size for s in batch.sensors] == [(16, 16)] * 3
+    with pytest.raises(ValueError, match=r"width \(47\) must be a multiple"):
+        batch.set_film_size(47, 16)
+    assert batch.film.size == (48, 16)   # a refused size leaves the film as it was
     assert not load_plugin({k: v for k, v in BATCH.items() if k != "b"}
                            | {"film": film(64, 32)}).needs_aperture_sample
 

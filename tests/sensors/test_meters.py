@@ -40,6 +40,13 @@ def test01_rays_match_mitsuba(mi, name):
     assert_rays_agree(a, b, maxt_rtol=1e-6)
 
 
+def test02_one_pixel_stays_one_pixel():
+    meter = load_dict({"type": "scene", **CASES["radiancemeter-to-world"]}).sensors[0]
+    with pytest.raises(ValueError, match="films of 1 x 1 pixels"):
+        meter.set_film_size(2, 2)
+    assert meter.film.size == (1, 1)
+
+
 def _rectangle_meter():
     """An irradiance meter on a 4 x 1 rectangle (two triangles) facing along LOOK's +z,
     and that rectangle's local frame (columns x, y, z) and centre."""
@@ -49,7 +56,7 @@ def _rectangle_meter():
     return scene.sensors[0], m
 
 
-def test02_positions_chi2():
+def test03_positions_chi2():
     """The film sample picks points uniform by area on the shape (density 1/4 on the
     rectangle's local [-1, 1]²)."""
     meter, m = _rectangle_meter()
@@ -70,7 +77,7 @@ def test02_positions_chi2():
     assert chi2_planar(sample, pdf, ((-1.0, 1.0), (-1.0, 1.0)), n=100_000) > ALPHA
 
 
-def test03_directions_chi2():
+def test04_directions_chi2():
     """The aperture sample picks directions cosine-weighted about the shape's normal
     (density cos θ / π on the front hemisphere); the weight is π."""
     meter, m = _rectangle_meter()
@@ -107,5 +114,5 @@ def test03_directions_chi2():
     ('<sensor type="irradiancemeter"/>',
      ["<string>:2", '<sensor type="irradiancemeter">', "must be nested in the shape"]),
 ])
-def test04_bad_input(body, expected):
+def test05_bad_input(body, expected):
     xml_error(body, expected)
