@@ -1,8 +1,8 @@
 """The ``distant`` sensor: the radiance leaving the scene in one direction, averaged over
 a target (Mitsuba's ``distant``), the adjoint of a ``directional`` emitter.
 
-Every ray runs along ``to_world``'s image of +z (or ``direction``; not both), which
-points *into* the scene, and starts outside the scene's bounding sphere (radius R,
+Every ray runs along ``to_world``'s image of +z, normalized (or ``direction``; not
+both), which points *into* the scene, and starts outside the scene's bounding sphere (radius R,
 enlarged by Mitsuba's ray epsilon). The aperture sample picks where it aims:
 
 - ``target`` a point: at that point, from 2R before it;
@@ -45,7 +45,7 @@ class DistantSensor(Sensor):
             self.to_world = look_at([0, 0, 0], d, frame_along(d)[1]).matrix
         else:
             self.to_world = props.transform("to_world")
-        self.direction = self.to_world[:3, 2]
+        self.direction = self.to_world[:3, 2] / np.linalg.norm(self.to_world[:3, 2])
         self.target_point = self.target_shape = None
         if self.nested:
             if len(self.nested) > 1 or self.nested[0][0] != "target":
@@ -76,7 +76,7 @@ class DistantSensor(Sensor):
         """The ray of aperture sample ``aperture_uv`` (see the module docstring)."""
         n = dr.width(aperture_uv)
         rows = literal_rows(self.to_world)
-        d = apply_rows(rows, dr.zeros(Array3f, n) + Array3f(0.0, 0.0, 1.0), 0.0)
+        d = dr.zeros(Array3f, n) + vector(self.direction)
         r = float(np.float32(self.radius))
         if self.target_shape is not None:
             p = self.target_shape.sample_position(dr.zeros(UInt32, n), aperture_uv,

@@ -2,9 +2,9 @@
 (Mitsuba's ``radiancemeter``), the limit of a camera whose field of view shrinks to 0.
 
 Its one ray starts at ``to_world``'s image of the origin, nudged by Mitsuba's ray
-epsilon along the direction, ``to_world``'s image of +z (not normalized, as in
-Mitsuba: a look-at has none to undo). Instead of ``to_world``, ``origin`` and
-``direction`` may give it (both; ``to_world`` wins where all three are given). The
+epsilon along the direction, ``to_world``'s image of +z, normalized (Mitsuba leaves the
+image of a scaling ``to_world`` as long as it is). Instead of ``to_world``, ``origin``
+and ``direction`` may give it (both; ``to_world`` wins where all three are given). The
 film must be 1 x 1 pixels; film and aperture samples are not read.
 """
 from __future__ import annotations
@@ -45,7 +45,7 @@ class RadianceMeter(Sensor):
             m = np.eye(4)
         one_pixel(self.film)
         self.to_world = m
-        self.origin, self.direction = m[:3, 3], m[:3, 2]
+        self.origin, self.direction = m[:3, 3], m[:3, 2] / np.linalg.norm(m[:3, 2])
 
     def film_resized(self) -> None:
         one_pixel(self.film)

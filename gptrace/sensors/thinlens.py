@@ -10,7 +10,8 @@ along the ray to local depth ``near_clip``, and it ends at depth ``far_clip``.
 
 ``aperture_radius`` is required. As in Mitsuba, a radius of 0 becomes float32's
 epsilon (with a warning); a negative radius, and a focus distance that is not positive,
-are errors here (Mitsuba accepts them and traces backwards rays).
+are errors here (Mitsuba accepts them: the first mirrors the aperture, the second turns
+the rays backwards).
 """
 from __future__ import annotations
 
