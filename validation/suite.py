@@ -126,8 +126,9 @@ SUITE: list[Entry] = [
           quick={"res": 1, "spp": 1024}, full={"res": 1, "spp": 4096}),
     Entry("distant", "distant.xml", _STAGE + ["distant"],
           quick={"res": 1, "spp": 1024}, full={"res": 1, "spp": 4096}),
+    # Most of its light is the small lamp's, seen through half a shadow: noisy.
     Entry("irradiancemeter", "irradiancemeter.xml", _STAGE + ["irradiancemeter"],
-          quick={"res": 1, "spp": 1024}, full={"res": 1, "spp": 4096}),
+          quick={"res": 1, "spp": 16384}, full={"res": 1, "spp": 65536}),
 ] + [
     Entry("emitter-default-bsdf", "emitter-default-bsdf.xml",
           _CORE + ["sphere", "rectangle", "cube", "area", "constant"]),
