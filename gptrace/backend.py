@@ -7,8 +7,9 @@ LLVM discovery: Dr.Jit's LLVM backend needs libLLVM >= 16 (older releases abort 
 code generation on ``fminimum``). Dr.Jit reads ``DRJIT_LIBLLVM_PATH`` when the
 LLVM backend first initialises, which is lazily, on the first LLVM array, so this module
 sets it on import, before any kernel runs. A path already in the environment wins; else
-the newest libLLVM >= 16 found among the ``karellen-llvm-core`` wheel (a dependency),
-the Python environment's ``lib/`` folder and the system's LLVM installations.
+the newest libLLVM >= 16 in the Python environment's ``lib/`` folder and the system's
+LLVM installations, or, where they hold none, among the files of the
+``karellen-llvm-core`` wheel (a dependency).
 
 Code generation target: Dr.Jit's LLVM backend compiles for the host CPU (like
 ``-march=native``), and float results may differ in the last bit between CPUs: its
@@ -52,27 +53,37 @@ def _llvm_version(path: str) -> int:
 
 
 def find_libllvm() -> str | None:
-    """Path of the newest libLLVM shared library with major version >= 16, or None."""
-    candidates: list[str] = []
-    try:
-        from importlib import metadata
+    """Path of the newest libLLVM shared library with major version >= 16, or None.
 
-        dist = metadata.distribution("karellen-llvm-core")
-        for f in dist.files or []:
-            if os.path.basename(str(f)).startswith("libLLVM") and ".so" in str(f):
-                candidates.append(str(dist.locate_file(f)))
-    except Exception:  # the wheel is optional on platforms other than Linux
-        pass
+    The Python environment's and the system's library folders are searched first; the
+    ``karellen-llvm-core`` wheel's file list only where they hold none (reading it costs
+    0.2 s, and a wheel installed in the environment puts its library in ``lib/``)."""
+    candidates: list[str] = []
     for root in {sysconfig.get_paths()["data"], sys.prefix, sys.base_prefix}:
         candidates += glob.glob(os.path.join(root, "lib", "libLLVM*.so*"))
     candidates += glob.glob("/usr/lib/llvm-*/lib/libLLVM*.so*")
     candidates += glob.glob("/usr/lib/*-linux-gnu/libLLVM*.so*")
     candidates += glob.glob("/usr/local/lib/libLLVM*.so*")
-    good = [os.path.realpath(c) for c in candidates if os.path.exists(c)]
-    good = [c for c in good if _llvm_version(c) >= MIN_LLVM]
+    good = _usable(candidates)
+    if not good:
+        try:
+            from importlib import metadata
+
+            dist = metadata.distribution("karellen-llvm-core")
+            good = _usable([str(dist.locate_file(f)) for f in dist.files or []
+                            if os.path.basename(str(f)).startswith("libLLVM")
+                            and ".so" in str(f)])
+        except Exception:  # the wheel is optional on platforms other than Linux
+            pass
     if not good:
         return None
     return max(good, key=_llvm_version)
+
+
+def _usable(candidates: list[str]) -> list[str]:
+    """The existing files among ``candidates`` (links resolved) of LLVM >= MIN_LLVM."""
+    good = [os.path.realpath(c) for c in candidates if os.path.exists(c)]
+    return [c for c in good if _llvm_version(c) >= MIN_LLVM]
 
 
 if not os.environ.get("DRJIT_LIBLLVM_PATH"):

@@ -66,3 +66,24 @@ def test_auto_adds_hardware_gathers_where_llvm_would_expand_them():
     fast, avx512, avx2 = (v == "True" for v in native[2:5])
     assert auto[2] == str(fast or (avx2 and not avx512))
     assert auto[-1] == native[-1]
+
+
+def test_libllvm_search_prefers_the_library_folders_and_falls_back_to_the_wheel(monkeypatch):
+    """A libLLVM >= 16 found in a library folder is taken without reading the wheel's file
+    list; with the folders empty the wheel's library is found through its metadata."""
+    from importlib import metadata
+
+    found = backend.find_libllvm()
+    assert found and os.path.exists(found) and backend._llvm_version(found) >= backend.MIN_LLVM
+    read = []
+    real = metadata.distribution
+    monkeypatch.setattr(metadata, "distribution", lambda name: read.append(name) or real(name))
+    assert backend.find_libllvm() == found and read == []
+    monkeypatch.setattr(backend.glob, "glob", lambda pattern: [])
+    try:
+        real("karellen-llvm-core")
+    except metadata.PackageNotFoundError:
+        pytest.skip("the karellen-llvm-core wheel is not installed")
+    wheel = backend.find_libllvm()
+    assert read == ["karellen-llvm-core"]
+    assert wheel and backend._llvm_version(wheel) >= backend.MIN_LLVM
