@@ -1,1 +1,2 @@
-"""Sensors: cameras that turn film positions into rays."""
+"""Sensors: cameras and meters that turn film and aperture samples into rays
+(the interface: ``sensor.py``)."""
