@@ -94,6 +94,10 @@ def write_rgbe(path, rgb: np.ndarray) -> None:
         f.write(header + out.tobytes())
 
 
+#: Rows of the preview mapped at once (:func:`preview_8bit`).
+_PREVIEW_ROWS = 64
+
+
 def preview_8bit(linear: np.ndarray, exposure: float = 0.0,
                  tonemap: str = "clamp") -> np.ndarray:
     """8-bit sRGB preview of a linear image: scaled by 2^exposure, tone mapped by the
@@ -101,10 +105,15 @@ def preview_8bit(linear: np.ndarray, exposure: float = 0.0,
     (H, W, 1) images are mapped as grey RGB and keep their shape."""
     from .films.tonemap import tonemap as apply
 
-    x = np.asarray(linear, dtype=np.float64)
+    x = np.asarray(linear)
     grey = x.ndim == 2 or x.shape[-1] == 1
-    rgb = np.repeat(x.reshape(x.shape[:2] + (1,)), 3, axis=-1) if grey else x
-    out = np.round(srgb_encode(apply(rgb, tonemap, exposure)) * 255.0).astype(np.uint8)
+    out = np.empty(x.shape[:2] + (3,), np.uint8)
+    # In blocks of rows: the operators and the encoding are per pixel, and their float64
+    # temporaries of a whole 1920 x 1080 image would add 200 MB to a render's peak.
+    for y in range(0, x.shape[0], _PREVIEW_ROWS):
+        block = np.asarray(x[y:y + _PREVIEW_ROWS], dtype=np.float64)
+        rgb = np.repeat(block.reshape(block.shape[:2] + (1,)), 3, axis=-1) if grey else block
+        out[y:y + _PREVIEW_ROWS] = np.round(srgb_encode(apply(rgb, tonemap, exposure)) * 255.0)
     return out[..., 0].reshape(x.shape) if grey else out
 
 

@@ -79,6 +79,20 @@ def test03b_srgb_curves_are_colour_sciences():
     y = x[np.abs(x - knees[0]) > 1e-6]
     assert np.allclose(srgb_decode(srgb_encode(y)), np.clip(y, 0, 1), rtol=1e-12, atol=1e-15)
 
+
+@pytest.mark.parametrize("op", OPERATORS)
+def test03c_the_preview_in_blocks_of_rows_is_the_whole_images(op, monkeypatch):
+    """Mapping 64 rows at a time gives the bytes of mapping the image at once."""
+    import gptrace.image_io as image_io
+
+    rng = np.random.default_rng(8)
+    img = rng.lognormal(-1.0, 1.5, (150, 7, 3)) * (rng.random((150, 7, 1)) > 0.02)
+    grey = img[..., 0]
+    blocked = preview_8bit(img, 0.5, op), preview_8bit(grey, 0.5, op)
+    monkeypatch.setattr(image_io, "_PREVIEW_ROWS", 10**6)
+    assert np.array_equal(blocked[0], preview_8bit(img, 0.5, op))
+    assert np.array_equal(blocked[1], preview_8bit(grey, 0.5, op))
+
 def test04_exr_keeps_linear_values_and_metadata(tmp_path):
     """``save_render``: the EXR holds the linear image (not tone mapped) and the spp,
     seed, time, version and caller's attributes; the PNG is tone mapped as asked."""
