@@ -204,6 +204,10 @@ def load_dict(scene: dict, source: str = "<dict>") -> Scene:
     integrator = a.integrator or ctx.build({"type": "path"}, "integrator", "integrator")
 
     shapes = ShapeGroup(a.shapes)
+    # Textures that read the meshes' attributes (mesh_attribute) get the merged buffers.
+    for plugin in list(ctx.built.values()):
+        if hasattr(plugin, "bind_meshes"):
+            plugin.bind_meshes(shapes.meshes)
     for shape_index, e_index in enumerate(a.shape_emitter):
         if e_index >= 0:
             a.emitters[e_index].attach(shape_index, shapes)

@@ -84,6 +84,8 @@ SUITE: list[Entry] = [
     Entry("hide-emitters", "constant-env.xml", _CORE + ["constant", "area"],
           params={"hide_emitters": "true"}),
     Entry("twosided", "twosided.xml", _CORE + ["twosided", "rectangle", "area"]),
+    Entry("mesh-attribute", "mesh-attribute.xml",
+          _CORE + ["mesh_attribute", "ply", "twosided", "roughconductor", "rectangle", "area"]),
     Entry("textures-raw", "textures-raw.xml",
           _CORE + ["volume", "rawconstant", "gridvolume", "constvolume", "roughconductor",
                    "rectangle", "sphere", "cube", "area"]),

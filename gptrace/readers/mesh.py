@@ -13,7 +13,7 @@ and ``ps.n`` in ``Mesh::sample_position``. :func:`finalize` only records the fla
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -36,6 +36,9 @@ class MeshData:
     normals: np.ndarray | None = None
     uvs: np.ndarray | None = None
     flip_normals: bool = False
+    #: Mesh attributes (Mitsuba's ``add_attribute``): ``vertex_<name>`` (V, dim) and
+    #: ``face_<name>`` (F, dim) float32 arrays, dim 1 to 3 (``mesh_attribute`` textures).
+    attributes: dict = field(default_factory=dict)
 
     @property
     def vertex_count(self) -> int:

@@ -3,7 +3,19 @@
 Formats: ``ascii``, ``binary_little_endian``, ``binary_big_endian`` (version 1.0). Vertex
 properties: ``x y z``; normals only when all of ``nx ny nz`` exist; texture coordinates from
 ``u v``, else ``texture_u texture_v``, else ``s t`` (Mitsuba's order of preference). Faces:
-the ``vertex_indices`` or ``vertex_index`` list. Other properties and elements are skipped.
+the ``vertex_indices`` or ``vertex_index`` list. Other elements are skipped.
+
+The vertices' and faces' other properties become mesh attributes (``MeshData.attributes``,
+for ``mesh_attribute`` textures) by Mitsuba's rules (``src/shapes/ply.h``,
+``find_other_fields``), their values as stored (integers are not normalised):
+
+- ``r g b`` (or ``red green blue``), with ``a`` (``alpha``) if there is one, are
+  ``vertex_color`` / ``face_color``;
+- the other properties are read in order and grouped by the prefix before their last
+  ``_``: a run of 1 or 3 properties of one prefix whose one-letter postfixes follow one
+  of ``x y z``, ``r g b``, ``0 1 2`` or ``1 2 3`` is the attribute ``vertex_<prefix>``
+  (``vertex_<prefix>_color`` for ``r g b``); a property without a one-letter postfix, a
+  run out of sequence, of 2 or of 4 and more, or a prefix seen before is left out.
 
 Differences from Mitsuba: it accepts only triangles, this reader fan-triangulates polygons
 (``(c0, c1, c2)``, ``(c0, c2, c3)``, ...); integer-typed vertex properties are read as plain
@@ -107,6 +119,66 @@ def _column_sets(el: _Element):
                if a in names and b in names), None)
     has_n = all(c in names for c in ("nx", "ny", "nz"))
     return names, uv, has_n
+
+
+#: Postfix sequences of an attribute's fields: column k is one sequence (x y z, r g b,
+#: 0 1 2, 1 2 3), row j the postfix of its field j.
+_POSTFIXES = ("xr01", "yg12", "zb23")
+
+
+def _attributes(kind: str, el: _Element, cols: dict, reserved: set) -> dict:
+    """The mesh attributes (name -> (count, dim) float32) among the scalar properties of
+    ``el`` that are not ``reserved``, named ``<kind>_...`` (module docstring)."""
+    fields = [p.name for p in el.props if p.count_dtype is None]
+    source = dict(zip(fields, fields))
+    if not {"r", "g", "b"} <= set(fields) and {"red", "green", "blue"} <= set(fields):
+        source.update(r="red", g="green", b="blue")
+        if "alpha" in fields:
+            source["a"] = "alpha"
+        fields = [{"red": "r", "green": "g", "blue": "b", "alpha": "a"}.get(f, f)
+                  for f in fields]
+    out = {}
+
+    def column(name):
+        return np.asarray(cols[source[name]], np.float32)
+
+    if {"r", "g", "b"} <= set(fields):
+        names = ["r", "g", "b"] + (["a"] if "a" in fields else [])
+        out[f"{kind}_color"] = np.stack([column(c) for c in names], axis=1)
+    skip = set(reserved) | {"r", "g", "b", "a"}
+    seen: set[str] = set()
+    run: list[str] = []        # the fields of the attribute being read
+    prefix, seq = "", 0
+
+    def flush():
+        if len(run) in (1, 3):
+            name = f"{kind}_{prefix}" + ("_color" if seq == 1 else "")
+            out[name] = np.stack([column(f) for f in run], axis=1)
+        if run:
+            seen.add(prefix)
+        run.clear()
+
+    for f in fields:
+        if f in skip:
+            continue
+        head, sep, post = f.rpartition("_")
+        if not sep or len(post) != 1:
+            flush()
+            continue
+        if run and head != prefix:
+            flush()
+        if not run:
+            seq = _POSTFIXES[0].find(post)
+            if head in seen or seq < 0:
+                continue
+            prefix = head
+        elif len(run) == len(_POSTFIXES) or post != _POSTFIXES[len(run)][seq]:
+            run.clear()         # out of sequence, or a 4th field: the attribute is left out
+            seen.add(prefix)
+            continue
+        run.append(f)
+    flush()
+    return out
 
 
 def _face_list_name(path: str, el: _Element) -> str:
@@ -349,4 +421,10 @@ def read_ply(path: str | os.PathLike) -> MeshData:
         bad = int(np.nonzero((faces < 0) | (faces >= len(positions)))[0][0])
         raise ValueError(f"{path}: triangle {bad} references a vertex outside "
                          f"0..{len(positions) - 1}")
-    return MeshData(positions, faces, normals, uvs)
+    reserved = {"x", "y", "z", "nx", "ny", "nz", *(uv or ())}
+    attributes = _attributes("vertex", vel, v, reserved)
+    # A polygon's attributes go to each triangle of its fan.
+    per_triangle = np.asarray(counts, np.int64) - 2
+    attributes.update({k: np.repeat(a, per_triangle, axis=0) for k, a in
+                       _attributes("face", by_name["face"], cols["face"], set()).items()})
+    return MeshData(positions, faces, normals, uvs, attributes=attributes)

@@ -81,6 +81,29 @@ def mesh_file(props) -> str:
     return fn
 
 
+def _merged_attributes(meshes: list[Mesh], shape_ids: list[int], shape_count: int) -> dict:
+    """Each mesh attribute any mesh has, merged like the vertices and faces: name ->
+    (values: 3 floats per merged vertex or face, its first ``dim`` channels the
+    attribute's and the rest 0; dims: UInt32 per scene shape, 0 where the shape has no
+    such attribute)."""
+    names = sorted(set().union(*(m.data.attributes for m in meshes)))
+    out = {}
+    for name in names:
+        vertex = name.startswith("vertex_")
+        dims = np.zeros(max(shape_count, 1), np.uint32)
+        parts = []
+        for mesh, k in zip(meshes, shape_ids):
+            n = mesh.data.vertex_count if vertex else mesh.data.face_count
+            part = np.zeros((n, 3), np.float32)
+            a = mesh.data.attributes.get(name)
+            if a is not None:
+                dims[k] = a.shape[1]
+                part[:, :min(a.shape[1], 3)] = a[:, :3]
+            parts.append(part)
+        out[name] = (device_array(Float, np.concatenate(parts)), device_array(UInt32, dims))
+    return out
+
+
 def _gather3(buf: Float, i: UInt32, active=True) -> Array3f:
     return dr.gather(Array3f, buf, i, active)
 
@@ -137,6 +160,7 @@ class MeshSet:
         self.tri_offset = device_array(UInt32, tri_offset)
         self.tri_count = device_array(UInt32, tri_count)
         self.max_tri_count = int(tri_count.max()) if len(tri_count) else 0
+        self.attributes = _merged_attributes(meshes, shape_ids, shape_count)
 
     # --- intersection ----------------------------------------------------------------
     def intersect(self, ray, active):

@@ -3,6 +3,9 @@
 - ``icosphere.obj``: a unit icosphere (80 triangles) with per-vertex normals (``vn``).
 - ``icosphere.ply``: the same sphere, binary little-endian, with ``nx ny nz``.
 - ``prism.ply``: a triangular prism (8 triangles), ASCII, positions only (flat shading).
+- ``painted.ply``: the icosphere, binary little-endian, with mesh attributes: vertex
+  colours ``red green blue`` (``vertex_color``, from the vertex positions) and a
+  one-channel face value ``shade_x`` (``face_shade``, from the face centres), in [0, 1].
 - ``icosphere.serialized``: the same sphere in Mitsuba's format version 4 (one mesh with
   normals), ``prism.serialized`` holds two meshes (the prism, then the sphere without
   normals) to exercise the offset table and ``shape_index``.
@@ -97,6 +100,21 @@ def write_ply_ascii(path: Path, p, f):
     path.write_text(head + body)
 
 
+def write_ply_painted(path: Path, p, f):
+    """``p``, ``f`` with vertex colours and a face value (the module docstring)."""
+    colour = (0.5 + 0.5 * p).astype("<f4")
+    centre = p[f].mean(axis=1)
+    shade = (0.05 + 0.45 * (0.5 + 0.5 * np.sin(4.0 * centre[:, 0] + 3.0 * centre[:, 1])))
+    head = (f"ply\nformat binary_little_endian 1.0\nelement vertex {len(p)}\n"
+            "property float x\nproperty float y\nproperty float z\nproperty float red\n"
+            f"property float green\nproperty float blue\nelement face {len(f)}\n"
+            "property list uchar int vertex_indices\nproperty float shade_x\nend_header\n")
+    vert = np.ascontiguousarray(np.hstack([p, colour]), "<f4")
+    face = np.zeros(len(f), dtype=[("n", "u1"), ("i", "<i4", 3), ("s", "<f4")])
+    face["n"], face["i"], face["s"] = 3, f, shade
+    path.write_bytes(head.encode() + vert.tobytes() + face.tobytes())
+
+
 def serialized_mesh(name: str, p, f, normals=None) -> bytes:
     """One mesh record of Mitsuba's ``.serialized`` format, version 4, float32."""
     flags = 0x1000 | (0x0001 if normals is not None else 0)   # single precision [+ normals]
@@ -123,6 +141,7 @@ def main():
     p, f = icosphere(1)
     write_obj(OUT / "icosphere.obj", p, f, normals=p)
     write_ply_binary(OUT / "icosphere.ply", p, f, normals=p)
+    write_ply_painted(OUT / "painted.ply", p, f)
     q, g = prism()
     write_ply_ascii(OUT / "prism.ply", q, g)
     write_serialized(OUT / "icosphere.serialized", [serialized_mesh("icosphere", p, f, p)])

@@ -1,0 +1,167 @@
+"""``mesh_attribute`` against Mitsuba's: the attributes read from PLY files (names and
+values), the texture's values at the points random rays hit, and its bad input."""
+import numpy as np
+import pytest
+
+from gptrace.backend import Array3f
+from gptrace.core.ray import Ray
+from gptrace.errors import SceneError
+from gptrace.loader import load_dict, load_plugin
+from gptrace.readers.ply import read_ply
+
+_NP = {"float": "f4", "double": "f8", "uchar": "u1", "int": "i4", "ushort": "u2"}
+
+
+def _write_ply(path, fmt, vertex, face_props, faces):
+    """A PLY file: ``vertex`` and ``face_props`` are lists of (name, type, column); the
+    faces' index list comes first in each face row."""
+    head = [f"ply\nformat {fmt} 1.0\nelement vertex {len(vertex[0][2])}"]
+    head += [f"property {t} {n}" for n, t, _ in vertex]
+    head += [f"element face {len(faces)}", "property list uchar int vertex_indices"]
+    head += [f"property {t} {n}" for n, t, _ in face_props]
+    head = ("\n".join(head) + "\nend_header\n").encode()
+    if fmt == "ascii":
+        rows = [" ".join(repr(c[2][i].item()) for c in vertex) for i in range(len(vertex[0][2]))]
+        rows += [" ".join([str(len(f))] + [str(i) for i in f] +
+                          [repr(c[2][k].item()) for c in face_props])
+                 for k, f in enumerate(faces)]
+        path.write_bytes(head + ("\n".join(rows) + "\n").encode())
+        return path
+    vt = np.dtype([(n, "<" + _NP[t]) for n, t, _ in vertex])
+    v = np.empty(len(vertex[0][2]), vt)
+    for n, _, c in vertex:
+        v[n] = c
+    ft = np.dtype([("n", "u1"), ("i", "<i4", 3)] + [(n, "<" + _NP[t]) for n, t, _ in face_props])
+    f = np.empty(len(faces), ft)
+    f["n"], f["i"] = 3, faces
+    for n, _, c in face_props:
+        f[n] = c
+    path.write_bytes(head + v.tobytes() + f.tobytes())
+    return path
+
+
+def _grid_mesh(folder, fmt="binary_little_endian", seed=0):
+    """A bumpy 5 x 5 vertex grid over [-1, 1]² (32 triangles) with attributes of every
+    kind Mitsuba reads: colours (red green blue), a 1-channel and an ``_r _g _b`` vertex
+    attribute, a 2-channel one and an unpostfixed property (both left out), face colours
+    (r g b, uchar) and a 1-channel face attribute."""
+    rng = np.random.default_rng(seed)
+    g = np.linspace(-1.0, 1.0, 5)
+    x, y = [a.ravel() for a in np.meshgrid(g, g)]
+    z = 0.1 * rng.standard_normal(x.size)
+    faces = []
+    for j in range(4):
+        for i in range(4):
+            a, b, c, d = j * 5 + i, j * 5 + i + 1, (j + 1) * 5 + i, (j + 1) * 5 + i + 1
+            faces += [[a, b, d], [a, d, c]]
+    n, m = x.size, len(faces)
+    vertex = [("x", "float", x), ("y", "float", y), ("z", "float", z),
+              ("red", "float", rng.random(n)), ("green", "float", rng.random(n)),
+              ("blue", "float", rng.random(n)), ("density_x", "float", rng.random(n)),
+              ("flow_x", "float", rng.random(n)), ("flow_y", "float", rng.random(n)),
+              ("tint_r", "double", rng.random(n)), ("tint_g", "double", rng.random(n)),
+              ("tint_b", "double", rng.random(n)), ("quality", "float", rng.random(n))]
+    face = [("r", "uchar", rng.integers(0, 256, m)), ("g", "uchar", rng.integers(0, 256, m)),
+            ("b", "uchar", rng.integers(0, 256, m)), ("id_0", "float", rng.random(m))]
+    return _write_ply(folder / f"grid-{fmt}.ply", fmt, vertex, face, np.array(faces))
+
+
+NAMES = ["vertex_color", "vertex_density", "vertex_tint_color", "face_color", "face_id"]
+
+
+@pytest.mark.parametrize("fmt", ["ascii", "binary_little_endian"])
+def test01_ply_attributes_are_mitsubas(mi, tmp_path, fmt):
+    """The attributes of a PLY file, their names, sizes and values, are those Mitsuba
+    reads from it (``mi.traverse`` of its shape)."""
+    path = _grid_mesh(tmp_path, fmt)
+    ours = read_ply(path).attributes
+    mi.set_log_level(mi.LogLevel.Error)   # its warnings about the left-out properties
+    params = mi.traverse(mi.load_dict({"type": "ply", "filename": str(path)}))
+    mi.set_log_level(mi.LogLevel.Warn)
+    theirs = {k: np.array(params[k]) for k in params.keys()
+              if k.startswith(("vertex_", "face_")) and k not in
+              ("vertex_positions", "vertex_normals", "vertex_texcoords")}
+    assert sorted(ours) == sorted(theirs) == sorted(NAMES)
+    for k, a in ours.items():
+        np.testing.assert_array_equal(a.ravel(), theirs[k].ravel(), err_msg=k)
+
+
+def test02_polygon_attributes_go_to_each_triangle(tmp_path):
+    """A face attribute of a quad (fan-triangulated here; Mitsuba reads triangles only)
+    belongs to both of its triangles."""
+    p = tmp_path / "quad.ply"
+    p.write_text("ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+                 "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+                 "property float w_x\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n"
+                 "4 0 1 2 3 0.25\n3 1 4 2 0.75\n")
+    assert read_ply(p).attributes["face_w"].ravel().tolist() == [0.25, 0.25, 0.75]
+
+
+def _scene(path, texture, mi=None):
+    shape = {"type": "ply", "filename": str(path),
+             "bsdf": {"type": "diffuse", "reflectance": texture}}
+    if mi is not None:
+        shape["to_world"] = mi.ScalarTransform4f().rotate([1, 0, 0], -20).scale(1.5)
+    else:
+        shape["to_world"] = np.array([[1.5, 0, 0, 0], [0, 1.5 * np.cos(np.radians(-20)),
+                                       -1.5 * np.sin(np.radians(-20)), 0],
+                                      [0, 1.5 * np.sin(np.radians(-20)),
+                                       1.5 * np.cos(np.radians(-20)), 0], [0, 0, 0, 1]])
+    return {"type": "scene", "mesh": shape,
+            "ball": {"type": "sphere", "center": [0.0, 0.0, 1.5], "radius": 0.3,
+                     "bsdf": {"type": "diffuse", "reflectance": texture}}}
+
+
+@pytest.mark.parametrize("name", NAMES + ["vertex_flow"])
+def test03_texture_matches_mitsuba_on_random_rays(mi, tmp_path, name):
+    """``eval`` and ``eval_1`` (scale 2) at the points 4096 random rays hit, on a placed
+    mesh and on a sphere (which has no attributes), and of an attribute the mesh has not
+    (``vertex_flow``, left out): equal to Mitsuba's to 1e-5 relative
+    and absolute (largest measured 1.2e-6, vertex attributes, whose barycentrics both
+    recompute from the hit point; face attributes exact), on the lanes where both
+    renderers hit the same triangle (all but those within float error of an edge);
+    AVX-512 Xeon."""
+    path = _grid_mesh(tmp_path)
+    texture = {"type": "mesh_attribute", "name": name, "scale": 2.0}
+    ours = load_dict(_scene(path, texture))
+    mi.set_log_level(mi.LogLevel.Error)
+    theirs = mi.load_dict(_scene(path, texture, mi))
+    mi.set_log_level(mi.LogLevel.Warn)
+    rng = np.random.default_rng(4)
+    n = 4096
+    o = np.stack([rng.uniform(-1.5, 1.5, n), rng.uniform(-1.5, 1.5, n), np.full(n, 4.0)])
+    d = np.stack([rng.uniform(-0.1, 0.1, n), rng.uniform(-0.1, 0.1, n), -np.ones(n)])
+    d /= np.linalg.norm(d, axis=0)
+    si = ours.ray_intersect(Ray(Array3f(*o), Array3f(*d), np.inf))
+    si_mi = theirs.ray_intersect(mi.Ray3f(mi.Point3f(*o), mi.Vector3f(*d)))
+    tex = ours.bsdfs.bsdfs[0].reflectance
+    tex_mi = mi.load_dict(texture)
+    hit = np.array(si.valid) & np.array(si_mi.is_valid())
+    on_mesh = hit & (np.array(si_mi.t) > 3.0)   # the sphere lies nearer
+    same = hit & (~on_mesh | (np.array(si.prim) == np.array(si_mi.prim_index)))
+    assert same.sum() > 0.99 * hit.sum() and on_mesh.sum() > 1000 and (same & ~on_mesh).sum() > 50
+    np.testing.assert_allclose(np.broadcast_to(np.array(tex.eval(si)), (3, n))[:, same],
+                               np.array(tex_mi.eval(si_mi))[:, same], rtol=1e-5, atol=1e-5)
+    np.testing.assert_allclose(np.broadcast_to(np.array(tex.eval_1(si)), (n,))[same],
+                               np.array(tex_mi.eval_1(si_mi))[same], rtol=1e-5, atol=1e-5)
+
+
+@pytest.mark.parametrize("d,message", [
+    ({"type": "mesh_attribute", "name": "color"},
+     "invalid mesh attribute name 'color': it must start with 'vertex_' or 'face_'"),
+    ({"type": "mesh_attribute"}, "name")])
+def test04_bad_name_rejected_as_by_mitsuba(mi, d, message):
+    with pytest.raises(Exception):
+        mi.load_dict(d)
+    with pytest.raises(SceneError, match=r"texture 'mesh_attribute': .*" + message):
+        load_plugin({"type": "diffuse", "reflectance": d})
+
+
+def test05_no_mean_for_plastic(mi, tmp_path):
+    """Mitsuba's plastic needs its texture's mean, which a mesh attribute has not: both
+    refuse it, gptrace naming the texture."""
+    texture = {"type": "mesh_attribute", "name": "vertex_color"}
+    with pytest.raises(Exception, match="mean"):
+        mi.load_dict({"type": "plastic", "diffuse_reflectance": texture})
+    with pytest.raises(SceneError, match=r"mesh_attribute 'vertex_color' has no mean"):
+        load_plugin({"type": "plastic", "diffuse_reflectance": texture})
