@@ -4,6 +4,7 @@ refused with what differs."""
 import glob
 import itertools
 import json
+import math
 import os
 import shutil
 import signal
@@ -13,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gptrace.render.checkpoint import Checkpoint, fingerprint, path_for
+from gptrace.render.checkpoint import WRITE_SHARE, Checkpoint, Schedule, fingerprint, path_for
 from gptrace.cli import main
 from gptrace.readers.exr import read_exr
 from gptrace.loader import load_dict
@@ -191,6 +192,91 @@ def test03_budgeted_render_states_its_errors_in_the_log_and_the_exr(tmp_path, ca
     assert all(not ch[f"bad.{k}"].any() for k in ("NaN", "Inf", "negative"))
     assert not os.path.exists(path_for(out))
 
+
+
+class Clock:
+    """Seconds that pass only when told to."""
+
+    def __init__(self):
+        self.t = 0.0
+
+    def __call__(self):
+        return self.t
+
+
+class SlowWrites:
+    """A checkpoint whose writes take ``cost`` seconds of ``clock`` and are recorded."""
+
+    def __init__(self, clock, cost):
+        self.clock, self.cost, self.written = clock, cost, []
+
+    def write(self, arrays, state):
+        self.clock.t += self.cost
+        self.written.append(state["n"])
+
+
+def test04_writes_take_at_most_their_share_and_the_end_is_always_written():
+    """With writes of 1 s and passes of 0.25 s, the first pass is written, then the first
+    pass merged (1 - WRITE_SHARE) / WRITE_SHARE s or more after a write ends; flush
+    writes the last merged pass, once."""
+    clock = Clock()
+    ck = SlowWrites(clock, 1.0)
+    schedule = Schedule(ck, clock)
+    for n in range(1, 501):
+        clock.t += 0.25
+        schedule.merged(lambda n=n: ({}, {"n": n}))
+    gap = (1 - WRITE_SHARE) / WRITE_SHARE   # seconds between writes: 19 write times
+    assert ck.written[0] == 1
+    assert all(b - a == math.ceil(gap / 0.25) for a, b in zip(ck.written, ck.written[1:]))
+    writes = len(ck.written)
+    assert writes * 1.0 <= WRITE_SHARE * clock.t + 1.0
+    schedule.flush()
+    assert ck.written[-1] == 500 and len(ck.written) == writes + (ck.written[-2] != 500)
+    schedule.flush()
+    assert len(ck.written) == writes + (ck.written[-2] != 500)
+
+
+def test05_an_error_mid_render_keeps_every_merged_pass(tmp_path, monkeypatch):
+    """A failure while tracing pass 4 (after passes the schedule did not write) leaves a
+    checkpoint of the three merged passes, from which the render resumes to the
+    uninterrupted image, bit for bit."""
+    from gptrace.render import loop
+
+    xml = write_scene(tmp_path)
+    source = read_scene(xml)
+    scene = load_dict(source.scene, source=str(xml))
+    ref = render(scene, spp=8, seed=5)
+    ck = Checkpoint(tmp_path / "out.exr.checkpoint", fingerprint(source))
+    monkeypatch.setattr(Schedule, "__init__", _never_between(Schedule.__init__))
+    trace = loop.LocalPasses.next_done
+    count = itertools.count(1)
+
+    def failing(self):
+        if next(count) == 4:
+            raise RuntimeError("pass 4 failed")
+        return trace(self)
+
+    monkeypatch.setattr(loop.LocalPasses, "next_done", failing)
+    try:
+        render(scene, spp=8, seed=5, checkpoint=ck)
+    except RuntimeError as e:
+        assert "pass 4" in str(e)
+    else:
+        raise AssertionError("the render did not fail")
+    assert passes_in(ck.path) == 3
+    monkeypatch.setattr(loop.LocalPasses, "next_done", trace)
+    resumed = render(scene, spp=8, seed=5, checkpoint=ck, resume=True)
+    assert resumed.resumed_passes == 3
+    assert np.array_equal(resumed.image, ref.image)
+    assert np.array_equal(resumed.stderr, ref.stderr, equal_nan=True)
+
+
+def _never_between(init):
+    """Schedule.__init__ with a share of 0: after its first write, the schedule writes
+    only when flushed."""
+    def patched(self, checkpoint, clock, share=WRITE_SHARE):
+        init(self, checkpoint, clock, 1e-12)
+    return patched
 
 if __name__ == "__main__":   # run_render's subprocess
     halt, *argv = sys.argv[1:]

@@ -27,6 +27,12 @@ Writing is atomic: the archive goes to a temporary file in the same folder, is f
 and fsync'ed, renamed over the checkpoint (``os.replace``), and the folder is fsync'ed.
 A crash at any moment leaves either the previous checkpoint or the new one, never a
 partial file under the checkpoint's name; stray temporary files are removed on resume.
+
+When (:class:`Schedule`): after the first pass a run merges, then after a merged pass
+whenever writing would take at most :data:`WRITE_SHARE` of the time (a 1920 x 1080
+checkpoint is 150 MB, written and fsync'ed in about 0.5 s), and, whatever the schedule
+skipped, when the render stops or fails. So Ctrl-C and errors lose nothing merged, and
+``kill -9`` loses at most the passes merged in the last 1 / WRITE_SHARE write times.
 """
 from __future__ import annotations
 
@@ -40,6 +46,10 @@ import numpy as np
 FORMAT = 3
 SUFFIX = ".checkpoint"
 ARRAYS = ("sums", "resid", "cross", "wsq", "bad")
+
+
+#: The most of a render's time that checkpoint writes may take (:class:`Schedule`).
+WRITE_SHARE = 0.05
 
 
 class CheckpointError(ValueError):
@@ -174,6 +184,37 @@ class Checkpoint:
         """Delete temporary files left by a write that was interrupted."""
         for tmp in glob.glob(glob.escape(self.path) + ".*.tmp"):
             os.unlink(tmp)
+
+
+class Schedule:
+    """When the render loop writes ``checkpoint``: :meth:`merged` after every merged pass,
+    :meth:`flush` when the render ends, however (see the module docstring). ``clock``
+    gives seconds."""
+
+    def __init__(self, checkpoint: Checkpoint, clock, share: float = WRITE_SHARE):
+        self.checkpoint, self.clock, self.share = checkpoint, clock, share
+        self.last_end = None     # when the last write ended (None: none in this run)
+        self.last_cost = 0.0     # how long it took
+        self.pending = None      # snapshot() of the last merged pass, if not written
+        self.writes = 0
+
+    def merged(self, snapshot) -> None:
+        """A pass was merged; ``snapshot()`` gives the (arrays, state) to write."""
+        self.pending = snapshot
+        if self.last_end is None or (self.clock() - self.last_end
+                                     >= self.last_cost * (1 - self.share) / self.share):
+            self.flush()
+
+    def flush(self) -> None:
+        """Write what was merged since the last write, if anything."""
+        if self.pending is None:
+            return
+        t = self.clock()
+        self.checkpoint.write(*self.pending())
+        self.pending = None
+        self.last_end = self.clock()
+        self.last_cost = self.last_end - t
+        self.writes += 1
 
 
 def _fsync_folder(folder: str) -> None:

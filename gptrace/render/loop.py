@@ -2,8 +2,8 @@
 
 :func:`render` submits passes (:mod:`gptrace.render.passes`) to an executor
 (:class:`LocalPasses` here, or :class:`gptrace.render.cluster.ClusterPasses`), merges
-the traced ones in pass order (:mod:`gptrace.render.accumulator`), writes a checkpoint
-after each (:mod:`gptrace.render.checkpoint`), and asks the budget
+the traced ones in pass order (:mod:`gptrace.render.accumulator`), writes checkpoints
+as :class:`gptrace.render.checkpoint.Schedule` says, and asks the budget
 (:mod:`gptrace.render.budget`) when to stop and how large the next pass is.
 :func:`trace_pass` traces one pass, or replays its recording
 (:mod:`gptrace.render.frozen_pass`).
@@ -34,7 +34,7 @@ from ..backend import Array3f, Array3u, Float, UInt32, dr
 from ..films.hdrfilm import ALPHA
 from .accumulator import Accumulator
 from .budget import Budget, BudgetState
-from .checkpoint import Checkpoint, CheckpointError
+from .checkpoint import Checkpoint, CheckpointError, Schedule
 from .frozen_pass import FrozenPasses
 from .passes import BAD_KINDS, DEFAULT_MAX_LANES, PassSpec, PassSums, plan_passes
 
@@ -193,6 +193,17 @@ class _StopAfterPass:
 
 
 @contextlib.contextmanager
+def _flushing(schedule):
+    """Write the merged passes the checkpoint schedule skipped when the loop ends, also
+    by an error or a second Ctrl-C."""
+    try:
+        yield
+    finally:
+        if schedule is not None:
+            schedule.flush()
+
+
+@contextlib.contextmanager
 def _cancelling(executor):
     """Cancel the executor's outstanding passes when the render loop ends, however."""
     try:
@@ -217,8 +228,9 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     after the current pass; what was accumulated is returned.
 
     ``budget`` (:class:`gptrace.render.budget.Budget`) adds a time or error budget;
-    ``spp``, if given, then caps it. The render writes, after every merged pass, a
-    checkpoint at the path of ``checkpoint`` (:class:`gptrace.render.checkpoint.Checkpoint`)
+    ``spp``, if given, then caps it. The render writes checkpoints (after its first
+    merged pass, then as :class:`gptrace.render.checkpoint.Schedule` says, and when it
+    ends) at the path of ``checkpoint`` (:class:`gptrace.render.checkpoint.Checkpoint`)
     whose fingerprint adds the render's parameters to ``checkpoint``'s: the result's
     ``checkpoint``. With ``resume`` the render continues from it (it must exist and
     match), else it must not exist; the caller removes it once the result is saved. The
@@ -283,7 +295,9 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     reason = run.stop_reason(status())
     interrupted = False
     next_index, next_offset = len(acc.passes), acc.spp
-    with _StopAfterPass() as stop, _cancelling(executor), _frozen.rendering(scene):
+    schedule = None if written is None else Schedule(written, clock)
+    with _StopAfterPass() as stop, _cancelling(executor), _frozen.rendering(scene), \
+            _flushing(schedule):
         while reason is None:
             while not stop.requested and len(in_flight) < executor.window:
                 n = run.next_pass(status())
@@ -307,9 +321,9 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
                 merged_here.append((clock(), acc.passes[-1][1]))
                 s = status()
                 acc.history.append([acc.spp, s.elapsed, s.error_mean, s.error_median])
-                if written is not None:
-                    written.write(acc.arrays(), {**acc.state(), "plan": plan,
-                                                 "seconds": s.elapsed})
+                if schedule is not None:
+                    schedule.merged(lambda s=s: (acc.arrays(), {**acc.state(), "plan": plan,
+                                                                "seconds": s.elapsed}))
                 if budget_progress is not None:
                     budget_progress(s)
                 if progress is not None:
