@@ -105,7 +105,7 @@ def test04_written_channels_match_mitsuba(mi, tmp_path, fmt, film, rfilter):
     the largest value in pixels where ours have no noise (Mitsuba's samples may graze the
     edge there), and in the edge pixels within their noise, pooled: Σ (ours - Mitsuba's)²
     against Σ 2 se² (ours) over the first colour channel must stay below 6. Measured
-    (AVX-512 Xeon): 0.56 to 2.69 over these cases at seed 0, 0.26 to 3.85 over seeds 0
+    (AMD EPYC, AVX2): 0.56 to 2.69 over these cases at seed 0, 0.26 to 3.85 over seeds 0
     to 9 (few edge pixels, and se from 4 passes, make it spread); a crop offset 1 pixel
     off gives 3300, a border not sampled 35. Alpha is the filtered mean of
     ``valid``: with one emitter of radiance (1, 0.5, 0.2) seen directly it is R, and the

@@ -22,8 +22,9 @@ def _filter(d):
 @pytest.mark.parametrize("d", FILTERS, ids=lambda d: "-".join(map(str, d.values())))
 def test01_weights_match_mitsuba(mi, d):
     """w(x) and the radius on random x in [-3.5, 3.5] and at the lobe ends. Largest
-    difference 2.0e-6 (mitchell B=0.2, C=0.7: Mitsuba folds the cubic's terms in another
-    order), the others 0; AVX-512 Xeon and forced AVX2 alike."""
+    difference 1.8e-6 (mitchell B=0.2, C=0.7: Mitsuba folds the cubic's terms in another
+    order), the others 0; measured on an AMD EPYC (AVX2), znver3 code and the forced
+    GPTRACE_LLVM_TARGET=avx2 alike (not measured on AVX-512)."""
     x = np.concatenate([[0.0, 0.5, 1.0, 2.0, -2.0, 3.0, 1e-9],
                         np.random.default_rng(1).uniform(-3.5, 3.5, 20000)])
     ours, theirs = _filter(d), mi.load_dict(d)
@@ -91,7 +92,8 @@ def _scene(rfilter):
 def test05_stderr_matches_spread_of_independent_renders(rfilter):
     """The mean squared standard error a render reports matches the variance of the
     pixel across 48 independent renders (8 spp in 4 passes each), pooled over the
-    pixels that vary. Measured (AVX-512 Xeon): ratios 0.94 to 0.97 for the four filters;
+    pixels that vary. Measured (AMD EPYC, AVX2; the same with the forced avx2 target):
+    ratios 0.94 to 0.97 for the four filters;
     the spread of pass images, the estimator before, gave 2.26 with lanczos (24 renders).
     The bounds allow for the noise of 48 renders and the delta method's bias at 2 spp a
     pass."""

@@ -120,7 +120,7 @@ def test03_texture_matches_mitsuba_on_random_rays(mi, tmp_path, name):
     and absolute (largest measured 1.2e-6, vertex attributes, whose barycentrics both
     recompute from the hit point; face attributes exact), on the lanes where both
     renderers hit the same triangle (all but those within float error of an edge);
-    AVX-512 Xeon."""
+    AMD EPYC (AVX2), znver3 code and the forced avx2 target alike."""
     path = _grid_mesh(tmp_path)
     texture = {"type": "mesh_attribute", "name": name, "scale": 2.0}
     ours = load_dict(_scene(path, texture))

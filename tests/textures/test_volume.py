@@ -45,7 +45,8 @@ def _cases(mi, folder):
 def test01_eval_and_eval_1_match_mitsuba(mi, tmp_path):
     """At 4096 random points of [-0.2, 1.2]³ (outside the grid too): ``eval`` and
     ``eval_1`` (a one-channel grid's value, a three-channel grid's luminance, a constant
-    volume's channel average) equal Mitsuba's to 2e-6. Largest measured (AVX-512 Xeon):
+    volume's channel average) equal Mitsuba's to 2e-6. Largest measured (AMD EPYC, AVX2,
+    znver3 code and the forced avx2 target alike):
     1.3e-6, the placed grid, whose inverse transform each computes its own way; 3e-7
     elsewhere."""
     p = np.random.default_rng(2).uniform(-0.2, 1.2, (3, 4096))
