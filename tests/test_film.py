@@ -6,7 +6,8 @@ import pytest
 from gptrace.backend import Array2f, Array3f, UInt32
 from gptrace.core import color
 from gptrace.errors import SceneError
-from gptrace.loader import load_file, load_plugin
+from gptrace.loader import load_dict, load_file, load_plugin
+from gptrace.render import render
 
 
 def _film(w, h, rfilter):
@@ -181,3 +182,41 @@ def test07_bad_film_input_names_file_element_and_value(tmp_path, film, message):
     with pytest.raises(SceneError, match=message) as e:
         load_file(path)
     assert "film.xml" in str(e.value) and "hdrfilm" in str(e.value)
+
+
+def _alpha_scene(integrator, environment):
+    """An emitting, a diffuse and a ``null`` sphere, with or without a constant sky."""
+    d = {"type": "scene", "integrator": integrator,
+         "sensor": {"type": "perspective", "fov": 45,
+                    "to_world": np.array([[-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 4],
+                                          [0, 0, 0, 1.0]]),
+                    "film": {"type": "hdrfilm", "width": 16, "height": 12,
+                             "pixel_format": "rgba", "rfilter": {"type": "box"}},
+                    "sampler": {"type": "independent", "sample_count": 64}},
+         "lamp": {"type": "sphere", "radius": 0.5, "center": [0.6, 0.3, 0.0],
+                  "emitter": {"type": "area", "radiance": {"type": "rgb", "value": 4.0}}},
+         "ball": {"type": "sphere", "radius": 0.7, "center": [-0.5, -0.2, 0.3]},
+         "clear": {"type": "sphere", "radius": 0.3, "center": [0.2, -0.8, 0.5],
+                   "bsdf": {"type": "null"}}}
+    if environment:
+        d["sky"] = {"type": "constant", "radiance": {"type": "rgb", "value": 0.5}}
+    return d
+
+
+@pytest.mark.parametrize("environment", [False, True], ids=["no-sky", "sky"])
+@pytest.mark.parametrize("integrator", [
+    {"type": "path"}, {"type": "path", "hide_emitters": True}, {"type": "direct"},
+    {"type": "volpath", "hide_emitters": True}, {"type": "depth"}],
+    ids=lambda d: "-".join(str(v) for v in d.values()))
+def test08_alpha_is_mitsubas_for_each_integrator(mi, integrator, environment):
+    """Alpha, the filtered mean of the integrator's ``valid``, against Mitsuba's rgba
+    film: rays that escape count only where an environment lights them (path, volpath),
+    a ``null`` surface seen directly makes no ray valid, hidden emitters are looked
+    through. The pixels differ only by the noise of the edges' coverage: mean absolute
+    difference below 0.03 (measured 0 to 0.0133, AMD EPYC, AVX2; a ray valid wherever it
+    escapes gives 0.67)."""
+    d = _alpha_scene(integrator, environment)
+    ours = render(load_dict(d), spp=64).aovs["A"]
+    d["sensor"]["to_world"] = mi.ScalarTransform4f(d["sensor"]["to_world"].tolist())
+    theirs = np.array(mi.render(mi.load_dict(d), spp=64))[..., 3]
+    assert np.abs(ours - theirs).mean() < 0.03
