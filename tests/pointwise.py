@@ -261,7 +261,41 @@ def texture_rows(mi, tmp) -> list[Row]:
                     d = {"type": "bitmap", "filename": files[name], "filter_type": filt,
                          "wrap_mode": wrap, "raw": raw, "to_uv": test_bitmap.TO_UV}
                     texture_case(mi, b, *test_bitmap.both(mi, d), uv)
-    return [r, b]
+    return [r, b] + point_texture_rows(mi, tmp)
+
+
+def point_texture_rows(mi, tmp) -> list[Row]:
+    """``rawconstant`` at random uv, ``volume`` at random points, ``mesh_attribute`` at
+    the points random rays hit: the cases of their tests."""
+    from gptrace.backend import dr
+    from gptrace.loader import load_plugin
+    from tests.textures import test_mesh_attribute, test_rawconstant, test_volume
+    from tests.textures.test_bitmap import interactions
+    raw = Row("rawconstant", "texture")
+    si, si_mi = interactions(mi, np.random.default_rng(0).random((2, 64)))
+    for value in test_rawconstant.VALUES:
+        d = {"type": "rawconstant", "value": value}
+        ours, theirs = load_plugin(d, "texture"), mi.load_dict(d)
+        raw.errs["eval"].add(np.array(ours.eval(si)), np.array(theirs.eval(si_mi)))
+        if np.ndim(value) == 0:   # a 3-vector has no eval_1 in either
+            raw.errs["eval"].add(np.array(ours.eval_1(si)), np.array(theirs.eval_1(si_mi)))
+        raw.cases, raw.lanes = raw.cases + 1, raw.lanes + 64
+    vol = Row("volume", "texture")
+    si, si_mi = test_volume.points(mi)
+    for ours_d, theirs_d in test_volume._cases(mi, tmp):
+        ours, theirs = load_plugin(ours_d, "texture"), mi.load_dict(theirs_d)
+        vol.errs["eval"].add(np.array(ours.eval(si)), np.array(theirs.eval(si_mi)))
+        vol.errs["eval"].add(np.array(ours.eval_1(si)), np.array(theirs.eval_1(si_mi)))
+        vol.cases, vol.lanes = vol.cases + 1, vol.lanes + dr.width(si.p)
+    attr = Row("mesh_attribute", "texture")
+    path = test_mesh_attribute._grid_mesh(tmp)
+    for name in test_mesh_attribute.NAMES + ["vertex_flow"]:
+        texture = {"type": "mesh_attribute", "name": name, "scale": 2.0}
+        (a, a1), (b, b1), same = test_mesh_attribute.ray_values(mi, path, texture)
+        attr.errs["eval"].add(a[:, same], b[:, same])
+        attr.errs["eval"].add(a1[same], b1[same])
+        attr.cases, attr.lanes = attr.cases + 1, attr.lanes + int(same.sum())
+    return [raw, vol, attr]
 
 
 # --- Emitters ----------------------------------------------------------------------------

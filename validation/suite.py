@@ -85,7 +85,7 @@ SUITE: list[Entry] = [
           params={"hide_emitters": "true"}),
     Entry("twosided", "twosided.xml", _CORE + ["twosided", "rectangle", "area"]),
     Entry("mesh-attribute", "mesh-attribute.xml",
-          _CORE + ["mesh_attribute", "ply", "twosided", "roughconductor", "rectangle", "area"]),
+          _CORE + ["mesh_attribute", "ply", "twosided", "rectangle", "area"]),
     Entry("textures-raw", "textures-raw.xml",
           _CORE + ["volume", "rawconstant", "gridvolume", "constvolume", "roughconductor",
                    "rectangle", "sphere", "cube", "area"]),

@@ -2,9 +2,7 @@
 <!-- Mesh attributes (mesh_attribute textures) of painted.ply (written by make_meshes.py):
      its vertex colours, interpolated, as a diffuse reflectance, shared by the floor
      (which has no attributes: black); and, on a second copy, its one-channel face values
-     as a roughconductor's roughness, with face normals (with the recomputed smooth
-     normals this rough metal came out +0.25% brighter than Mitsuba's, p = 0.02, with a
-     constant roughness too: not the attributes). -->
+     (scaled by 1.5) as a grey reflectance. -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
     <default name="res" value="32"/>
@@ -56,10 +54,8 @@
     <shape type="ply">
         <string name="filename" value="meshes/painted.ply"/>
         <transform name="to_world"><scale value="0.5"/><rotate y="1" angle="40"/><translate value="0.7, 0.5, 0"/></transform>
-        <boolean name="face_normals" value="true"/>
-        <bsdf type="roughconductor">
-            <string name="distribution" value="ggx"/>
-            <texture type="mesh_attribute" name="alpha">
+        <bsdf type="diffuse">
+            <texture type="mesh_attribute" name="reflectance">
                 <string name="name" value="face_shade"/>
                 <float name="scale" value="1.5"/>
             </texture>

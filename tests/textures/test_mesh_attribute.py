@@ -112,6 +112,33 @@ def _scene(path, texture, mi=None):
                      "bsdf": {"type": "diffuse", "reflectance": texture}}}
 
 
+def ray_values(mi, path, texture, n=4096):
+    """(ours, Mitsuba's, hits): ``eval`` (3, n) and ``eval_1`` (n,) of ``texture`` in
+    both renderers at the points ``n`` random rays hit in :func:`_scene` of the mesh at
+    ``path``, and the lanes (the sphere's, counted apart) where both hit the same
+    triangle."""
+    ours = load_dict(_scene(path, texture))
+    mi.set_log_level(mi.LogLevel.Error)
+    theirs = mi.load_dict(_scene(path, texture, mi))
+    mi.set_log_level(mi.LogLevel.Warn)
+    rng = np.random.default_rng(4)
+    o = np.stack([rng.uniform(-1.5, 1.5, n), rng.uniform(-1.5, 1.5, n), np.full(n, 4.0)])
+    d = np.stack([rng.uniform(-0.1, 0.1, n), rng.uniform(-0.1, 0.1, n), -np.ones(n)])
+    d /= np.linalg.norm(d, axis=0)
+    si = ours.ray_intersect(Ray(Array3f(*o), Array3f(*d), np.inf))
+    si_mi = theirs.ray_intersect(mi.Ray3f(mi.Point3f(*o), mi.Vector3f(*d)))
+    tex, tex_mi = ours.bsdfs.bsdfs[0].reflectance, mi.load_dict(texture)
+    hit = np.array(si.valid) & np.array(si_mi.is_valid())
+    on_mesh = hit & (np.array(si_mi.t) > 3.0)   # the sphere lies nearer
+    same = hit & (~on_mesh | (np.array(si.prim) == np.array(si_mi.prim_index)))
+    assert same.sum() > 0.99 * hit.sum() and on_mesh.sum() > n // 4 and \
+        (same & ~on_mesh).sum() > n // 80
+    values = [(np.broadcast_to(np.array(tex.eval(si)), (3, n)),
+               np.broadcast_to(np.array(tex.eval_1(si)), (n,))),
+              (np.array(tex_mi.eval(si_mi)), np.array(tex_mi.eval_1(si_mi)))]
+    return values[0], values[1], same
+
+
 @pytest.mark.parametrize("name", NAMES + ["vertex_flow"])
 def test03_texture_matches_mitsuba_on_random_rays(mi, tmp_path, name):
     """``eval`` and ``eval_1`` (scale 2) at the points 4096 random rays hit, on a placed
@@ -121,29 +148,10 @@ def test03_texture_matches_mitsuba_on_random_rays(mi, tmp_path, name):
     recompute from the hit point; face attributes exact), on the lanes where both
     renderers hit the same triangle (all but those within float error of an edge);
     AMD EPYC (AVX2), znver3 code and the forced avx2 target alike."""
-    path = _grid_mesh(tmp_path)
     texture = {"type": "mesh_attribute", "name": name, "scale": 2.0}
-    ours = load_dict(_scene(path, texture))
-    mi.set_log_level(mi.LogLevel.Error)
-    theirs = mi.load_dict(_scene(path, texture, mi))
-    mi.set_log_level(mi.LogLevel.Warn)
-    rng = np.random.default_rng(4)
-    n = 4096
-    o = np.stack([rng.uniform(-1.5, 1.5, n), rng.uniform(-1.5, 1.5, n), np.full(n, 4.0)])
-    d = np.stack([rng.uniform(-0.1, 0.1, n), rng.uniform(-0.1, 0.1, n), -np.ones(n)])
-    d /= np.linalg.norm(d, axis=0)
-    si = ours.ray_intersect(Ray(Array3f(*o), Array3f(*d), np.inf))
-    si_mi = theirs.ray_intersect(mi.Ray3f(mi.Point3f(*o), mi.Vector3f(*d)))
-    tex = ours.bsdfs.bsdfs[0].reflectance
-    tex_mi = mi.load_dict(texture)
-    hit = np.array(si.valid) & np.array(si_mi.is_valid())
-    on_mesh = hit & (np.array(si_mi.t) > 3.0)   # the sphere lies nearer
-    same = hit & (~on_mesh | (np.array(si.prim) == np.array(si_mi.prim_index)))
-    assert same.sum() > 0.99 * hit.sum() and on_mesh.sum() > 1000 and (same & ~on_mesh).sum() > 50
-    np.testing.assert_allclose(np.broadcast_to(np.array(tex.eval(si)), (3, n))[:, same],
-                               np.array(tex_mi.eval(si_mi))[:, same], rtol=1e-5, atol=1e-5)
-    np.testing.assert_allclose(np.broadcast_to(np.array(tex.eval_1(si)), (n,))[same],
-                               np.array(tex_mi.eval_1(si_mi))[same], rtol=1e-5, atol=1e-5)
+    (ours, ours_1), (theirs, theirs_1), same = ray_values(mi, _grid_mesh(tmp_path), texture)
+    np.testing.assert_allclose(ours[:, same], theirs[:, same], rtol=1e-5, atol=1e-5)
+    np.testing.assert_allclose(ours_1[same], theirs_1[same], rtol=1e-5, atol=1e-5)
 
 
 @pytest.mark.parametrize("d,message", [

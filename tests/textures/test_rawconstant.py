@@ -8,7 +8,11 @@ from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 
 
-@pytest.mark.parametrize("value", [0.3, -2.0, 7.5, [0.3, 0.2, 1.5], [-1.0, 0.0, 4.0]])
+#: Values of every kind: a float in and out of [0, 1], 3-vectors in and out of it.
+VALUES = [0.3, -2.0, 7.5, [0.3, 0.2, 1.5], [-1.0, 0.0, 4.0]]
+
+
+@pytest.mark.parametrize("value", VALUES)
 @pytest.mark.parametrize("host,param", [("diffuse", "reflectance"), ("area", "radiance"),
                                         ("conductor", "eta")])
 def test01_value_as_given_in_every_kind_of_parameter(mi, value, host, param):

@@ -42,6 +42,16 @@ def _cases(mi, folder):
     return out
 
 
+def points(mi, n=4096):
+    """Interactions (gptrace's, Mitsuba's) at ``n`` random points of [-0.2, 1.2]³."""
+    p = np.random.default_rng(2).uniform(-0.2, 1.2, (3, n))
+    si = dr.zeros(SurfaceInteraction, n)
+    si.p = Array3f(*p)
+    si_mi = dr.zeros(mi.SurfaceInteraction3f, n)
+    si_mi.p = mi.Point3f(*p)
+    return si, si_mi
+
+
 def test01_eval_and_eval_1_match_mitsuba(mi, tmp_path):
     """At 4096 random points of [-0.2, 1.2]³ (outside the grid too): ``eval`` and
     ``eval_1`` (a one-channel grid's value, a three-channel grid's luminance, a constant
@@ -49,20 +59,17 @@ def test01_eval_and_eval_1_match_mitsuba(mi, tmp_path):
     znver3 code and the forced avx2 target alike):
     1.3e-6, the placed grid, whose inverse transform each computes its own way; 3e-7
     elsewhere."""
-    p = np.random.default_rng(2).uniform(-0.2, 1.2, (3, 4096))
-    si = dr.zeros(SurfaceInteraction, p.shape[1])
-    si.p = Array3f(*p)
-    si_mi = dr.zeros(mi.SurfaceInteraction3f, p.shape[1])
-    si_mi.p = mi.Point3f(*p)
+    si, si_mi = points(mi)
+    n = dr.width(si.p)
     for ours_d, theirs_d in _cases(mi, tmp_path):
         ours, theirs = load_plugin(ours_d, "texture"), mi.load_dict(theirs_d)
-        shape = (3, p.shape[1])
+        shape = (3, n)
         np.testing.assert_allclose(np.broadcast_to(np.array(ours.eval(si)), shape),
                                    np.broadcast_to(np.array(theirs.eval(si_mi)), shape),
                                    rtol=0, atol=2e-6, err_msg=str(theirs_d))
-        n = (p.shape[1],)
-        np.testing.assert_allclose(np.broadcast_to(np.array(ours.eval_1(si)).ravel(), n),
-                                   np.broadcast_to(np.array(theirs.eval_1(si_mi)).ravel(), n),
+        np.testing.assert_allclose(np.broadcast_to(np.array(ours.eval_1(si)).ravel(), (n,)),
+                                   np.broadcast_to(np.array(theirs.eval_1(si_mi)).ravel(),
+                                                   (n,)),
                                    rtol=0, atol=2e-6, err_msg=str(theirs_d))
 
 
