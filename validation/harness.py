@@ -145,7 +145,10 @@ class MitsubaSide:
     def render(self, spp: int, seed: int) -> np.ndarray:
         img = self.mi.render(self.scene, sensor=self.sensor, spp=spp, seed=seed,
                              integrator=self.integrator)
-        return np.asarray(img, dtype=np.float64)[..., :3]
+        img = np.asarray(img, dtype=np.float64)
+        # A luminance film's one colour channel, in all three as gptrace records it.
+        luminance = "pixel_format = y" in str(self.sensor.film())
+        return np.repeat(img[..., :1], 3, axis=2) if luminance else img[..., :3]
 
 
 SIDES = {"gptrace": GptraceSide, "mitsuba": MitsubaSide}
