@@ -184,6 +184,19 @@ def test07_bad_film_input_names_file_element_and_value(tmp_path, film, message):
     assert "film.xml" in str(e.value) and "hdrfilm" in str(e.value)
 
 
+def test07b_component_formats_are_mitsubas(mi):
+    """float16, float32 and uint32 load (they shape only Mitsuba's file: gptrace writes
+    float32); anything else is refused by both."""
+    for comp in ("float16", "float32", "uint32"):
+        mi.load_dict({"type": "hdrfilm", "component_format": comp})
+        load_plugin({"type": "hdrfilm", "component_format": comp})
+    with pytest.raises(Exception, match="uint32"):
+        mi.load_dict({"type": "hdrfilm", "component_format": "float64"})
+    with pytest.raises(SceneError, match="component_format 'float64' is not one of float16, "
+                                         "float32, uint32"):
+        load_plugin({"type": "hdrfilm", "component_format": "float64"})
+
+
 def _alpha_scene(integrator, environment):
     """An emitting, a diffuse and a ``null`` sphere, with or without a constant sky."""
     d = {"type": "scene", "integrator": integrator,

@@ -68,8 +68,9 @@ class Film(Plugin):
         self.pixel_format = fmt
         self.color, self.alpha = PIXEL_FORMATS[fmt]
         comp = props.string("component_format", "float16").lower()
-        if comp not in ("float16", "float32"):
-            raise props.error(f"component_format '{comp}' is not supported (float16, float32)")
+        if comp not in ("float16", "float32", "uint32"):
+            raise props.error(f"component_format '{comp}' is not one of float16, float32, "
+                              "uint32")
         ff = props.string("file_format", "openexr").lower()
         if ff not in ("openexr", "exr"):
             raise props.error(f"file_format '{ff}' is not supported (gptrace writes OpenEXR)")
