@@ -224,6 +224,7 @@ Float = _m.Float
 Int32 = _m.Int
 UInt32 = _m.UInt
 Int64 = _m.Int64
+Float64 = _m.Float64
 Bool = _m.Bool
 Array2f = _m.Array2f
 Array3f = _m.Array3f
@@ -233,7 +234,7 @@ Array3u = _m.Array3u
 PCG32 = _m.PCG32
 
 __all__ = [
-    "dr", "NAME", "Float", "Int32", "UInt32", "Int64", "Bool", "Array2f", "Array3f",
+    "dr", "NAME", "Float", "Float64", "Int32", "UInt32", "Int64", "Bool", "Array2f", "Array3f",
     "Array4f", "ArrayXf", "Array3u", "PCG32", "device_array",
 ]
 

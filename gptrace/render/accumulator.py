@@ -14,6 +14,11 @@ terms that move it when ``R`` moves), so no raw moments cancel. With the box fil
 (``B_k = n_k``) it is the spp-weighted spread of the pass images. Because the passes are
 merged in order whatever order they finish in, the same passes give a bit-identical
 image however they ran (here, on a cluster, stopped and resumed).
+
+The sums live in Dr.Jit arrays and a pass is merged by one kernel of one lane per
+pixel (:func:`_merge`): in numpy a 1920 x 1080 merge took 0.25 s, which passes of one
+sample per pixel (the smallest, and the least memory) would pay hundreds of times. The
+rest (image, standard errors, checkpoints) reads numpy views of the same memory.
 """
 from __future__ import annotations
 
@@ -21,6 +26,7 @@ import math
 
 import numpy as np
 
+from ..backend import Array4f, Float, Float64, UInt32, dr
 from .checkpoint import CheckpointError
 from .passes import BAD_KINDS, PassSums
 
@@ -31,17 +37,52 @@ class Accumulator:
     def __init__(self, film, buffers: int):
         self.film = film
         W, H = film.crop_size
-        self.sums = np.zeros((buffers, H * W * 4), dtype=np.float64)
-        # Σ e_k², Σ B_k e_k (e_k = A_k - R B_k about the current ratio R) and Σ B_k²:
-        # float32 is enough for a standard error, and these centred sums do not cancel.
-        self.resid = np.zeros((H, W, 3), dtype=np.float32)
-        self.cross = np.zeros((H, W, 3), dtype=np.float32)
-        self.wsq = np.zeros((H, W, 1), dtype=np.float32)
+        self._shape = (buffers, H, W)
+        self._alloc()
         self.bad = np.zeros((len(BAD_KINDS), H * W), dtype=np.uint32)
         self.passes: list[list[int]] = []     # [seed, spp, offset] per merged pass
         self.means: list[float] = []          # each pass image's mean
         self.history: list[list[float]] = []  # [spp, seconds, error_mean, error_median]
         self._errors = (-1, (math.nan, math.nan))  # (passes, errors) of the last errors()
+
+    def _alloc(self, arrays: dict | None = None) -> None:
+        """The device state: zero, or ``arrays`` (as :meth:`arrays` gives them)."""
+        buffers, H, W = self._shape
+        n = H * W
+        a = arrays or {}
+        # Σ A_k, Σ B_k per buffer (float64); Σ e_k², Σ B_k e_k (e_k = A_k - R B_k about
+        # the current ratio R) and Σ B_k²: float32 is enough for a standard error, and
+        # these centred sums do not cancel.
+        self._sums = [Float64(a["sums"][k]) if a else dr.zeros(Float64, n * 4)
+                      for k in range(buffers)]
+        self._resid = Float(a["resid"].ravel()) if a else dr.zeros(Float, n * 3)
+        self._cross = Float(a["cross"].ravel()) if a else dr.zeros(Float, n * 3)
+        self._wsq = Float(a["wsq"].ravel()) if a else dr.zeros(Float, n)
+        # In memory from the start (not zero literals), so every merge runs the same
+        # kernels, compiled once.
+        dr.make_opaque(self._sums, self._resid, self._cross, self._wsq)
+
+    @property
+    def sums(self) -> np.ndarray:
+        """(buffers, H*W*4) float64: the film sums, a view where there is one buffer."""
+        views = [self._view(k) for k in range(len(self._sums))]
+        return views[0][None] if len(views) == 1 else np.stack(views)
+
+    def _view(self, k: int) -> np.ndarray:
+        """The (H*W*4,) float64 film sums of buffer ``k``: a view of the device array."""
+        return np.asarray(self._sums[k])
+
+    @property
+    def resid(self) -> np.ndarray:
+        return np.asarray(self._resid).reshape(self._shape[1:] + (3,))
+
+    @property
+    def cross(self) -> np.ndarray:
+        return np.asarray(self._cross).reshape(self._shape[1:] + (3,))
+
+    @property
+    def wsq(self) -> np.ndarray:
+        return np.asarray(self._wsq).reshape(self._shape[1:] + (1,))
 
     @property
     def spp(self) -> int:
@@ -53,29 +94,21 @@ class Accumulator:
             raise RuntimeError(f"pass {s.index} (offset {s.offset}) merged out of order: "
                                f"{len(self.passes)} passes, {self.spp} spp merged")
         b = p.buffers
-        if b.shape != self.sums.shape:
+        buffers, H, W = self._shape
+        if b.shape != (buffers, H * W * 4):
             raise RuntimeError(f"pass {s.index} has film sums of shape {b.shape}, "
-                               f"expected {self.sums.shape}")
-        total = 0.0
-        W = self.film.crop_size[0]
-        for rows, flat in self._blocks():      # O(width) temporaries, not O(pixels)
-            total += float(self.film.develop(b[0, flat]).sum())
-            before = self.film.develop(self.sums[0, flat])
-            # In float64, without a float64 copy of b.
-            np.add(self.sums[:, flat], b[:, flat], out=self.sums[:, flat])
-            ratio = self.film.develop(self.sums[0, flat])
-            ab = b[0, flat].reshape(-1, W, 4)
-            a, w = ab[..., :3], ab[..., 3:4].astype(np.float64)
-            # Moving R by d changes Σ e_k² by 2 d Σ B_k e_k + d² Σ B_k², and Σ B_k e_k
-            # by d Σ B_k²; then the new pass's residual joins.
-            d, e = before - ratio, a - ratio * w
-            self.resid[rows] += 2.0 * d * self.cross[rows] + d * d * self.wsq[rows] + e * e
-            self.cross[rows] += d * self.wsq[rows] + w * e
-            self.wsq[rows] += w * w
+                               f"expected {(buffers, H * W * 4)}")
+        # The pass's own device arrays where it was traced here, else its host sums.
+        dev = p.device if p.device is not None else [Float(x) for x in b]
+        total = _merge(self._sums[0], self._resid, self._cross, self._wsq, dev[0], W)
+        for k in range(1, buffers):   # the AOVs: only their sums
+            dr.scatter_reduce(dr.ReduceOp.Add, self._sums[k], Float64(dev[k]),
+                              dr.arange(UInt32, H * W * 4))
+        dr.eval(self._sums)
         if p.bad.any():   # the counts' pages are not touched while there is nothing to count
             self.bad += p.bad
         self.passes.append([s.seed, s.spp, s.offset])
-        self.means.append(total / self.resid.size)
+        self.means.append(total / (H * W * 3))
 
     def _blocks(self, rows: int = 64):
         """(rows, film buffer elements) of consecutive blocks of film rows."""
@@ -84,11 +117,12 @@ class Accumulator:
             yield slice(y, y + rows), slice(y * W * 4, min(y + rows, H) * W * 4)
 
     def image(self) -> np.ndarray:
-        return self.film.develop(self.sums[0])
+        return self.film.develop(self._view(0))
 
     def aovs(self, names: list[str]) -> dict:
         W, H = self.film.crop_size
-        values = np.concatenate([self.film.develop(b) for b in self.sums[1:]], axis=2) \
+        values = np.concatenate([self.film.develop(self._view(k))
+                                 for k in range(1, len(self._sums))], axis=2) \
             if names else np.zeros((H, W, 0))
         return {n: values[..., k] for k, n in enumerate(names)}
 
@@ -107,7 +141,7 @@ class Accumulator:
         # Rounding can leave a sum of squares a few ulps below 0.
         var = np.maximum(self.resid[rows].astype(np.float64), 0.0) * (N / (N - n2 / N))
         W = self.film.crop_size[0]
-        weight = np.abs(self.sums[0].reshape(-1, W, 4)[rows, :, 3:4])
+        weight = np.abs(self._view(0).reshape(-1, W, 4)[rows, :, 3:4])
         return np.divide(np.sqrt(var), weight, out=np.zeros(var.shape), where=weight > 0)
 
     def errors(self) -> tuple[float, float]:
@@ -126,12 +160,16 @@ class Accumulator:
         W, H = self.film.crop_size
         rel = np.empty((H, W))
         for rows, flat in self._blocks():
-            value = np.linalg.norm(self.film.develop(self.sums[0, flat]), axis=2)
+            value = np.linalg.norm(self.film.develop(self._view(0)[flat]), axis=2)
             err = np.linalg.norm(self._stderr(rows), axis=2)
             rel[rows] = np.divide(err, value, out=np.where(err > 0, np.inf, 0.0),
                                   where=value > 0)
         self._errors = (K, (_ratio(se, abs(mu)), float(np.median(rel))))
         return self._errors[1]
+
+    def release(self) -> None:
+        """Free the device arrays (the accumulator is done with)."""
+        self._sums = self._resid = self._cross = self._wsq = None
 
     # -- checkpoints ---------------------------------------------------------------
 
@@ -143,15 +181,87 @@ class Accumulator:
         return {"passes": self.passes, "means": self.means, "history": self.history}
 
     def load(self, arrays: dict, state: dict) -> None:
+        expected = {**{k: v.shape for k, v in self.arrays().items()}}
         for k, v in arrays.items():
-            if v.shape != getattr(self, k).shape:
+            if v.shape != expected[k]:
                 raise CheckpointError(f"checkpoint array {k!r} has shape {v.shape}, "
-                                      f"expected {getattr(self, k).shape}")
-            setattr(self, k, np.array(v, dtype=getattr(self, k).dtype))
+                                      f"expected {expected[k]}")
+        self._alloc(arrays)
+        self.bad = np.array(arrays["bad"], dtype=np.uint32)
         self.passes = [list(p) for p in state["passes"]]
         self.means = list(state["means"])
         self.history = [list(h) for h in state["history"]]
         self._errors = (-1, (math.nan, math.nan))
+
+
+def _merge(sums: Float64, resid: Float, cross: Float, wsq: Float, b: Float, W: int) -> float:
+    """Merge one pass's film sums ``b`` (Σ w L, Σ w per pixel, interleaved) into ``sums``
+    and the residual sums, in place; returns the sum over pixels and channels of the
+    pass image ``A / B`` (0 where B = 0).
+
+    Moving the ratio R by d changes Σ e_k² by 2 d Σ B_k e_k + d² Σ B_k², and Σ B_k e_k
+    by d Σ B_k²; then the new pass's residual e joins. Each update is computed in float64
+    and added (``scatter_reduce``, in place: a gather and a scatter of one array in one
+    kernel would copy it) in three kernels ordered so that none reads an array it
+    writes: the residuals (from the old cross terms, weights and sums), then the cross
+    terms, then the weights and sums. The pass image's sum is taken one lane per row, in
+    pixel order, so it does not depend on the thread count.
+    """
+    n = dr.width(wsq)
+    i = dr.arange(UInt32, n)
+    _add_residuals(sums, resid, cross, wsq, b, i)
+    _add_cross(sums, cross, wsq, b, i)
+    w = dr.gather(Float, b, 4 * i + 3)
+    dr.scatter_reduce(dr.ReduceOp.Add, wsq, w * w, i)
+    dr.scatter_reduce(dr.ReduceOp.Add, sums, Float64(b), dr.arange(UInt32, 4 * n))
+    # The pass image's sum, one lane per row looping over its pixels.
+    H = n // W
+    row = dr.arange(UInt32, H)
+
+    def step(k, acc):
+        q = dr.gather(Array4f, b, row * W + k)
+        v = sum(dr.select(q[3] != 0, Float64(q[c]) / Float64(q[3]), 0.0) for c in range(3))
+        return k + 1, acc + v
+
+    _, acc = dr.while_loop((dr.zeros(UInt32, H), dr.zeros(Float64, H)),
+                           lambda k, acc: k < W, step)
+    dr.eval(sums, wsq, acc)
+    return float(np.asarray(acc).sum())
+
+
+def _moves(sums, wsq, b, i):
+    """Per pixel: the pass's weight w and the old Σ B_k² (float64), and per channel the
+    move d of the ratio and the pass's residual e about the new ratio."""
+    old = [dr.gather(Float64, sums, 4 * i + c) for c in range(4)]
+    a = [Float64(dr.gather(Float, b, 4 * i + c)) for c in range(4)]
+    w, w_new = a[3], old[3] + a[3]
+    d, e = [], []
+    for c in range(3):
+        before = dr.select(old[3] != 0, old[c] / old[3], 0.0)
+        ratio = dr.select(w_new != 0, (old[c] + a[c]) / w_new, 0.0)
+        d.append(before - ratio)
+        e.append(a[c] - ratio * w)
+    return w, Float64(dr.gather(Float, wsq, i)), d, e
+
+
+def _add_residuals(sums, resid, cross, wsq, b, i) -> None:
+    """Σ e_k² += 2 d Σ B_k e_k + d² Σ B_k² + e², from the old cross terms and weights.
+    (A function of its own: the gathers it makes are gone when the caller scatters into
+    the arrays they read, which would otherwise be copied first.)"""
+    _, w_sq, d, e = _moves(sums, wsq, b, i)
+    for c in range(3):
+        x = Float64(dr.gather(Float, cross, 3 * i + c))
+        dr.scatter_reduce(dr.ReduceOp.Add, resid,
+                          Float(2.0 * d[c] * x + d[c] * d[c] * w_sq + e[c] * e[c]), 3 * i + c)
+    dr.eval(resid)
+
+
+def _add_cross(sums, cross, wsq, b, i) -> None:
+    """Σ B_k e_k += d Σ B_k² + w e, from the old weights."""
+    w, w_sq, d, e = _moves(sums, wsq, b, i)
+    for c in range(3):
+        dr.scatter_reduce(dr.ReduceOp.Add, cross, Float(d[c] * w_sq + w * e[c]), 3 * i + c)
+    dr.eval(cross)
 
 
 def _ratio(a: float, b: float) -> float:

@@ -144,7 +144,7 @@ def trace_pass(scene, spec: PassSpec, freeze: bool = True) -> PassSums:
     sums = np.asarray(buffers[0])[None] if len(buffers) == 1 else \
         np.stack([np.asarray(b) for b in buffers])
     return PassSums(spec, sums, np.asarray(bad).reshape(-1, len(BAD_KINDS)).T,
-                    time.perf_counter() - t0)
+                    time.perf_counter() - t0, device=list(buffers))
 
 
 class LocalPasses:
@@ -336,11 +336,15 @@ def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAUL
     # result: returned before the result's arrays are made.
     dr.flush_malloc_cache()
     e_mean, e_median = acc.errors()
-    return RenderResult(image=acc.image(), stderr=acc.stderr(), spp=acc.spp,
-                        passes=len(acc.passes), seconds=earlier + clock() - start,
-                        interrupted=interrupted, pass_spp=[p[1] for p in acc.passes],
-                        aovs=acc.aovs(names),
-                        bad_samples=acc.bad.reshape(len(BAD_KINDS), H, W),
-                        error_mean=e_mean, error_median=e_median,
-                        stop_reason=reason or "interrupted", history=acc.history,
-                        resumed_passes=resumed, checkpoint=written)
+    result = RenderResult(image=acc.image(), stderr=acc.stderr(), spp=acc.spp,
+                          passes=len(acc.passes), seconds=earlier + clock() - start,
+                          interrupted=interrupted, pass_spp=[p[1] for p in acc.passes],
+                          aovs=acc.aovs(names),
+                          bad_samples=acc.bad.reshape(len(BAD_KINDS), H, W),
+                          error_mean=e_mean, error_median=e_median,
+                          stop_reason=reason or "interrupted", history=acc.history,
+                          resumed_passes=resumed, checkpoint=written)
+    # And the accumulator's, once the result holds its copies.
+    acc.release()
+    dr.flush_malloc_cache()
+    return result

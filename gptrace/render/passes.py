@@ -9,13 +9,14 @@ is O(pixels) whatever the spp.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-# 4M lanes: at 1920 x 1080, 2M (1 spp a pass) peaks 62 MB lower but merges twice as many
-# passes on the host, O(pixels) each (docs/benchmarks.md, "Memory").
-DEFAULT_MAX_LANES = 1 << 22
+# 2M lanes: 1 spp a pass at 1920 x 1080, whose peak is 53 MB below 4M lanes' (2 spp a
+# pass) at 16 spp and more; twice as many passes are merged, each on the device in
+# 0.1 s at that size (docs/benchmarks.md, "Memory").
+DEFAULT_MAX_LANES = 1 << 21
 #: The kinds of bad radiance sample a pass counts, in the order it checks them.
 BAD_KINDS = ("NaN", "Inf", "negative")
 
@@ -38,6 +39,12 @@ class PassSums:
     buffers: np.ndarray      # (B, H*W*4) float32: the image's and the AOVs' filtered sums
     bad: np.ndarray          # (3, H*W) bad samples per kind and pixel
     seconds: float = 0.0     # tracing time
+    #: The Dr.Jit arrays ``buffers`` views, where the pass was traced in this process:
+    #: the merge reads them instead of a copy. Not pickled (a cluster sends ``buffers``).
+    device: list | None = field(default=None, compare=False, repr=False)
+
+    def __getstate__(self):
+        return {**self.__dict__, "device": None}
 
 
 def plan_passes(width: int, height: int, spp: int, max_lanes: int = DEFAULT_MAX_LANES,
