@@ -16,13 +16,13 @@ divides by it then too). With the box filter every sample lands in its own pixel
 weight 1, so a pixel is the plain mean of its samples.
 
 ``pixel_format`` names what is recorded, as Mitsuba writes it: ``rgb`` (R, G, B),
-``xyz`` (X, Y, Z: CIE 1931 of the linear sRGB radiance, :data:`gptrace.core.color.SRGB_TO_XYZ`),
-``luminance`` (Y); with ``_alpha`` / ``a`` (``luminance_alpha``, ``rgba``, ``xyza``) an
-alpha channel A as well, the filtered mean of the integrator's ``valid`` (1 where a path
-found something, 0 where it escaped to no environment or hit only hidden emitters). The
-colour is converted sample by sample before filtering, so the filtered sums, the image
-and its standard errors are those of the output channels (the conversion is linear: the
-same image as converting after).
+``xyz`` (X, Y, Z: CIE 1931 of the linear sRGB radiance,
+:data:`gptrace.core.color.SRGB_TO_XYZ`), ``luminance`` (Y); with ``_alpha`` / ``a``
+(``luminance_alpha``, ``rgba``, ``xyza``) an alpha channel A as well, the filtered mean
+of the integrator's ``valid`` (1 where a path found something, 0 where it escaped to no
+environment or hit only hidden emitters). The colour is converted sample by sample
+before filtering, so the filtered sums, the image and its standard errors are those of
+the output channels (the conversion is linear: the same image as converting after).
 """
 from __future__ import annotations
 
@@ -32,7 +32,7 @@ import numpy as np
 
 from gptrace.backend import Array2f, Array3f, Array4f, Float, Int32, UInt32, dr
 from gptrace import limits
-from gptrace.core.color import SRGB_TO_XYZ
+from gptrace.core.color import SRGB_TO_XYZ, luminance
 from gptrace.filters.box import BoxFilter
 from gptrace.plugin import Plugin
 from gptrace.registry import register
@@ -140,18 +140,18 @@ class Film(Plugin):
     def film_uv(self, pos: Array2f) -> Array2f:
         """The film position in [0, 1]² (of the whole film) of image position ``pos``."""
         ox, oy = self.crop_offset
-        return Array2f((pos.x + ox) * (1.0 / self.width), (pos.y + oy) * (1.0 / self.height))
+        return Array2f((pos.x + ox) * (1.0 / self.width),
+                       (pos.y + oy) * (1.0 / self.height))
 
     def record(self, L: Array3f) -> Array3f:
         """What the film records of radiance ``L`` (linear sRGB): itself, its CIE XYZ, or
         its luminance in all three slots."""
         if self.color == "rgb":
             return L
-        m = SRGB_TO_XYZ
         if self.color == "luminance":
-            y = L.x * m[1][0] + L.y * m[1][1] + L.z * m[1][2]
+            y = luminance(L)
             return Array3f(y, y, y)
-        return Array3f(*(L.x * r[0] + L.y * r[1] + L.z * r[2] for r in m))
+        return Array3f(*(L.x * r[0] + L.y * r[1] + L.z * r[2] for r in SRGB_TO_XYZ))
 
     def preview_rgb(self, image: np.ndarray) -> np.ndarray:
         """Linear sRGB of a developed image of the film's colour channels, for a preview."""
@@ -171,9 +171,9 @@ class Film(Plugin):
         says (:meth:`record`).
 
         Lane ``i`` holds sample ``i % spp`` of sample-grid pixel ``i // spp``
-        (:attr:`sample_grid`), at image position ``pos`` (:meth:`sample_position`). Instead of scattering
-        each sample to its neighbours (floating-point atomics add in a run-dependent
-        order), every pixel gathers the samples of the neighbouring pixels that can reach
+        (:attr:`sample_grid`), at image position ``pos`` (:meth:`sample_position`).
+        Instead of scattering each sample to its neighbours (floating-point atomics add
+        in a run-dependent order), every pixel gathers the samples of the neighbouring pixels that can reach
         it, sample by sample and one neighbour offset at a time, in a fixed order: the
         same seed then gives a bit-identical image. All of it is one kernel of one lane
         per pixel (a loop over the samples, ``spp`` opaque so that passes of any size

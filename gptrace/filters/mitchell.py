@@ -17,7 +17,7 @@ from gptrace.registry import register
 
 
 def cubic(x, b: float, c: float):
-    """The Mitchell-Netravali cubic with parameters ``b``, ``c`` at ``x`` (0 for |x| >= 2)."""
+    """The Mitchell-Netravali cubic of parameters ``b``, ``c`` at ``x`` (0 for |x| >= 2)."""
     x = dr.abs(x)
     x2 = dr.square(x)
     x3 = x2 * x

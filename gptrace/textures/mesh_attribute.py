@@ -57,7 +57,8 @@ class MeshAttribute(Texture):
         if not self.vertex:
             return dr.gather(Array3f, self.values, si.prim, active), dim
         idx = dr.gather(Array3u, m.faces, si.prim, active)
-        p0, p1, p2 = [dr.gather(Array3f, m.positions, i, active) for i in (idx.x, idx.y, idx.z)]
+        corners = (idx.x, idx.y, idx.z)
+        p0, p1, p2 = [dr.gather(Array3f, m.positions, i, active) for i in corners]
         rel, du, dv = si.p - p0, p1 - p0, p2 - p0
         b1, b2 = dr.dot(du, rel), dr.dot(dv, rel)
         a11, a12, a22 = dr.dot(du, du), dr.dot(du, dv), dr.dot(dv, dv)
@@ -65,7 +66,7 @@ class MeshAttribute(Texture):
         u = dr.fma(a22, b1, -a12 * b2) * inv_det
         v = dr.fma(-a12, b1, a11 * b2) * inv_det
         w = 1.0 - u - v
-        v0, v1, v2 = [dr.gather(Array3f, self.values, i, active) for i in (idx.x, idx.y, idx.z)]
+        v0, v1, v2 = [dr.gather(Array3f, self.values, i, active) for i in corners]
         return v0 * w + v1 * u + v2 * v, dim
 
     def eval(self, si, active=True) -> Array3f:
