@@ -173,11 +173,12 @@ class Film(Plugin):
         Lane ``i`` holds sample ``i % spp`` of sample-grid pixel ``i // spp``
         (:attr:`sample_grid`), at image position ``pos`` (:meth:`sample_position`).
         Instead of scattering each sample to its neighbours (floating-point atomics add
-        in a run-dependent order), every pixel gathers the samples of the neighbouring pixels that can reach
-        it, sample by sample and one neighbour offset at a time, in a fixed order: the
-        same seed then gives a bit-identical image. All of it is one kernel of one lane
-        per pixel (a loop over the samples, ``spp`` opaque so that passes of any size
-        share it), written straight into the interleaved buffer."""
+        in a run-dependent order), every pixel gathers the samples of the neighbouring
+        pixels that can reach it, sample by sample and one neighbour offset at a time,
+        in a fixed order: the same seed then gives a bit-identical image. All of it is
+        one kernel of one lane per pixel (a loop over the samples, ``spp`` opaque so
+        that passes of any size share it), written straight into the interleaved buffer.
+        """
         W, H = self.crop_size
         border, GW = self.border, self.sample_grid[0]
         f = self.rfilter
