@@ -173,3 +173,18 @@ def test05_no_mean_for_plastic(mi, tmp_path):
         mi.load_dict({"type": "plastic", "diffuse_reflectance": texture})
     with pytest.raises(SceneError, match=r"mesh_attribute 'vertex_color' has no mean"):
         load_plugin({"type": "plastic", "diffuse_reflectance": texture})
+
+
+def test06_bad_name_in_a_file_names_file_and_element(tmp_path):
+    """From a scene file, the error names the file, the line of the texture's element,
+    the parameter and its value."""
+    from gptrace.loader import load_file
+    path = tmp_path / "attr.xml"
+    path.write_text('<scene version="3.0.0">\n<shape type="ply">\n'
+                    f'<string name="filename" value="{_grid_mesh(tmp_path)}"/>\n'
+                    '<bsdf type="diffuse">\n<texture type="mesh_attribute" name="reflectance">\n'
+                    '<string name="name" value="colour"/>\n</texture>\n</bsdf>\n</shape>\n'
+                    '</scene>\n')
+    with pytest.raises(SceneError, match=r"attr.xml:5 <texture type=\"mesh_attribute\">.*"
+                                         r"invalid mesh attribute name 'colour'"):
+        load_file(path)
