@@ -217,14 +217,15 @@ def _merge(sums: Float64, resid: Float, cross: Float, wsq: Float, b: Float, W: i
     # The pass image's sum, one lane per row looping over its pixels.
     H = n // W
     row = dr.arange(UInt32, H)
+    width = dr.opaque(UInt32, W)   # not a literal: one kernel for every film size
 
     def step(k, acc):
-        q = dr.gather(Array4f, b, row * W + k)
+        q = dr.gather(Array4f, b, row * width + k)
         v = sum(dr.select(q[3] != 0, Float64(q[c]) / Float64(q[3]), 0.0) for c in range(3))
         return k + 1, acc + v
 
     _, acc = dr.while_loop((dr.zeros(UInt32, H), dr.zeros(Float64, H)),
-                           lambda k, acc: k < W, step)
+                           lambda k, acc: k < width, step)
     dr.eval(sums, wsq, acc)
     return float(np.asarray(acc).sum())
 
