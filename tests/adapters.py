@@ -339,7 +339,7 @@ def mi_bsdf_eval_pdf(mi, bsdf, wi, wo):
 
 
 def assert_shape_sampling_matches(mi, ours, theirs, ref_p, seed: int = 3,
-                                  min_found: float = 0.3):
+                                  min_found: float = 0.3, min_cos: float = 0.05):
     """Direction sampling of scene shape 0 from the points ``ref_p`` (N, 3), against
     Mitsuba's shape 0 (one-shape scenes).
 
@@ -349,8 +349,8 @@ def assert_shape_sampling_matches(mi, ours, theirs, ref_p, seed: int = 3,
     ``shape.pdf_direction``; gptrace's ``pdf_direction`` at Mitsuba's own samples is
     Mitsuba's density.
 
-    Rays that graze the surface (|cos θ| < 0.05 with its geometric or shading normal) are
-    left out: there the hit point found again moves along the surface by its float32
+    Rays that graze the surface (|cos θ| < ``min_cos`` with its geometric or shading
+    normal) are left out: there the hit point found again moves along the surface by its float32
     error over cos θ, and the density d² / |cos θ| amplifies that once more. Elsewhere
     densities agree to 1e-4 relative and normals to 5e-5 (the largest seen: 3e-5)."""
     n = len(ref_p)
@@ -360,7 +360,7 @@ def assert_shape_sampling_matches(mi, ours, theirs, ref_p, seed: int = 3,
     dr.eval(p, normal, pdf)
     ref = mi_pdf_towards(mi, theirs, shape, ref_p, numpy3(p))
     assert ref.found.mean() >= min_found, f"only {ref.found.mean():.1%} of the samples found"
-    lanes = ref.found & (ref.cos > 0.05)
+    lanes = ref.found & (ref.cos > min_cos)
     assert np.allclose(np.asarray(pdf)[lanes], ref.pdf[lanes], rtol=1e-4, atol=0)
     assert np.allclose(numpy3(normal)[lanes], ref.normal[lanes], rtol=0, atol=5e-5)
 
@@ -371,7 +371,7 @@ def assert_shape_sampling_matches(mi, ours, theirs, ref_p, seed: int = 3,
         ours, lambda r, si: ours.shapes.pdf_direction(shape_index(n), r.p, si), ref_p,
         columns(ds_ref.p))
     assert got.found.mean() >= min_found, f"only {got.found.mean():.1%} of Mitsuba's found"
-    lanes = got.found & (got.cos > 0.05)
+    lanes = got.found & (got.cos > min_cos)
     assert np.allclose(got.pdf[lanes], np.asarray(ds_ref.pdf)[lanes], rtol=1e-4, atol=0)
     normal_ref = np.broadcast_to(columns(ds_ref.n), got.normal.shape)  # width 1 if constant
     assert np.allclose(got.normal[lanes], normal_ref[lanes], rtol=0, atol=5e-5)

@@ -95,6 +95,7 @@ SUITE: list[Entry] = [
     Entry("mesh-obj", "mesh-obj.xml", _CORE + ["obj"]),
     Entry("mesh-ply", "mesh-ply.xml", _CORE + ["ply"]),
     Entry("mesh-serialized", "mesh-serialized.xml", _CORE + ["serialized"]),
+    Entry("cylinder", "cylinder.xml", _CORE + ["cylinder", "rectangle", "area", "twosided", "box"]),
     *[Entry(glass, f"{glass}.xml", _CORE + [glass, "checkerboard", "sphere", "rectangle",
                                             "area", "constant", "box"])
       for glass in ("dielectric", "thindielectric")],
