@@ -57,11 +57,12 @@ def test02_pass_means_do_not_depend_on_the_thread_count():
     finally:
         dr.set_thread_count(threads)
     assert states[0] == states[1]
-    # Each mean is the pass image's mean over pixels and channels.
+    # Each mean is the pass image's mean over pixels and channels (of float32 pixel
+    # values, summed over channels, then over pixels in float64).
     p = _passes()[0]
     ab = p.buffers[0].reshape(-1, 4).astype(np.float64)
     img = np.divide(ab[:, :3], ab[:, 3:], out=np.zeros((len(ab), 3)), where=ab[:, 3:] != 0)
-    assert abs(acc.means[0] - img.mean()) <= 1e-12 * abs(img).mean()
+    assert abs(acc.means[0] - img.mean()) <= 1e-7 * abs(img).mean()
 
 
 def test03_a_loaded_state_merges_on_bit_for_bit():

@@ -26,7 +26,7 @@ import math
 
 import numpy as np
 
-from ..backend import Array4f, Float, Float64, UInt32, dr
+from ..backend import Float, Float64, UInt32, dr
 from .checkpoint import CheckpointError
 from .passes import BAD_KINDS, PassSums
 
@@ -102,8 +102,7 @@ class Accumulator:
         dev = p.device if p.device is not None else [Float(x) for x in b]
         total = _merge(self._sums[0], self._resid, self._cross, self._wsq, dev[0], W)
         for k in range(1, buffers):   # the AOVs: only their sums
-            dr.scatter_reduce(dr.ReduceOp.Add, self._sums[k], Float64(dev[k]),
-                              dr.arange(UInt32, H * W * 4))
+            _add(self._sums[k], Float64(dev[k]), dr.arange(UInt32, H * W * 4))
         dr.eval(self._sums)
         if p.bad.any():   # the counts' pages are not touched while there is nothing to count
             self.bad += p.bad
@@ -202,32 +201,29 @@ def _merge(sums: Float64, resid: Float, cross: Float, wsq: Float, b: Float, W: i
     Moving the ratio R by d changes Σ e_k² by 2 d Σ B_k e_k + d² Σ B_k², and Σ B_k e_k
     by d Σ B_k²; then the new pass's residual e joins. Each update is computed in float64
     and added (``scatter_reduce``, in place: a gather and a scatter of one array in one
-    kernel would copy it) in three kernels ordered so that none reads an array it
-    writes: the residuals (from the old cross terms, weights and sums), then the cross
-    terms, then the weights and sums. The pass image's sum is taken one lane per row, in
-    pixel order, so it does not depend on the thread count.
+    kernel would copy it) in three kernels of one lane per pixel, ordered so that none
+    reads an array it writes: the residuals (from the old cross terms, weights and
+    sums), then the cross terms (from the old weights and sums), then the weights and
+    sums with the pass image's pixel values (float32, summed over channels). The pass
+    image's sum is numpy's of those, so it does not depend on Dr.Jit's thread count.
     """
     n = dr.width(wsq)
     i = dr.arange(UInt32, n)
     _add_residuals(sums, resid, cross, wsq, b, i)
     _add_cross(sums, cross, wsq, b, i)
-    w = dr.gather(Float, b, 4 * i + 3)
-    dr.scatter_reduce(dr.ReduceOp.Add, wsq, w * w, i)
-    dr.scatter_reduce(dr.ReduceOp.Add, sums, Float64(b), dr.arange(UInt32, 4 * n))
-    # The pass image's sum, one lane per row looping over its pixels.
-    H = n // W
-    row = dr.arange(UInt32, H)
-    width = dr.opaque(UInt32, W)   # not a literal: one kernel for every film size
+    a = [dr.gather(Float, b, 4 * i + c) for c in range(4)]
+    _add(wsq, a[3] * a[3], i)
+    for c in range(4):
+        _add(sums, Float64(a[c]), 4 * i + c)
+    pixels = sum(dr.select(a[3] != 0, a[c] / a[3], 0.0) for c in range(3))
+    dr.eval(sums, wsq, pixels)
+    return float(np.asarray(pixels, np.float64).sum())
 
-    def step(k, acc):
-        q = dr.gather(Array4f, b, row * width + k)
-        v = sum(dr.select(q[3] != 0, Float64(q[c]) / Float64(q[3]), 0.0) for c in range(3))
-        return k + 1, acc + v
 
-    _, acc = dr.while_loop((dr.zeros(UInt32, H), dr.zeros(Float64, H)),
-                           lambda k, acc: k < width, step)
-    dr.eval(sums, wsq, acc)
-    return float(np.asarray(acc).sum())
+def _add(target, value, index) -> None:
+    """``target[index] += value`` in place; every lane has an index of its own, so the
+    adds need no atomics."""
+    dr.scatter_reduce(dr.ReduceOp.Add, target, value, index, mode=dr.ReduceMode.NoConflicts)
 
 
 def _moves(sums, wsq, b, i):
@@ -252,8 +248,7 @@ def _add_residuals(sums, resid, cross, wsq, b, i) -> None:
     _, w_sq, d, e = _moves(sums, wsq, b, i)
     for c in range(3):
         x = Float64(dr.gather(Float, cross, 3 * i + c))
-        dr.scatter_reduce(dr.ReduceOp.Add, resid,
-                          Float(2.0 * d[c] * x + d[c] * d[c] * w_sq + e[c] * e[c]), 3 * i + c)
+        _add(resid, Float(2.0 * d[c] * x + d[c] * d[c] * w_sq + e[c] * e[c]), 3 * i + c)
     dr.eval(resid)
 
 
@@ -261,7 +256,7 @@ def _add_cross(sums, cross, wsq, b, i) -> None:
     """Σ B_k e_k += d Σ B_k² + w e, from the old weights."""
     w, w_sq, d, e = _moves(sums, wsq, b, i)
     for c in range(3):
-        dr.scatter_reduce(dr.ReduceOp.Add, cross, Float(d[c] * w_sq + w * e[c]), 3 * i + c)
+        _add(cross, Float(d[c] * w_sq + w * e[c]), 3 * i + c)
     dr.eval(cross)
 
 
