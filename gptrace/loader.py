@@ -83,6 +83,7 @@ class _Assembly:
         self.shape_media = []   # (interior, exterior) medium index per shape
         self.top_area = []      # top-level area emitters: (key, dict)
         self.default_bsdf = {}  # reflectance -> BSDF
+        self.groups = set()     # id() of the shapegroups whose shapes were added
 
     def add(self, key: str, d: dict) -> None:
         ctx, source = self.ctx, self.ctx.source
@@ -98,6 +99,10 @@ class _Assembly:
         elif kind == "integrator":
             self.integrator = ctx.build(d, "integrator", key)
         elif kind == "shape":
+            if d.get("type") == "shapegroup":
+                from gptrace.shapes.shapegroup import shared_group
+                self.add_group(shared_group(ctx, key, d))  # its instances place it
+                return
             self.add_shape(ctx.build(d, "shape", key))
         elif kind == "emitter":
             if d.get("type") == "area":
@@ -115,8 +120,18 @@ class _Assembly:
         else:
             raise SceneError(f"{where(d, source)}: unknown plugin type '{d.get('type')}'")
 
+    def add_group(self, group) -> None:
+        """A shapegroup's shapes, once, as scene shapes that only instances place (their
+        BSDFs and media are bound as any shape's)."""
+        if id(group) not in self.groups:
+            self.groups.add(id(group))
+            for shape in group.shapes:
+                self.add_shape(shape)
+
     def add_shape(self, shape) -> None:
         ctx = self.ctx
+        if getattr(shape, "is_instance", False):
+            self.add_group(shape.group)
         if shape.bsdf is not None:
             bsdf = ctx.build(shape.bsdf[1], "bsdf", shape.bsdf[0])
         else:

@@ -96,6 +96,8 @@ SUITE: list[Entry] = [
     Entry("mesh-ply", "mesh-ply.xml", _CORE + ["ply"]),
     Entry("mesh-serialized", "mesh-serialized.xml", _CORE + ["serialized"]),
     Entry("cylinder", "cylinder.xml", _CORE + ["cylinder", "rectangle", "area", "twosided", "box"]),
+    *[Entry(name, f"{name}.xml", _CORE + ["instance", "shapegroup", "obj", "cube", "rectangle",
+                                          "area", "box"]) for name in ("instances-few", "instances")],
     *[Entry(glass, f"{glass}.xml", _CORE + [glass, "checkerboard", "sphere", "rectangle",
                                             "area", "constant", "box"])
       for glass in ("dielectric", "thindielectric")],

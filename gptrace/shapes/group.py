@@ -2,8 +2,11 @@
 
 Meshes are one merged, accelerated :class:`~gptrace.shapes.mesh.MeshSet`; analytic
 shapes are one :class:`~gptrace.shapes.analytic_set.AnalyticSet` (tested one by one when
-they are few, through a BVH over their boxes when many). A ray is tested against the
-meshes first, then against the analytic shapes nearer than the mesh hit.
+they are few, through a BVH over their boxes when many); instances are one
+:class:`~gptrace.shapes.instance.InstanceSet`. The shapes of a shapegroup are scene
+shapes too (their BSDFs and media are looked up by their index), but only through the
+instances that place them. A ray is tested against the meshes first, then against the
+analytic shapes and the instances nearer than the hit found so far.
 """
 from __future__ import annotations
 
@@ -30,19 +33,32 @@ def _world() -> Frame:
 class ShapeGroup:
     def __init__(self, shapes: list[Shape]):
         self.shapes = shapes
-        mesh_ids = [k for k, s in enumerate(shapes) if s.is_mesh]
+        member = [getattr(s, "instanced", False) for s in shapes]
+        placed = [getattr(s, "is_instance", False) for s in shapes]
+        mesh_ids = [k for k, s in enumerate(shapes) if s.is_mesh and not member[k]]
         self.meshes = MeshSet([shapes[k] for k in mesh_ids], mesh_ids, len(shapes))
         self.n_triangles = self.meshes.n_triangles
-        analytic = [k for k, s in enumerate(shapes) if not s.is_mesh]
+        analytic = [k for k, s in enumerate(shapes) if not (s.is_mesh or placed[k])]
         self.analytic = AnalyticSet([shapes[k] for k in analytic], analytic, len(shapes))
-        self.is_mesh = device_array(UInt32, [s.is_mesh for s in shapes] or [0])
-        self.area = np.array([s.surface_area() for s in shapes] or [0.0])
+        self.instances = None
+        if any(placed):
+            from .instance import InstanceSet
+            self.instances = InstanceSet([s for s, i in zip(shapes, placed) if i],
+                                         {id(s): k for k, s in enumerate(shapes) if member[k]},
+                                         len(shapes))
+        self.is_mesh = device_array(UInt32, [s.is_mesh and not m for s, m in
+                                             zip(shapes, member)] or [0])
+        # Instances and their groups' shapes carry no emitter: their areas are never a
+        # density, and an instance's (all its triangles carried) would be costly.
+        self.area = np.array([0.0 if p or m else s.surface_area()
+                              for s, p, m in zip(shapes, placed, member)] or [0.0])
+        self._visible = [s for s, m in zip(shapes, member) if not m]
         self.inv_area = device_array(Float, np.where(self.area > 0, 1.0 / np.maximum(
             self.area, 1e-300), 0.0))
 
     def bbox(self) -> tuple[np.ndarray, np.ndarray]:
         lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
-        for s in self.shapes:
+        for s in self._visible:   # a group's shapes are in the group's space
             a, b = s.bbox()
             lo, hi = np.minimum(lo, a), np.maximum(hi, b)
         return lo, hi
@@ -61,6 +77,14 @@ class ShapeGroup:
         if len(self.analytic):
             t, shape, closer = self.analytic.intersect(ray, t, shape, active)
             on_mesh &= ~closer
+        on_instance = None   # the code without instances is what it was before them
+        if self.instances is not None:
+            on_instance, t, instance, ip, ib1, ib2, ishape = self.instances.intersect(
+                ray, t, active)
+            prim, b1, b2 = (dr.select(on_instance, a, b) for a, b in ((ip, prim), (ib1, b1),
+                                                                      (ib2, b2)))
+            shape = dr.select(on_instance, ishape, shape)
+            on_mesh &= ~on_instance
         valid = active & dr.isfinite(t)
         t = dr.select(valid, t, dr.inf)
         ts = dr.select(valid, t, 0.0)
@@ -71,15 +95,20 @@ class ShapeGroup:
             fm = self.meshes.surface(shape, prim, b1, b2, here)
             f = {key: dr.select(here, fm[key], f[key]) for key in f}
         if len(self.analytic):
-            here = valid & ~on_mesh
+            here = valid & ~on_mesh if on_instance is None else valid & ~on_mesh & ~on_instance
             fa = self.analytic.surface(shape, ray, ts, here)
             f = {key: dr.select(here, fa[key], f[key]) for key in f}
+        if self.instances is not None:
+            here = valid & on_instance
+            fi = self.instances.surface(instance, shape, prim, b1, b2, here)
+            f = {key: dr.select(here, fi[key], f[key]) for key in f}
         frame = shading_frame(f["sh_n"], f["dp_du"])
         frame = dr.select(valid, frame, _world())
         return SurfaceInteraction(valid=valid, t=t, p=f["p"], n=f["n"], sh_frame=frame,
                                   uv=f["uv"], dp_du=f["dp_du"], dp_dv=f["dp_dv"],
                                   wi=frame.to_local(-ray.d), shape=dr.select(valid, shape, 0),
-                                  prim=dr.select(valid & on_mesh, prim, 0))
+                                  prim=dr.select(valid & (on_mesh if on_instance is None
+                                                           else on_mesh | on_instance), prim, 0))
 
     def occluded(self, ray, active=True) -> Bool:
         """Whether anything lies along ``ray`` within (0, ray.maxt)."""
@@ -89,6 +118,8 @@ class ShapeGroup:
             blocked = self.meshes.occluded(ray, active)
         if len(self.analytic):
             blocked |= self.analytic.occluded(ray, active & ~blocked)
+        if self.instances is not None:
+            blocked |= self.instances.occluded(ray, active & ~blocked)
         return blocked
 
     # --- sampling (for area emitters) ------------------------------------------------

@@ -83,6 +83,15 @@ class Shape(Plugin):
             else:
                 raise props.error(f"unexpected nested plugin '{child.get('type')}'")
 
+    def init_container(self, props) -> None:
+        """``__init__`` of a shape whose nested plugins are not a BSDF, emitter, sensor or
+        media (a shapegroup's shapes, an instance's group): its declared parameters,
+        and none of those."""
+        Plugin.__init__(self, props)
+        self.flip_normals = False
+        self.bsdf = self.emitter = self.sensor = None
+        self.media = {}
+
     @property
     def flip(self) -> float:
         return -1.0 if self.flip_normals else 1.0

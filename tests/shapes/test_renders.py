@@ -12,7 +12,7 @@ from ..sensors.helpers import image_means
 #: degrees of freedom) a correct shape exceeds it with probability about 1e-4.
 T_MAX = 5.0
 
-CASES = ["cylinder"]
+CASES = ["cylinder", "instances-few"]
 
 
 @pytest.mark.parametrize("name", CASES)

@@ -1,0 +1,190 @@
+"""``instance``: a ``shapegroup`` placed by a ``to_world``; and the scene's instances on
+the device (:class:`InstanceSet`).
+
+Conventions (Mitsuba's ``src/shapes/instance.cpp``): an instance holds exactly one
+shapegroup (nested or referenced by id) and nothing else, so it carries no BSDF,
+emitter or sensor of its own. A ray is carried into the group's space by the inverse of
+``to_world`` (the direction is not renormalised, so the hit distance is the world
+one), meets the group's shapes there, and the interaction is carried back: the point
+and ∂p/∂u, ∂p/∂v by ``to_world``, both normals by its inverse transpose, renormalised,
+and the shading frame built again from them. The interaction names the group's shape
+that was hit (its BSDF, its media).
+
+Memory: each group's triangles and their BVH are stored once, however many instances
+there are; each instance adds two 3x4 matrices, and the instances of a group are
+indexed by a BVH over their world boxes whose leaves traverse the group's BVH in the
+instance's space.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gptrace.accel.box_bvh import BoxBVH
+from gptrace.accel.bvh_traversal import traverse
+from gptrace.backend import Array3f, Bool, Float, UInt32, device_array, dr
+from gptrace.registry import register
+
+from .mesh import MeshSet
+from .shape import Shape
+from .shapegroup import shared_group
+
+
+@register("shape", "instance")
+class Instance(Shape):
+    """``group``: the shapegroup it places; ``to_world``: the 4x4 placement."""
+
+    is_instance = True
+
+    def __init__(self, props):
+        self.init_container(props)   # its one nested plugin is its group
+        self.to_world = props.transform("to_world")
+        groups = []
+        for key, child in props.children():
+            if child.get("type") != "shapegroup":
+                raise props.error(f"only a shapegroup can be specified in an instance (got "
+                                  f"'{child.get('type')}' '{key}')")
+            groups.append((key, child))
+        if len(groups) != 1:
+            raise props.error("a reference to a 'shapegroup' must be specified" if not groups
+                              else f"only a single shapegroup can be specified per instance "
+                                   f"(got {len(groups)})")
+        self.group = shared_group(props.ctx, *groups[0])
+
+    def bbox(self):
+        lo, hi = self.group.bbox()
+        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                            for z in (lo[2], hi[2])])
+        world = corners @ self.to_world[:3, :3].T + self.to_world[:3, 3]
+        return world.min(0), world.max(0)
+
+    def surface_area(self) -> float:
+        """The group's surface carried by ``to_world`` (the areas of its triangles'
+        images)."""
+        m = self.to_world
+        total = 0.0
+        for s in self.group.shapes:
+            p = s.data.positions @ m[:3, :3].T
+            f = np.asarray(s.data.faces)
+            total += float(0.5 * np.linalg.norm(np.cross(p[f[:, 1]] - p[f[:, 0]],
+                                                         p[f[:, 2]] - p[f[:, 0]]), axis=1).sum())
+        return total
+
+
+def _columns(m: np.ndarray) -> np.ndarray:
+    """The four columns of the 3x4 affine part of ``m`` (4x4), as 12 floats."""
+    return np.asarray(m[:3, :4].T, np.float64).reshape(12)
+
+
+def _affine(buf: Float, i: UInt32, v: Array3f, point: bool, active) -> Array3f:
+    """``M v`` (+ its translation for a point) with M instance ``i``'s matrix in ``buf``
+    (four 3-float columns per instance)."""
+    k = i * 4
+    out = (dr.gather(Array3f, buf, k, active) * v.x + dr.gather(Array3f, buf, k + 1, active) * v.y
+           + dr.gather(Array3f, buf, k + 2, active) * v.z)
+    return out + dr.gather(Array3f, buf, k + 3, active) if point else out
+
+
+def _transposed(buf: Float, i: UInt32, v: Array3f, active) -> Array3f:
+    """``Mᵀ v`` for the linear part M of instance ``i``'s matrix in ``buf``."""
+    k = i * 4
+    return Array3f(*[dr.dot(dr.gather(Array3f, buf, k + c, active), v) for c in range(3)])
+
+
+class _Group:
+    """One shapegroup on the device: its meshes (group space, one copy) and the
+    instances that place it, in a BVH over their world boxes."""
+
+    def __init__(self, group, members: list[int], instances: list[Instance], offset: int,
+                 shape_count: int):
+        self.meshes = MeshSet(group.shapes, members, shape_count)
+        self.offset = offset   # of its first instance in the set's matrices
+        self.count = len(instances)
+        lo, hi = zip(*(inst.bbox() for inst in instances))
+        self.bvh = BoxBVH(np.array(lo), np.array(hi))
+
+    def traverse(self, set_, ray, t_max: Float, active: Bool, any_hit: bool):
+        """(found, t, instance (set index), prim, b1, b2) of the nearest hit of one of
+        this group's instances closer than ``t_max`` (the first one, for ``any_hit``)."""
+        accel, perm, offset = self.meshes.accel, self.bvh.perm, self.offset
+        to_object = set_.to_object
+
+        def leaf_test(j, t_best, here):
+            inst = dr.gather(UInt32, perm, j, here) + offset
+            o = _affine(to_object, inst, ray.o, True, here)
+            d = _affine(to_object, inst, ray.d, False, here)
+            if any_hit:
+                hit = accel.occluded(o, d, t_best, here)
+                return hit, t_best, (inst, UInt32(0), Float(0.0), Float(0.0))
+            hit, t, prim, b1, b2 = accel.intersect(o, d, t_best, here)
+            return hit, t, (inst, prim, b1, b2)
+
+        found, t, (inst, prim, b1, b2) = traverse(
+            self.bvh.nodes, ray.o, ray.d, t_max, Bool(active), any_hit, leaf_test,
+            (UInt32(0), UInt32(0), Float(0.0), Float(0.0)))
+        return found, t, inst, prim, b1, b2
+
+
+class InstanceSet:
+    """The instances of a scene: ``instances[k]`` is scene shape ``shape_ids[k]``;
+    ``member_index`` maps ``id()`` of a group's shape to its scene index."""
+
+    def __init__(self, instances: list[Instance], member_index: dict, shape_count: int):
+        by_group = {}
+        for inst in instances:
+            by_group.setdefault(id(inst.group), (inst.group, []))[1].append(inst)
+        self.groups, order = [], []
+        for group, members in by_group.values():
+            self.groups.append(_Group(group, [member_index[id(s)] for s in group.shapes],
+                                      members, len(order), shape_count))
+            order += members
+        self.to_world = device_array(Float, np.concatenate([_columns(i.to_world) for i in order]))
+        self.to_object = device_array(Float, np.concatenate(
+            [_columns(np.linalg.inv(i.to_world)) for i in order]))
+        self.n_instances = len(order)
+
+    def __len__(self) -> int:
+        return self.n_instances
+
+    def intersect(self, ray, t: Float, active: Bool):
+        """(hit, t, instance, prim, b1, b2, shape): where an instance is hit nearer than
+        ``t`` (and ``ray.maxt``), that hit, ``shape`` the scene index of the group's
+        shape hit and ``prim`` the triangle in its group's merged mesh."""
+        width = dr.width(t)
+        hit = dr.zeros(Bool, width)
+        inst, prim, shape = dr.zeros(UInt32, width), dr.zeros(UInt32, width), dr.zeros(UInt32, width)
+        b1, b2 = dr.zeros(Float, width), dr.zeros(Float, width)
+        for g in self.groups:
+            found, tg, ig, pg, u, v = g.traverse(self, ray, dr.minimum(t, ray.maxt), active,
+                                                 False)
+            t = dr.select(found, tg, t)
+            inst, prim = dr.select(found, ig, inst), dr.select(found, pg, prim)
+            b1, b2 = dr.select(found, u, b1), dr.select(found, v, b2)
+            shape = dr.select(found, dr.gather(UInt32, g.meshes.tri_shape, pg, found), shape)
+            hit |= found
+        return hit, t, inst, prim, b1, b2, shape
+
+    def occluded(self, ray, active: Bool) -> Bool:
+        """Whether some instance is hit within (0, ray.maxt)."""
+        blocked = dr.zeros(Bool, dr.width(ray.o))
+        for g in self.groups:
+            blocked |= g.traverse(self, ray, ray.maxt, Bool(active) & ~blocked, True)[0]
+        return blocked
+
+    def surface(self, inst: UInt32, shape: UInt32, prim: UInt32, b1: Float, b2: Float,
+                active) -> dict:
+        """The interaction at barycentrics (b1, b2) of triangle ``prim`` of instance
+        ``inst``, carried into world space."""
+        active = Bool(active)
+        fields = None
+        for g in self.groups:
+            here = active & (inst >= g.offset) & (inst < g.offset + g.count)
+            f = g.meshes.surface(shape, prim, b1, b2, here)
+            fields = f if fields is None else {k: dr.select(here, f[k], fields[k]) for k in f}
+        m, inv = self.to_world, self.to_object
+        # Normals go by the inverse transpose: (M⁻¹)ᵀ n.
+        return dict(p=_affine(m, inst, fields["p"], True, active),
+                    n=dr.normalize(_transposed(inv, inst, fields["n"], active)),
+                    sh_n=dr.normalize(_transposed(inv, inst, fields["sh_n"], active)),
+                    uv=fields["uv"],
+                    dp_du=_affine(m, inst, fields["dp_du"], False, active),
+                    dp_dv=_affine(m, inst, fields["dp_dv"], False, active))

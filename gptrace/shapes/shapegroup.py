@@ -1,0 +1,75 @@
+"""``shapegroup``: shapes kept for instancing (``instance``), not rendered themselves.
+
+Conventions (Mitsuba's ``src/render/shapegroup.cpp``): the group's shapes stay in the
+group's own space, with their own ``to_world``; each ``instance`` that references the
+group places all of them by its ``to_world``. A shape keeps its BSDF (and media) in
+every instance: an interaction on an instance names the group's shape, not the
+instance. A group may not hold an ``instance`` or another ``shapegroup`` ("nested
+instancing is not permitted"), nor a shape that carries an emitter or a sensor.
+
+gptrace instances triangle meshes (every mesh plugin); an analytic shape in a group is
+refused. The group is built once per scene dict, however many instances reference it
+(:func:`shared_group`), and the scene keeps one copy of its triangles and one BVH over
+them (:mod:`gptrace.shapes.instance`).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from gptrace import registry
+from gptrace.registry import register
+
+from .shape import Shape
+
+
+@register("shape", "shapegroup")
+class ShapeGroupPlugin(Shape):
+    """The shapes of a group (``shapes``), each marked ``instanced``."""
+
+    is_group = True
+
+    def __init__(self, props):
+        # The nested plugins are the group's shapes; a group has no BSDF, emitter,
+        # medium or flip_normals of its own.
+        self.init_container(props)
+        self.shapes = []
+        for key, child in props.children():
+            t = child.get("type")
+            key = child.get("id", key)  # XML children are keyed by position, not name
+            if t == "instance" or t == "shapegroup":
+                raise props.error(f"nested instancing is not permitted (shape '{key}' is "
+                                  f"of type '{t}')")
+            if registry.kind_of(t) != "shape":
+                raise props.error(f"a shapegroup holds shapes only (got '{t}' '{key}')")
+            shape = props.ctx.build(child, "shape", key)
+            if shape.emitter is not None:
+                raise props.error(f"instancing of emitters is not supported (shape '{key}' "
+                                  "carries one)")
+            if shape.sensor is not None:
+                raise props.error(f"instancing of sensors is not supported (shape '{key}' "
+                                  "carries one)")
+            if not shape.is_mesh:
+                raise props.error(f"gptrace instances triangle meshes only (shape '{key}' is "
+                                  f"of type '{t}')")
+            shape.instanced = True
+            self.shapes.append(shape)
+        if not self.shapes:
+            raise props.error("a shapegroup needs at least one shape")
+
+    def bbox(self):
+        """The box of the group's shapes, in the group's space."""
+        lo, hi = zip(*(s.bbox() for s in self.shapes))
+        return np.min(lo, axis=0), np.max(hi, axis=0)
+
+    def surface_area(self) -> float:
+        return float(sum(s.surface_area() for s in self.shapes))
+
+
+def shared_group(ctx, key: str, d: dict) -> ShapeGroupPlugin:
+    """The group that the scene dict ``d`` describes, built the first time and the same
+    object for every later reference (instances share it, as in Mitsuba)."""
+    group = ctx.built.get(id(d))
+    if group is None:
+        group = ctx.build(d, "shape", key)
+        ctx.built[id(d)] = group
+    return group
