@@ -38,7 +38,8 @@ class ShapeGroup:
         mesh_ids = [k for k, s in enumerate(shapes) if s.is_mesh and not member[k]]
         self.meshes = MeshSet([shapes[k] for k in mesh_ids], mesh_ids, len(shapes))
         self.n_triangles = self.meshes.n_triangles
-        analytic = [k for k, s in enumerate(shapes) if not (s.is_mesh or placed[k])]
+        analytic = [k for k, s in enumerate(shapes)
+                    if not (s.is_mesh or placed[k] or member[k])]
         self.analytic = AnalyticSet([shapes[k] for k in analytic], analytic, len(shapes))
         self.instances = None
         if any(placed):
@@ -79,8 +80,8 @@ class ShapeGroup:
             on_mesh &= ~closer
         on_instance = None   # the code without instances is what it was before them
         if self.instances is not None:
-            on_instance, t, instance, ip, ib1, ib2, ishape = self.instances.intersect(
-                ray, t, active)
+            on_instance, t, instance, ip, ib1, ib2, ishape, analytic = \
+                self.instances.intersect(ray, t, active)
             prim, b1, b2 = (dr.select(on_instance, a, b) for a, b in ((ip, prim), (ib1, b1),
                                                                       (ib2, b2)))
             shape = dr.select(on_instance, ishape, shape)
@@ -100,7 +101,8 @@ class ShapeGroup:
             f = {key: dr.select(here, fa[key], f[key]) for key in f}
         if self.instances is not None:
             here = valid & on_instance
-            fi = self.instances.surface(instance, shape, prim, b1, b2, here)
+            fi = self.instances.surface(instance, shape, prim, b1, b2, ray, ts, analytic,
+                                        here)
             f = {key: dr.select(here, fi[key], f[key]) for key in f}
         frame = shading_frame(f["sh_n"], f["dp_du"])
         frame = dr.select(valid, frame, _world())

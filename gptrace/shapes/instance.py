@@ -22,8 +22,10 @@ import numpy as np
 from gptrace.accel.box_bvh import BoxBVH
 from gptrace.accel.bvh_traversal import traverse
 from gptrace.backend import Array3f, Bool, Float, UInt32, device_array, dr
+from gptrace.core.ray import Ray
 from gptrace.registry import register
 
+from .analytic_set import AnalyticSet
 from .mesh import MeshSet
 from .shape import Shape
 from .shapegroup import shared_group
@@ -57,18 +59,6 @@ class Instance(Shape):
         world = corners @ self.to_world[:3, :3].T + self.to_world[:3, 3]
         return world.min(0), world.max(0)
 
-    def surface_area(self) -> float:
-        """The group's surface carried by ``to_world`` (the areas of its triangles'
-        images)."""
-        m = self.to_world
-        total = 0.0
-        for s in self.group.shapes:
-            p = s.data.positions @ m[:3, :3].T
-            f = np.asarray(s.data.faces)
-            total += float(0.5 * np.linalg.norm(np.cross(p[f[:, 1]] - p[f[:, 0]],
-                                                         p[f[:, 2]] - p[f[:, 0]]), axis=1).sum())
-        return total
-
 
 def _columns(m: np.ndarray) -> np.ndarray:
     """The four columns of the 3x4 affine part of ``m`` (4x4), as 12 floats."""
@@ -91,42 +81,70 @@ def _transposed(buf: Float, i: UInt32, v: Array3f, active) -> Array3f:
 
 
 class _Group:
-    """One shapegroup on the device: its meshes (group space, one copy) and the
-    instances that place it, in a BVH over their world boxes."""
+    """One shapegroup on the device: its meshes and analytic shapes (group space, one
+    copy each) and the instances that place it, in a BVH over their world boxes."""
 
-    def __init__(self, group, members: list[int], instances: list[Instance], offset: int,
+    def __init__(self, group, member_index: dict, instances: list[Instance], offset: int,
                  shape_count: int):
-        self.meshes = MeshSet(group.shapes, members, shape_count)
+        meshes = [s for s in group.shapes if s.is_mesh]
+        analytic = [s for s in group.shapes if not s.is_mesh]
+        self.meshes = self.analytic = None
+        if meshes:
+            self.meshes = MeshSet(meshes, [member_index[id(s)] for s in meshes], shape_count)
+        if analytic:
+            self.analytic = AnalyticSet(analytic, [member_index[id(s)] for s in analytic],
+                                        shape_count)
         self.offset = offset   # of its first instance in the set's matrices
         self.count = len(instances)
         lo, hi = zip(*(inst.bbox() for inst in instances))
         self.bvh = BoxBVH(np.array(lo), np.array(hi))
 
     def traverse(self, set_, ray, t_max: Float, active: Bool, any_hit: bool):
-        """(found, t, instance (set index), prim, b1, b2) of the nearest hit of one of
-        this group's instances closer than ``t_max`` (the first one, for ``any_hit``)."""
-        accel, perm, offset = self.meshes.accel, self.bvh.perm, self.offset
-        to_object = set_.to_object
+        """(found, t, instance (set index), prim, b1, b2, shape, analytic) of the nearest
+        hit of one of this group's instances closer than ``t_max`` (the first one, for
+        ``any_hit``): ``shape`` the scene index of the group's shape hit, ``analytic``
+        (0 or 1) whether it is an analytic one."""
+        perm, offset, to_object = self.bvh.perm, self.offset, set_.to_object
 
         def leaf_test(j, t_best, here):
             inst = dr.gather(UInt32, perm, j, here) + offset
             o = _affine(to_object, inst, ray.o, True, here)
             d = _affine(to_object, inst, ray.d, False, here)
-            if any_hit:
-                hit = accel.occluded(o, d, t_best, here)
-                return hit, t_best, (inst, UInt32(0), Float(0.0), Float(0.0))
-            hit, t, prim, b1, b2 = accel.intersect(o, d, t_best, here)
-            return hit, t, (inst, prim, b1, b2)
+            hit, t = dr.zeros(Bool, dr.width(here)), Float(t_best)
+            prim, shape, flag = UInt32(0), UInt32(0), UInt32(0)
+            b1, b2 = Float(0.0), Float(0.0)
+            if self.meshes is not None:
+                # The triangle test takes any direction: t stays the world distance.
+                if any_hit:
+                    hit = self.meshes.accel.occluded(o, d, t, here)
+                else:
+                    hit, t_m, prim, b1, b2 = self.meshes.accel.intersect(o, d, t, here)
+                    t = dr.select(hit, t_m, t)
+                    shape = dr.gather(UInt32, self.meshes.tri_shape, prim, hit)
+            if self.analytic is not None:
+                # Analytic shapes take unit directions: distances scale by |d|.
+                length = dr.norm(d)
+                local = Ray(o, d / length, t * length)
+                if any_hit:
+                    hit |= self.analytic.occluded(local, here & ~hit)
+                else:
+                    t_a, shape_a, closer = self.analytic.intersect(
+                        local, dr.full(Float, dr.inf, dr.width(here)), shape, here)
+                    t = dr.select(closer, t_a / length, t)
+                    shape = dr.select(closer, shape_a, shape)
+                    flag = dr.select(closer, 1, 0)
+                    hit |= closer
+            return hit, t, (inst, prim, b1, b2, shape, flag)
 
-        found, t, (inst, prim, b1, b2) = traverse(
-            self.bvh.nodes, ray.o, ray.d, t_max, Bool(active), any_hit, leaf_test,
-            (UInt32(0), UInt32(0), Float(0.0), Float(0.0)))
-        return found, t, inst, prim, b1, b2
+        zero = (UInt32(0), UInt32(0), Float(0.0), Float(0.0), UInt32(0), UInt32(0))
+        found, t, values = traverse(self.bvh.nodes, ray.o, ray.d, t_max, Bool(active),
+                                    any_hit, leaf_test, zero)
+        return (found, t) + values
 
 
 class InstanceSet:
-    """The instances of a scene: ``instances[k]`` is scene shape ``shape_ids[k]``;
-    ``member_index`` maps ``id()`` of a group's shape to its scene index."""
+    """The instances of a scene, by group; ``member_index`` maps ``id()`` of a group's
+    shape to its scene index."""
 
     def __init__(self, instances: list[Instance], member_index: dict, shape_count: int):
         by_group = {}
@@ -134,8 +152,7 @@ class InstanceSet:
             by_group.setdefault(id(inst.group), (inst.group, []))[1].append(inst)
         self.groups, order = [], []
         for group, members in by_group.values():
-            self.groups.append(_Group(group, [member_index[id(s)] for s in group.shapes],
-                                      members, len(order), shape_count))
+            self.groups.append(_Group(group, member_index, members, len(order), shape_count))
             order += members
         self.to_world = device_array(Float, np.concatenate([_columns(i.to_world) for i in order]))
         self.to_object = device_array(Float, np.concatenate(
@@ -146,22 +163,21 @@ class InstanceSet:
         return self.n_instances
 
     def intersect(self, ray, t: Float, active: Bool):
-        """(hit, t, instance, prim, b1, b2, shape): where an instance is hit nearer than
-        ``t`` (and ``ray.maxt``), that hit, ``shape`` the scene index of the group's
-        shape hit and ``prim`` the triangle in its group's merged mesh."""
+        """(hit, t, instance, prim, b1, b2, shape, analytic): where an instance is hit
+        nearer than ``t`` (and ``ray.maxt``), that hit: ``shape`` the scene index of the
+        group's shape hit, ``prim`` the triangle in its group's merged mesh, ``analytic``
+        whether the shape is analytic."""
         width = dr.width(t)
         hit = dr.zeros(Bool, width)
-        inst, prim, shape = dr.zeros(UInt32, width), dr.zeros(UInt32, width), dr.zeros(UInt32, width)
-        b1, b2 = dr.zeros(Float, width), dr.zeros(Float, width)
+        out = [dr.zeros(UInt32, width), dr.zeros(UInt32, width), dr.zeros(Float, width),
+               dr.zeros(Float, width), dr.zeros(UInt32, width), dr.zeros(UInt32, width)]
         for g in self.groups:
-            found, tg, ig, pg, u, v = g.traverse(self, ray, dr.minimum(t, ray.maxt), active,
-                                                 False)
+            found, tg, *values = g.traverse(self, ray, dr.minimum(t, ray.maxt), active, False)
             t = dr.select(found, tg, t)
-            inst, prim = dr.select(found, ig, inst), dr.select(found, pg, prim)
-            b1, b2 = dr.select(found, u, b1), dr.select(found, v, b2)
-            shape = dr.select(found, dr.gather(UInt32, g.meshes.tri_shape, pg, found), shape)
+            out = [dr.select(found, v, o) for v, o in zip(values, out)]
             hit |= found
-        return hit, t, inst, prim, b1, b2, shape
+        inst, prim, b1, b2, shape, flag = out
+        return hit, t, inst, prim, b1, b2, shape, hit & (flag != 0)
 
     def occluded(self, ray, active: Bool) -> Bool:
         """Whether some instance is hit within (0, ray.maxt)."""
@@ -171,16 +187,28 @@ class InstanceSet:
         return blocked
 
     def surface(self, inst: UInt32, shape: UInt32, prim: UInt32, b1: Float, b2: Float,
-                active) -> dict:
-        """The interaction at barycentrics (b1, b2) of triangle ``prim`` of instance
-        ``inst``, carried into world space."""
+                ray, t: Float, analytic: Bool, active) -> dict:
+        """The interaction of instance ``inst``'s hit, carried into world space: at
+        barycentrics (b1, b2) of triangle ``prim``, or at distance ``t`` along ``ray`` on
+        analytic shape ``shape`` where ``analytic``."""
         active = Bool(active)
+        m, inv = self.to_world, self.to_object
         fields = None
+
+        def keep(here, f):
+            return f if fields is None else {k: dr.select(here, f[k], fields[k]) for k in f}
+
         for g in self.groups:
             here = active & (inst >= g.offset) & (inst < g.offset + g.count)
-            f = g.meshes.surface(shape, prim, b1, b2, here)
-            fields = f if fields is None else {k: dr.select(here, f[k], fields[k]) for k in f}
-        m, inv = self.to_world, self.to_object
+            if g.meshes is not None:
+                at = here & ~analytic
+                fields = keep(at, g.meshes.surface(shape, prim, b1, b2, at))
+            if g.analytic is not None:
+                at = here & analytic
+                d = _affine(inv, inst, ray.d, False, at)
+                length = dr.norm(d)
+                local = Ray(_affine(inv, inst, ray.o, True, at), d / length, ray.maxt)
+                fields = keep(at, g.analytic.surface(shape, local, t * length, at))
         # Normals go by the inverse transpose: (M⁻¹)ᵀ n.
         return dict(p=_affine(m, inst, fields["p"], True, active),
                     n=dr.normalize(_transposed(inv, inst, fields["n"], active)),

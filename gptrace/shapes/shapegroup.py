@@ -7,10 +7,10 @@ every instance: an interaction on an instance names the group's shape, not the
 instance. A group may not hold an ``instance`` or another ``shapegroup`` ("nested
 instancing is not permitted"), nor a shape that carries an emitter or a sensor.
 
-gptrace instances triangle meshes (every mesh plugin); an analytic shape in a group is
-refused. The group is built once per scene dict, however many instances reference it
-(:func:`shared_group`), and the scene keeps one copy of its triangles and one BVH over
-them (:mod:`gptrace.shapes.instance`).
+A group holds meshes and analytic shapes (spheres, disks, cylinders). It is built once
+per scene dict, however many instances reference it (:func:`shared_group`), and the
+scene keeps one copy of its triangles and one BVH over them, and one set of its
+analytic shapes (:mod:`gptrace.shapes.instance`).
 """
 from __future__ import annotations
 
@@ -48,9 +48,6 @@ class ShapeGroupPlugin(Shape):
             if shape.sensor is not None:
                 raise props.error(f"instancing of sensors is not supported (shape '{key}' "
                                   "carries one)")
-            if not shape.is_mesh:
-                raise props.error(f"gptrace instances triangle meshes only (shape '{key}' is "
-                                  f"of type '{t}')")
             shape.instanced = True
             self.shapes.append(shape)
         if not self.shapes:

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- Nine instances of one shapegroup (an icosphere on a cube, two BSDFs) over a floor:
-     turned, scaled unevenly, one mirrored (a negative scale); a rectangle light above;
-     box filter. instances.xml places the same group 1000 times. -->
+<!-- Nine instances of one shapegroup (an icosphere on a cube beside a thin cylinder, three
+     BSDFs) over a floor: turned, scaled unevenly, some mirrored (a negative scale); a
+     rectangle light above; box filter. instances.xml places such a group 1000 times. -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
     <default name="res" value="32"/>
@@ -35,6 +35,12 @@
             <string name="filename" value="meshes/icosphere.obj"/>
             <transform name="to_world"><scale value="0.09"/><translate value="0, 0.17, 0"/></transform>
             <bsdf type="diffuse"><rgb name="reflectance" value="0.8, 0.3, 0.2"/></bsdf>
+        </shape>
+        <shape type="cylinder">
+            <point name="p0" x="0.05" y="0" z="0.05"/>
+            <point name="p1" x="0.05" y="0.3" z="0.05"/>
+            <float name="radius" value="0.015"/>
+            <bsdf type="diffuse"><rgb name="reflectance" value="0.8, 0.8, 0.2"/></bsdf>
         </shape>
         <shape type="cube">
             <transform name="to_world"><scale x="0.04" y="0.08" z="0.04"/><translate value="0, 0.08, 0"/></transform>

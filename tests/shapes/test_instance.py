@@ -43,18 +43,26 @@ def instances(group: dict, n: int, seed: int = 0) -> dict:
 
 
 def groups(grid: str) -> dict:
-    """The groups compared: a mesh of a few triangles (tested unrolled in each instance)
-    and two meshes with their own BSDFs, one with uvs and vertex normals (a BVH)."""
+    """The groups compared: a mesh of a few triangles (tested unrolled in each instance),
+    two meshes with their own BSDFs, one with uvs and vertex normals (a BVH), and a
+    sphere, a flipped disk and a cylinder beside a mesh."""
     ball = {"type": "obj", "filename": ICOSPHERE, "bsdf": diffuse(BALL_ALBEDO),
             "to_world": translate([0, 0, 1]) @ scale(0.4)}
     return {
         "unrolled": {"ball": ball},
+        "analytic": {"sphere": {"type": "sphere", "center": [0.3, 0, 0.2], "radius": 0.5,
+                                "bsdf": diffuse(BALL_ALBEDO)},
+                     "disk": {"type": "disk", "bsdf": diffuse(GRID_ALBEDO), "flip_normals": True,
+                              "to_world": translate([0, 0.2, -0.5]) @ rotate([1, 0, 0], 30)},
+                     "tube": {"type": "cylinder", "p0": [-0.5, 0, 0], "p1": [0.5, 0.3, 0.2],
+                              "radius": 0.3, "bsdf": diffuse(GRID_ALBEDO)},
+                     "ball": ball},
         "bvh": {"grid": {"type": "obj", "filename": grid, "bsdf": diffuse(GRID_ALBEDO),
                          "to_world": scale([0.5, 0.5, 0.5])}, "ball": ball},
     }
 
 
-@pytest.fixture(scope="module", params=["unrolled", "bvh"])
+@pytest.fixture(scope="module", params=["unrolled", "bvh", "analytic"])
 def scenes(mi, grid_obj, request):
     return load_both(mi, instances(groups(grid_obj)[request.param], 60))
 
@@ -65,8 +73,15 @@ def test01_interaction_matches_mitsuba(mi, scenes):
     into each instance, the group's BVH (or unrolled triangles) met there, and the
     interaction carried back."""
     ours, theirs = scenes
-    si, ref = intersect_both(mi, ours, theirs, *random_rays(4000, *ours.shapes.bbox()))
-    assert 0.3 < np.mean(np.asarray(si.valid)) < 0.9
+    o, d = random_rays(4000, *ours.shapes.bbox())
+    if any(not s.is_mesh for s in ours.shapes.shapes if getattr(s, "instanced", False)):
+        # From inside the cloud of instances: from outside (10 to 20 away) Mitsuba's
+        # float32 quadratics in the instances' (scaled) space lose up to 3.5e-5 of the
+        # distance (test07), and the normals more than compared here.
+        lo, hi = ours.shapes.bbox()
+        o = np.random.default_rng(5).uniform(lo, hi, o.shape)
+    si, ref = intersect_both(mi, ours, theirs, o, d)
+    assert 0.3 < np.mean(np.asarray(si.valid)) < 0.95
     assert_interactions_match(si, ref, scale=4.0)  # the instances span about 4
 
 
@@ -75,8 +90,9 @@ def test02_interactions_name_the_groups_shape(mi, scenes):
     hit shape's BSDF is Mitsuba's on every common hit."""
     ours, theirs = scenes
     si, ref = intersect_both(mi, ours, theirs, *random_rays(2000, *ours.shapes.bbox(), seed=1))
-    albedo = {id(s): GRID_ALBEDO if s.data.face_count > 80 else BALL_ALBEDO
-              for s in ours.shapes.shapes if getattr(s, "instanced", False)}
+    front = np.asarray(ours.bsdfs.front)   # each scene shape's front BSDF
+    albedo = {id(s): float(ours.bsdfs.bsdfs[front[k]].reflectance.constant[0])
+              for k, s in enumerate(ours.shapes.shapes) if getattr(s, "instanced", False)}
     both = np.asarray(si.valid) & np.asarray(ref.is_valid())
     ours_albedo = np.array([albedo[id(ours.shapes.shapes[k])]
                             for k in np.asarray(si.shape)[both]])
@@ -145,15 +161,13 @@ def test04_thousand_instances_hold_one_copy(grid_obj):
      "nested instancing is not permitted .shape 'i' is of type 'instance'."),
     ({"g": {"type": "shapegroup", "m": {"type": "cube", "e": {"type": "area", "radiance": 1}}}},
      "instancing of emitters is not supported .shape 'm' carries one."),
-    ({"g": {"type": "shapegroup", "s": {"type": "sphere"}}},
-     "gptrace instances triangle meshes only .shape 's' is of type 'sphere'."),
     ({"g": {"type": "shapegroup", "b": diffuse(0.5)}},
      "a shapegroup holds shapes only .got 'diffuse' 'b'."),
     ({"g": {"type": "shapegroup"}}, "a shapegroup needs at least one shape"),
 ])
 def test05_bad_input(scene, message):
-    """Mitsuba's rules of what an instance and a shapegroup hold (and gptrace's limit,
-    meshes only), each refused naming the element and the value."""
+    """Mitsuba's rules of what an instance and a shapegroup hold, each refused naming
+    the element and the value."""
     with pytest.raises(SceneError, match=message):
         load_dict({"type": "scene", **scene})
 
@@ -169,3 +183,39 @@ def test06_bad_input_in_a_file_names_file_and_element(tmp_path):
                                          r"instancing of emitters is not supported "
                                          r"\(shape 'lamp' carries one\)"):
         load_file(path)
+
+
+def test07_distant_rays_meet_instanced_cylinders_exactly(mi, grid_obj):
+    """From 10 to 20 away, hit distances on 60 instanced cylinders (turned, scaled
+    unevenly, mirrored) are the float64 roots of the traced (float32) rays to 1e-5
+    relative (measured on AVX2: 2.6e-6, the float32 transforms of the ray); Mitsuba's
+    are within 1e-4 (measured: 3.5e-5: its float32 quadratic in the instance's scaled
+    space cancels). This is why test01 compares analytic shapes from nearer."""
+    tube = groups(grid_obj)["analytic"]["tube"]
+    ours, theirs = load_both(mi, instances({"tube": tube}, 60))
+    o, d = random_rays(1000, *ours.shapes.bbox())
+    si, ref = intersect_both(mi, ours, theirs, o, d)
+    o, d = np.float32(o).astype(np.float64), np.float32(d).astype(np.float64)  # as traced
+    placed = [s for s in ours.shapes.shapes if getattr(s, "is_instance", False)]
+    cyl = placed[0].group.shapes[0]
+    q, origin = np.column_stack([cyl.q_x, cyl.q_y, cyl.q_z]), np.asarray(cyl.origin)
+    exact = np.full(len(o), np.inf)
+    for inst in placed:   # the nearest root in float64, instance by instance
+        inv = np.linalg.inv(inst.to_world)
+        ol = (o @ inv[:3, :3].T + inv[:3, 3] - origin) @ q
+        dl = d @ inv[:3, :3].T @ q
+        a = dl[:, 0] ** 2 + dl[:, 1] ** 2
+        b = dl[:, 0] * ol[:, 0] + dl[:, 1] * ol[:, 1]
+        disc = b * b - a * (ol[:, 0] ** 2 + ol[:, 1] ** 2 - cyl.radius ** 2)
+        for sign in (-1, 1):
+            t = (-b + sign * np.sqrt(np.maximum(disc, 0))) / a
+            z = ol[:, 2] + dl[:, 2] * t
+            ok = (disc >= 0) & (t > 0) & (z >= 0) & (z <= cyl.length) & (t < exact)
+            exact = np.where(ok, t, exact)
+    hit = np.isfinite(exact) & np.asarray(si.valid) & np.asarray(ref.is_valid())
+    assert hit.sum() > 300
+    t, t_ref = np.asarray(si.t, np.float64)[hit], np.asarray(ref.t, np.float64)[hit]
+    err, err_ref = (np.max(np.abs(x - exact[hit]) / exact[hit]) for x in (t, t_ref))
+    print(f"relative error of t: gptrace {err:.2g}, Mitsuba {err_ref:.2g}")
+    assert err < 1e-5
+    assert err_ref < 1e-4
