@@ -1,4 +1,4 @@
-"""The analytic shapes of a scene (spheres, disks) on the device: ray queries, surface
+"""The analytic shapes of a scene (spheres, disks, cylinders) on the device: ray queries, surface
 interactions and sampling, addressed by scene shape index.
 
 A shape's kernels read only its declared parameters and static attributes. The set runs them

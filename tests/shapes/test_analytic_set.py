@@ -11,12 +11,13 @@ from gptrace.shapes.analytic_set import SURFACE_FIELDS, AnalyticSet
 
 from ..adapters import array3, random_rays, unit
 
-N_SPHERES, N_DISKS, N_RAYS = 40, 20, 3000
+N_SPHERES, N_DISKS, N_CYLINDERS, N_RAYS = 40, 20, 20, 3000
 
 
 @pytest.fixture(scope="module")
 def shapes():
-    """Spheres and disks (a quarter flipped) scattered in [-1, 1]³, overlapping."""
+    """Spheres, disks and cylinders (a quarter flipped) scattered in [-1, 1]³,
+    overlapping."""
     rng = np.random.default_rng(3)
     out = []
     for k in range(N_SPHERES):
@@ -28,6 +29,12 @@ def shapes():
                                                           float(rng.uniform(0, 180))) @
              scale(float(rng.uniform(0.1, 0.4)))).matrix
         out.append(load_plugin({"type": "disk", "to_world": m, "flip_normals": bool(k % 4 == 1)}))
+    for k in range(N_CYLINDERS):
+        p0 = rng.uniform(-1, 1, 3)
+        out.append(load_plugin({"type": "cylinder", "p0": p0.tolist(),
+                                "p1": (p0 + rng.uniform(-0.5, 0.5, 3)).tolist(),
+                                "radius": float(rng.uniform(0.05, 0.2)),
+                                "flip_normals": bool(k % 4 == 2)}))
     return out
 
 
@@ -60,7 +67,7 @@ def test01_bvh_finds_what_testing_every_shape_finds(shapes):
 def test02_gathered_kernels_equal_each_shapes_own(shapes):
     """Surface interactions, direction samples and their densities of shapes addressed
     per lane (parameters gathered) equal each shape's kernel with literal parameters
-    (checked on every fifth shape, spheres and disks, flipped or not)."""
+    (checked on every fifth shape, spheres, disks and cylinders, flipped or not)."""
     n = len(shapes)
     group = AnalyticSet(shapes, list(range(n)), n)
     ray = rays()
