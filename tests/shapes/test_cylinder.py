@@ -6,7 +6,7 @@ import pytest
 from gptrace.backend import Array2f, Float, dr
 from gptrace.core.transform import rotate, scale, translate
 from gptrace.errors import SceneError
-from gptrace.loader import load_file, load_plugin
+from gptrace.loader import load_dict, load_file, load_plugin
 
 from ..adapters import (assert_derivatives_of, assert_interactions_match,
                         assert_shape_sampling_matches, columns, intersect_both, load_both,
@@ -67,10 +67,13 @@ def test02_uv_parametrisation(mi, scenes):
 
 
 def test03_position_samples_are_mitsubas(mi, scenes):
-    """Surface area 2π r L is Mitsuba's, and position samples (point, normal, uv, pdf)
-    from the same u are Mitsuba's ``sample_position``."""
+    """Surface area 2π r L and the bounding box (of the end circles) are Mitsuba's, and
+    position samples (point, normal, uv, pdf) from the same u are Mitsuba's
+    ``sample_position``."""
     ours, theirs = scenes
     shape, ref_shape = ours.shapes.shapes[0], theirs.shapes()[0]
+    box = ref_shape.bbox()
+    assert np.allclose(shape.bbox(), (np.array(box.min), np.array(box.max)), rtol=0, atol=1e-6)
     # Mitsuba computes the area in float32: 1e-6 relative.
     assert shape.surface_area() == pytest.approx(ref_shape.surface_area()[0], rel=1e-6)
     _, u = uniform(2000, 4)
@@ -145,3 +148,13 @@ def test07_bad_input_in_a_file_names_file_and_element(tmp_path):
     with pytest.raises(SceneError, match=r"cyl.xml:2 <shape type=\"cylinder\">.*"
                                          r"radius must be positive \(got -2.0\)"):
         load_file(path)
+
+
+def test08_binds_media():
+    """A cylinder binds interior and exterior media, as every shape does in Mitsuba."""
+    scene = load_dict({"type": "scene", "c": {"type": "cylinder",
+                                              "interior": {"type": "homogeneous"},
+                                              "exterior": {"type": "homogeneous"}}})
+    assert scene.media.count == 2
+    assert np.asarray(scene.media.interior).tolist() == [0]
+    assert np.asarray(scene.media.exterior).tolist() == [1]

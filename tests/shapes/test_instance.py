@@ -219,3 +219,18 @@ def test07_distant_rays_meet_instanced_cylinders_exactly(mi, grid_obj):
     print(f"relative error of t: gptrace {err:.2g}, Mitsuba {err_ref:.2g}")
     assert err < 1e-5
     assert err_ref < 1e-4
+
+
+def test08_group_shapes_keep_their_media():
+    """A group's shape binds its media at its own scene index, and a ray that meets an
+    instance of it names that shape, so the medium inside applies there."""
+    scene = load_dict({"type": "scene", "g": {"type": "shapegroup", "id": "g",
+                       "m": {"type": "cube", "interior": {"type": "homogeneous"}}},
+                       "i": {"type": "instance", "g": {"type": "ref", "id": "g"},
+                             "to_world": translate([0, 0, 5])}})
+    member = next(k for k, s in enumerate(scene.shapes.shapes) if getattr(s, "instanced", False))
+    assert np.asarray(scene.media.interior).tolist()[member] == 0
+    si = scene.ray_intersect(Ray(array3([[0, 0, 0]]), array3([[0, 0, 1]]),
+                                 dr.full(Float, dr.inf, 1)))
+    assert bool(si.valid[0]) and int(si.shape[0]) == member
+    assert float(si.t[0]) == pytest.approx(4.0, abs=1e-6)
