@@ -4,16 +4,18 @@ the device (:class:`InstanceSet`).
 Conventions (Mitsuba's ``src/shapes/instance.cpp``): an instance holds exactly one
 shapegroup (nested or referenced by id) and nothing else, so it carries no BSDF,
 emitter or sensor of its own. A ray is carried into the group's space by the inverse of
-``to_world`` (the direction is not renormalised, so the hit distance is the world
-one), meets the group's shapes there, and the interaction is carried back: the point
-and ∂p/∂u, ∂p/∂v by ``to_world``, both normals by its inverse transpose, renormalised,
-and the shading frame built again from them. The interaction names the group's shape
+``to_world`` and meets the group's shapes there: the triangles with the direction as
+it comes out (so the hit distance is the world one), the analytic shapes with it
+renormalised and their distances scaled back. The interaction is carried back: the
+point and ∂p/∂u, ∂p/∂v by ``to_world``, both normals by its inverse transpose,
+renormalised, and the shading frame built again from them. It names the group's shape
 that was hit (its BSDF, its media).
 
-Memory: each group's triangles and their BVH are stored once, however many instances
-there are; each instance adds two 3x4 matrices, and the instances of a group are
-indexed by a BVH over their world boxes whose leaves traverse the group's BVH in the
-instance's space.
+Memory: each group's triangles and their BVH, and its analytic shapes, are stored once,
+however many instances there are; each instance adds two 3x4 matrices, and the
+instances of a group are indexed by a BVH over their world boxes whose leaves traverse
+the group's shapes in the instance's space. An instance has no surface area of its own
+(:meth:`Shape.surface_area`): it carries no emitter, so no density needs one.
 """
 from __future__ import annotations
 
