@@ -2,8 +2,9 @@
 
 The scene file is parsed into its dict (:mod:`gptrace.readers.xml`) and summarised:
 the plugins it uses with their counts, the plugins gptrace does not support yet (with
-file:line, from :func:`gptrace.loader.unsupported_plugins`), the triangle count and
-world-space bounding box of the shapes gptrace can build, and the camera. Shapes and the
+file:line, from :func:`gptrace.loader.unsupported_plugins`), the triangle count (an
+instance counts its shapegroup's triangles, as rendered) and world-space bounding box of
+the shapes gptrace can build, and the camera. Shapes and the
 sensor are built one by one, so a scene that gptrace cannot render is still described;
 a plugin that fails to build is listed with its error.
 """
@@ -88,6 +89,10 @@ def describe(scene: dict, source: str) -> dict:
                 camera = _camera(d)
             continue
         try:
+            if d.get("type") == "shapegroup":   # built once, placed by its instances
+                from gptrace.shapes.shapegroup import shared_group
+                shared_group(ctx, key, d)
+                continue
             obj = ctx.build(d, kind, key)
         except SceneError as e:
             errors.append(str(e))
@@ -95,10 +100,12 @@ def describe(scene: dict, source: str) -> dict:
         if kind == "sensor":
             camera = _camera(d, obj)
             continue
-        if obj.is_mesh:
-            triangles += obj.data.face_count
-        else:
-            analytic += 1
+        # An instance counts its group's shapes, as rendered.
+        for shape in obj.group.shapes if getattr(obj, "is_instance", False) else [obj]:
+            if shape.is_mesh:
+                triangles += shape.data.face_count
+            else:
+                analytic += 1
         lo, hi = obj.bbox()
         lower.append(lo)
         upper.append(hi)

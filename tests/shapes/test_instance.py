@@ -239,3 +239,15 @@ def test08_group_shapes_keep_their_media():
                                  dr.full(Float, dr.inf, 1)))
     assert bool(si.valid[0]) and int(si.shape[0]) == member
     assert float(si.t[0]) == pytest.approx(4.0, abs=1e-6)
+
+
+def test09_info_counts_what_instances_render():
+    """``gptrace info`` counts each instance's group (9 of an 80-triangle icosphere, a
+    12-triangle cube and a cylinder) and not the group on its own."""
+    from gptrace.readers.xml import load_xml
+    from gptrace.tools.info import describe
+    path = SCENES / "validation" / "instances-few.xml"
+    info = describe(load_xml(str(path)), str(path))
+    assert not info["unsupported"] and not info["errors"]
+    assert info["triangles"] == 2 * 2 + 9 * (80 + 12)   # the floor and light, 2 each
+    assert info["analytic_shapes"] == 9
