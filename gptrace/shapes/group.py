@@ -78,7 +78,7 @@ class ShapeGroup:
         if len(self.analytic):
             t, shape, closer = self.analytic.intersect(ray, t, shape, active)
             on_mesh &= ~closer
-        on_instance = None   # the code without instances is what it was before them
+        on_instance = None   # without instances, the kernels stay as they were
         if self.instances is not None:
             on_instance, t, instance, ip, ib1, ib2, ishape, analytic = \
                 self.instances.intersect(ray, t, active)
@@ -109,8 +109,9 @@ class ShapeGroup:
         return SurfaceInteraction(valid=valid, t=t, p=f["p"], n=f["n"], sh_frame=frame,
                                   uv=f["uv"], dp_du=f["dp_du"], dp_dv=f["dp_dv"],
                                   wi=frame.to_local(-ray.d), shape=dr.select(valid, shape, 0),
-                                  prim=dr.select(valid & (on_mesh if on_instance is None
-                                                           else on_mesh | on_instance), prim, 0))
+                                  prim=dr.select(valid & (on_mesh if on_instance is None else
+                                                          on_mesh | (on_instance & ~analytic)),
+                                                 prim, 0))
 
     def occluded(self, ray, active=True) -> Bool:
         """Whether anything lies along ``ray`` within (0, ray.maxt)."""
