@@ -190,6 +190,8 @@ SUITE: list[Entry] = [
     *[Entry(name, "null.xml", _CORE + ["null", "sphere", "cube", "rectangle", "area",
                                        "constant", "box"], params=params)
       for name, params in (("null", {}), ("null-hide-emitters", {"hide_emitters": "true"}))],
+    Entry("null-emitter-no-env", "null-emitter.xml", _CORE + ["null", "sphere", "rectangle",
+                                                              "area", "box"]),
     Entry("mask", "mask.xml", _CORE + ["mask", "twosided", "checkerboard", "roughconductor",
                                        "rectangle", "sphere", "cube", "area", "constant", "box"]),
     Entry("blendbsdf", "blendbsdf.xml",
