@@ -96,8 +96,14 @@ SUITE: list[Entry] = [
     Entry("mesh-ply", "mesh-ply.xml", _CORE + ["ply"]),
     Entry("mesh-serialized", "mesh-serialized.xml", _CORE + ["serialized"]),
     Entry("cylinder", "cylinder.xml", _CORE + ["cylinder", "rectangle", "area", "twosided", "box"]),
-    *[Entry(name, f"{name}.xml", _CORE + ["instance", "shapegroup", "obj", "cube", "rectangle",
-                                          "area", "box"]) for name in ("instances-few", "instances")],
+    Entry("instances-few", "instances-few.xml",
+          _CORE + ["instance", "shapegroup", "obj", "cube", "cylinder", "rectangle", "area",
+                   "box"]),
+    # Mitsuba 3.9.1 takes about 20 s per render of 1000 instances on 2 cores, whatever
+    # the film and spp: fewer, longer passes.
+    Entry("instances", "instances.xml",
+          _CORE + ["instance", "shapegroup", "obj", "cube", "rectangle", "area", "box"],
+          quick={"spp": 128, "passes": 4}, full={"spp": 256, "passes": 8}),
     *[Entry(glass, f"{glass}.xml", _CORE + [glass, "checkerboard", "sphere", "rectangle",
                                             "area", "constant", "box"])
       for glass in ("dielectric", "thindielectric")],
