@@ -149,6 +149,10 @@ class _Assembly:
 
     def add_shape(self, shape) -> None:
         ctx = self.ctx
+        if getattr(shape, "is_merge", False):
+            for member in shape.shapes:   # the merge hands on its (merged) shapes
+                self.add_shape(member)
+            return
         if getattr(shape, "is_instance", False):
             self.add_group(shape.group)
         if shape.bsdf is not None:

@@ -96,6 +96,8 @@ SUITE: list[Entry] = [
     Entry("mesh-ply", "mesh-ply.xml", _CORE + ["ply"]),
     Entry("mesh-serialized", "mesh-serialized.xml", _CORE + ["serialized"]),
     Entry("cylinder", "cylinder.xml", _CORE + ["cylinder", "rectangle", "area", "twosided", "box"]),
+    Entry("merge", "merge.xml", _CORE + ["merge", "obj", "cube", "sphere", "rectangle", "area",
+                                         "box"]),
     Entry("instances-few", "instances-few.xml",
           _CORE + ["instance", "shapegroup", "obj", "cube", "cylinder", "rectangle", "area",
                    "box"]),

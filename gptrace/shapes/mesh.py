@@ -48,7 +48,7 @@ class Mesh(Shape):
     def __init__(self, props):
         super().__init__(props)
         to_world = props.transform("to_world")
-        face_normals = props.bool("face_normals", False)
+        self.face_normals = face_normals = props.bool("face_normals", False)
         flip_uv = False
         if self.FLIP_TEX_COORDS is not None:
             flip_uv = props.bool("flip_tex_coords", self.FLIP_TEX_COORDS)

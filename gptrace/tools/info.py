@@ -101,7 +101,8 @@ def describe(scene: dict, source: str) -> dict:
             camera = _camera(d, obj)
             continue
         # An instance counts its group's shapes, as rendered.
-        for shape in obj.group.shapes if getattr(obj, "is_instance", False) else [obj]:
+        for shape in (obj.group.shapes if getattr(obj, "is_instance", False) else
+                      obj.shapes if getattr(obj, "is_merge", False) else [obj]):
             if shape.is_mesh:
                 triangles += shape.data.face_count
             else:
