@@ -264,7 +264,8 @@ SUITE: list[Entry] = [
     *[Entry(name, f"{scene}.xml", _VOLPATH + plugins, params=params)
       for name, scene, plugins, params in (
           ("medium-homogeneous", "medium-homogeneous",
-           ["homogeneous", "hg", "null", "sphere", "cube", "rectangle", "area", "constant"], {}),
+           ["homogeneous", "hg", "rayleigh", "null", "sphere", "cube", "rectangle", "area",
+            "constant"], {}),
           ("medium-homogeneous-hide-emitters", "medium-homogeneous",
            ["homogeneous", "null", "area", "constant"], {"hide_emitters": "true"}),
           ("medium-homogeneous-max-depth-3", "medium-homogeneous",

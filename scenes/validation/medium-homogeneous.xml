@@ -2,8 +2,9 @@
 <!-- A ball of homogeneous fog (grey extinction, coloured albedo, a forward-scattering
      Henyey-Greenstein phase function) bounded by a null sphere, with a diffuse cube
      half inside it, on a floor; a rectangle lamp and a constant environment light it.
-     A second, isotropic fog fills a null cube whose normals point inwards (flip_normals:
-     its medium is bound as exterior). max_depth and hide_emitters are parameters. -->
+     A second fog, Rayleigh-scattering, fills a null cube whose normals point inwards
+     (flip_normals: its medium is bound as exterior). max_depth and hide_emitters are
+     parameters. -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
     <default name="res" value="32"/>
@@ -60,6 +61,7 @@
         <medium type="homogeneous" name="exterior">
             <float name="albedo" value="0.95"/>
             <float name="sigma_t" value="3"/>
+            <phase type="rayleigh"/>
         </medium>
     </shape>
     <shape type="rectangle" id="lamp">
