@@ -7,7 +7,8 @@ every instance: an interaction on an instance names the group's shape, not the
 instance. A group may not hold an ``instance`` or another ``shapegroup`` ("nested
 instancing is not permitted"), nor a shape that carries an emitter or a sensor.
 
-A group holds meshes and analytic shapes (spheres, disks, cylinders). It is built once
+A group holds meshes and analytic shapes (spheres, disks, cylinders); a ``merge`` in it
+hands on its shapes, as Mitsuba's expands into them. It is built once
 per scene dict, however many instances reference it (:func:`shared_group`), and the
 scene keeps one copy of its triangles and one BVH over them, and one set of its
 analytic shapes (:mod:`gptrace.shapes.instance`).
@@ -42,16 +43,25 @@ class ShapeGroupPlugin(Shape):
             if registry.kind_of(t) != "shape":
                 raise props.error(f"a shapegroup holds shapes only (got '{t}' '{key}')")
             shape = props.ctx.build(child, "shape", key)
-            if shape.emitter is not None:
-                raise props.error(f"instancing of emitters is not supported (shape '{key}' "
-                                  "carries one)")
-            if shape.sensor is not None:
-                raise props.error(f"instancing of sensors is not supported (shape '{key}' "
-                                  "carries one)")
-            shape.instanced = True
-            self.shapes.append(shape)
+            # A merge hands on its (merged) shapes, as Mitsuba's expands into them.
+            for member in shape.shapes if getattr(shape, "is_merge", False) else [shape]:
+                self._add(props, key, member)
         if not self.shapes:
             raise props.error("a shapegroup needs at least one shape")
+
+    def _add(self, props, key: str, shape) -> None:
+        """Shape ``shape`` (declared as ``key``) into the group, if Mitsuba allows it."""
+        if getattr(shape, "is_instance", False):
+            raise props.error(f"nested instancing is not permitted (shape '{key}' holds an "
+                              "instance)")
+        if shape.emitter is not None:
+            raise props.error(f"instancing of emitters is not supported (shape '{key}' "
+                              "carries one)")
+        if shape.sensor is not None:
+            raise props.error(f"instancing of sensors is not supported (shape '{key}' "
+                              "carries one)")
+        shape.instanced = True
+        self.shapes.append(shape)
 
     def bbox(self):
         """The box of the group's shapes, in the group's space."""

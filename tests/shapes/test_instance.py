@@ -11,7 +11,7 @@ from gptrace.loader import load_dict, load_file
 from gptrace.scenes import HERE as SCENES
 
 from ..adapters import (array3, assert_interactions_match, columns, intersect_both, load_both,
-                        random_rays, unit)
+                        random_directions, random_rays, unit)
 from .meshes import write_grid_obj
 
 ICOSPHERE = str(SCENES / "validation" / "meshes" / "icosphere.obj")  # 80 triangles
@@ -164,6 +164,10 @@ def test04_thousand_instances_hold_one_copy(grid_obj):
     ({"g": {"type": "shapegroup", "b": diffuse(0.5)}},
      "a shapegroup holds shapes only .got 'diffuse' 'b'."),
     ({"g": {"type": "shapegroup"}}, "a shapegroup needs at least one shape"),
+    ({"h": {"type": "shapegroup", "m": {"type": "cube"}},
+      "g": {"type": "shapegroup", "m": {"type": "merge", "i": {
+          "type": "instance", "h": {"type": "ref", "id": "h"}}}}},
+     "nested instancing is not permitted .shape 'm' holds an instance."),
     ({"g": {"type": "shapegroup", "m": {"type": "cube", "bsdf": {"type": "twosided", "b": {
         "type": "diffuse", "reflectance": {"type": "mesh_attribute", "name": "vertex_color"}}}}}},
      "'m': a shapegroup's shape whose BSDF reads mesh attributes .mesh_attribute. is not "
@@ -251,3 +255,21 @@ def test09_info_counts_what_instances_render():
     assert not info["unsupported"] and not info["errors"]
     assert info["triangles"] == 2 * 2 + 9 * (80 + 12)   # the floor and light, 2 each
     assert info["analytic_shapes"] == 9
+
+
+def test10_a_merge_in_a_group(mi):
+    """A merge in a shapegroup hands on its shapes (two cubes sharing a BSDF become one
+    mesh, a sphere stays itself): 20 instances of it agree with Mitsuba's on random
+    rays from inside their cloud."""
+    red = {"type": "diffuse", "id": "red", "reflectance": 0.3}
+    cube = {"type": "cube", "bsdf": {"type": "ref", "id": "red"}}
+    group = {"m": {"type": "merge", "a": cube,
+                   "b": dict(cube, to_world=translate([2.5, 0, 0]) @ scale(0.5)),
+                   "s": {"type": "sphere", "center": [0, 2.5, 0], "radius": 0.5}}}
+    ours, theirs = load_both(mi, {"red": red, **instances(group, 20)})
+    members = [s for s in ours.shapes.shapes if getattr(s, "instanced", False)]
+    assert sorted(type(s).__name__ for s in members) == ["MergedMesh", "Sphere"]
+    lo, hi = ours.shapes.bbox()
+    o = np.random.default_rng(5).uniform(lo, hi, (4000, 3))
+    si, ref = intersect_both(mi, ours, theirs, o, random_directions(4000, 6))
+    assert_interactions_match(si, ref, scale=6.0)   # the instances span about 6
