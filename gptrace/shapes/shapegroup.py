@@ -8,10 +8,10 @@ instance. A group may not hold an ``instance`` or another ``shapegroup`` ("neste
 instancing is not permitted"), nor a shape that carries an emitter or a sensor.
 
 A group holds meshes and analytic shapes (spheres, disks, cylinders); a ``merge`` in it
-hands on its shapes, as Mitsuba's expands into them. It is built once
-per scene dict, however many instances reference it (:func:`shared_group`), and the
-scene keeps one copy of its triangles and one BVH over them, and one set of its
-analytic shapes (:mod:`gptrace.shapes.instance`).
+hands on its shapes, as Mitsuba's expands into them. It is built once per scene dict,
+however many instances reference it (:func:`shared_group`), and the scene keeps one
+copy of its triangles and one BVH over them, and one set of its analytic shapes
+(:mod:`gptrace.shapes.instance`).
 """
 from __future__ import annotations
 
