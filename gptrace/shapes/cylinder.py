@@ -13,8 +13,9 @@ L)``, the normal ``normalize(∂p/∂u × ∂p/∂v)`` (outwards) and the hit po
 it onto the tube. Position samples are uniform by area, pdf ``1 / (2π r L)``.
 
 A ``to_world`` that shears, scales the radius unevenly or mirrors is refused: Mitsuba
-only warns about the first two and renders something else than a cylinder, and under a
-mirror its tube has a negative length and vanishes.
+only warns about the first two and renders something else than a cylinder; under a
+mirror its position samples carry normals opposite to those its hits report (Mitsuba
+3.9.1, checked), so one-sided emission seen by emitter sampling and by hits disagrees.
 
 The kernels read the declared parameters (and ``flip_normals``; literals for one
 cylinder, gathered per lane for many): the columns ``q_x, q_y, q_z`` of ``Q``, the
@@ -63,8 +64,8 @@ class Cylinder(Shape):
             raise props.error(f"p0 and p1 must differ (both are {p0.tolist()})")
         m = user[:3, :3] @ axis_frame((p1 - p0) / length) @ np.diag([radius, radius, length])
         if np.linalg.det(m) <= 0:
-            raise props.error("to_world of a cylinder may not mirror (Mitsuba's cylinder "
-                              "has a negative length then, and vanishes)")
+            raise props.error("to_world of a cylinder may not mirror (Mitsuba's mirrored "
+                              "cylinder samples normals opposite to those its hits report)")
         # Polar decomposition m = Q P (Q a rotation, P symmetric) from the SVD.
         w, sigma, vt = np.linalg.svd(m)
         q, p = w @ vt, vt.T @ np.diag(sigma) @ vt
