@@ -339,7 +339,8 @@ def mi_bsdf_eval_pdf(mi, bsdf, wi, wo):
 
 
 def assert_shape_sampling_matches(mi, ours, theirs, ref_p, seed: int = 3,
-                                  min_found: float = 0.3, min_cos: float = 0.05):
+                                  min_found: float = 0.3, min_cos: float = 0.05,
+                                  ref_sample_normal: float = 1.0):
     """Direction sampling of scene shape 0 from the points ``ref_p`` (N, 3), against
     Mitsuba's shape 0 (one-shape scenes).
 
@@ -347,12 +348,14 @@ def assert_shape_sampling_matches(mi, ours, theirs, ref_p, seed: int = 3,
     where no other part of the shape is in the way: at least ``min_found`` of them), its
     normal is Mitsuba's shading normal there and its density Mitsuba's
     ``shape.pdf_direction``; gptrace's ``pdf_direction`` at Mitsuba's own samples is
-    Mitsuba's density.
+    Mitsuba's density. ``ref_sample_normal`` is the sign of Mitsuba's sampled normals
+    against those its hits report (-1 where it samples them reversed).
 
     Rays that graze the surface (|cos θ| < ``min_cos`` with its geometric or shading
-    normal) are left out: there the hit point found again moves along the surface by its float32
-    error over cos θ, and the density d² / |cos θ| amplifies that once more. Elsewhere
-    densities agree to 1e-4 relative and normals to 5e-5 (the largest seen: 3e-5)."""
+    normal) are left out: there the hit point found again moves along the surface by its
+    float32 error over cos θ, and the density d² / |cos θ| amplifies that once more.
+    Elsewhere densities agree to 1e-4 relative and normals to 5e-5 (the largest seen:
+    3e-5)."""
     n = len(ref_p)
     shape = theirs.shapes()[0]
     _, u = uniform(n, seed)
@@ -373,7 +376,8 @@ def assert_shape_sampling_matches(mi, ours, theirs, ref_p, seed: int = 3,
     assert got.found.mean() >= min_found, f"only {got.found.mean():.1%} of Mitsuba's found"
     lanes = got.found & (got.cos > min_cos)
     assert np.allclose(got.pdf[lanes], np.asarray(ds_ref.pdf)[lanes], rtol=1e-4, atol=0)
-    normal_ref = np.broadcast_to(columns(ds_ref.n), got.normal.shape)  # width 1 if constant
+    normal_ref = np.broadcast_to(columns(ds_ref.n) * ref_sample_normal,
+                                 got.normal.shape)  # width 1 if constant
     assert np.allclose(got.normal[lanes], normal_ref[lanes], rtol=0, atol=5e-5)
 
 

@@ -3,19 +3,21 @@ from ``p0`` (default the origin) to ``p1`` (default +z), placed by a ``to_world`
 may rotate, scale uniformly, translate, and scale the axis apart from the radius.
 
 Conventions (Mitsuba's ``src/shapes/cylinder.cpp``): the cylinder's own frame is the
-rigid part ``Q`` (rotation) and ``T`` (translation) of ``to_world · translate(p0) ·
+rigid part ``Q`` (a rotation, mirrored under a mirroring ``to_world``) and ``T`` (the
+translation) of ``to_world · translate(p0) ·
 to_frame(Frame(p1 - p0)) · scale(r, r, |p1 - p0|)``, where Mitsuba's frame of the axis
 (Duff et al.'s orthonormal basis) fixes where φ = 0; in it the tube is
 ``x² + y² = r²``, ``0 <= z <= L``, with ``r`` and ``L`` the scales of that polar
 decomposition. With ``x`` the hit point in that frame and ``φ = atan2(x.y, x.x)`` in
 [0, 2π): ``uv = (φ / 2π, x.z / L)``, ``∂p/∂u = 2π Q (-x.y, x.x, 0)``, ``∂p/∂v = Q (0, 0,
-L)``, the normal ``normalize(∂p/∂u × ∂p/∂v)`` (outwards) and the hit point moved along
-it onto the tube. Position samples are uniform by area, pdf ``1 / (2π r L)``.
+L)``, the normal ``Q (x.x, x.y, 0) / r`` (outwards: ``∂p/∂u × ∂p/∂v`` normalised where
+``Q`` does not mirror) and the hit point moved along it onto the tube. Position samples are uniform by area, pdf ``1 / (2π r L)``.
 
-A ``to_world`` that shears, scales the radius unevenly or mirrors is refused: Mitsuba
-only warns about the first two and renders something else than a cylinder; under a
-mirror its position samples carry normals opposite to those its hits report (Mitsuba
-3.9.1, checked), so one-sided emission seen by emitter sampling and by hits disagrees.
+A ``to_world`` that shears or scales the radius unevenly is refused: Mitsuba only warns
+and renders something else than a cylinder. A mirroring one is taken as Mitsuba takes
+it (``Q`` then mirrors; hits report outward normals), except that position samples
+carry the normals hits report there, where Mitsuba 3.9.1's point the other way (checked:
+its one-sided emission then disagrees between emitter sampling and hits).
 
 The kernels read the declared parameters (and ``flip_normals``; literals for one
 cylinder, gathered per lane for many): the columns ``q_x, q_y, q_z`` of ``Q``, the
@@ -63,9 +65,6 @@ class Cylinder(Shape):
         if length == 0:
             raise props.error(f"p0 and p1 must differ (both are {p0.tolist()})")
         m = user[:3, :3] @ axis_frame((p1 - p0) / length) @ np.diag([radius, radius, length])
-        if np.linalg.det(m) <= 0:
-            raise props.error("to_world of a cylinder may not mirror (Mitsuba's mirrored "
-                              "cylinder samples normals opposite to those its hits report)")
         # Polar decomposition m = Q P (Q a rotation, P symmetric) from the SVD.
         w, sigma, vt = np.linalg.svd(m)
         q, p = w @ vt, vt.T @ np.diag(sigma) @ vt
@@ -134,7 +133,9 @@ class Cylinder(Shape):
         axes = self._rotation()
         dp_du = linear(axes, Array3f(-x.y, x.x, 0.0)) * (2.0 * dr.pi)
         dp_dv = vector(self.q_z) * scalar(self.length)
-        n = dr.normalize(dr.cross(dp_du, dp_dv))
+        # Outwards, Q (x, y, 0) / r: ∂p/∂u × ∂p/∂v, and under a mirroring Q (det -1, whose
+        # cross products turn round) what Mitsuba's hits report there too.
+        n = dr.normalize(linear(axes, Array3f(x.x, x.y, 0.0)))
         # The point is moved along the normal onto the tube, which removes most of its
         # rounding error (as Mitsuba does).
         p = dr.fma(n, scalar(self.radius) - dr.sqrt(dr.fma(x.x, x.x, x.y * x.y)), p)

@@ -4,11 +4,12 @@ import numpy as np
 import pytest
 
 from gptrace.backend import Array2f, Float, dr
+from gptrace.core.ray import Ray
 from gptrace.core.transform import rotate, scale, translate
 from gptrace.errors import SceneError
 from gptrace.loader import load_dict, load_file, load_plugin
 
-from ..adapters import (assert_derivatives_of, assert_interactions_match,
+from ..adapters import (array3, assert_derivatives_of, assert_interactions_match,
                         assert_shape_sampling_matches, columns, intersect_both, load_both,
                         numpy3, random_rays, uniform, unit)
 from ..chi2 import chi2_planar
@@ -17,11 +18,13 @@ P0, P1, RADIUS = [0.1, -0.2, 0.3], [0.5, 0.4, 1.2], 0.4
 TILTED = translate([0.5, -0.3, 0.2]) @ rotate(unit([1, 2, 0.5]), 40) @ scale(1.3)
 #: The default axis (+z) stretched along itself: a radius and a length scaled apart.
 STRETCHED = translate([0.2, 0.1, -0.4]) @ scale([0.6, 0.6, 2.0])
+MIRRORED = translate([0.5, -0.3, 0.2]) @ rotate(unit([1, 2, 0.5]), 40) @ scale([-1.3, 1.3, 1.3])
 
 CASES = {
     "tilted": dict(p0=P0, p1=P1, radius=RADIUS, to_world=TILTED),
     "tilted-flipped": dict(p0=P0, p1=P1, radius=RADIUS, to_world=TILTED, flip_normals=True),
     "stretched": dict(to_world=STRETCHED),
+    "mirrored": dict(p0=P0, p1=P1, radius=RADIUS, to_world=MIRRORED),
 }
 
 
@@ -39,14 +42,23 @@ def frame(shape):
     return np.column_stack([shape.q_x, shape.q_y, shape.q_z]), np.asarray(shape.origin)
 
 
+def near_rays(lo, hi, n: int = 4000, seed: int = 0):
+    """(o, d) of n rays from the box [lo, hi] grown by half its size on each side,
+    towards points inside it."""
+    rng = np.random.default_rng(seed)
+    o = rng.uniform(lo - (hi - lo) / 2, hi + (hi - lo) / 2, (n, 3))
+    return o, unit(rng.uniform(lo, hi, (n, 3)) - o)
+
+
 def test01_interaction_matches_mitsuba(mi, scenes):
     """t, p, n, the shading frame, uv = (φ / 2π, z / L), dp_du, dp_dv and wi agree with
-    Mitsuba on random rays from outside (the tube is open: many also hit its inside),
-    under a tilted axis, a uniformly scaling to_world, and a length scaled apart from
-    the radius."""
+    Mitsuba on random rays from around the cylinder (the tube is open: many hit its
+    inside), under a tilted axis, a uniformly scaling to_world, a length scaled apart
+    from the radius, and a mirror. Measured (AMD EPYC, AVX2): every field within 3e-5
+    of Mitsuba's; from farther (test09) Mitsuba's own float32 roots drift more."""
     ours, theirs = scenes
-    si, ref = intersect_both(mi, ours, theirs, *random_rays(4000, *ours.shapes.bbox()))
     lo, hi = ours.shapes.bbox()
+    si, ref = intersect_both(mi, ours, theirs, *near_rays(lo, hi))
     assert_interactions_match(si, ref, scale=float(np.max(hi - lo)) * 2 * np.pi)
 
 
@@ -69,7 +81,8 @@ def test02_uv_parametrisation(mi, scenes):
 def test03_position_samples_are_mitsubas(mi, scenes):
     """Surface area 2π r L and the bounding box (of the end circles) are Mitsuba's, and
     position samples (point, normal, uv, pdf) from the same u are Mitsuba's
-    ``sample_position``."""
+    ``sample_position``; but under a mirror, where Mitsuba's sampled normals point
+    opposite to those its own hits report, gptrace's are its hits'."""
     ours, theirs = scenes
     shape, ref_shape = ours.shapes.shapes[0], theirs.shapes()[0]
     box = ref_shape.bbox()
@@ -83,7 +96,8 @@ def test03_position_samples_are_mitsubas(mi, scenes):
     size = 2 * shape.radius + shape.length
     # float32 points and unit vectors, rotated by float32 matrices: a few ulps.
     assert np.allclose(numpy3(p), columns(ps.p), rtol=0, atol=2e-6 * size)
-    assert np.allclose(numpy3(n), columns(ps.n), rtol=0, atol=2e-6)
+    mirror = np.sign(np.linalg.det(frame(shape)[0]))   # -1 where Q mirrors
+    assert np.allclose(numpy3(n), mirror * columns(ps.n), rtol=0, atol=2e-6)
     assert np.allclose(columns(uv), columns(ps.uv), rtol=0, atol=1e-7)
     assert np.allclose(np.asarray(pdf), np.asarray(ps.pdf), rtol=1e-6, atol=0)
 
@@ -121,7 +135,8 @@ def test05_direction_sampling_matches_mitsuba(mi, scenes):
     ours, theirs = scenes
     lo, hi = ours.shapes.bbox()
     ref_p = np.random.default_rng(2).uniform(lo - 0.5, hi + 0.5, (3000, 3))
-    assert_shape_sampling_matches(mi, ours, theirs, ref_p, min_cos=0.1)
+    mirror = np.sign(np.linalg.det(frame(ours.shapes.shapes[0])[0]))   # test03
+    assert_shape_sampling_matches(mi, ours, theirs, ref_p, min_cos=0.1, ref_sample_normal=mirror)
 
 
 @pytest.mark.parametrize("params, message", [
@@ -130,7 +145,6 @@ def test05_direction_sampling_matches_mitsuba(mi, scenes):
     ({"p0": [1, 2, 3], "p1": [1, 2, 3]}, r"p0 and p1 must differ \(both are \[1.0, 2.0, 3.0\]\)"),
     ({"to_world": scale([1, 2, 1])}, "shears or scales the radius unevenly"),
     ({"p1": [1, 0, 1], "to_world": scale([1, 1, 2])}, "shears or scales the radius unevenly"),
-    ({"to_world": scale([1, 1, -1])}, "may not mirror"),
 ])
 def test06_bad_input(params, message):
     """A degenerate radius or axis, and a to_world under which it would not be a
@@ -158,3 +172,29 @@ def test08_binds_media():
     assert scene.media.count == 2
     assert np.asarray(scene.media.interior).tolist() == [0]
     assert np.asarray(scene.media.exterior).tolist() == [1]
+
+
+def test09_distant_rays_meet_it_exactly(scenes):
+    """From 1.5 to 3 times its size away, hit distances are the float64 roots of the
+    traced (float32) rays to 1e-5 relative (measured on AVX2: 1e-6). Mitsuba's float32
+    quadratic cancels there: its distances drift by up to 8e-5 and its normals by 1.3e-4
+    (measured on these cases), which is why test01 compares from nearer."""
+    ours, _ = scenes
+    shape = ours.shapes.shapes[0]
+    o, d = random_rays(4000, *ours.shapes.bbox())
+    si = ours.shapes.intersect(Ray(array3(o), array3(d), dr.full(Float, dr.inf, len(o))))
+    q, origin = frame(shape)
+    ol = (np.float32(o).astype(np.float64) - origin) @ q
+    dl = np.float32(d).astype(np.float64) @ q
+    a = dl[:, 0] ** 2 + dl[:, 1] ** 2
+    b = dl[:, 0] * ol[:, 0] + dl[:, 1] * ol[:, 1]
+    disc = b * b - a * (ol[:, 0] ** 2 + ol[:, 1] ** 2 - shape.radius ** 2)
+    exact = np.full(len(o), np.inf)
+    for sign in (1, -1):   # the far root, then the near one over it
+        t = (-b + sign * np.sqrt(np.maximum(disc, 0))) / a
+        z = ol[:, 2] + dl[:, 2] * t
+        exact = np.where((disc >= 0) & (t > 0) & (z >= 0) & (z <= shape.length), t, exact)
+    hit = np.isfinite(exact) & np.asarray(si.valid)
+    assert hit.sum() > 1000 and np.mean(np.isfinite(exact) == np.asarray(si.valid)) > 0.999
+    t = np.asarray(si.t, np.float64)[hit]
+    assert np.max(np.abs(t - exact[hit]) / exact[hit]) < 1e-5
