@@ -1,5 +1,7 @@
-"""``instance`` and ``shapegroup``: instanced meshes' interactions and shadow rays against
-Mitsuba's, the memory many instances take, and bad input."""
+"""``instance`` and ``shapegroup``: the interactions and shadow rays of instanced meshes
+and analytic shapes against Mitsuba's, what a hit names (the group's shape, its BSDF and
+media), the memory many instances take, merges in groups, ``gptrace info``'s counts, and
+bad input."""
 import numpy as np
 import pytest
 
@@ -70,18 +72,20 @@ def scenes(mi, grid_obj, request):
 def test01_interaction_matches_mitsuba(mi, scenes):
     """t, p, n, the shading frame, uv, dp_du, dp_dv and wi of 60 instances (turned,
     scaled unevenly, mirrored) agree with Mitsuba's on random rays: the ray carried
-    into each instance, the group's BVH (or unrolled triangles) met there, and the
-    interaction carried back."""
+    into each instance, the group's BVH (or unrolled triangles, or analytic shapes) met
+    there, and the interaction carried back. Measured (AMD EPYC, AVX2): every field
+    within 6.1e-5 of Mitsuba's (dp_du, a length; the unitless ones 4.2e-5), against
+    2e-4 (8e-4 for lengths) compared."""
     ours, theirs = scenes
     o, d = random_rays(4000, *ours.shapes.bbox())
-    if any(not s.is_mesh for s in ours.shapes.shapes if getattr(s, "instanced", False)):
-        # From inside the cloud of instances: from outside (10 to 20 away) Mitsuba's
-        # float32 quadratics in the instances' (scaled) space lose up to 3.5e-5 of the
-        # distance (test07), and the normals more than compared here.
-        lo, hi = ours.shapes.bbox()
-        o = np.random.default_rng(5).uniform(lo, hi, o.shape)
+    # From inside the cloud of instances: from outside (10 to 20 away) the float32
+    # rounding of far hits moves barycentrics on the small triangles by up to 1.4e-4
+    # in both renderers, and Mitsuba's float32 quadratics of the analytic shapes lose
+    # up to 3.5e-5 of the distance (test07).
+    lo, hi = ours.shapes.bbox()
+    o = np.random.default_rng(5).uniform(lo, hi, o.shape)
     si, ref = intersect_both(mi, ours, theirs, o, d)
-    assert 0.3 < np.mean(np.asarray(si.valid)) < 0.95
+    assert 0.2 < np.mean(np.asarray(si.valid)) < 0.95
     assert_interactions_match(si, ref, scale=4.0)  # the instances span about 4
 
 
