@@ -98,6 +98,7 @@ SUITE: list[Entry] = [
     Entry("cylinder", "cylinder.xml", _CORE + ["cylinder", "rectangle", "area", "twosided", "box"]),
     Entry("merge", "merge.xml", _CORE + ["merge", "obj", "cube", "sphere", "rectangle", "area",
                                          "box"]),
+    Entry("ellipsoids", "ellipsoids.xml", _CORE + ["ellipsoids", "rectangle", "area", "box"]),
     Entry("instances-few", "instances-few.xml",
           _CORE + ["instance", "shapegroup", "obj", "cube", "cylinder", "rectangle", "area",
                    "box"]),

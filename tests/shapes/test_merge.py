@@ -5,13 +5,14 @@ import pytest
 
 from gptrace.core.transform import rotate, scale, translate
 from gptrace.errors import SceneError
-from gptrace.loader import load_dict, load_file
+from gptrace.loader import load_dict
 from gptrace.validation.suite import SCENES
 
 from ..adapters import (assert_interactions_match, assert_shape_sampling_matches,
                         intersect_both, load_both, random_rays, unit)
 from ..sensors.helpers import image_means
 from .meshes import write_grid_obj
+from .scene_files import assert_file_refused
 
 MAT = {"type": "diffuse", "id": "mat", "reflectance": 0.4}
 REF = {"type": "ref", "id": "mat"}
@@ -124,16 +125,12 @@ def test05_bad_input(params, message):
 def test06_bad_input_in_a_file_names_file_and_element(tmp_path):
     """From a scene file, the error names the file, the line of the merge's element and
     the two meshes."""
-    path = tmp_path / "merge.xml"
-    path.write_text('<scene version="3.0.0">\n<bsdf type="diffuse" id="mat"/>\n'
-                    '<shape type="merge">\n'
-                    '<shape type="cube" id="a"><ref id="mat"/></shape>\n'
-                    '<shape type="cube" id="b"><ref id="mat"/>'
-                    '<boolean name="flip_normals" value="true"/></shape>\n'
-                    '</shape>\n</scene>\n')
-    with pytest.raises(SceneError, match=r"merge.xml:3 <shape type=\"merge\">.*meshes 'a' "
-                                         r"and 'b' share a BSDF but differ in flip_normals"):
-        load_file(path)
+    assert_file_refused(tmp_path, '<bsdf type="diffuse" id="mat"/>\n<shape type="merge">\n'
+                        '<shape type="cube" id="a"><ref id="mat"/></shape>\n'
+                        '<shape type="cube" id="b"><ref id="mat"/>'
+                        '<boolean name="flip_normals" value="true"/></shape>\n</shape>\n',
+                        r"merge.xml:3 <shape type=\"merge\">.*meshes 'a' and 'b' share a "
+                        r"BSDF but differ in flip_normals", name="merge.xml")
 
 
 def test07_image_mean_matches_mitsuba(mi):
