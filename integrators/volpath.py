@@ -144,13 +144,13 @@ class VolpathIntegrator(Integrator):
                 ref = Interaction(mei.p, Array3f(0.0))
                 emitted, ds = self.sample_emitter(scene, sampler, ref, None, medium,
                                                   channel, active_em)
-                phase_val, phase_pdf = media.phase_eval_pdf(medium, mei.wi, ds.d, active_em)
+                phase_val, phase_pdf = media.phase_eval_pdf(medium, mei, ds.d, active_em)
                 mis_em = mis_weight(ds.pdf, dr.select(ds.delta, 0.0, phase_pdf))
                 result = dr.select(active_em, dr.fma(throughput, phase_val * emitted * mis_em,
                                                      result), result)
 
                 wo, phase_weight, phase_pdf = media.phase_sample(
-                    medium, mei.wi, sampler.next_1d(), sampler.next_2d(), act_scatter)
+                    medium, mei, sampler.next_1d(), sampler.next_2d(), act_scatter)
                 act_scatter &= phase_pdf > 0
                 ray = dr.select(act_scatter, Ray(mei.p, wo, Float(LARGEST)), ray)
                 needs_intersection |= act_scatter

@@ -183,7 +183,7 @@ class VolpathMisIntegrator(Integrator):
                 ref = Interaction(mei.p, Array3f(0.0))
                 nee_end, uni_end, emitted, ds = self.sample_emitter(
                     scene, sampler, ref, None, medium, p_over_f, channel, active_em)
-                phase_val, phase_pdf = media.phase_eval_pdf(medium, mei.wi, ds.d, active_em)
+                phase_val, phase_pdf = media.phase_eval_pdf(medium, mei, ds.d, active_em)
                 nee_end = update(nee_end, 1.0, phase_val, active_em)
                 uni_end = update(uni_end, dr.select(ds.delta, 0.0, phase_pdf), phase_val,
                                  active_em)
@@ -191,7 +191,7 @@ class VolpathMisIntegrator(Integrator):
 
                 p_over_f_nee = select(act_scatter, p_over_f, p_over_f_nee)
                 wo, phase_weight, phase_pdf = media.phase_sample(
-                    medium, mei.wi, sampler.next_1d(), sampler.next_2d(), act_scatter)
+                    medium, mei, sampler.next_1d(), sampler.next_2d(), act_scatter)
                 ray = dr.select(act_scatter, Ray(mei.p, wo, Float(LARGEST)), ray)
                 needs_intersection |= act_scatter
                 phase_val = phase_weight * phase_pdf

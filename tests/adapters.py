@@ -19,6 +19,7 @@ from gptrace.core.interaction import Interaction, SurfaceInteraction
 from gptrace.core.ray import Ray
 from gptrace.core.transform import Transform
 from gptrace.loader import load_dict
+from gptrace.media.medium import MediumInteraction
 from gptrace.validation.stats import chi2_test
 
 from .chi2 import direction_histograms
@@ -272,6 +273,24 @@ def mi_interaction(mi, p):
     it = dr.zeros(mi.Interaction3f, len(p))
     it.p = mi.Point3f(*np.float32(p).T)
     return it
+
+
+def medium_interactions(wi, p=None):
+    """gptrace's and a function making Mitsuba's medium interactions: incident directions
+    ``wi`` (N, 3) at the points ``p`` (N, 3; default the origin), Mitsuba's with the
+    shading frame ``Frame3f(wi)`` its media give them."""
+    wi = np.asarray(wi, np.float32).reshape(-1, 3)
+    p = np.zeros_like(wi) if p is None else np.broadcast_to(np.float32(p), wi.shape)
+    ours = dr.zeros(MediumInteraction, len(wi))
+    ours.wi, ours.p = array3(wi), array3(p)
+
+    def theirs(mi):
+        mei = dr.zeros(mi.MediumInteraction3f, len(wi))
+        mei.wi = mi.Vector3f(*wi.T)
+        mei.p = mi.Point3f(*p.T)
+        mei.sh_frame = mi.Frame3f(mei.wi)
+        return mei
+    return ours, theirs
 
 
 def emitter_samples_both(mi, ours, theirs, ref_p, seed: int = 3):

@@ -46,10 +46,11 @@ class Heterogeneous(Medium):
             mint, maxt = dr.maximum(mint, a), dr.minimum(maxt, b)
         return Bool(maxt >= mint), mint, maxt
 
-    def majorant(self, p, active):
+    def majorant(self, mei, active):
         return dr.select(active, Array3f(self.max_density), Array3f(0.0))
 
-    def coefficients(self, p, active):
-        sigma_t = self.sigma_t.eval(p, active) * f32(self.scale)
-        sigma_s = sigma_t * self.albedo.eval(p, active)
+    def coefficients(self, mei, active):
+        sigma_t = self.microflake_extinction(
+            self.sigma_t.eval(mei.p, active) * f32(self.scale), mei, active)
+        sigma_s = sigma_t * self.albedo.eval(mei.p, active)
         return sigma_s, Array3f(self.max_density) - sigma_t, sigma_t

@@ -36,9 +36,10 @@ class Homogeneous(Medium):
         self.check(props, "albedo", self.albedo, 1.0)
         self.sigma_t = np.float32(sigma_t.constant) * np.float32(self.scale)
 
-    def majorant(self, p, active):
-        return dr.select(active, vector(self.sigma_t), Array3f(0.0))
+    def majorant(self, mei, active):
+        sigma_t = self.microflake_extinction(vector(self.sigma_t), mei, active)
+        return dr.select(active, sigma_t, Array3f(0.0))
 
-    def coefficients(self, p, active):
-        sigma_t = self.majorant(p, active)
-        return sigma_t * self.albedo.eval(p, active), Array3f(0.0), sigma_t
+    def coefficients(self, mei, active):
+        sigma_t = self.majorant(mei, active)
+        return sigma_t * self.albedo.eval(mei.p, active), Array3f(0.0), sigma_t

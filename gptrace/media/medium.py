@@ -10,6 +10,12 @@ Conventions (Mitsuba's ``include/mitsuba/render/medium.h``, ``src/render/medium.
 - :meth:`Medium.sample_interaction` draws a tentative collision distance along a ray on
   one colour channel, the channel the path chose: ``t = mint - ln(1 - u) / σ̄[ch]``
   within the medium's box ``[mint, maxt]`` (clipped to the ray), or none (``t = ∞``).
+  As in Mitsuba, the majorant is asked at an interaction whose ``wi`` is ``-ray.d`` and
+  whose ``p`` is the origin ``(0, 0, 0)``, the coefficients at the collision point.
+- with a microflake phase function (:attr:`gptrace.phase.phase.PhaseFunction.microflake`)
+  a medium's ``σt`` is its density times the flakes' projected area towards ``wi``
+  (:meth:`Medium.microflake_extinction`), as Mitsuba's homogeneous and heterogeneous
+  media scale it.
 - :meth:`Medium.transmittance_eval_pdf`: the transmittance ``exp(-σ̄ (t - mint))`` up to
   ``min(t, t_surface)`` and the density of having sampled that outcome: ``Tr σ̄`` for a
   collision, ``Tr`` for passing the surface.
@@ -100,13 +106,22 @@ class Medium(Plugin):
         n = dr.width(ray.o)
         return dr.full(Bool, True, n), dr.zeros(Float, n), dr.full(Float, dr.inf, n)
 
-    def majorant(self, p: Array3f, active) -> Array3f:
+    def majorant(self, mei: MediumInteraction, active) -> Array3f:
         """σ̄, the extinction that tentative collisions are sampled with."""
         raise NotImplementedError
 
-    def coefficients(self, p: Array3f, active) -> tuple[Array3f, Array3f, Array3f]:
-        """(σs, σn, σt) at ``p``."""
+    def coefficients(self, mei: MediumInteraction,
+                     active) -> tuple[Array3f, Array3f, Array3f]:
+        """(σs, σn, σt) at ``mei.p`` for light along ``-mei.wi``."""
         raise NotImplementedError
+
+    def microflake_extinction(self, sigma_t: Array3f, mei: MediumInteraction,
+                              active) -> Array3f:
+        """``sigma_t`` times the phase function's projected area towards ``mei.wi`` at
+        ``mei.p`` where the phase function is a microflake one, else ``sigma_t``."""
+        if not self.phase.microflake:
+            return sigma_t
+        return sigma_t * self.phase.projected_area(mei, active)
 
     # --- shared (Mitsuba's Medium::sample_interaction, transmittance_eval_pdf) ----------
     def sample_interaction(self, ray, u: Float, channel: UInt32, active) -> MediumInteraction:
@@ -115,14 +130,14 @@ class Medium(Plugin):
         active &= hit & (dr.isfinite(mint) | dr.isfinite(maxt))
         mint = dr.maximum(0.0, dr.select(active, mint, 0.0))
         maxt = dr.minimum(ray.maxt, dr.select(active, maxt, dr.inf))
-        majorant = self.majorant(ray.o, active)
-        t = mint - dr.log(1.0 - u) / channel_of(majorant, channel)
+        mei = dr.zeros(MediumInteraction, dr.width(ray.o))
+        mei.wi = -ray.d
+        mei.combined_extinction = self.majorant(mei, active)
+        t = mint - dr.log(1.0 - u) / channel_of(mei.combined_extinction, channel)
         valid = active & (t <= maxt)
-        p = ray(t)
-        sigma_s, sigma_n, sigma_t = self.coefficients(p, valid)
-        return MediumInteraction(t=dr.select(valid, t, dr.inf), p=p, wi=-ray.d, mint=mint,
-                                 sigma_s=sigma_s, sigma_n=sigma_n, sigma_t=sigma_t,
-                                 combined_extinction=majorant)
+        mei.t, mei.p, mei.mint = dr.select(valid, t, dr.inf), ray(t), mint
+        mei.sigma_s, mei.sigma_n, mei.sigma_t = self.coefficients(mei, valid)
+        return mei
 
 
 def transmittance_eval_pdf(mei: MediumInteraction, si_t: Float,
@@ -190,11 +205,11 @@ class MediumTable:
         return self._call(medium, active,
                           lambda m, here: m.sample_interaction(ray, u, channel, here), none)
 
-    def phase_eval_pdf(self, medium: UInt32, wi: Array3f, wo: Array3f, active):
-        return self._call(medium, active, lambda m, here: m.phase.eval_pdf(wi, wo, here),
+    def phase_eval_pdf(self, medium: UInt32, mei: MediumInteraction, wo: Array3f, active):
+        return self._call(medium, active, lambda m, here: m.phase.eval_pdf(mei, wo, here),
                           (Float(0.0), Float(0.0)))
 
-    def phase_sample(self, medium: UInt32, wi: Array3f, u1: Float, u2, active):
+    def phase_sample(self, medium: UInt32, mei: MediumInteraction, u1: Float, u2, active):
         return self._call(medium, active,
-                          lambda m, here: m.phase.sample(wi, u1, u2, here),
+                          lambda m, here: m.phase.sample(mei, u1, u2, here),
                           (Array3f(0.0), Float(0.0), Float(0.0)))

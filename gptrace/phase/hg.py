@@ -44,11 +44,11 @@ class HenyeyGreenstein(PhaseFunction):
         temp = 1.0 + g * g + 2.0 * g * cos_theta
         return INV_FOUR_PI * (1.0 - g * g) / (temp * dr.sqrt(temp))
 
-    def eval_pdf(self, wi, wo, active=True):
-        p = dr.select(Bool(active), self._p(dr.dot(wo, wi)), 0.0)
+    def eval_pdf(self, mei, wo, active=True):
+        p = dr.select(Bool(active), self._p(dr.dot(wo, mei.wi)), 0.0)
         return p, p
 
-    def sample(self, wi, u1, u2, active=True):
+    def sample(self, mei, u1, u2, active=True):
         active = Bool(active)
         g = self.g
         if abs(g) < EPSILON:
@@ -58,7 +58,7 @@ class HenyeyGreenstein(PhaseFunction):
             cos_theta = (1.0 + g * g - sqr_term * sqr_term) / (2.0 * g)
         sin_theta = dr.safe_sqrt(1.0 - cos_theta * cos_theta)
         sin_phi, cos_phi = dr.sincos(2.0 * math.pi * u2.y)
-        wo = Frame.from_normal(wi).to_world(
+        wo = Frame.from_normal(mei.wi).to_world(
             Array3f(sin_theta * cos_phi, sin_theta * sin_phi, -cos_theta))
         pdf = dr.select(active, self._p(-cos_theta), 0.0)
         return wo, dr.select(active, dr.full(Float, 1.0, dr.width(wo)), 0.0), pdf

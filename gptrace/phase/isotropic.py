@@ -15,11 +15,11 @@ class Isotropic(PhaseFunction):
     def __init__(self, props):
         pass
 
-    def eval_pdf(self, wi, wo, active=True):
+    def eval_pdf(self, mei, wo, active=True):
         p = dr.select(Bool(active), dr.full(Float, INV_FOUR_PI, dr.width(wo)), 0.0)
         return p, p
 
-    def sample(self, wi, u1, u2, active=True):
+    def sample(self, mei, u1, u2, active=True):
         active = Bool(active)
         wo = square_to_uniform_sphere(u2)
         n = dr.width(wo)

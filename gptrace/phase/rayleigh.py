@@ -32,18 +32,18 @@ class RayleighPhaseFunction(PhaseFunction):
     def _p(cos_theta: Float) -> Float:
         return (3.0 / (16.0 * math.pi)) * (1.0 + cos_theta * cos_theta)
 
-    def eval_pdf(self, wi, wo, active=True):
-        p = dr.select(Bool(active), self._p(dr.dot(wo, wi)), 0.0)
+    def eval_pdf(self, mei, wo, active=True):
+        p = dr.select(Bool(active), self._p(dr.dot(wo, mei.wi)), 0.0)
         return p, p
 
-    def sample(self, wi, u1, u2, active=True):
+    def sample(self, mei, u1, u2, active=True):
         active = Bool(active)
         half_z = 2.0 * (2.0 * u2.x - 1.0)          # z / 2
         root = dr.sqrt(half_z * half_z + 1.0)
         cos_theta = dr.cbrt(half_z + root) + dr.cbrt(half_z - root)
         sin_theta = dr.safe_sqrt(1.0 - cos_theta * cos_theta)
         sin_phi, cos_phi = dr.sincos(2.0 * math.pi * u2.y)
-        wo = Frame.from_normal(wi).to_world(
+        wo = Frame.from_normal(mei.wi).to_world(
             Array3f(sin_theta * cos_phi, sin_theta * sin_phi, cos_theta))
         pdf = dr.select(active, self._p(cos_theta), 0.0)
         return wo, dr.select(active, dr.full(Float, 1.0, dr.width(wo)), 0.0), pdf

@@ -8,19 +8,13 @@ from gptrace.backend import Float, dr
 from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 
-from ..adapters import array3, chi2_p_value, frame_towards, numpy3, random_directions, uniform
+from ..adapters import (array3, chi2_p_value, frame_towards, medium_interactions, numpy3,
+                        random_directions, uniform)
 from ..adapters import ALPHA
 
 PHASES = [{"type": "isotropic"}, {"type": "hg", "g": 0.7}, {"type": "hg", "g": -0.4},
           {"type": "rayleigh"}, {"type": "hg", "g": 0.0}]
 N = 10_000
-
-
-def mi_interaction(mi, wi):
-    mei = dr.zeros(mi.MediumInteraction3f, len(wi))
-    mei.wi = mi.Vector3f(*np.asarray(wi, np.float32).T)
-    mei.sh_frame = mi.Frame3f(mei.wi)
-    return mei
 
 
 @pytest.mark.parametrize("d", PHASES, ids=lambda d: f"{d['type']}{d.get('g', '')}")
@@ -30,15 +24,16 @@ def test01_pointwise_against_mitsuba(mi, d):
     ours, theirs = load_plugin(d), mi.load_dict(d)
     wi, wo = random_directions(N, 1), random_directions(N, 2)
     ctx = mi.PhaseFunctionContext(None)
-    mei = mi_interaction(mi, wi)
-    value, pdf = ours.eval_pdf(array3(wi), array3(wo))
+    ours_mei, theirs_mei = medium_interactions(wi)
+    mei = theirs_mei(mi)
+    value, pdf = ours.eval_pdf(ours_mei, array3(wo))
     ref_value, ref_pdf = theirs.eval_pdf(ctx, mei, mi.Vector3f(*np.float32(wo).T))
     for a, b in ((value, ref_value.x), (pdf, ref_pdf)):   # Mitsuba's isotropic: width 1
         np.testing.assert_allclose(np.asarray(a), np.broadcast_to(np.asarray(b), (N,)),
                                    rtol=2e-5)
 
     u1, u2 = uniform(N, 3)
-    s_wo, s_weight, s_pdf = ours.sample(array3(wi), u1, u2)
+    s_wo, s_weight, s_pdf = ours.sample(ours_mei, u1, u2)
     r_wo, r_weight, r_pdf = theirs.sample(ctx, mei, mi.Float(np.asarray(u1)),
                                           mi.Point2f(np.asarray(u2.x), np.asarray(u2.y)))
     np.testing.assert_allclose(numpy3(s_wo), numpy3(r_wo), atol=2e-5)
@@ -49,13 +44,14 @@ def test01_pointwise_against_mitsuba(mi, d):
 
 def phase_samples(phase, wi, n=200_000, seed=5):
     u1, u2 = uniform(n, seed)
-    wo, _, _ = phase.sample(array3(np.broadcast_to(wi, (n, 3))), u1, u2)
+    wo, _, _ = phase.sample(medium_interactions(np.broadcast_to(wi, (n, 3)))[0], u1, u2)
     dr.eval(wo)
     return numpy3(wo)
 
 
 def phase_pdf(phase, wi):
-    return lambda w: phase.eval_pdf(array3(np.broadcast_to(wi, (dr.width(w), 3))), w)[1]
+    return lambda w: phase.eval_pdf(
+        medium_interactions(np.broadcast_to(wi, (dr.width(w), 3)))[0], w)[1]
 
 
 WI = np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8])
@@ -85,8 +81,8 @@ def test03_normalised():
         phase = load_plugin({"type": "hg", "g": g})
         mu = np.linspace(-1, 1, 4001)
         wo = np.stack([np.sqrt(1 - mu ** 2), np.zeros_like(mu), mu], axis=1)
-        p = np.asarray(phase.eval_pdf(array3(np.tile([0, 0, 1.0], (len(mu), 1))),
-                                      array3(wo))[0])
+        up = medium_interactions(np.tile([0, 0, 1.0], (len(mu), 1)))[0]
+        p = np.asarray(phase.eval_pdf(up, array3(wo))[0])
         assert abs(2 * np.pi * np.trapezoid(p, mu) - 1) < 1e-3
 
 
@@ -109,7 +105,8 @@ def test05_rayleigh_cosines_invert_its_cdf():
     phase = load_plugin({"type": "rayleigh"})
     u = np.linspace(0.0, 1.0, 10_001, dtype=np.float32)
     wi = np.tile([0.0, 0.0, 1.0], (len(u), 1))
-    wo, weight, pdf = phase.sample(array3(wi), Float(u), Array2f(Float(u), Float(0.25)))
+    wo, weight, pdf = phase.sample(medium_interactions(wi)[0], Float(u),
+                                   Array2f(Float(u), Float(0.25)))
     mu = numpy3(wo)[:, 2]
     assert np.all(np.abs(mu) <= 1.0)
     assert np.max(np.abs((mu ** 3 + 3 * mu + 4) / 8 - u)) < 2e-6
@@ -117,5 +114,6 @@ def test05_rayleigh_cosines_invert_its_cdf():
     np.testing.assert_allclose(np.asarray(pdf), 3 / (16 * np.pi) * (1 + mu ** 2), rtol=1e-6)
     grid = np.linspace(-1, 1, 4001)
     w = np.stack([np.sqrt(1 - grid ** 2), np.zeros_like(grid), grid], axis=1)
-    p = np.asarray(phase.eval_pdf(array3(np.tile([0, 0, 1.0], (len(grid), 1))), array3(w))[0])
+    up = medium_interactions(np.tile([0, 0, 1.0], (len(grid), 1)))[0]
+    p = np.asarray(phase.eval_pdf(up, array3(w))[0])
     assert abs(2 * np.pi * np.trapezoid(p, grid) - 1) < 1e-6
