@@ -31,7 +31,7 @@ from __future__ import annotations
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
 from gptrace.registry import register
 
-from .common import Integrator
+from .common import Integrator, sample_with_aovs
 
 #: Type -> channel suffixes, in Mitsuba's order.
 AOV_TYPES = {"depth": "T", "position": "XYZ", "uv": "UV", "geo_normal": "XYZ",
@@ -90,12 +90,8 @@ class AOVIntegrator(Integrator):
         channels = []
         L, valid = dr.zeros(Array3f, n), dr.zeros(Bool, n)
         for k, (_, integrator) in enumerate(self.integrators):
-            if hasattr(integrator, "sample_aovs"):
-                L_k, valid_k, nested = integrator.sample_aovs(scene, sampler, ray, active)
-                channels += nested
-            else:
-                L_k, valid_k = integrator.sample(scene, sampler, ray, active)
-            channels += [L_k.x, L_k.y, L_k.z, dr.select(valid_k, 1.0, 0.0)]
+            L_k, valid_k, nested = sample_with_aovs(integrator, scene, sampler, ray, active)
+            channels += nested + [L_k.x, L_k.y, L_k.z, dr.select(valid_k, 1.0, 0.0)]
             if k == 0:
                 L, valid = L_k, valid_k
         si = scene.ray_intersect(ray, active)

@@ -21,6 +21,16 @@ class Integrator(Plugin):
         raise NotImplementedError
 
 
+def sample_with_aovs(integrator, scene, sampler, ray, active=True):
+    """(L, valid, channels) of ``integrator`` on ``ray``: its AOV channels (Floats, in
+    its ``aov_names`` order) where it has them (``sample_aovs``), else none; for the
+    integrators that nest others (``aov``, ``moment``)."""
+    if hasattr(integrator, "sample_aovs"):
+        return integrator.sample_aovs(scene, sampler, ray, active)
+    L, valid = integrator.sample(scene, sampler, ray, active)
+    return L, valid, []
+
+
 def mis_weight(pdf_a: Float, pdf_b: Float) -> Float:
     """Power heuristic with β = 2 (Veach 1997, eq. 9.13), for one sample per strategy:
     ``w_a = p_a² / (p_a² + p_b²)``; 0 where it is not finite (both densities zero)."""

@@ -261,6 +261,9 @@ SUITE: list[Entry] = [
           ("aov", "point-light.xml", ["point", "sphere", "cube", "rectangle"],
            {"type": "aov", "aovs": "dd:depth,nn:sh_normal", "image": {"type": "path"}},
            "same"))],
+    # moment's image is its first nested integrator's radiance (path, not direct).
+    Entry("moment", "moment.xml", _CORE + ["moment", "direct", "constant", "sphere", "disk",
+                                           "area", "box"]),
     # Participating media with volpath (gptrace/media, gptrace/phase, gptrace/volumes).
     *[Entry(name, f"{scene}.xml", _VOLPATH + plugins, params=params)
       for name, scene, plugins, params in (
@@ -317,6 +320,19 @@ SUITE: list[Entry] = [
     Entry("mi-docs-normalmap", "../shared/scenes/mi-docs-normalmap/docs/scenes/bsdf_normalmap_with.xml",
           _CORE + ["gaussian", "serialized", "normalmap", "bitmap", "roughplastic", "envmap",
                    "checkerboard"]),
+    # Mitsuba's own render tests of media (tests/scenes/participating_media), each
+    # integrator inside moment as its test harness runs them; the image compared is
+    # the radiance, moment's first moment.
+    *[Entry(f"mi-tests-media-{name}",
+            f"../shared/scenes/mi-tests-media/tests/scenes/participating_media/test_{name}.xml",
+            ["moment", integrator, "perspective", "hdrfilm", "independent", "box", "obj",
+             "envmap", "isotropic"] + plugins)
+      for name, integrator, plugins in (
+          ("homo_dielectric_envmap_volpath", "volpath", ["homogeneous", "dielectric"]),
+          ("hetero_sigmat_volpath", "volpath",
+           ["heterogeneous", "gridvolume", "null", "diffuse", "checkerboard"]),
+          ("homo_spectral_sigmat_volpathmis", "volpathmis",
+           ["homogeneous", "null", "diffuse", "checkerboard"]))],
 ]
 BY_NAME = {e.name: e for e in SUITE}
 
