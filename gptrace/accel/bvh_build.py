@@ -133,6 +133,15 @@ def _all_finite(rec):
 
 
 @kernel
+def _copy(dst, off, src):
+    """``dst[off:off + len(src)] = src``, as a loop: numba compiles an array slice
+    assignment with its shape-mismatch error message, whose string formatting took
+    most of a first build's compile time."""
+    for c in range(len(src)):
+        dst[off + c] = src[c]
+
+
+@kernel
 def _swap(rec, ids, i, j):
     for c in range(6):
         t = rec[i, c]
@@ -333,8 +342,8 @@ def _partition(rec, ids, start, end, a, cmin, scale, nb, split_bin, left, right)
         _grow(rb, rec, j)
         i += 1
         j -= 1
-    left[:] = lb
-    right[:] = rb
+    _copy(left, 0, lb)
+    _copy(right, 0, rb)
 
 
 @kernel
@@ -358,8 +367,8 @@ def _scatter(src, src_ids, dst, dst_ids, start, end, a, boxes, scale, nb, split_
             dst[k, c] = src[i, c]
         dst_ids[k] = src_ids[i]
         _grow(o, src, i)
-    out[:12] = lb
-    out[12:] = rb
+    _copy(out, 0, lb)
+    _copy(out, 12, rb)
     return li, ri
 
 
