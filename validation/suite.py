@@ -287,7 +287,10 @@ SUITE: list[Entry] = [
           ("medium-dielectric-no-nee", "medium-dielectric", ["homogeneous", "dielectric"],
            {"sample_emitters": "false"}),
           ("medium-sensor", "medium-sensor",
-           ["homogeneous", "null", "sphere", "rectangle", "area", "constant"], {}))],
+           ["homogeneous", "null", "sphere", "rectangle", "area", "constant"], {}),
+          ("medium-tabphase", "medium-tabphase",
+           ["homogeneous", "tabphase", "null", "sphere", "cube", "rectangle", "area",
+            "constant"], {}))],
     # volpathmis (spectral MIS) on the same media, against Mitsuba's volpathmis.
     *[Entry(name, f"{scene}.xml", ["volpathmis"] + plugins,
             integrator={"type": "volpathmis", **options})
