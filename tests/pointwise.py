@@ -348,7 +348,7 @@ def emitter_rows(mi, tmp) -> list[Row]:
     from gptrace.core.transform import translate
     from tests.adapters import load_both, random_directions
     from tests.lights import (test_area, test_constant, test_directional, test_envmap,
-                              test_point, test_spot)
+                              test_point, test_projector, test_spot)
     rows = []
     r = Row("point", "emitter")
     for placement in ({"position": test_point.POSITION.tolist()},
@@ -365,6 +365,13 @@ def emitter_rows(mi, tmp) -> list[Row]:
     ours, theirs = test_spot.load_pair(mi, test_spot.spot(35.0, 10.0, texture=dict(test_spot.CHECKER)),
                                        np.diag([6.0, 6.0, 1.0, 1.0]))
     emitter_case(mi, r, ours, theirs, test_spot.reference_points(20_000, 6, spread=2.0))
+    rows.append(r)
+    r = Row("projector", "emitter")
+    slide = test_projector.write_image(tmp)
+    for case in test_projector.CASES:
+        ours, theirs = load_both(mi, {"light": test_projector.projector(case, slide),
+                                      "ball": test_projector.BALL})
+        emitter_case(mi, r, ours, theirs, test_projector.reference_points(20_000, 5))
     rows.append(r)
     r = Row("directional", "emitter")
     for params, _ in test_directional.PLACEMENTS.values():

@@ -157,6 +157,12 @@ SUITE: list[Entry] = [
     Entry("spot", "spot.xml", _CORE + ["spot", "checkerboard", "rectangle", "sphere", "cube"]),
     Entry("directional", "directional.xml",
           _CORE + ["directional", "constant", "area", "disk", "sphere", "cube", "rectangle"]),
+    # Projected images and colours (delta lights), with path and with volpath's
+    # emitter sampling.
+    *[Entry(name, "projector.xml", [integrator, "perspective", "hdrfilm", "independent",
+                                    "diffuse", "projector", "bitmap", "constant", "rectangle",
+                                    "sphere", "cube", "box"], params={"integrator": integrator})
+      for name, integrator in (("projector", "path"), ("projector-volpath", "volpath"))],
     *[Entry(name, "directional.xml",
             ["volpath", "perspective", "hdrfilm", "independent", "diffuse", "directional",
              "constant", "area", "disk", "sphere", "cube", "rectangle"],
