@@ -100,7 +100,7 @@ class _Assembly:
         self.bsdfs = []
         self.media, self.medium_index = [], {}  # media; id(dict) -> index, shared by refs
         self.shape_media = []   # (interior, exterior) medium index per shape
-        self.top_area = []      # top-level area emitters: (key, dict)
+        self.top_area = []      # top-level emitters that need a shape: (key, dict)
         self.default_bsdf = {}  # reflectance -> BSDF
         self.groups = set()     # id() of the shapegroups whose shapes were added
 
@@ -124,7 +124,8 @@ class _Assembly:
                 return
             self.add_shape(ctx.build(d, "shape", key))
         elif kind == "emitter":
-            if d.get("type") == "area":
+            cls = registry.plugin_class("emitter", d.get("type"))
+            if getattr(cls, "on_shape", False):  # area, directionalarea
                 self.top_area.append((key, d))  # bound where a shape references it
                 return
             self.emitters.append(ctx.build(d, "emitter", key))
@@ -203,7 +204,7 @@ class _Assembly:
     def check_top_area(self) -> None:
         for key, d in self.top_area:
             if d.get("id", key) not in self.ctx.referenced:
-                raise SceneError(f"{where(d, self.ctx.source)}: the area emitter "
+                raise SceneError(f"{where(d, self.ctx.source)}: the {d.get('type')} emitter "
                                  f"'{d.get('id', key)}' is not attached to any shape: nest "
                                  "it in a shape, or reference it from one by its id")
             self.ctx.build(d, "emitter", key)  # its parameters are checked all the same

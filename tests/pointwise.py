@@ -332,6 +332,28 @@ def emitter_case(mi, row: Row, ours, theirs, ref_p, samples: bool = True) -> Non
     row.errs["eval"].add(Le[reach], np.broadcast_to(Le_ref, Le.shape)[reach])
 
 
+def dark_emitter_case(mi, row: Row, ours, theirs, ref_p) -> None:
+    """An emitter no camera-side strategy reaches (``directionalarea``): its samples from
+    ``ref_p`` (N, 3) with the same u, and the density and radiance of random rays that
+    hit its shape, against Mitsuba's."""
+    from tests.adapters import (columns, emitter_samples_both, interaction_at,
+                                intersect_both, mi_interaction, numpy3, random_rays)
+    ds, weight, ds_ref, weight_ref = emitter_samples_both(mi, ours, theirs, ref_p)
+    n = len(ref_p)
+    row.cases += 1
+    row.lanes += n
+    _emitter_samples(row, ds, weight, ds_ref, weight_ref, n)
+    o, d = random_rays(n, *ours.shapes.bbox())
+    si, si_ref = intersect_both(mi, ours, theirs, o, d)
+    hit = np.asarray(si.valid) & np.asarray(si_ref.is_valid())
+    emitter, it = theirs.emitters()[0], mi_interaction(mi, o)
+    pdf_ref = np.asarray(emitter.pdf_direction(it, mi.DirectionSample3f(theirs, si_ref, it)))
+    pdf = np.asarray(ours.emitters.pdf_direction(interaction_at(o), si))
+    row.errs["pdf"].add(np.broadcast_to(pdf, (n,))[hit], np.broadcast_to(pdf_ref, (n,))[hit])
+    Le, Le_ref = numpy3(ours.eval_emitter(si)), columns(emitter.eval(si_ref, si_ref.is_valid()))
+    row.errs["eval"].add(Le[hit], np.broadcast_to(Le_ref, Le.shape)[hit])
+
+
 def _emitter_samples(row: Row, ds, weight, ds_ref, weight_ref, n: int) -> None:
     """Direction, density and weight of the samples drawn with the same u."""
     from tests.adapters import columns, numpy3
@@ -347,8 +369,9 @@ def _emitter_samples(row: Row, ds, weight, ds_ref, weight_ref, n: int) -> None:
 def emitter_rows(mi, tmp) -> list[Row]:
     from gptrace.core.transform import translate
     from tests.adapters import load_both, random_directions
-    from tests.lights import (test_area, test_constant, test_directional, test_envmap,
-                              test_point, test_projector, test_spot)
+    from tests.lights import (test_area, test_constant, test_directional,
+                              test_directionalarea, test_envmap, test_point, test_projector,
+                              test_spot)
     rows = []
     r = Row("point", "emitter")
     for placement in ({"position": test_point.POSITION.tolist()},
@@ -372,6 +395,13 @@ def emitter_rows(mi, tmp) -> list[Row]:
         ours, theirs = load_both(mi, {"light": test_projector.projector(case, slide),
                                       "ball": test_projector.BALL})
         emitter_case(mi, r, ours, theirs, test_projector.reference_points(20_000, 5))
+    rows.append(r)
+    r = Row("directionalarea", "emitter", note="its samples (all fail), and the radiance "
+            "and density of random rays that hit its shape: 0 in both")
+    for shape in test_directionalarea.SHAPES:
+        ours, theirs = load_both(mi, {"light": test_directionalarea.on(shape)})
+        ref_p = np.random.default_rng(1).uniform(-3, 3, (4000, 3))
+        dark_emitter_case(mi, r, ours, theirs, ref_p)
     rows.append(r)
     r = Row("directional", "emitter")
     for params, _ in test_directional.PLACEMENTS.values():

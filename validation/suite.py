@@ -158,11 +158,16 @@ SUITE: list[Entry] = [
     Entry("directional", "directional.xml",
           _CORE + ["directional", "constant", "area", "disk", "sphere", "cube", "rectangle"]),
     # Projected images and colours (delta lights), with path and with volpath's
-    # emitter sampling.
+    # emitter sampling; directional area lights, which no camera-side estimator sees.
     *[Entry(name, "projector.xml", [integrator, "perspective", "hdrfilm", "independent",
                                     "diffuse", "projector", "bitmap", "constant", "rectangle",
                                     "sphere", "cube", "box"], params={"integrator": integrator})
       for name, integrator in (("projector", "path"), ("projector-volpath", "volpath"))],
+    *[Entry(name, "directionalarea.xml",
+            _CORE + ["directionalarea", "area", "point", "rectangle", "sphere", "box"],
+            params=params)
+      for name, params in (("directionalarea", {}),
+                           ("directionalarea-hide-emitters", {"hide_emitters": "true"}))],
     *[Entry(name, "directional.xml",
             ["volpath", "perspective", "hdrfilm", "independent", "diffuse", "directional",
              "constant", "area", "disk", "sphere", "cube", "rectangle"],

@@ -12,25 +12,12 @@ from gptrace.backend import Bool, dr
 from gptrace.core.interaction import SurfaceInteraction
 from gptrace.registry import register
 
-from .emitter import Emitter, direction_sample
+from .emitter import ShapeEmitter, direction_sample
 
 
 @register("emitter", "area")
-class AreaLight(Emitter):
-    on_shape = True
+class AreaLight(ShapeEmitter):
     radiance = param.texture("radiance", 1.0, "emission")
-    shape = param.index()   # the scene shape it sits on (attach)
-
-    def __init__(self, props):
-        if props.has("to_world"):
-            raise props.error("an area emitter takes its placement from its shape; "
-                              "it may not have a to_world")
-        super().__init__(props)
-        self.shape = -1
-        self.shapes = None
-
-    def attach(self, shape_index: int, shapes) -> None:
-        self.shape, self.shapes = shape_index, shapes
 
     def eval(self, si, active=True):
         front = Bool(active) & si.valid & (si.wi.z > 0)

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from gptrace import param
 from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
 from gptrace.core.interaction import Interaction, SurfaceInteraction
 from gptrace.core.ray import RAY_EPSILON
@@ -91,6 +92,26 @@ class DeltaEmitter(Emitter):
 
     def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
         return Float(0.0)
+
+
+class ShapeEmitter(Emitter):
+    """An emitter that a shape carries (area, directionalarea): it takes its placement from
+    the shape, which :meth:`attach` gives it, so it may not have a ``to_world`` (as in
+    Mitsuba)."""
+
+    on_shape = True
+    shape = param.index()   # the scene shape it sits on (attach)
+
+    def __init__(self, props):
+        if props.has("to_world"):
+            raise props.error("an emitter on a shape takes its placement from the shape; "
+                              "it may not have a to_world")
+        super().__init__(props)
+        self.shape = -1
+        self.shapes = None
+
+    def attach(self, shape_index: int, shapes) -> None:
+        self.shape, self.shapes = shape_index, shapes
 
 
 class EmitterTable:
