@@ -63,8 +63,9 @@ def main(argv=None) -> int:
     sys.path.insert(0, str(ROOT / "benchmarks"))
     import gptrace  # noqa: F401  (sets DRJIT_LIBLLVM_PATH, which both commands inherit)
     from gptrace.backend import describe
-    from render import fitted_params
+    from render import compile_bytecode, fitted_params
 
+    compile_bytecode()
     bindir = Path(sys.executable).parent
     env = dict(os.environ)
     tmp = Path(tempfile.mkdtemp(prefix="gptrace-cli-bench-"))

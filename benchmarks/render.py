@@ -41,6 +41,16 @@ ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "scenes"
 
 
+def compile_bytecode() -> None:
+    """Write the bytecode of gptrace's modules, as an installed package has it. Where
+    ``PYTHONDONTWRITEBYTECODE`` is set and an editable install has none, every process
+    would otherwise compile its hundred modules from source (about 0.2 s), which
+    Mitsuba's installed modules never do."""
+    import compileall
+    for folder in ("gptrace", "integrators", "materials", "scenes", "validation"):
+        compileall.compile_dir(ROOT / folder, quiet=1)
+
+
 def scenes():
     """(name, scene file, ``$`` parameters for the reader)."""
     from gptrace.scenes import default_scene_path
@@ -259,6 +269,7 @@ def main(argv=None) -> int:
 
     sys.path.insert(0, str(ROOT))
     import gptrace  # noqa: F401  (sets DRJIT_LIBLLVM_PATH, which the children inherit)
+    compile_bytecode()
     env = {**os.environ, "GPTRACE_BVH_CACHE": "0"}
     if args.cold:
         env["DRJIT_CACHE_DIR"] = tempfile.mkdtemp(prefix="drjit-cache-")
