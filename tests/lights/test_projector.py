@@ -34,6 +34,8 @@ CHECKER = {"type": "checkerboard", "color0": {"type": "rgb", "value": [1.0, 0.8,
 CASES = {
     "rgb": ({"irradiance": {"type": "rgb", "value": [1.0, 2.0, 3.0]}, "fov": 50.0}, 1.0),
     "default": ({}, 1.0),
+    # An equal-energy spectrum: Mitsuba's RGB of an emitted spectrum, not (1, 1, 1).
+    "spectrum": ({"irradiance": {"type": "spectrum", "value": 1.0}, "fov": 60.0}, 1.0),
     "checkerboard": ({"irradiance": CHECKER, "fov": 70.0, "scale": 0.5}, 1.0),
     **{f"bitmap-{axis}": ({"fov": 40.0, "fov_axis": axis, "scale": 1.7}, 1.5)
        for axis in ("x", "y", "diagonal", "smaller", "larger")},
