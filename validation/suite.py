@@ -301,7 +301,12 @@ SUITE: list[Entry] = [
            ["homogeneous", "null", "sphere", "rectangle", "area", "constant"], {}),
           ("medium-tabphase", "medium-tabphase",
            ["homogeneous", "tabphase", "null", "sphere", "cube", "rectangle", "area",
-            "constant"], {}))],
+            "constant"], {}),
+          ("medium-blendphase", "medium-blendphase",
+           ["homogeneous", "blendphase", "gridvolume", "hg", "tabphase", "isotropic", "null",
+            "area", "constant"], {}),
+          ("medium-blendphase-no-nee", "medium-blendphase", ["homogeneous", "blendphase"],
+           {"sample_emitters": "false"}))],
     # volpathmis (spectral MIS) on the same media, against Mitsuba's volpathmis.
     *[Entry(name, f"{scene}.xml", ["volpathmis"] + plugins,
             integrator={"type": "volpathmis", **options})

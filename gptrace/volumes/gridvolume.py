@@ -8,13 +8,17 @@ local space instead. Cells are *centred* (as Dr.Jit's textures): the value of ce
 interpolates between the eight cell centres around ``x = p res - 0.5`` and ``nearest``
 takes the cell ``floor(p res)``. ``wrap_mode`` (``clamp``, the default; ``repeat``;
 ``mirror``) says which cell an index outside the grid reads. One channel gives a grey
-value, three an RGB (``raw`` is accepted and, in RGB rendering, changes nothing).
+value, three an RGB (``raw`` is accepted and, in RGB rendering, changes nothing), six
+the six values of :meth:`eval_6` (which only ``sggx`` reads). One value
+(:meth:`eval_1`) is a one-channel grid's value or the luminance of a three-channel one
+(:func:`gptrace.core.color.luminance`), as Mitsuba's ``eval_1``.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from gptrace.backend import Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.core.color import luminance
 from gptrace.core.transform import Transform, scale, translate
 from gptrace.readers.vol import read_vol
 from gptrace.plugin import apply_rows, literal_rows
@@ -42,8 +46,9 @@ class GridVolume(Volume):
             data, lo, hi = read_vol(filename)
         except ValueError as e:
             raise props.error(str(e)) from None
-        if data.shape[3] not in (1, 3):
-            raise props.error(f"{filename}: {data.shape[3]} channels; a volume has 1 or 3")
+        if data.shape[3] not in (1, 3, 6):
+            raise props.error(f"{filename}: {data.shape[3]} channels; a volume has 1, 3 "
+                              "or 6")
         if not np.all(np.isfinite(data)):
             raise props.error(f"{filename}: the grid holds non-finite values")
         to_world = Transform(props.transform("to_world"))
@@ -73,14 +78,17 @@ class GridVolume(Volume):
         m = dr.select(m < 0, m + period, m)
         return m if self.wrap == "repeat" else dr.select(m < res, m, 2 * res - 1 - m)
 
-    def _cell(self, ix, iy, iz, active) -> Array3f:
+    def _cell(self, ix, iy, iz, active) -> list[Float]:
+        """The channels of cell (ix, iy, iz), wrapped."""
         rx, ry, rz = self.res
         index = UInt32((self._wrap(iz, rz) * ry + self._wrap(iy, ry)) * rx + self._wrap(ix, rx))
         if self.channels == 3:
-            return dr.gather(Array3f, self.values, index, active)
-        return Array3f(dr.gather(Float, self.values, index, active))
+            return list(dr.gather(Array3f, self.values, index, active))
+        c = self.channels
+        return [dr.gather(Float, self.values, index * c + k, active) for k in range(c)]
 
-    def eval(self, p, active=True):
+    def _lookup(self, p, active) -> list[Float]:
+        """Every channel at ``p``, filtered."""
         active = Bool(active)
         q = apply_rows(self.to_local_rows, p, 1.0)
         rx, ry, rz = self.res
@@ -91,9 +99,22 @@ class GridVolume(Volume):
         x0, y0, z0 = dr.floor(x), dr.floor(y), dr.floor(z)
         fx, fy, fz = x - x0, y - y0, z - z0
         ix, iy, iz = Int32(x0), Int32(y0), Int32(z0)
-        value = Array3f(0.0)
+        value = [Float(0.0)] * self.channels
         for dz, wz in ((0, 1.0 - fz), (1, fz)):
             for dy, wy in ((0, 1.0 - fy), (1, fy)):
                 for dx, wx in ((0, 1.0 - fx), (1, fx)):
-                    value += self._cell(ix + dx, iy + dy, iz + dz, active) * (wx * wy * wz)
+                    w = wx * wy * wz
+                    cell = self._cell(ix + dx, iy + dy, iz + dz, active)
+                    value = [v + c * w for v, c in zip(value, cell)]
         return value
+
+    def eval(self, p, active=True):
+        value = self._lookup(p, active)
+        return Array3f(*value) if self.channels == 3 else Array3f(value[0])
+
+    def eval_1(self, p, active=True):
+        value = self._lookup(p, active)
+        return luminance(Array3f(*value)) if self.channels == 3 else value[0]
+
+    def eval_6(self, p, active=True):
+        return self._lookup(p, active)
