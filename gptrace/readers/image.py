@@ -282,10 +282,13 @@ def read_rgbe(path) -> Image:
         rgbe = rgbe[::-1]
     if flip_x:
         rgbe = rgbe[:, ::-1]
-    e = rgbe[..., 3:].astype(np.int32)
-    pixels = np.where(e > 0, rgbe[..., :3] * np.ldexp(1.0, e - 136), 0.0).astype(np.float32)
-    return Image(np.ascontiguousarray(pixels), "XYZ" if fmt.endswith(b"xyze") else "RGB",
-                 False, path)
+    # In float32, as rgbe.c (its factor is a float): m · 2^(E - 136) is exact there, down
+    # to 2^-135 (a subnormal), so no float64 copies of the image are needed.
+    e = rgbe[..., 3]
+    factor = np.ldexp(np.float32(1), e.astype(np.int32) - 136)
+    factor[e == 0] = 0
+    pixels = rgbe[..., :3] * factor[..., None]
+    return Image(pixels, "XYZ" if fmt.endswith(b"xyze") else "RGB", False, path)
 
 
 def _rgbe_scanlines(path: str, b: np.ndarray, h: int, w: int) -> np.ndarray:
