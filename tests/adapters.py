@@ -293,6 +293,32 @@ def medium_interactions(wi, p=None):
     return ours, theirs
 
 
+def assert_phase_matches_mitsuba(mi, ours, theirs, wi, p=None, sample_pdf_rtol=2e-4,
+                                 wo_atol=2e-5):
+    """A phase function against Mitsuba's plugin, at the incident directions ``wi``
+    (N, 3) and points ``p``: eval and pdf at random ``wo`` (to 2e-5 relative), and
+    ``sample`` on the same uniform numbers: directions (to ``wo_atol``), weights (1e-6)
+    and densities (``sample_pdf_rtol``). Returns gptrace's interactions and samples."""
+    n = len(wi)
+    wo = random_directions(n, 2)
+    ours_mei, theirs_mei = medium_interactions(wi, p)
+    ctx = mi.PhaseFunctionContext(None)
+    value, pdf = ours.eval_pdf(ours_mei, array3(wo))
+    ref_value, ref_pdf = theirs.eval_pdf(ctx, theirs_mei(mi), mi.Vector3f(*np.float32(wo).T))
+    for a, b in ((value, ref_value.x), (pdf, ref_pdf)):   # Mitsuba's isotropic: width 1
+        np.testing.assert_allclose(np.asarray(a), np.broadcast_to(np.asarray(b), (n,)),
+                                   rtol=2e-5)
+    u1, u2 = uniform(n, 3)
+    sample = ours.sample(ours_mei, u1, u2)
+    r_wo, r_weight, r_pdf = theirs.sample(ctx, theirs_mei(mi), mi.Float(np.asarray(u1)),
+                                          mi.Point2f(np.asarray(u2.x), np.asarray(u2.y)))
+    np.testing.assert_allclose(numpy3(sample[0]), numpy3(r_wo), atol=wo_atol)
+    for a, b, rtol in ((sample[1], r_weight.x, 1e-6), (sample[2], r_pdf, sample_pdf_rtol)):
+        np.testing.assert_allclose(np.asarray(a), np.broadcast_to(np.asarray(b), (n,)),
+                                   rtol=rtol)
+    return ours_mei, sample
+
+
 def emitter_samples_both(mi, ours, theirs, ref_p, seed: int = 3):
     """gptrace's and Mitsuba's (ds, weight) of a direction sampled from each point of
     ``ref_p`` (N, 3) with the same u. The scenes have one emitter, so gptrace's

@@ -8,8 +8,8 @@ from gptrace.backend import Float, dr
 from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 
-from ..adapters import (array3, chi2_p_value, frame_towards, medium_interactions, numpy3,
-                        random_directions, uniform)
+from ..adapters import (array3, assert_phase_matches_mitsuba, chi2_p_value, frame_towards,
+                        medium_interactions, numpy3, random_directions, uniform)
 from ..adapters import ALPHA
 
 PHASES = [{"type": "isotropic"}, {"type": "hg", "g": 0.7}, {"type": "hg", "g": -0.4},
@@ -21,25 +21,7 @@ N = 10_000
 def test01_pointwise_against_mitsuba(mi, d):
     """eval and pdf at random (wi, wo), and sample at random (wi, u1, u2): the same
     direction, weight and pdf as Mitsuba's plugin."""
-    ours, theirs = load_plugin(d), mi.load_dict(d)
-    wi, wo = random_directions(N, 1), random_directions(N, 2)
-    ctx = mi.PhaseFunctionContext(None)
-    ours_mei, theirs_mei = medium_interactions(wi)
-    mei = theirs_mei(mi)
-    value, pdf = ours.eval_pdf(ours_mei, array3(wo))
-    ref_value, ref_pdf = theirs.eval_pdf(ctx, mei, mi.Vector3f(*np.float32(wo).T))
-    for a, b in ((value, ref_value.x), (pdf, ref_pdf)):   # Mitsuba's isotropic: width 1
-        np.testing.assert_allclose(np.asarray(a), np.broadcast_to(np.asarray(b), (N,)),
-                                   rtol=2e-5)
-
-    u1, u2 = uniform(N, 3)
-    s_wo, s_weight, s_pdf = ours.sample(ours_mei, u1, u2)
-    r_wo, r_weight, r_pdf = theirs.sample(ctx, mei, mi.Float(np.asarray(u1)),
-                                          mi.Point2f(np.asarray(u2.x), np.asarray(u2.y)))
-    np.testing.assert_allclose(numpy3(s_wo), numpy3(r_wo), atol=2e-5)
-    for a, b, rtol in ((s_weight, r_weight.x, 1e-6), (s_pdf, r_pdf, 2e-4)):
-        np.testing.assert_allclose(np.asarray(a), np.broadcast_to(np.asarray(b), (N,)),
-                                   rtol=rtol)
+    assert_phase_matches_mitsuba(mi, load_plugin(d), mi.load_dict(d), random_directions(N, 1))
 
 
 def phase_samples(phase, wi, n=200_000, seed=5):

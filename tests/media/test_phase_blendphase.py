@@ -9,8 +9,9 @@ from gptrace.errors import SceneError
 from gptrace.loader import load_file, load_plugin
 from gptrace.readers.vol import write_vol
 
-from ..adapters import (ALPHA, array3, chi2_p_value, frame_towards, medium_interactions,
-                        mi_dict, numpy3, random_directions, uniform)
+from ..adapters import (ALPHA, array3, assert_phase_matches_mitsuba, chi2_p_value,
+                        frame_towards, medium_interactions, mi_dict, numpy3, random_directions,
+                        uniform)
 
 N = 10_000
 HG = {"type": "hg", "g": 0.8}
@@ -50,25 +51,10 @@ def test01_pointwise_against_mitsuba(mi, tmp_path, which, pair):
     reports is the mixture's at the sampled direction, in both."""
     d = blend(weights(tmp_path)[which], pair)
     ours, theirs = load_plugin(d), mi.load_dict(mi_dict(mi, d))
-    rng = np.random.default_rng(9)
-    wi, wo = random_directions(N, 1), random_directions(N, 2)
-    ours_mei, theirs_mei = medium_interactions(wi, rng.uniform(-1.1, 1.1, (N, 3)))
-    ctx = mi.PhaseFunctionContext(None)
-    value, pdf = ours.eval_pdf(ours_mei, array3(wo))
-    ref_value, ref_pdf = theirs.eval_pdf(ctx, theirs_mei(mi), mi.Vector3f(*np.float32(wo).T))
-    np.testing.assert_allclose(np.asarray(value), np.asarray(ref_value.x), rtol=2e-5)
-    np.testing.assert_allclose(np.asarray(pdf), np.asarray(ref_pdf), rtol=2e-5)
-
-    u1, u2 = uniform(N, 3)
-    s_wo, s_weight, s_pdf = ours.sample(ours_mei, u1, u2)
-    r_wo, r_weight, r_pdf = theirs.sample(ctx, theirs_mei(mi), mi.Float(np.asarray(u1)),
-                                          mi.Point2f(np.asarray(u2.x), np.asarray(u2.y)))
-    np.testing.assert_allclose(numpy3(s_wo), numpy3(r_wo), atol=2e-5)
-    np.testing.assert_allclose(np.asarray(s_weight), np.broadcast_to(r_weight.x, (N,)),
-                               rtol=1e-6)
-    np.testing.assert_allclose(np.asarray(s_pdf), np.asarray(r_pdf), rtol=2e-4)
-    # Both report the mixture density at the sampled direction.
-    np.testing.assert_allclose(np.asarray(s_pdf), np.asarray(ours.eval_pdf(ours_mei, s_wo)[1]),
+    p = np.random.default_rng(9).uniform(-1.1, 1.1, (N, 3))
+    mei, (wo, _, pdf) = assert_phase_matches_mitsuba(mi, ours, theirs,
+                                                     random_directions(N, 1), p)
+    np.testing.assert_allclose(np.asarray(pdf), np.asarray(ours.eval_pdf(mei, wo)[1]),
                                rtol=2e-4)
 
 
