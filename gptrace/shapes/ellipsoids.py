@@ -47,7 +47,8 @@ from .shape import Shape
 STRUCT_SIZE = 10
 #: Parameters the ellipsoids read themselves; every other array is an attribute.
 OWN = {"type", "id", "filename", "data", "centers", "scales", "quaternions", "scale_factor",
-       "extent", "extent_adaptive_clamping", "to_world", "flip_normals"}
+       "extent", "extent_adaptive_clamping", "to_world", "flip_normals", "face_normals",
+       "shell"}
 
 
 def quat_to_matrix(q: np.ndarray) -> np.ndarray:
@@ -238,23 +239,27 @@ class Ellipsoids(Shape):
 
     inv_area = param.float()      # no area density: the shape is never sampled
     attributes = param.host()     # name -> (N, D) float32 per-ellipsoid attributes
+    #: Whether Mitsuba's plugin reads ``flip_normals`` (its analytic ellipsoids do not).
+    READS_FLIP_NORMALS = False
 
     def __init__(self, props):
-        if props.has("flip_normals"):
-            raise props.error("unsupported parameter(s) 'flip_normals' (Mitsuba's "
-                              "ellipsoids do not read it)")
+        if props.has("flip_normals") and not self.READS_FLIP_NORMALS:
+            raise props.error(f"unsupported parameter(s) 'flip_normals' (Mitsuba's "
+                              f"{props.type} do not read it)")
         super().__init__(props)
         if self.emitter is not None or self.sensor is not None:
-            raise props.error("an emitter or sensor on ellipsoids is not supported "
-                              "(Mitsuba's ellipsoids have no sampling routines)")
+            raise props.error(f"an emitter or sensor on {props.type} is not supported "
+                              f"(Mitsuba's {props.type} have no sampling routines)")
         data, rot, self.attributes, extent, adaptive = read_ellipsoids(props)
-        for name in props.d:   # the attributes, checked above
-            props.read.add(name)
+        props.read.update(self.attributes)   # checked by read_ellipsoids
         self.count = len(data)
-        centers = data[:, :3].astype(np.float64)
-        semi = shell_scales(data, self.attributes, extent, adaptive)
-        self.lo, self.hi = boxes(centers, rot, semi)
+        self.build(props, data[:, :3].astype(np.float64), rot,
+                   shell_scales(data, self.attributes, extent, adaptive))
         self.inv_area = 0.0
+
+    def build(self, props, centers: np.ndarray, rot: np.ndarray, semi: np.ndarray) -> None:
+        """The device state of shells ``c + R diag(semi) x``, |x| = 1, and their BVH."""
+        self.lo, self.hi = boxes(centers, rot, semi)
         # Per ellipsoid: centre (3), the rotation's rows (9), 1 / semi-axes (3).
         table = np.concatenate([centers, rot.reshape(-1, 9), 1.0 / semi.astype(np.float64)],
                                axis=1)

@@ -1,8 +1,14 @@
 """Ellipsoid clouds the ellipsoid tests share: random rows, a PLY writer in Mitsuba's
-layout, and an exact (float64) ray-shell intersection to check hits against."""
+layout, the same cloud loaded in both renderers, an exact (float64) ray-shell
+intersection to check hits against, and the image-mean check of a validation scene."""
 import numpy as np
 
+from gptrace.loader import load_dict
 from gptrace.shapes.ellipsoids import quat_to_matrix
+from gptrace.validation.suite import SCENES
+
+from ..adapters import mi_dict
+from ..sensors.helpers import image_means
 
 
 def random_ellipsoids(n: int, seed: int = 0, spread: float = 1.0) -> np.ndarray:
@@ -36,6 +42,15 @@ def write_ply(path, data: np.ndarray, extras: dict | None = None) -> str:
     return str(path)
 
 
+def load_cloud_both(mi, plugin: dict):
+    """(gptrace scene, Mitsuba scene) of one ellipsoids plugin, keyed ``e``; arrays
+    become Mitsuba tensors."""
+    theirs = {k: mi.TensorXf(v.astype(np.float32)) if isinstance(v, np.ndarray) else v
+              for k, v in plugin.items()}
+    return (load_dict({"type": "scene", "e": plugin}),
+            mi.load_dict(mi_dict(mi, {"type": "scene", "e": theirs})))
+
+
 def exact_hits(data: np.ndarray, o: np.ndarray, d: np.ndarray, extent: float = 3.0):
     """(t, prim) of the nearest shell each ray (float32 o, d) meets from outside, in
     float64 (inf and -1 for none)."""
@@ -57,3 +72,12 @@ def exact_hits(data: np.ndarray, o: np.ndarray, d: np.ndarray, extent: float = 3
         hit = (disc >= 0) & (near > 0) & (near < t_best)
         t_best[hit], prim[hit] = near[hit], k
     return t_best, prim
+
+
+def assert_image_mean_matches(mi, scene: str) -> None:
+    """The validation scene ``scene`` (in scenes/validation/) at 32 x 32 pixels, 8 passes
+    of 4 spp a side: gptrace's and Mitsuba's image means within 5 standard errors."""
+    (ours, theirs), (se_ours, se_theirs) = image_means(mi, SCENES / scene, spp=4, passes=8)
+    t = (ours - theirs) / np.hypot(se_ours, se_theirs)
+    print(f"{scene}: {ours:.5g} vs {theirs:.5g}, t = {t:.2f}")
+    assert abs(t) < 5.0, f"mean {ours:.5g} vs Mitsuba's {theirs:.5g} (t = {t:.2f})"

@@ -8,24 +8,14 @@ from gptrace.core.ray import Ray
 from gptrace.core.transform import rotate, scale, translate
 from gptrace.errors import SceneError
 from gptrace.loader import load_dict
-from gptrace.validation.suite import SCENES
 
-from ..adapters import array3, columns, intersect_both, mi_dict, random_rays
-from ..sensors.helpers import image_means
-from .ellipsoid_data import exact_hits, random_ellipsoids, write_ply
+from ..adapters import array3, columns, intersect_both, random_rays
+from .ellipsoid_data import (assert_image_mean_matches, exact_hits, load_cloud_both,
+                             random_ellipsoids, write_ply)
 from .scene_files import assert_file_refused
 
 DATA = random_ellipsoids(40)
 TO_WORLD = translate([0.2, 0.1, 0.0]) @ rotate([0, 1, 0.3], 30) @ scale(1.5)
-
-
-def load_both(mi, plugin: dict):
-    """(gptrace scene, Mitsuba scene) of one ellipsoids plugin; arrays become Mitsuba
-    tensors."""
-    theirs = {k: mi.TensorXf(v.astype(np.float32)) if isinstance(v, np.ndarray) else v
-              for k, v in plugin.items()}
-    return (load_dict({"type": "scene", "e": plugin}),
-            mi.load_dict(mi_dict(mi, {"type": "scene", "e": theirs})))
 
 
 def hits(scene, o, d):
@@ -71,8 +61,11 @@ def test02_hits_match_mitsuba(mi):
     relative, 99 % of hits within 3.4e-4 and all within 1.3e-3 (measured on AVX2), so t
     is compared to 2e-3 relative, 99 % of hits to 5e-4, and the frame (whose normal
     follows Mitsuba's point off the shell) where Mitsuba's t is within 3e-6 of the
-    exact one: there to 2e-4 (the largest difference seen: 8e-5)."""
-    ours, theirs = load_both(mi, {"type": "ellipsoids", "data": DATA})
+    exact one: there to 2e-4 (the largest difference seen: 8e-5). On an AVX-512 Xeon
+    one ray of 4000 grazes a shell 0.7 % outside it (|x|² = 1.014 at its closest) and
+    Mitsuba hits it there; so 0.1 % of the hits may differ more, where ours is the
+    exact one."""
+    ours, theirs = load_cloud_both(mi, {"type": "ellipsoids", "data": DATA})
     o, d = random_rays(4000, *ours.shapes.bbox())
     si, ref = intersect_both(mi, ours, theirs, o, d)
     valid, valid_ref = np.asarray(si.valid), np.asarray(ref.is_valid())
@@ -80,8 +73,10 @@ def test02_hits_match_mitsuba(mi):
     both = valid & valid_ref
     t, t_mi = np.asarray(si.t)[both], np.asarray(ref.t)[both]
     rel = np.abs(t - t_mi) / t_mi
-    assert rel.max() < 2e-3 and np.quantile(rel, 0.99) < 5e-4
+    assert np.mean(rel >= 2e-3) <= 1e-3 and np.quantile(rel, 0.99) < 5e-4
     t_ref, _ = exact_hits(DATA, o, d)
+    far = rel >= 2e-3
+    assert np.allclose(t[far], t_ref[both][far], rtol=1e-5, atol=0)
     close = both.copy()
     close[both] = np.abs(np.asarray(ref.t)[both] - t_ref[both]) < 3e-6 * t_ref[both]
     assert close.sum() > 0.1 * both.sum()
@@ -94,13 +89,14 @@ def test02_hits_match_mitsuba(mi):
 
 def test03_ply_layout_and_to_world_are_mitsubas(mi, tmp_path):
     """From a PLY file with ``to_world`` and ``scale_factor``: the same boxes and hits
-    as Mitsuba's (tolerances of test02), and its extras as Mitsuba's attributes."""
+    as Mitsuba's (tolerances of test02, 0.1 % of the hits excepted), and its extras as
+    Mitsuba's attributes."""
     extras = {"opa_0": np.linspace(0, 1, 40), "col_0": np.ones(40), "col_1": np.arange(40.0),
               "col_2": np.full(40, 0.5)}
     path = write_ply(tmp_path / "e.ply", DATA, extras)
     plugin = {"type": "ellipsoids", "filename": path, "to_world": TO_WORLD,
               "scale_factor": 0.9}
-    ours, theirs = load_both(mi, plugin)
+    ours, theirs = load_cloud_both(mi, plugin)
     box = theirs.bbox()
     assert np.allclose(ours.shapes.bbox(), (np.array(box.min), np.array(box.max)), atol=1e-5)
     si, ref = intersect_both(mi, ours, theirs, *random_rays(4000, *ours.shapes.bbox()))
@@ -108,7 +104,7 @@ def test03_ply_layout_and_to_world_are_mitsubas(mi, tmp_path):
     assert np.mean(valid == valid_ref) > 0.999
     both = valid & valid_ref
     rel = np.abs(np.asarray(si.t)[both] - np.asarray(ref.t)[both]) / np.asarray(ref.t)[both]
-    assert rel.max() < 2e-3 and np.quantile(rel, 0.99) < 5e-4
+    assert np.mean(rel >= 2e-3) <= 1e-3 and np.quantile(rel, 0.99) < 5e-4
     params = mi.traverse(theirs)
     attrs = ours.shapes.shapes[0].attributes
     assert sorted(attrs) == ["col", "opa"]
@@ -124,7 +120,7 @@ def test04_gaussian_splat_attributes_are_mitsubas(mi, tmp_path):
     extras.update({f"f_rest_{i}": rng.normal(size=40) for i in range(9)})
     extras["opacity"] = rng.normal(size=40)
     path = write_ply(tmp_path / "splats.ply", DATA, extras)
-    ours, theirs = load_both(mi, {"type": "ellipsoids", "filename": path})
+    ours, theirs = load_cloud_both(mi, {"type": "ellipsoids", "filename": path})
     params = mi.traverse(theirs)
     attrs = ours.shapes.shapes[0].attributes
     for name in ("sh_coeffs", "opacities"):
@@ -144,7 +140,7 @@ def test05_extent_and_adaptive_clamping(mi, extra):
     distance (a median 4e-5 relative at extent 2, 4e-4 at extent 1, measured on AVX2),
     and near silhouettes its hit or miss differs (0.3 % of the rays at extent 2): it is
     compared by the fraction of rays that agree and the median t."""
-    ours, theirs = load_both(mi, {"type": "ellipsoids", "data": DATA, **extra})
+    ours, theirs = load_cloud_both(mi, {"type": "ellipsoids", "data": DATA, **extra})
     o, d = random_rays(4000, *ours.shapes.bbox())
     si, ref = intersect_both(mi, ours, theirs, o, d)
     extent = extra.get("extent", 3.0)
@@ -213,10 +209,6 @@ def test08_bad_ply_in_a_file_names_file_and_element(tmp_path):
 
 
 def test09_image_mean_matches_mitsuba(mi):
-    """The validation scene (scenes/validation/ellipsoids.xml) at 32 x 32 pixels, 8
-    passes of 4 spp a side: image means within 5 standard errors."""
-    (ours, theirs), (se_ours, se_theirs) = image_means(mi, SCENES / "ellipsoids.xml",
-                                                       spp=4, passes=8)
-    t = (ours - theirs) / np.hypot(se_ours, se_theirs)
-    print(f"ellipsoids: {ours:.5g} vs {theirs:.5g}, t = {t:.2f}")
-    assert abs(t) < 5.0, f"mean {ours:.5g} vs Mitsuba's {theirs:.5g} (t = {t:.2f})"
+    """The validation scene's image mean agrees with Mitsuba's (scenes/validation/
+    ellipsoids.xml; assert_image_mean_matches)."""
+    assert_image_mean_matches(mi, "ellipsoids.xml")
