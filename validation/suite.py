@@ -99,6 +99,8 @@ SUITE: list[Entry] = [
     Entry("merge", "merge.xml", _CORE + ["merge", "obj", "cube", "sphere", "rectangle", "area",
                                          "box"]),
     Entry("ellipsoids", "ellipsoids.xml", _CORE + ["ellipsoids", "rectangle", "area", "box"]),
+    Entry("sdfgrid", "sdfgrid.xml",
+          _CORE + ["sdfgrid", "roughplastic", "rectangle", "area", "box"]),
     Entry("ellipsoidsmesh", "ellipsoidsmesh.xml",
           _CORE + ["ellipsoidsmesh", "rectangle", "area", "box"]),
     Entry("instances-few", "instances-few.xml",

@@ -41,7 +41,7 @@ from gptrace.accel.box_bvh import BoxBVH
 from gptrace.backend import Array2f, Array3f, Float, UInt32, device_array, dr
 from gptrace.registry import register
 
-from .shape import Shape
+from .primitive_cloud import PrimitiveCloud
 
 #: Floats per ellipsoid in ``data``: centre, scales, quaternion (x, y, z, w).
 STRUCT_SIZE = 10
@@ -233,11 +233,9 @@ def boxes(centers: np.ndarray, rot: np.ndarray, semi: np.ndarray):
 
 
 @register("shape", "ellipsoids")
-class Ellipsoids(Shape):
-    """``count`` ellipsoids; the kernels read their own buffers (static state: each
-    ``ellipsoids`` shape has a kernel of its own, :meth:`static_key`)."""
+class Ellipsoids(PrimitiveCloud):
+    """``count`` ellipsoids, the primitives."""
 
-    inv_area = param.float()      # no area density: the shape is never sampled
     attributes = param.host()     # name -> (N, D) float32 per-ellipsoid attributes
     #: Whether Mitsuba's plugin reads ``flip_normals`` (its analytic ellipsoids do not).
     READS_FLIP_NORMALS = False
@@ -266,14 +264,8 @@ class Ellipsoids(Shape):
         self.table = device_array(Float, table.astype(np.float32))
         self.bvh = BoxBVH(self.lo, self.hi)
 
-    def static_key(self) -> tuple:
-        return (id(self),)
-
     def bbox(self):
         return self.lo.min(0), self.hi.max(0)
-
-    def surface_area(self) -> float:
-        return 0.0   # never sampled (no emitter or sensor may sit on it)
 
     # --- kernels -----------------------------------------------------------------------
     def _ellipsoid(self, prim: UInt32, active):
@@ -304,26 +296,6 @@ class Ellipsoids(Shape):
         near = dr.minimum(t0, t1)
         ok = active & (discr >= 0) & (near >= 0) & (near < t_max)
         return dr.select(ok, near, dr.inf)
-
-    def _closest(self, ray, t_max: Float, active):
-        return self.bvh.closest(ray.o, ray.d, t_max,
-                                lambda k, tm, here: self._hit_t(ray, k, tm, here), active)
-
-    def ray_t(self, ray, maxt: Float) -> Float:
-        found, t, _ = self._closest(ray, maxt, True)
-        return dr.select(found, t, dr.inf)
-
-    def hit_prim(self, ray, t: Float, active) -> UInt32:
-        """The ellipsoid hit at distance ``t``: the same query again, up to just past t."""
-        _, _, prim = self._closest(ray, t * (1 + 2 ** -20) + 1e-30, active)
-        return prim
-
-    def sample_position(self, u, active):
-        """Zero points of zero density, as Mitsuba's ellipsoids sample (traced with the
-        other analytic shapes; never drawn, as no emitter may sit on them)."""
-        w = dr.width(u.x)
-        return (dr.zeros(Array3f, w), dr.zeros(Array3f, w), dr.zeros(Array2f, w),
-                dr.zeros(Float, w))
 
     def surface(self, ray, t: Float, active) -> dict:
         prim = self.hit_prim(ray, t, active)

@@ -4,8 +4,12 @@
   (:mod:`gptrace.readers.vol`): a soft ball, ``(1 - r²)²`` for ``r < 1`` about the grid's
   centre, carved by two sine waves so that neighbouring cells differ, and 0 in the
   corners; values in [0, 1], bounding box [0, 1]³.
+- ``torus.vol``: a 24³ one-channel signed distance for ``sdfgrid``, samples at
+  ``i / 23`` of [0, 1]³ (cubic: Mitsuba 3.9.1 reads only cubic grids right): a torus
+  of radii 0.3 and 0.1 about the vertical axis through the centre, carved by a sine
+  wave so that the trilinear surface has bumps and saddles.
 
-The output is deterministic; the file is committed so the scenes load without this
+The output is deterministic; the files are committed so the scenes load without this
 script.
 """
 from __future__ import annotations
@@ -27,10 +31,20 @@ def smoke(res: int = 12) -> np.ndarray:
     return (ball * waves).astype(np.float32)
 
 
+def torus(res: int = 24) -> np.ndarray:
+    """The signed distance (z, y, x) of ``torus.vol``: negative inside."""
+    c = np.linspace(0.0, 1.0, res) - 0.5
+    z, y, x = np.meshgrid(c, c, c, indexing="ij")
+    ring = np.sqrt(x * x + z * z) - 0.3
+    bumps = 0.02 * np.sin(12.0 * np.arctan2(z, x))
+    return (np.sqrt(ring * ring + y * y) - 0.1 + bumps).astype(np.float32)
+
+
 def main() -> None:
     from gptrace.readers.vol import write_vol
     OUT.mkdir(exist_ok=True)
     write_vol(OUT / "smoke.vol", smoke())
+    write_vol(OUT / "torus.vol", torus())
 
 
 if __name__ == "__main__":
