@@ -294,11 +294,12 @@ def medium_interactions(wi, p=None):
 
 
 def assert_phase_matches_mitsuba(mi, ours, theirs, wi, p=None, sample_pdf_rtol=2e-4,
-                                 wo_atol=2e-5):
+                                 wo_atol=2e-5, eval_rtol=2e-5, sample=True):
     """A phase function against Mitsuba's plugin, at the incident directions ``wi``
-    (N, 3) and points ``p``: eval and pdf at random ``wo`` (to 2e-5 relative), and
-    ``sample`` on the same uniform numbers: directions (to ``wo_atol``), weights (1e-6)
-    and densities (``sample_pdf_rtol``). Returns gptrace's interactions and samples."""
+    (N, 3) and points ``p``: eval and pdf at random ``wo`` (to ``eval_rtol``), and, with
+    ``sample``, ``sample`` on the same uniform numbers: directions (to ``wo_atol``),
+    weights (1e-6) and densities (``sample_pdf_rtol``). Returns gptrace's interactions
+    and samples (None without ``sample``)."""
     n = len(wi)
     wo = random_directions(n, 2)
     ours_mei, theirs_mei = medium_interactions(wi, p)
@@ -307,7 +308,9 @@ def assert_phase_matches_mitsuba(mi, ours, theirs, wi, p=None, sample_pdf_rtol=2
     ref_value, ref_pdf = theirs.eval_pdf(ctx, theirs_mei(mi), mi.Vector3f(*np.float32(wo).T))
     for a, b in ((value, ref_value.x), (pdf, ref_pdf)):   # Mitsuba's isotropic: width 1
         np.testing.assert_allclose(np.asarray(a), np.broadcast_to(np.asarray(b), (n,)),
-                                   rtol=2e-5)
+                                   rtol=eval_rtol)
+    if not sample:
+        return ours_mei, None
     u1, u2 = uniform(n, 3)
     sample = ours.sample(ours_mei, u1, u2)
     r_wo, r_weight, r_pdf = theirs.sample(ctx, theirs_mei(mi), mi.Float(np.asarray(u1)),

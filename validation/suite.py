@@ -310,7 +310,16 @@ SUITE: list[Entry] = [
            ["homogeneous", "blendphase", "gridvolume", "hg", "tabphase", "isotropic", "null",
             "area", "constant"], {}),
           ("medium-blendphase-no-nee", "medium-blendphase", ["homogeneous", "blendphase"],
-           {"sample_emitters": "false"}))],
+           {"sample_emitters": "false"}),
+          # Single scattering seen along -z: Mitsuba samples SGGX normals right there.
+          ("medium-sggx-single", "medium-sggx",
+           ["heterogeneous", "sggx", "gridvolume", "null", "cube", "rectangle", "area",
+            "constant", "orthographic"], {"max_depth": 2}))],
+    Entry("medium-sggx", "medium-sggx.xml", ["volpath", "heterogeneous", "sggx", "gridvolume"],
+          known_issue="Mitsuba 3.9.1's sggx samples normals from R S R^T, not R^T S R (R: the "
+                      "frame of wi), so its samples follow its density only for wi = +-z "
+                      "(white furnace: Mitsuba 0.971 for the exact 1, gptrace 1.0002); "
+                      "gptrace samples as Heitz et al. 2015 (gptrace/phase/sggx.py)"),
     # volpathmis (spectral MIS) on the same media, against Mitsuba's volpathmis.
     *[Entry(name, f"{scene}.xml", ["volpathmis"] + plugins,
             integrator={"type": "volpathmis", **options})

@@ -8,6 +8,8 @@ medium fills the bounding box of its ``sigma_t`` volume (vacuum outside it). Its
 majorant is one constant, ``σ̄ = scale · max(sigma_t)`` over all cells and channels,
 so ``σn = σ̄ - σt ≥ 0`` everywhere: free flights are sampled by delta tracking and
 shadow rays weighted by ratio tracking (Novák et al., "Residual ratio tracking", 2014).
+With a microflake phase function ``σt`` is also scaled by its projected area, as in
+Mitsuba, and the majorant is not: a projected area above 1 is refused.
 """
 from __future__ import annotations
 
@@ -28,6 +30,11 @@ class Heterogeneous(Medium):
         self.check(props, "sigma_t", self.sigma_t, None)
         self.check(props, "albedo", self.albedo, 1.0)
         self.max_density = f32(f32(self.scale) * self.sigma_t.max())
+        if self.phase.microflake and self.phase.max_projected_area() > 1.0 + 1e-6:
+            raise props.error(
+                f"its microflake phase function's projected area reaches "
+                f"{self.phase.max_projected_area():.6g}, above 1: σt would exceed the "
+                "majorant scale * max(sigma_t) (normalise S to eigenvalues of at most 1)")
         self.box = self.sigma_t.bbox()
 
     def intersect_aabb(self, ray):

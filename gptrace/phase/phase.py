@@ -43,3 +43,8 @@ class PhaseFunction(Plugin):
         """The flakes' projected area towards ``mei.wi`` at ``mei.p`` (Mitsuba's
         ``PhaseFunction::projected_area``: 1 unless a subclass says otherwise)."""
         return dr.full(Float, 1.0, dr.width(mei.wi))
+
+    def max_projected_area(self) -> float:
+        """The largest :meth:`projected_area` anywhere (Mitsuba's: 1 unless a subclass
+        says otherwise)."""
+        return 1.0

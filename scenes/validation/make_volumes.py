@@ -8,6 +8,11 @@
   ``i / 23`` of [0, 1]³ (cubic: Mitsuba 3.9.1 reads only cubic grids right): a torus
   of radii 0.3 and 0.1 about the vertical axis through the centre, carved by a sine
   wave so that the trilinear surface has bumps and saddles.
+- ``sggx.vol``: an 8³ six-channel grid of SGGX matrices (``S_xx, S_yy, S_zz, S_xy, S_xz,
+  S_yz``, :mod:`gptrace.phase.sggx`), largest eigenvalue 1: in the upper half (y > 0.5)
+  surface-like flakes ``n nᵀ + σ² (I - n nᵀ)`` whose normal ``n`` turns about y with x,
+  in the lower half fibre-like ones ``(I - t tᵀ) + σ² t tᵀ`` along a direction ``t``
+  turning in the xy plane with z; σ = 0.3.
 
 The output is deterministic; the files are committed so the scenes load without this
 script.
@@ -31,6 +36,21 @@ def smoke(res: int = 12) -> np.ndarray:
     return (ball * waves).astype(np.float32)
 
 
+def sggx(res: int = 8, sigma: float = 0.3) -> np.ndarray:
+    """The SGGX matrices (z, y, x, 6) of ``sggx.vol``."""
+    c = (np.arange(res) + 0.5) / res                      # cell centres in [0, 1]
+    z, y, x = np.meshgrid(c, c, c, indexing="ij")
+    a, b = np.pi * x, 0.25 * np.pi + np.pi * z
+    n = np.stack([np.sin(a), np.zeros_like(a), np.cos(a)], axis=-1)
+    t = np.stack([np.cos(b), np.sin(b), np.zeros_like(b)], axis=-1)
+    eye = np.eye(3)
+    surface = n[..., :, None] * n[..., None, :] * (1 - sigma ** 2) + sigma ** 2 * eye
+    fibre = eye - t[..., :, None] * t[..., None, :] * (1 - sigma ** 2)
+    m = np.where((y > 0.5)[..., None, None], surface, fibre)
+    return np.stack([m[..., 0, 0], m[..., 1, 1], m[..., 2, 2], m[..., 0, 1], m[..., 0, 2],
+                     m[..., 1, 2]], axis=-1).astype(np.float32)
+
+
 def torus(res: int = 24) -> np.ndarray:
     """The signed distance (z, y, x) of ``torus.vol``: negative inside."""
     c = np.linspace(0.0, 1.0, res) - 0.5
@@ -45,6 +65,7 @@ def main() -> None:
     OUT.mkdir(exist_ok=True)
     write_vol(OUT / "smoke.vol", smoke())
     write_vol(OUT / "torus.vol", torus())
+    write_vol(OUT / "sggx.vol", sggx())
 
 
 if __name__ == "__main__":

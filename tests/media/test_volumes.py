@@ -81,13 +81,15 @@ def test03_bad_vol_files(tmp_path):
 
 
 def test04_committed_grid_is_generated():
-    """``volumes/smoke.vol`` is what ``make_volumes.py`` writes."""
+    """``volumes/smoke.vol`` and ``volumes/sggx.vol`` are what ``make_volumes.py``
+    writes."""
     spec = importlib.util.spec_from_file_location("make_volumes", SCENES / "make_volumes.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     data, lo, hi = read_vol(SCENES / "volumes" / "smoke.vol")
     assert np.array_equal(data[..., 0], module.smoke())
     assert list(lo) == [0, 0, 0] and list(hi) == [1, 1, 1]
+    assert np.array_equal(read_vol(SCENES / "volumes" / "sggx.vol")[0], module.sggx())
 
 
 def test05_constvolume():
