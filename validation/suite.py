@@ -354,16 +354,22 @@ SUITE: list[Entry] = [
                    "checkerboard"]),
     # Mitsuba's own render tests of media (tests/scenes/participating_media), each
     # integrator inside moment as its test harness runs them; the image compared is
-    # the radiance, moment's first moment.
-    *[Entry(f"mi-tests-media-{name}",
-            f"../shared/scenes/mi-tests-media/tests/scenes/participating_media/test_{name}.xml",
+    # the radiance, moment's first moment. Its harness renders the volpath scenes with
+    # volpathmis too ($integrator; test_renders.py INTEGRATOR_MAPPING).
+    *[Entry(f"mi-tests-media-{scene}{suffix}",
+            f"../shared/scenes/mi-tests-media/tests/scenes/participating_media/test_{scene}.xml",
             ["moment", integrator, "perspective", "hdrfilm", "independent", "box", "obj",
-             "envmap", "isotropic"] + plugins)
-      for name, integrator, plugins in (
-          ("homo_dielectric_envmap_volpath", "volpath", ["homogeneous", "dielectric"]),
-          ("hetero_sigmat_volpath", "volpath",
+             "envmap", "isotropic"] + plugins,
+            params={"integrator": integrator} if suffix else {})
+      for scene, suffix, integrator, plugins in (
+          ("homo_dielectric_envmap_volpath", "", "volpath", ["homogeneous", "dielectric"]),
+          ("homo_dielectric_envmap_volpath", "-volpathmis", "volpathmis",
+           ["homogeneous", "dielectric"]),
+          ("hetero_sigmat_volpath", "", "volpath",
            ["heterogeneous", "gridvolume", "null", "diffuse", "checkerboard"]),
-          ("homo_spectral_sigmat_volpathmis", "volpathmis",
+          ("hetero_sigmat_volpath", "-volpathmis", "volpathmis",
+           ["heterogeneous", "gridvolume", "null", "diffuse", "checkerboard"]),
+          ("homo_spectral_sigmat_volpathmis", "", "volpathmis",
            ["homogeneous", "null", "diffuse", "checkerboard"]))],
 ]
 BY_NAME = {e.name: e for e in SUITE}
