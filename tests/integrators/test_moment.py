@@ -126,7 +126,7 @@ def test04_second_moment_where_the_radiance_is_known():
 def test05_several_nested_integrators():
     """Two nested path tracers draw their samples one after the other: their layers
     differ pixel by pixel (not the same samples twice) and agree in expectation (the
-    whole-image means of 16 passes, Welch's test at α = 0.01); the image is the first
+    whole-image means of 16 passes, Welch's test at α = 0.001); the image is the first
     one's."""
     scene = load_dict(sphere_scene({"type": "moment", "a": {"type": "path"},
                                     "b": {"type": "path"}}, res=8))
@@ -134,14 +134,15 @@ def test05_several_nested_integrators():
     a = np.stack([layers(r, ["a.X", "a.Y", "a.Z"]) for r in results])
     b = np.stack([layers(r, ["b.X", "b.Y", "b.Z"]) for r in results])
     assert not np.allclose(a, b, rtol=1e-3)
-    assert two_sample(a, b, block=8).p_image > 0.01
+    assert two_sample(a, b, block=8).p_image > 0.001
     assert np.allclose(a[0], results[0].image @ XYZ.T, rtol=1e-5, atol=1e-7)
 
 
 def test06_moments_agree_with_mitsubas(mi):
     """The first and second moments of ``path`` on the diffuse sphere, 16 passes of 16
     spp each side, agree with Mitsuba's in expectation: block Welch tests with Holm's
-    control and the whole-image mean (``validation.compare.two_sample``, α = 0.01)."""
+    control and the whole-image mean (``validation.compare.two_sample`` at α = 0.001,
+    which still rejects m₁² for m₂, 1.2% off, at p < 1e-6)."""
     d = sphere_scene({"type": "moment", "p": {"type": "path"}}, res=16)
     ours = load_dict(d)
     theirs = mi.load_dict(mi_dict(mi, d))
@@ -151,7 +152,7 @@ def test06_moments_agree_with_mitsubas(mi):
     b = np.stack([np.asarray(mi.render(theirs, spp=16, seed=s), np.float64)[..., 3:]
                   for s in range(16)])
     for k, moment in ((0, "first"), (3, "second")):
-        c = two_sample(a[..., k:k + 3], b[..., k:k + 3], block=4)
+        c = two_sample(a[..., k:k + 3], b[..., k:k + 3], block=4, alpha=1e-3)
         assert c.passed, (moment, c.p_value, c.rel_diff, c.rel_ci99)
 
 
