@@ -1,6 +1,6 @@
 """``sdfgrid``: hits, normals and voxels against Mitsuba's ``sdfgrid`` on random rays
 (a sphere's distance and a less regular function, both shading normals, ``to_world``,
-``.vol`` files), non-cubic grids against the exact zero set, and bad input."""
+``.vol`` files, an instance), non-cubic grids against the exact zero set, and bad input."""
 import numpy as np
 import pytest
 
@@ -94,8 +94,9 @@ def test01_hits_match_mitsuba(mi, normals, bumps):
     Both renderers run the same float32 regula falsi in a voxel, which stops once its
     bracket is narrower than NUM_SOLVE_EPSILON (1e-5) or after 51 steps; roundings
     that differ (fused multiply-adds, the order of the coefficients' terms) move the
-    estimate within that bracket, so t is compared to 1e-5 (the largest difference
-    seen: 1.2e-6 on AVX2); every other field to 2e-4 (largest seen: 4e-6)."""
+    estimate within that bracket, so t is compared to 1e-5; every other field to 2e-4.
+    The largest differences seen: t 3.3e-6, the others 1.8e-5 (on an AVX-512 Xeon,
+    with gptrace's native and its AVX2 code)."""
     plugin = {"type": "sdfgrid", "grid": samples((24, 24, 24), bumps), "normals": normals}
     ours, si, ref, o, d = both(mi, plugin)
     assert_interactions_match(si, ref, fields=FIELDS, min_hits=1500)
@@ -111,7 +112,8 @@ def test02_to_world_matches_mitsuba(mi):
     Each renderer takes the ray to object space with its own float32 inverse of
     ``to_world``, rounding the origin by an ulp of its coordinates, which moves a
     grazing root by that over the cosine of its angle to the surface: t differs by up
-    to 2.5e-6 t beyond test01's 1e-5 (seen on AVX2), and is compared to 1e-5 + 4e-6 t."""
+    to 2.5e-6 t (1.2e-5 at t = 4.8; AVX-512 Xeon, gptrace's native and AVX2 code), and
+    is compared to 1e-5 + 4e-6 t; the other fields differ by up to 3.6e-5."""
     from gptrace.core.transform import scale, translate
     plugin = {"type": "sdfgrid", "grid": samples((20, 20, 20), 0.03),
               "to_world": translate([0.5, -1.0, 2.0]) @ scale([2.0, 1.5, 0.8])}
@@ -125,7 +127,24 @@ def test02_to_world_matches_mitsuba(mi):
     assert np.allclose(lo, [0.5, -1.0, 2.0]) and np.allclose(hi, [2.5, 0.5, 2.8])
 
 
-def test03_vol_file_is_the_grid(mi, tmp_path):
+def test03_turned_by_an_instance_matches_mitsuba(mi):
+    """Turned, as Mitsuba asks, by an instance of a shapegroup holding it: the same
+    hits, normals and shading frames as Mitsuba's (test01's tolerances)."""
+    from gptrace.core.transform import rotate, translate
+    from ..adapters import mi_dict
+    grid = samples((16, 16, 16), 0.05)
+    scene = {"type": "scene", "group": {"type": "shapegroup", "s": {"type": "sdfgrid",
+                                                                    "grid": grid}},
+             "turned": {"type": "instance", "shapegroup": {"type": "ref", "id": "group"},
+                        "to_world": translate([0.2, 0.0, 0.0]) @ rotate([0, 1, 0.3], 35)}}
+    ours = load_dict(scene)
+    scene["group"]["s"]["grid"] = mi.TensorXf(grid)
+    theirs = mi.load_dict(mi_dict(mi, scene))
+    si, ref = intersect_both(mi, ours, theirs, *random_rays(4000, *ours.shapes.bbox()))
+    assert_interactions_match(si, ref, fields=FIELDS, min_hits=500)
+
+
+def test04_vol_file_is_the_grid(mi, tmp_path):
     """A one-channel ``.vol`` file gives the hits of the same samples as ``grid``, in
     both renderers."""
     grid = samples((16, 16, 16), 0.05)
@@ -139,7 +158,7 @@ def test03_vol_file_is_the_grid(mi, tmp_path):
     assert np.array_equal(np.asarray(si.t), np.asarray(si_grid.t))
 
 
-def test04_non_cubic_grids_hit_the_zero_set():
+def test05_non_cubic_grids_hit_the_zero_set():
     """On a 20 x 16 x 12 grid (samples at i / (res - 1) along each axis) the hits lie on
     the trilinear function's zero set: |f| / |∇f| (a distance) below 1e-5 at every
     hit; and every ray that meets the sampled sphere with margin hits, every one that
@@ -164,7 +183,7 @@ def test04_non_cubic_grids_hit_the_zero_set():
     assert (b < 0.29).sum() > 500
 
 
-def test05_rays_parallel_to_grid_planes():
+def test06_rays_parallel_to_grid_planes():
     """Axis-aligned rays, several along sample planes (where a slab's distances are
     NaN), hit the sphere where the float64 zero set is, from outside and inside."""
     grid = samples((11, 11, 11))
@@ -200,7 +219,7 @@ def test05_rays_parallel_to_grid_planes():
     ('<shape type="sdfgrid">\n<string name="filename" value="far.vol"/>\n</shape>\n',
      r"s.xml:2 .*no voxel that can hold the surface"),
 ])
-def test06_bad_input_is_refused(tmp_path, body, message):
+def test07_bad_input_is_refused(tmp_path, body, message):
     """Errors name the file and line of the element, and the value at fault."""
     write_vol(tmp_path / "sdf.vol", samples((8, 8, 8)))
     write_vol(tmp_path / "rgb.vol", np.repeat(samples((8, 8, 8)), 3, axis=3))
@@ -214,7 +233,7 @@ def test06_bad_input_is_refused(tmp_path, body, message):
     (np.zeros((4, 1, 4, 1), np.float32), "at least 2 samples along each axis"),
     (np.full((4, 4, 4, 1), np.nan, np.float32), "non-finite values"),
 ])
-def test07_bad_grid_arrays_are_refused(grid, message):
+def test08_bad_grid_arrays_are_refused(grid, message):
     from gptrace.errors import SceneError
     with pytest.raises(SceneError, match=message):
         load_dict({"type": "scene", "s": {"type": "sdfgrid", "grid": grid}})
