@@ -100,13 +100,20 @@ def read_grid(props) -> np.ndarray:
 
 def occupied_voxels(grid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(voxels (M, 3) as (x, y, z) in the grid's order, corner values (M, 8)) of the
-    voxels with a sample >= 0 and a sample <= 0."""
+    voxels with a sample >= 0 and a sample <= 0, a few layers of voxels at a time (the
+    corner values of all voxels would take 32 bytes each)."""
     nz, ny, nx = grid.shape
-    f = np.stack([grid[c[2]:nz - 1 + c[2], c[1]:ny - 1 + c[1], c[0]:nx - 1 + c[0]]
-                  for c in CORNERS], -1)
-    occupied = np.any(f >= 0, -1) & np.any(f <= 0, -1)
-    z, y, x = np.nonzero(occupied)   # C order: x varies fastest, as the grid
-    return np.stack([x, y, z], 1), f[occupied]
+    voxels, values = [], []
+    step = max(1, (1 << 22) // (nx * ny))
+    for z0 in range(0, nz - 1, step):
+        z1 = min(z0 + step, nz - 1)
+        f = np.stack([grid[z0 + c[2]:z1 + c[2], c[1]:ny - 1 + c[1], c[0]:nx - 1 + c[0]]
+                      for c in CORNERS], -1)
+        occupied = np.any(f >= 0, -1) & np.any(f <= 0, -1)
+        z, y, x = np.nonzero(occupied)   # C order: x varies fastest, as the grid
+        voxels.append(np.stack([x, y, z + z0], 1))
+        values.append(f[occupied])
+    return np.concatenate(voxels), np.concatenate(values)
 
 
 def voxel_boxes(voxels: np.ndarray, f: np.ndarray, voxel_size: np.ndarray,

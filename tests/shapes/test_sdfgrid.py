@@ -237,3 +237,6 @@ def test08_bad_grid_arrays_are_refused(grid, message):
     from gptrace.errors import SceneError
     with pytest.raises(SceneError, match=message):
         load_dict({"type": "scene", "s": {"type": "sdfgrid", "grid": grid}})
+    with pytest.raises(SceneError, match="cannot specify both 'filename' and 'grid'"):
+        load_dict({"type": "scene", "s": {"type": "sdfgrid", "grid": grid,
+                                          "filename": "sdf.vol"}})
