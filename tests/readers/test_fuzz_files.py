@@ -31,8 +31,11 @@ def sample(file) -> tuple[str, bytes]:
 
 
 def load(path):
-    """The plugin that reads ``path``: a mesh shape, a grid volume or a bitmap texture."""
+    """The plugin that reads ``path``: a mesh shape (``ellipsoids`` for a PLY file of
+    ellipsoids, which has no faces), a grid volume or a bitmap texture."""
     suffix = path.suffix
+    if suffix == ".ply" and "ellipsoids" in path.name:
+        return load_plugin({"type": "ellipsoids", "filename": str(path)}, "shape")
     if suffix in (".obj", ".ply", ".serialized"):
         return load_plugin({"type": suffix[1:], "filename": str(path)}, "shape")
     if suffix == ".vol":
