@@ -147,19 +147,15 @@ def voxel_boxes(voxels: np.ndarray, f: np.ndarray, voxel_size: np.ndarray,
     return (lo - pad).astype(np.float32), (hi + pad).astype(np.float32)
 
 
-def _lerp(a, b, t):
-    """Dr.Jit's lerp, exact at t = 0 and t = 1 (a face's values are its samples')."""
-    return dr.lerp(a, b, t)
-
-
 def _bilerp(f, u, v):
-    """The bilinear interpolant of ``f`` (indexed u + 2 v) at (u, v)."""
-    return _lerp(_lerp(f[0], f[1], u), _lerp(f[2], f[3], u), v)
+    """The bilinear interpolant of ``f`` (indexed u + 2 v) at (u, v) (Dr.Jit's lerp is
+    exact at 0 and 1: on a face, the face's samples)."""
+    return dr.lerp(dr.lerp(f[0], f[1], u), dr.lerp(f[2], f[3], u), v)
 
 
 def _trilerp(f, p: Array3f):
     """The trilinear interpolant of the corner values ``f`` (x + 2 y + 4 z) at ``p``."""
-    return _lerp(_bilerp(f[:4], p.x, p.y), _bilerp(f[4:], p.x, p.y), p.z)
+    return dr.lerp(_bilerp(f[:4], p.x, p.y), _bilerp(f[4:], p.x, p.y), p.z)
 
 
 def _trilerp_grad(f, p: Array3f) -> Array3f:
@@ -285,20 +281,19 @@ class SDFGrid(PrimitiveCloud):
         return Ray(dr.fma(ray.o, s, o), ray.d * s, ray.maxt)
 
     def _voxel(self, prim: UInt32, active):
-        """(grid index of the lower corner, (x, y, z) as floats, corner values) of
-        voxel ``prim``."""
+        """((x, y, z) of the lower corner as floats, corner values) of voxel ``prim``."""
         nx, ny, _ = self.res
         g = dr.gather(UInt32, self.voxel_index, prim, active)
         yz = g // nx
         pos = Array3f(Float(g % nx), Float(yz % ny), Float(yz // ny))
         f = [dr.gather(Float, self.grid, g + (((i >> 2) * ny + ((i >> 1) & 1)) * nx + (i & 1)),
                        active) for i in range(8)]
-        return g, pos, f
+        return pos, f
 
     def _hit_t(self, ray: Ray, prim: UInt32, t_max: Float, active) -> Float:
         """The first sign change in voxel ``prim`` of the trilinear function along the
         object space ray, if it lies before ``t_max``, else inf."""
-        _, pos, f = self._voxel(prim, active)
+        pos, f = self._voxel(prim, active)
         size = Array3f(*map(float, self.voxel_size))
         lo, hi = pos * size, (pos + 1.0) * size
         # Slab test. A ray parallel to a slab has infinite distances outside it and NaN
@@ -348,7 +343,7 @@ class SDFGrid(PrimitiveCloud):
 
     def surface(self, ray, t: Float, active) -> dict:
         prim = self.hit_prim(ray, t, active)
-        _, pos, f = self._voxel(prim, active)
+        pos, f = self._voxel(prim, active)
         inv_s = Array3f(*map(float, self.inv_scale))
         local_p = dr.fma(ray(t), inv_s, Array3f(*map(float, self.inv_offset)))
         res = Array3f(*[float(r - 1) for r in self.res])
@@ -362,61 +357,53 @@ class SDFGrid(PrimitiveCloud):
 
     def _smooth(self, p: Array3f, active) -> Array3f:
         """The smooth shading normal at object-space ``p`` (Hansson-Söderlund et al.
-        2022, sec. 5): the trilinear blend of the gradients of the eight voxels about
-        the sample nearest to ``p``, each a finite difference across the voxel along
-        one axis of the function at ``p``'s position along the other two."""
+        2022, sec. 5): the trilinear blend, by ``p``'s position relative to their
+        centres, of the normalised gradients of the eight voxels about the sample
+        nearest to ``p``; a voxel's gradient along an axis is the difference of the
+        function across it, on its two faces, at ``p``'s other two coordinates.
+
+        Along axis a the eight voxels start at sample plane v or v + 1 (v + 1 the plane
+        nearest to p), so only two differences occur: d0 = F(v + 1) - F(v) and
+        d1 = F(v + 2) - F(v + 1), F(k) the function on plane k at p's other
+        coordinates (bilinear in the cell about p). A plane beyond the grid is its last
+        (the difference there is 0), and a voxel below the grid gets weight 0."""
         nx, ny, nz = self.res
-        n_max = [nx - 1, ny - 1, nz - 1]
+        last = [nx - 1, ny - 1, nz - 1]
         res = [float(r - 1) for r in self.res]
         q = [p.x * res[0], p.y * res[1], p.z * res[2]]
-        # v: lower corner of the eight voxels; uvw: p relative to their centres.
         v = [Int32(dr.round(c)) - 1 for c in q]
-        uvw = [q[a] - Float(v[a]) - 0.5 for a in range(3)]
-        # The cell holding p, and p's position in it.
-        cell = [dr.minimum(dr.maximum(Int32(dr.floor(q[a])), 0), n_max[a] - 1)
-                for a in range(3)]
+        # The cell about p along each axis, and p's position in it.
+        cell = [dr.clip(Int32(dr.floor(q[a])), 0, last[a] - 1) for a in range(3)]
         w = [q[a] - Float(cell[a]) for a in range(3)]
 
-        def sample(idx):
-            i = [dr.minimum(dr.maximum(idx[a], 0), n_max[a]) for a in range(3)]
-            return dr.gather(Float, self.grid, UInt32((i[2] * ny + i[1]) * nx + i[0]),
-                             active)
-
-        def plane(a, k):
-            """The function on sample plane k along axis a, at p's other coordinates."""
+        def on_plane(a: int, k: Int32) -> Float:
+            """F(k) along axis a: the bilinear interpolant on sample plane k."""
             b, c = (a + 1) % 3, (a + 2) % 3
-            vals = []
+            corners = []
             for i in range(4):
                 idx = [None] * 3
-                idx[a], idx[b], idx[c] = k, cell[b] + (i & 1), cell[c] + (i >> 1)
-                vals.append(sample(idx))
-            return _bilerp(vals, w[b], w[c])
+                idx[a] = dr.clip(k, 0, last[a])
+                idx[b], idx[c] = cell[b] + (i & 1), cell[c] + (i >> 1)
+                corners.append(dr.gather(Float, self.grid,
+                                         UInt32((idx[2] * ny + idx[1]) * nx + idx[0]),
+                                         active))
+            return _bilerp(corners, w[b], w[c])
 
-        # Differences across the lower (d0) and upper (d1) voxels along each axis: one
-        # spans p's cell, the other reaches the next sample plane beyond it (zero at the
-        # grid's boundary, where the index is clamped).
         d0, d1 = [], []
         for a in range(3):
-            upper = cell[a] != v[a]
-            g0, g1 = plane(a, cell[a]), plane(a, cell[a] + 1)
-            gq = plane(a, cell[a] + dr.select(upper, -1, 2))
-            dc = g1 - g0
-            dq = dr.select(upper, g0 - gq, gq - g1)
-            d0.append(dr.select(upper, dq, dc) * res[a])
-            d1.append(dr.select(upper, dc, dq) * res[a])
-        # Voxels outside the grid get weight 0.
+            f0, f1, f2 = (on_plane(a, v[a] + k) for k in range(3))
+            d0.append((f1 - f0) * res[a])
+            d1.append((f2 - f1) * res[a])
         inside = [v[a] >= 0 for a in range(3)]
-        uvw = [dr.select(inside[a], uvw[a], 1.0) for a in range(3)]
-        n = []
+        # Weight of the upper voxels along each axis (1 where the lower is outside).
+        uvw = [dr.select(inside[a], q[a] - Float(v[a]) - 0.5, 1.0) for a in range(3)]
+        blend = Array3f(0.0)
         for i in range(8):
-            hi = [(i >> a) & 1 == 1 for a in range(3)]
-            g = Array3f(*[d1[a] if hi[a] else d0[a] for a in range(3)])
-            keep = Bool(True)
+            upper = [(i >> a) & 1 == 1 for a in range(3)]
+            g = dr.normalize(Array3f(*[d1[a] if upper[a] else d0[a] for a in range(3)]))
+            weight = Float(1.0)
             for a in range(3):
-                if not hi[a]:
-                    keep &= inside[a]
-            n.append(dr.select(keep, dr.normalize(g), Array3f(0.0)))
-        x0 = [_lerp(n[2 * k], n[2 * k + 1], uvw[0]) for k in range(4)]
-        y0 = [_lerp(x0[0], x0[1], uvw[1]), _lerp(x0[2], x0[3], uvw[1])]
-        blend = _lerp(y0[0], y0[1], uvw[2])
+                weight *= uvw[a] if upper[a] else dr.select(inside[a], 1.0 - uvw[a], 0.0)
+            # (A voxel below the grid may have no gradient: 0 * NaN.)
+            blend += dr.select(weight > 0, g * weight, Array3f(0.0))
         return dr.normalize(blend * Array3f(*map(float, self.inv_scale)))

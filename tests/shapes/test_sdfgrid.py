@@ -1,6 +1,7 @@
 """``sdfgrid``: hits, normals and voxels against Mitsuba's ``sdfgrid`` on random rays
-(a sphere's distance and a less regular function, both shading normals, ``to_world``,
-``.vol`` files, an instance), non-cubic grids against the exact zero set, and bad input."""
+(a sphere's distance, a less regular function, a surface cut by the grid's faces, both
+shading normals, ``to_world``, ``.vol`` files, an instance), non-cubic grids against the
+exact zero set, and bad input."""
 import numpy as np
 import pytest
 
@@ -17,12 +18,14 @@ FIELDS = ("t", "p", "n", "sh_frame.n", "sh_frame.s", "sh_frame.t", "wi", "uv", "
           "dp_dv")
 
 
-def samples(shape, bumps: float = 0.0) -> np.ndarray:
+def samples(shape, bumps: float = 0.0, centre=(0.5, 0.5, 0.5),
+            radius: float = 0.3) -> np.ndarray:
     """(zres, yres, xres, 1) float32 samples at i / (res - 1): the distance to the
-    sphere of radius 0.3 about the cube's centre, plus ``bumps`` times a product of
+    sphere of ``radius`` about ``centre`` (x, y, z), plus ``bumps`` times a product of
     sines (a function that is no distance, with saddles in some voxels)."""
     z, y, x = np.meshgrid(*[np.linspace(0, 1, n) for n in shape], indexing="ij")
-    f = np.sqrt((x - 0.5) ** 2 + (y - 0.5) ** 2 + (z - 0.5) ** 2) - 0.3
+    cx, cy, cz = centre
+    f = np.sqrt((x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2) - radius
     f += bumps * np.sin(9 * x) * np.cos(7 * y + 2 * z)
     return f[..., None].astype(np.float32)
 
@@ -83,13 +86,19 @@ def assert_voxels_hold_the_hits(scene, o, d, si, ref):
     assert np.array_equal(ours[ok], np.floor(q[ok]).astype(int))
 
 
+GRIDS = {"sphere": samples((24, 24, 24)), "bumps": samples((24, 24, 24), 0.05),
+         # Cut by the grid's faces x = 0 and z = 1: the smooth normals' voxels about
+         # samples on the boundary lie partly outside the grid.
+         "boundary": samples((24, 24, 24), 0.02, (0.05, 0.5, 0.95), 0.45)}
+
+
 @pytest.mark.parametrize("normals", ["smooth", "analytic"])
-@pytest.mark.parametrize("bumps", [0.0, 0.05], ids=["sphere", "bumps"])
-def test01_hits_match_mitsuba(mi, normals, bumps):
+@pytest.mark.parametrize("grid", sorted(GRIDS))
+def test01_hits_match_mitsuba(mi, normals, grid):
     """Hit or miss, t, p, the normal, the shading frame (Duff et al.'s about the
     shading normal, both modes), wi, zero uv and tangents agree with Mitsuba's
-    ``sdfgrid`` on a 24³ grid, from outside and from inside; the voxel hit holds
-    Mitsuba's hit point.
+    ``sdfgrid`` on 24³ grids (a sphere's distance, bumps, a sphere cut by the grid's
+    faces), from outside and from inside; the voxel hit holds Mitsuba's hit point.
 
     Both renderers run the same float32 regula falsi in a voxel, which stops once its
     bracket is narrower than NUM_SOLVE_EPSILON (1e-5) or after 51 steps; roundings
@@ -97,9 +106,9 @@ def test01_hits_match_mitsuba(mi, normals, bumps):
     estimate within that bracket, so t is compared to 1e-5; every other field to 2e-4.
     The largest differences seen: t 3.3e-6, the others 1.8e-5 (on an AVX-512 Xeon,
     with gptrace's native and its AVX2 code)."""
-    plugin = {"type": "sdfgrid", "grid": samples((24, 24, 24), bumps), "normals": normals}
+    plugin = {"type": "sdfgrid", "grid": GRIDS[grid], "normals": normals}
     ours, si, ref, o, d = both(mi, plugin)
-    assert_interactions_match(si, ref, fields=FIELDS, min_hits=1500)
+    assert_interactions_match(si, ref, fields=FIELDS, min_hits=1000)
     ok = np.asarray(si.valid) & np.asarray(ref.is_valid())
     assert np.abs(np.asarray(si.t)[ok] - np.asarray(ref.t)[ok]).max() <= NUM_SOLVE_EPSILON
     assert_voxels_hold_the_hits(ours, o, d, si, ref)
