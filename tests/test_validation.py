@@ -75,6 +75,15 @@ def test_every_supported_plugin_is_covered():
     assert not missing, f"plugins no validation scene covers: {sorted(missing)}"
 
 
+def test_the_quick_suite_leaves_out_full_only_entries_unless_named():
+    full_only = [e for e in suite.SUITE if e.full_only]
+    assert full_only, "no entry is full-only: this test checks nothing"
+    quick, full = suite.selected(mode="quick"), suite.selected(mode="full")
+    assert full == suite.SUITE and not set(map(id, full_only)) & set(map(id, quick))
+    assert len(quick) + len(full_only) == len(full)
+    assert suite.selected([full_only[0].name], "quick") == [full_only[0]]
+
+
 @pytest.mark.parametrize("entry", [e for e in suite.SUITE if e.available],
                          ids=lambda e: e.name)
 def test_entry_contains_what_it_claims(entry):
@@ -111,6 +120,8 @@ def test_mitsuba_reads_the_serialized_meshes(mi):
 def test_quick_suite_against_mitsuba(entry, mi):
     if not entry.available:
         pytest.skip(f"scene file not available: {entry.scene}")
+    if entry.full_only:
+        pytest.skip(f"validated with --full only: {entry.full_only}")
     v = suite.run_entry(entry, "quick")
     if entry.known_issue:
         if not v.passed:

@@ -38,6 +38,7 @@ class Entry:
     ref_integrator: object = "same"  # Mitsuba's, where it differs (None: the scene's own)
     block: int = DEFAULT_BLOCK
     known_issue: str | None = None  # a renderer disagreement found and not yet fixed
+    full_only: str | None = None    # why the quick suite (CI) leaves it out, unless named
     ref_params: dict = field(default_factory=dict)  # $name overrides for the reference only
 
     @property
@@ -113,7 +114,9 @@ SUITE: list[Entry] = [
     # the film and spp: fewer, longer passes.
     Entry("instances", "instances.xml",
           _CORE + ["instance", "shapegroup", "obj", "cube", "rectangle", "area", "box"],
-          quick={"spp": 128, "passes": 4}, full={"spp": 256, "passes": 8}),
+          quick={"spp": 128, "passes": 4}, full={"spp": 256, "passes": 8},
+          full_only="its quick run takes 6 minutes, nearly all of them Mitsuba's; "
+                    "instances-few covers the same plugins"),
     *[Entry(glass, f"{glass}.xml", _CORE + [glass, "checkerboard", "sphere", "rectangle",
                                             "area", "constant", "box"])
       for glass in ("dielectric", "thindielectric")],
@@ -411,10 +414,11 @@ def plugins_in(entry: Entry, mode: str = "quick") -> set[str]:
     return found
 
 
-def selected(names=None) -> list[Entry]:
-    """Entries by name (all when ``names`` is empty); unknown names raise KeyError."""
+def selected(names=None, mode: str = "full") -> list[Entry]:
+    """Entries by name; with no ``names``, all of them, less the ``full_only`` ones in
+    quick mode. Unknown names raise KeyError."""
     if not names:
-        return list(SUITE)
+        return [e for e in SUITE if mode == "full" or not e.full_only]
     missing = [n for n in names if n not in BY_NAME]
     if missing:
         raise KeyError(f"unknown suite scene(s) {', '.join(missing)}; "
@@ -452,7 +456,7 @@ def run_suite(mode: str = "quick", names=None, outdir=None, alpha: float = DEFAU
     from . import report
     records = []
     t0 = time.perf_counter()
-    for e in selected(names):
+    for e in selected(names, mode):
         if not e.available:
             rec = {"name": e.name, "skipped": f"scene file not found: {e.scene}"}
             records.append(rec)
