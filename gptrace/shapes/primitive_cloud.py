@@ -6,8 +6,9 @@ A subclass sets ``self.bvh`` and implements ``_hit_t(ray, prim, t_max, active)``
 distance of primitive ``prim``'s hit in (0, t_max) or inf, for the ray
 :meth:`~PrimitiveCloud.primitive_ray` makes of the scene's (by default that ray). Its
 kernels read its own buffers, so each such shape has a kernel of its own
-(:meth:`~PrimitiveCloud.static_key`). None has an area or sampling routines (Mitsuba's
-sample zero points of zero density), so no emitter or sensor may sit on one.
+(:meth:`~PrimitiveCloud.static_key`). None is sampled: each refuses an emitter or a
+sensor, and its samples are zero points of zero density, as Mitsuba's ellipsoids and
+sdfgrid sample.
 """
 from __future__ import annotations
 
