@@ -48,6 +48,9 @@ class ShapeGroupPlugin(Shape):
                 self._add(props, key, member)
         if not self.shapes:
             raise props.error("a shapegroup needs at least one shape")
+        # Computed once: every instance of the group asks for it.
+        lo, hi = zip(*(s.bbox() for s in self.shapes))
+        self._box = np.min(lo, axis=0), np.max(hi, axis=0)
 
     def _add(self, props, key: str, shape) -> None:
         """Shape ``shape`` (declared as ``key``) into the group, if Mitsuba allows it."""
@@ -65,8 +68,7 @@ class ShapeGroupPlugin(Shape):
 
     def bbox(self):
         """The box of the group's shapes, in the group's space."""
-        lo, hi = zip(*(s.bbox() for s in self.shapes))
-        return np.min(lo, axis=0), np.max(hi, axis=0)
+        return self._box
 
     def surface_area(self) -> float:
         return float(sum(s.surface_area() for s in self.shapes))
