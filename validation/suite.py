@@ -224,6 +224,8 @@ SUITE: list[Entry] = [
                                                               "area", "box"]),
     Entry("mask", "mask.xml", _CORE + ["mask", "twosided", "checkerboard", "roughconductor",
                                        "rectangle", "sphere", "cube", "area", "constant", "box"]),
+    Entry("hair", "hair.xml", _CORE + ["hair", "cylinder", "rectangle", "area", "constant",
+                                       "box"]),
     Entry("blendbsdf", "blendbsdf.xml",
           _CORE + ["blendbsdf", "checkerboard", "roughconductor", "roughplastic", "rectangle",
                    "sphere", "area", "constant", "box"]),

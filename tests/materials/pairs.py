@@ -276,11 +276,12 @@ def reciprocal(bsdf, n: int = N, seed: int = 10, uv=None):
     return f_io, f_oi
 
 
-def assert_per_lane(bsdfs, n: int, groups: int = 1, seed: int = 8, geo=None):
+def assert_per_lane(bsdfs, n: int, groups: int = 1, seed: int = 8, geo=None,
+                    rtol: float = 1e-6, atol: float = 1e-7):
     """The BSDFs bound to shapes 0, 1, ... of one table run in ``groups`` kernels, and on
     each lane (shape = lane mod their number; random wi, wo, uv and geometry ``geo``)
     eval, pdf and sample give what that lane's BSDF gives alone: the same float32
-    arithmetic (1e-6 relative)."""
+    arithmetic (``rtol``, default 1e-6 relative)."""
     table = BSDFTable(bsdfs, bsdfs)
     assert len(table.table.groups) == groups
     wo = array3(directions(n, seed + 1))
@@ -296,7 +297,7 @@ def assert_per_lane(bsdfs, n: int, groups: int = 1, seed: int = 8, geo=None):
         for a, b, where in ((value, v1, here), (pdf, p1, here), (weight, w1, here),
                             (bs.pdf, bs1.pdf, here), (bs.wo, bs1.wo, drawn),
                             (bs.null, bs1.null, drawn)):
-            assert np.allclose(lanes(a, n)[where], lanes(b, n)[where], rtol=1e-6, atol=1e-7)
+            assert np.allclose(lanes(a, n)[where], lanes(b, n)[where], rtol=rtol, atol=atol)
 
 
 # --- BSDFs the composites' tests nest ---------------------------------------------------
