@@ -41,7 +41,8 @@ pigment concentrations, σa = eumelanin (0.419, 0.697, 1.37) + pheomelanin (0.18
 1.05) (d'Eon et al. 2011), or instead ``sigma_a`` (a float, an rgb or a texture; not
 with a pigment) times ``scale`` (1), in inverse fibre radii; ``int_ior`` (amber) and
 ``ext_ior`` (air), numbers or names, whose quotient is η; ``longitudinal_roughness`` and
-``azimuthal_roughness`` (0.3 each, in [0, 1]); ``scale_tilt`` (2, degrees). Negative
+``azimuthal_roughness`` (0.3 each, in [0, 1]; at 0 the lobes are deltas, and the value,
+density and samples are 0, as in Mitsuba); ``scale_tilt`` (2, degrees). Negative
 absorption, concentrations or scale, which Mitsuba accepts, are refused.
 """
 from __future__ import annotations

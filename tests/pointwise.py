@@ -132,7 +132,8 @@ def bsdf_rows(mi) -> list[Row]:
     from tests.adapters import random_directions
     from tests.materials import pairs
     from tests.materials import (glass, test_blendbsdf, test_bumpmap, test_conductor,
-                                 test_diffuse, test_dielectric, test_mask, test_normalmap,
+                                 test_diffuse, test_dielectric, test_hair, test_mask,
+                                 test_normalmap,
                                  test_plastic, test_principled, test_principledthin,
                                  test_roughconductor, test_roughdielectric,
                                  test_roughplastic, test_thindielectric, test_twosided)
@@ -181,6 +182,10 @@ def bsdf_rows(mi) -> list[Row]:
         "delta-lobe samples left out: Mitsuba adds the other BSDF's density and value to "
         "them (see Disagreements found)")
     metal_family("null", [{"type": "null"}], (1, 2, 1, 3))
+    metal_family("hair", [{"type": "hair", **c} for c in test_hair.CASES.values()],
+                 (1, 2, 3, 6)).note = ("Mitsuba's samples of its p = 3 lobe, all in the "
+                                       "fibre's cross section, differ (see Disagreements "
+                                       "found)")
 
     def glass_family(name, cases: dict, offset=0, keep=lambda d: True, **kw):
         """The glass tests' inputs: seed = the length of the case's name (+ offset)."""
