@@ -105,6 +105,8 @@ SUITE: list[Entry] = [
     Entry("sdfgrid-medium", "sdfgrid-medium.xml",
           _VOLPATH + ["sdfgrid", "homogeneous", "hg", "dielectric", "spot", "constant",
                       "rectangle", "box"]),
+    Entry("linearcurve", "linearcurve.xml",
+          _CORE + ["linearcurve", "roughplastic", "rectangle", "area", "box"]),
     Entry("ellipsoidsmesh", "ellipsoidsmesh.xml",
           _CORE + ["ellipsoidsmesh", "rectangle", "area", "box"]),
     Entry("instances-few", "instances-few.xml",

@@ -1,6 +1,6 @@
 """Analytic shapes made of many primitives, each with a BVH of its own over the
 primitives' boxes (:class:`~gptrace.accel.box_bvh.BoxBVH`): ``ellipsoids``,
-``ellipsoidsmesh``, ``sdfgrid``.
+``ellipsoidsmesh``, ``sdfgrid``, ``linearcurve``.
 
 A subclass sets ``self.bvh`` and implements ``_hit_t(ray, prim, t_max, active)``, the
 distance of primitive ``prim``'s hit in (0, t_max) or inf, for the ray
@@ -8,7 +8,7 @@ distance of primitive ``prim``'s hit in (0, t_max) or inf, for the ray
 kernels read its own buffers, so each such shape has a kernel of its own
 (:meth:`~PrimitiveCloud.static_key`). None is sampled: each refuses an emitter or a
 sensor, and its samples are zero points of zero density, as Mitsuba's ellipsoids and
-sdfgrid sample.
+sdfgrid sample (Mitsuba's linearcurve cannot sample at all).
 """
 from __future__ import annotations
 
