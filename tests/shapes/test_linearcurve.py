@@ -1,6 +1,6 @@
 """``linearcurve``: hits against the exact (float64) surface and against Mitsuba's
 ``linearcurve`` on random rays, ``to_world``, rays from inside, the curve file's errors,
-the validation scene's curve file, and its render."""
+the validation scene's curve file, its render, and segments without a cone."""
 import importlib.util
 
 import numpy as np
@@ -212,3 +212,18 @@ def test06_generated_curves_are_up_to_date():
 
 def test07_image_mean_matches_mitsuba(mi):
     assert_image_mean_matches(mi, "linearcurve.xml")
+
+
+@pytest.mark.parametrize("points", [
+    [[0, 0, 0, 0.5], [0.2, 0, 0, 0.1], [1, 0.3, 0, 0.1]],    # a sphere holding the next
+    [[0, 0, 0, 0.05], [0.2, 0, 0, 0.5], [1, 0.3, 0, 0.1]],   # one held by the next
+    [[0, 0, 0, 0.1], [1, 0, 0, 0.1], [0.1, 0.2, 0, 0.1]],    # a joint turning back
+], ids=["shrinking", "growing", "sharp-turn"])
+def test08_degenerate_segments_match_mitsuba(mi, tmp_path, points):
+    """Segments with no cone (one end sphere inside the other) and a joint whose
+    segments overlap: as Mitsuba's, to ``assert_interactions_match``'s tolerances (the
+    largest difference seen: 2.4e-5, in the normal)."""
+    path = write_curves(tmp_path / "c.txt", [np.array(points, float)])
+    ours, theirs = load_curves_both(mi, {"type": "linearcurve", "filename": path})
+    si, ref = intersect_both(mi, ours, theirs, *random_rays(4000, *ours.shapes.bbox()))
+    assert_interactions_match(si, ref, fields=FIELDS, min_hits=2000)
