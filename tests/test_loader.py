@@ -21,11 +21,11 @@ BOX = """
 
 
 def test01_unsupported_plugin_names_file_line_and_plugin(tmp_path):
-    p = xml_scene(BOX + '<shape type="sphere">\n<bsdf type="hair"/>\n</shape>', tmp_path)
+    p = xml_scene(BOX + '<shape type="sphere">\n<bsdf type="pplastic"/>\n</shape>', tmp_path)
     with pytest.raises(SceneError) as e:
         load_file(p)
     msg = str(e.value)
-    assert f'{p}:7 <bsdf type="hair">' in msg and "bsdf 'hair'" in msg
+    assert f'{p}:7 <bsdf type="pplastic">' in msg and "bsdf 'pplastic'" in msg
 
 
 def test02_unknown_parameter_is_an_error_not_ignored(tmp_path):

@@ -68,5 +68,5 @@ def test03_mitsuba_plugins_are_mitsubas(mi):
         assert all(manager.plugin_type(name) in (mi.ObjectType.Unknown,
                                                  getattr(mi.ObjectType, kinds[kind]))
                    for name in ours), kind
-    assert registry.is_mitsuba_only("bsdf", "hair")
+    assert registry.is_mitsuba_only("bsdf", "pplastic")
     assert registry.kind_of("cylinder") == "shape" and registry.kind_of("conductor") == "bsdf"

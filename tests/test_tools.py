@@ -102,7 +102,7 @@ SCENE = """<scene version="3.0.0">
     <transform name="to_world"><lookat origin="0,0,5" target="0,0,0" up="0,1,0"/></transform>
     <film type="hdrfilm"><integer name="width" value="64"/><integer name="height" value="32"/></film>
   </sensor>
-  <shape type="sphere"><float name="radius" value="2"/><bsdf type="hair"/></shape>
+  <shape type="sphere"><float name="radius" value="2"/><bsdf type="pplastic"/></shape>
   <shape type="teapot"/>
   <shape type="cube">
     <transform name="to_world"><translate x="5"/></transform>
@@ -120,9 +120,9 @@ def test05_info_describes_a_scene_gptrace_cannot_render(tmp_path, capsys):
     rc, out, _ = run(capsys, "info", path, "--json")
     assert rc == 0
     info = json.loads(out)
-    assert info["plugins"] == {"bsdf hair": 1, "film hdrfilm": 1, "sensor thinlens": 1,
+    assert info["plugins"] == {"bsdf pplastic": 1, "film hdrfilm": 1, "sensor thinlens": 1,
                                "shape cube": 2, "shape sphere": 1, "shape teapot": 1}
-    assert info["unsupported"] == [f"{path}:7 <bsdf type=\"hair\">: bsdf 'hair'",
+    assert info["unsupported"] == [f"{path}:7 <bsdf type=\"pplastic\">: bsdf 'pplastic'",
                                    f"{path}:8 <shape type=\"teapot\">: shape 'teapot'"]
     assert info["triangles"] == 12 and info["analytic_shapes"] == 1
     assert np.allclose(info["bbox"], [[-2, -2, -2], [6, 2, 2]])
