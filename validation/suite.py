@@ -228,6 +228,11 @@ SUITE: list[Entry] = [
                                        "rectangle", "sphere", "cube", "area", "constant", "box"]),
     Entry("hair", "hair.xml", _CORE + ["hair", "cylinder", "rectangle", "area", "constant",
                                        "box"]),
+    # Issue 20: the parameters Mitsuba reads as textures, textured together.
+    Entry("textured-params", "textured-params.xml",
+          _CORE + ["roughconductor", "roughdielectric", "roughplastic", "principled",
+                   "principledthin", "blendbsdf", "mask", "checkerboard", "bitmap",
+                   "rectangle", "sphere", "area", "constant", "box"]),
     Entry("blendbsdf", "blendbsdf.xml",
           _CORE + ["blendbsdf", "checkerboard", "roughconductor", "roughplastic", "rectangle",
                    "sphere", "area", "constant", "box"]),
