@@ -21,16 +21,26 @@ from .core.color import srgb_encode
 METADATA_PREFIX = "gptrace:"
 
 
+def plain_file_mode() -> int:
+    """The permissions ``open(path, "w")`` gives a new file (0666 less the umask):
+    ``mkstemp``'s own 0600 would make a render readable by its owner only."""
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
 @contextlib.contextmanager
 def atomic_path(path):
     """A temporary path beside ``path`` to write to; on success it replaces ``path``,
-    on any exception it is removed and ``path`` is left as it was."""
+    with a new file's usual permissions (:func:`plain_file_mode`); on any exception it
+    is removed and ``path`` is left as it was."""
     path = os.fspath(path)
     folder, name = os.path.split(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
     os.close(fd)
     try:
         yield tmp
+        os.chmod(tmp, plain_file_mode())
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):

@@ -160,3 +160,23 @@ def test06_render_command_writes_metadata_and_the_chosen_preview(tmp_path):
     rgb = np.stack([ch[c] for c in "RGB"], -1)
     png = np.asarray(Image.open(tmp_path / "box.png"))
     assert np.array_equal(png, preview_8bit(rgb, 1.0, "agx"))
+
+
+def test07_outputs_get_a_new_files_usual_permissions(tmp_path):
+    """The atomic writes (EXR, PNG, checkpoint) leave 0666 less the umask, as
+    ``open(path, "w")`` does, not the temporary file's 0600."""
+    from gptrace.render.checkpoint import ARRAYS, Checkpoint
+
+    old = os.umask(0o022)
+    try:
+        write_exr(tmp_path / "a.exr", {"R": np.zeros((2, 3), np.float32)})
+        write_png(tmp_path / "a.png", np.zeros((2, 3, 3), np.float32))
+        cp = Checkpoint(str(tmp_path / "a.checkpoint"), {"scene": "x"})
+        cp.write({k: np.zeros(4, np.float32) for k in ARRAYS}, {})
+        plain = tmp_path / "plain"
+        plain.write_bytes(b"")
+        for name in ("a.exr", "a.png", "a.checkpoint"):
+            assert (tmp_path / name).stat().st_mode & 0o777 == 0o644, name
+        assert plain.stat().st_mode & 0o777 == 0o644
+    finally:
+        os.umask(old)

@@ -43,6 +43,8 @@ import tempfile
 
 import numpy as np
 
+from ..image_io import plain_file_mode
+
 FORMAT = 3
 SUFFIX = ".checkpoint"
 ARRAYS = ("sums", "resid", "cross", "wsq", "bad")
@@ -141,6 +143,7 @@ class Checkpoint:
                          **{k: np.ascontiguousarray(arrays[k]) for k in ARRAYS})
                 f.flush()
                 os.fsync(f.fileno())
+            os.chmod(tmp, plain_file_mode())
             os.replace(tmp, self.path)
         except BaseException:
             if os.path.exists(tmp):
