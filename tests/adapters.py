@@ -180,11 +180,11 @@ class EmitterAdapter:
 # --- Mitsuba 3 ---------------------------------------------------------------------------
 
 def mi_dict(mi, d):
-    """A scene dict for ``mi.load_dict``: every gptrace ``Transform`` (or 4x4 array under
-    ``to_world``) becomes a ``mi.ScalarTransform4f``."""
+    """A scene dict for ``mi.load_dict``: every gptrace ``Transform`` (or 4x4 array) under
+    ``to_world`` or ``to_uv`` becomes a ``mi.ScalarTransform4f``."""
     if isinstance(d, dict):
         return {k: (mi.ScalarTransform4f(np.asarray(Transform.coerce(v).matrix).tolist())
-                    if k == "to_world" else mi_dict(mi, v)) for k, v in d.items()}
+                    if k in ("to_world", "to_uv") else mi_dict(mi, v)) for k, v in d.items()}
     return d
 
 

@@ -39,8 +39,9 @@ AUDIT = [
     ("bsdf", "roughconductor", "alpha_v", "texture", {"alpha_u": 0.1}),
     *[("bsdf", p, q, "texture", {}) for p in ("dielectric", "thindielectric", "roughdielectric")
       for q in ("specular_reflectance", "specular_transmittance")],
-    *[("bsdf", p, q, "ior", {}) for p in ("dielectric", "thindielectric", "roughdielectric",
-                                         "plastic", "roughplastic") for q in ("int_ior", "ext_ior")],
+    *[("bsdf", p, q, "ior", {})
+      for p in ("dielectric", "thindielectric", "roughdielectric", "plastic", "roughplastic")
+      for q in ("int_ior", "ext_ior")],
     ("bsdf", "roughdielectric", "alpha", "texture", {}),
     ("bsdf", "roughdielectric", "alpha_u", "texture", {"alpha_v": 0.1}),
     ("bsdf", "roughdielectric", "alpha_v", "texture", {"alpha_u": 0.1}),

@@ -1,5 +1,6 @@
 """``area``: direction sampling against its own density (χ²) on a sphere, a rectangle and
-a disk, and its samples, densities, weights and radiance against Mitsuba's."""
+a disk, and its samples, densities, weights and radiance, uniform and textured, against
+Mitsuba's."""
 import functools
 
 import numpy as np
@@ -12,6 +13,7 @@ from gptrace.loader import load_dict
 from ..adapters import (ALPHA, EmitterAdapter, columns, emitter_samples_both,
                         interaction_at, intersect_both, load_both, mi_pdf_towards, numpy3,
                         ours_pdf_towards, random_rays, uniform, unit)
+from ..agreement import DISCRETE, assert_agree
 from ..chi2 import chi2_direction_points
 
 LE = [1.0, 2.0, 3.0]
@@ -184,3 +186,35 @@ def test08_chi2_has_power():
     adapter = EmitterAdapter(scene("inside"), CENTER + np.array([0.3, -0.2, 0.25]))
     d = adapter.sample(200_000)[2]
     assert chi2_direction_points(d, lambda w: dr.full(Float, 1 / (4 * np.pi), dr.width(w))) < 1e-6
+
+
+@pytest.mark.parametrize("kind", ["sphere", "disk"])
+def test09_textured_radiance_matches_mitsuba(mi, kind):
+    """A checkerboard radiance (issue 20). Mitsuba samples a spatially varying radiance
+    by the texture's uv (uniform, for a checkerboard) mapped onto the shape
+    (``src/emitters/area.cpp``), gptrace by the shape's own density, so their points
+    differ: each of gptrace's samples carries, as weight times density, the radiance
+    Mitsuba's emitter gives where the ray towards it meets the light, and so does any
+    ray, to 1e-6 but on 0.1 % of the lanes (a point on a square's edge); both colours
+    occur."""
+    colours = np.array([[1.0, 0.8, 0.6], [0.1, 0.3, 0.5]])
+    checker = {"type": "checkerboard", "to_uv": scale([4.0, 4.0, 1.0]),
+               "color0": {"type": "rgb", "value": colours[0].tolist()},
+               "color1": {"type": "rgb", "value": colours[1].tolist()}}
+    shape = dict(SHAPES[kind], emitter={"type": "area", "radiance": checker})
+    ours, theirs = load_both(mi, {"light": shape})
+    ref_p = front_points(kind, 3000, seed=4)
+    ds, weight, _, _ = emitter_samples_both(mi, ours, theirs, ref_p)
+    le = numpy3(weight) * np.asarray(ds.pdf)[:, None]
+    which = [np.all(np.isclose(le, c, rtol=2e-5), axis=1) for c in colours]
+    assert np.all(which[0] | which[1]) and min(which[0].mean(), which[1].mean()) > 0.2
+
+    lo, hi = ours.shapes.bbox()
+    towards = (ref_p, numpy3(ds.d))
+    for o, d, sampled in (towards + (True,), random_rays(4000, lo, hi) + (False,)):
+        si, si_ref = intersect_both(mi, ours, theirs, o, d)
+        Le_ref = columns(si_ref.emitter(theirs).eval(si_ref, si_ref.is_valid()))
+        Le = le if sampled else numpy3(ours.eval_emitter(si))
+        both = np.asarray(si_ref.is_valid()) & (sampled | np.asarray(si.valid))
+        assert both.mean() > (0.999 if sampled else 0.3)
+        assert_agree(Le[both], Le_ref[both], 1e-6, 0, "radiance", DISCRETE)

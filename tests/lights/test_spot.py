@@ -11,7 +11,7 @@ from gptrace.lights.spot import SpotLight
 from gptrace.loader import load_dict, load_plugin
 
 from ..adapters import (columns, emitter_samples_both, frame_towards, interaction_at,
-                        intersect_both, mi_dict, mi_interaction, numpy3, random_directions,
+                        intersect_both, load_both, mi_interaction, numpy3, random_directions,
                         uniform, unit)
 
 ORIGIN, TARGET, UP = np.array([0.3, 1.5, -0.2]), np.array([0.0, 0.0, 0.1]), [0.0, 0.0, 1.0]
@@ -35,20 +35,11 @@ def spot(cutoff=None, beam=None, **params):
     return d
 
 
-def with_to_uv(mi, scene: dict, to_uv: np.ndarray) -> dict:
-    """The Mitsuba dict of ``scene`` whose spot ``light`` projects a checkerboard with
-    the texture transform ``to_uv`` (``mi_dict`` converts only ``to_world``)."""
-    m = mi_dict(mi, scene)
-    m["light"]["texture"]["to_uv"] = mi.ScalarTransform4f(np.asarray(to_uv).tolist())
-    return m
-
-
 def load_pair(mi, light: dict, to_uv=None):
-    scene = {"type": "scene", "light": light, "ball": BALL}
+    """Both renderers' scenes of ``light`` and the ball; ``to_uv``: its texture's."""
     if to_uv is not None:
         light["texture"]["to_uv"] = to_uv
-        return load_dict(scene), mi.load_dict(with_to_uv(mi, scene, to_uv))
-    return load_dict(scene), mi.load_dict(mi_dict(mi, scene))
+    return load_both(mi, {"light": light, "ball": BALL})
 
 
 def reference_points(n: int, seed: int, spread: float = 1.0) -> np.ndarray:
@@ -184,8 +175,7 @@ def test05_two_spots_gathered_per_lane(mi):
     a = spot(35.0, 10.0)
     b = {"type": "spot", "intensity": 5.0, "cutoff_angle": 50.0,
          "to_world": look_at([-0.5, 1.0, 0.4], [0.2, 0.0, 0.0], [0, 1, 0])}
-    scene = {"type": "scene", "a_light": a, "b_light": b, "ball": BALL}
-    ours, theirs = load_dict(scene), mi.load_dict(mi_dict(mi, scene))
+    ours, theirs = load_both(mi, {"a_light": a, "b_light": b, "ball": BALL})
     assert len(ours.emitters.table.groups) == 1 and ours.emitters.count == 2
     ref_p = reference_points(20_000, 7, spread=0.5)
     _, u = uniform(len(ref_p), 8)
