@@ -228,6 +228,9 @@ SUITE: list[Entry] = [
                                        "rectangle", "sphere", "cube", "area", "constant", "box"]),
     Entry("hair", "hair.xml", _CORE + ["hair", "cylinder", "rectangle", "area", "constant",
                                        "box"]),
+    Entry("measured", "measured.xml", _CORE + ["measured", "twosided", "sphere", "rectangle",
+                                               "area", "constant", "box"],
+          quick={"passes": 4}),
     # Issue 20: the parameters Mitsuba reads as textures, textured together.
     Entry("textured-params", "textured-params.xml",
           _CORE + ["roughconductor", "roughdielectric", "roughplastic", "principled",

@@ -8,12 +8,11 @@ channels of one cell together.
 """
 from __future__ import annotations
 
-import os
 import struct
 
 import numpy as np
 
-from .damage import cut_in_signature, damaged
+from .damage import damaged, read_signed
 
 HEADER = struct.Struct("<3sBiiiii6f")
 SIGNATURE = b"VOL\x03"
@@ -23,13 +22,7 @@ def read_vol(path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(data (zres, yres, xres, channels) float32, bbox lower, bbox upper) of a ``.vol``
     file; ValueError naming the file for anything it cannot read (one that ends early or
     whose sizes do not match its data says it is truncated or corrupt)."""
-    path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise ValueError(f"volume file {path!r} not found")
-    with open(path, "rb") as f:
-        raw = f.read()
-    if not raw.startswith(SIGNATURE) and not cut_in_signature(raw, SIGNATURE):
-        raise ValueError(f"{path}: not a .vol file (header {raw[:4]!r}, expected b'VOL\\x03')")
+    path, raw = read_signed(path, SIGNATURE, "volume", ".vol")
     if len(raw) < HEADER.size:
         raise damaged(path, ".vol", f"{len(raw)} bytes, shorter than the {HEADER.size}-byte "
                                     "header")
