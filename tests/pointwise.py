@@ -186,6 +186,11 @@ def bsdf_rows(mi) -> list[Row]:
                  (1, 2, 3, 6)).note = ("Mitsuba's samples of its p = 3 lobe, all in the "
                                        "fibre's cross section, differ (see Disagreements "
                                        "found)")
+    from tests.materials.bsdf_files import make_bsdfs
+    metal_family("measured", [{"type": "measured", "filename": str(make_bsdfs.OUT / f)}
+                              for f in ("ggx-iso.bsdf", "ggx-aniso.bsdf")],
+                 (1, 2, 3, 6)).note = ("make_bsdfs.py's files; at wi = n Mitsuba turns the "
+                                       "isotropic file's samples by π (its reduction unset)")
 
     def glass_family(name, cases: dict, offset=0, keep=lambda d: True, **kw):
         """The glass tests' inputs: seed = the length of the case's name (+ offset)."""

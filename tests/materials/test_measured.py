@@ -16,7 +16,8 @@ from gptrace.scenes import HERE
 from ..adapters import ALPHA, BSDFAdapter, array3, chi2_p_value, numpy3, unit
 from ..agreement import DISCRETE, assert_agree, assert_same
 from . import bsdf_files
-from .pairs import directions, eval_pdf_local, mi_load, same_sample, sample_local
+from .pairs import (assert_per_lane, directions, eval_pdf_local, mi_load, same_sample,
+                    sample_local)
 
 N = 10_000
 
@@ -142,6 +143,14 @@ def test06_sampling_is_the_density():
                  5 * DISCRETE)
 
 
+def test07_per_lane_files(files, tmp_path):
+    """Files of one layout share a kernel, each lane reading its own file's tables (the
+    instances' tables end to end); another layout gets a kernel of its own."""
+    other = bsdf_files.write(tmp_path / "other.bsdf", alpha_x=0.6)
+    bsdfs = [measured(files["iso"]), measured(other), measured(files["aniso-quarter"])]
+    assert_per_lane(bsdfs, 3 * 512, groups=2)
+
+
 BAD = [
     (lambda p: p.write_bytes(b"tensor_fi"), "truncated or corrupt tensor file", True),
     (lambda p: p.write_bytes(b"not_a_tensor_file_at_all"), "not a tensor file", True),
@@ -171,7 +180,7 @@ BAD = [
 
 
 @pytest.mark.parametrize("make,message,mitsuba_refuses", BAD)
-def test07_bad_files(mi, tmp_path, make, message, mitsuba_refuses):
+def test08_bad_files(mi, tmp_path, make, message, mitsuba_refuses):
     """A malformed file: the error names the file, the field and what is wrong. Mitsuba
     refuses the same files (its messages do not name the field), but negative,
     non-finite or all-zero tables, which it renders, and a file cut off inside its data, which it
@@ -187,7 +196,7 @@ def test07_bad_files(mi, tmp_path, make, message, mitsuba_refuses):
         mi.load_dict({"type": "measured", "filename": str(path)})
 
 
-def test08_error_names_file_element_and_value(tmp_path):
+def test09_error_names_file_element_and_value(tmp_path):
     """A scene whose measured BSDF names a malformed file: file:line, the plugin, the
     .bsdf file and the field."""
     bad = tmp_path / "bad.bsdf"
@@ -202,7 +211,7 @@ def test08_error_names_file_element_and_value(tmp_path):
         load(str(scene))
 
 
-def test09_generated_files_are_up_to_date(tmp_path, monkeypatch):
+def test10_generated_files_are_up_to_date(tmp_path, monkeypatch):
     """``bsdfs/*.bsdf`` are what ``make_bsdfs.py`` writes, byte for byte."""
     monkeypatch.setattr(bsdf_files.make_bsdfs, "OUT", tmp_path)
     bsdf_files.make_bsdfs.main()
