@@ -68,25 +68,6 @@ def unsupported_plugins(scene: dict, source: str = "<dict>") -> list[str]:
     return found
 
 
-def _reads_mesh_buffers(obj, seen=None) -> bool:
-    """Whether plugin ``obj`` or one nested in it reads the scene's merged mesh buffers
-    (``bind_meshes``: a ``mesh_attribute`` texture), which hold no instanced mesh."""
-    from .plugin import Plugin
-    seen = set() if seen is None else seen
-    if id(obj) in seen:
-        return False
-    seen.add(id(obj))
-    if hasattr(obj, "bind_meshes"):
-        return True
-    if isinstance(obj, Plugin):
-        items = vars(obj).values()
-    elif isinstance(obj, dict):
-        items = obj.values()
-    else:
-        items = obj if isinstance(obj, (list, tuple)) else ()
-    return any(_reads_mesh_buffers(v, seen) for v in items)
-
-
 class _Assembly:
     """The plugins of one scene as they are built, and how they are bound."""
 
@@ -166,9 +147,6 @@ class _Assembly:
                 self.default_bsdf[rho] = ctx.build({"type": "diffuse", "reflectance": rho},
                                                    "bsdf", "bsdf")
             bsdf = self.default_bsdf[rho]
-        if getattr(shape, "instanced", False) and _reads_mesh_buffers(bsdf):
-            raise SceneError(f"{shape.where}: a shapegroup's shape whose BSDF reads mesh "
-                             "attributes (mesh_attribute) is not supported yet")
         self.shape_emitter.append(-1)
         if shape.emitter is not None:
             key, d = shape.emitter
@@ -246,10 +224,11 @@ def load_dict(scene: dict, source: str = "<dict>") -> Scene:
     integrator = a.integrator or ctx.build({"type": "path"}, "integrator", "integrator")
 
     shapes = ShapeGroup(a.shapes)
-    # Textures that read the meshes' attributes (mesh_attribute) get the merged buffers.
+    # Textures that read the meshes' attributes (mesh_attribute) get the merged buffers,
+    # the scene's and the shapegroups' (seen through their instances).
     for plugin in list(ctx.built.values()):
         if hasattr(plugin, "bind_meshes"):
-            plugin.bind_meshes(shapes.meshes)
+            plugin.bind_meshes(shapes.meshes, shapes.instances)
     for shape_index, e_index in enumerate(a.shape_emitter):
         if e_index >= 0:
             a.emitters[e_index].attach(shape_index, shapes)

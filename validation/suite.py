@@ -112,6 +112,14 @@ SUITE: list[Entry] = [
     Entry("instances-few", "instances-few.xml",
           _CORE + ["instance", "shapegroup", "obj", "cube", "cylinder", "rectangle", "area",
                    "box"]),
+    # Mitsuba 3.9.1 interpolates a vertex attribute on an instance right only where the
+    # instance is placed by the identity: its reference moves the coloured instance's
+    # turn into the group (the same surface).
+    Entry("instances-attributes", "instances-attributes.xml",
+          _CORE + ["instance", "shapegroup", "mesh_attribute", "ply", "twosided", "rectangle",
+                   "area", "box"],
+          ref_params={"turn": "0", "place": "0, 0, 0", "gturn": "40",
+                      "gplace": "-0.6, 0.45, 0.3"}),
     # Mitsuba 3.9.1 takes about 20 s per render of 1000 instances on 2 cores, whatever
     # the film and spp: fewer, longer passes.
     Entry("instances", "instances.xml",

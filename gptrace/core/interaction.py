@@ -44,9 +44,11 @@ class SurfaceInteraction:
     wi: Array3f = field(default_factory=Array3f)    # incoming direction, shading frame
     shape: UInt32 = field(default_factory=UInt32)   # index of the hit shape in the scene
     prim: UInt32 = field(default_factory=UInt32)    # triangle index within the scene's meshes
+    # (or, on an instance, within its group's meshes)
+    instance: UInt32 = field(default_factory=UInt32)  # the instance hit (InstanceSet index)
     DRJIT_STRUCT = {"valid": Bool, "t": Float, "p": Array3f, "n": Array3f,
                     "sh_frame": Frame, "uv": Array2f, "dp_du": Array3f, "dp_dv": Array3f,
-                    "wi": Array3f, "shape": UInt32, "prim": UInt32}
+                    "wi": Array3f, "shape": UInt32, "prim": UInt32, "instance": UInt32}
 
     def to_world(self, v: Array3f) -> Array3f:
         return self.sh_frame.to_world(v)

@@ -79,6 +79,7 @@ class ShapeGroup:
             t, shape, closer = self.analytic.intersect(ray, t, shape, active)
             on_mesh &= ~closer
         on_instance = None   # without instances, the kernels stay as they were
+        instance = dr.zeros(UInt32, width)
         if self.instances is not None:
             on_instance, t, instance, ip, ib1, ib2, ishape, analytic = \
                 self.instances.intersect(ray, t, active)
@@ -111,7 +112,9 @@ class ShapeGroup:
                                   wi=frame.to_local(-ray.d), shape=dr.select(valid, shape, 0),
                                   prim=dr.select(valid & (on_mesh if on_instance is None else
                                                           on_mesh | (on_instance & ~analytic)),
-                                                 prim, 0))
+                                                 prim, 0),
+                                  instance=instance if on_instance is None else
+                                  dr.select(valid & on_instance, instance, 0))
 
     def occluded(self, ray, active=True) -> Bool:
         """Whether anything lies along ``ray`` within (0, ray.maxt)."""

@@ -188,6 +188,10 @@ class InstanceSet:
             blocked |= g.traverse(self, ray, ray.maxt, Bool(active) & ~blocked, True)[0]
         return blocked
 
+    def to_group(self, inst: UInt32, p: Array3f, active) -> Array3f:
+        """World point ``p`` carried into the space of instance ``inst``'s group."""
+        return _affine(self.to_object, inst, p, True, active)
+
     def surface(self, inst: UInt32, shape: UInt32, prim: UInt32, b1: Float, b2: Float,
                 ray, t: Float, analytic: Bool, active) -> dict:
         """The interaction of instance ``inst``'s hit, carried into world space: at

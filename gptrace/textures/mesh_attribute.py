@@ -15,8 +15,15 @@ without the attribute (a sphere, a mesh without it) or a name no mesh has gives 
 has no ``mean`` of it (its ``plastic`` refuses it), nor has gptrace.
 
 The texture reads the merged buffers of the scene's meshes
-(:class:`gptrace.shapes.mesh.MeshSet`), which the loader hands it once the shapes are
-built (:meth:`MeshAttribute.bind_meshes`).
+(:class:`gptrace.shapes.mesh.MeshSet`) and those of each shapegroup's meshes, which the
+loader hands it once the shapes are built (:meth:`MeshAttribute.bind_meshes`). At an
+instance hit the interaction names the group's mesh and its triangle, as in Mitsuba
+(``src/shapes/instance.cpp``), and the barycentrics are those of the hit point carried
+into the group's space by the instance's inverse ``to_world``. Mitsuba 3.9.1 recomputes
+them from the world point against the group-space corners (``Mesh::barycentric_coordinates``
+with the ``si.p`` that ``Instance::compute_surface_interaction`` has moved to world
+space), so its vertex attributes agree with these only on an instance whose ``to_world``
+is the identity; its face attributes agree on every instance.
 """
 from __future__ import annotations
 
@@ -38,46 +45,62 @@ class MeshAttribute(Texture):
                               "start with 'vertex_' or 'face_'")
         self.scale = props.float("scale", 1.0)
         self.vertex = self.attribute.startswith("vertex_")
-        self.meshes = self.values = self.dims = None   # the scene's MeshSet, once bound
+        # (MeshSet, values, dims, in a group) of each mesh set that has it, once bound
+        self.sets, self.instances = None, None
 
-    def bind_meshes(self, meshes) -> None:
-        """Read the attribute from ``meshes`` (a :class:`~gptrace.shapes.mesh.MeshSet`)."""
-        self.meshes = meshes
-        found = meshes.attributes.get(self.attribute)
-        self.values, self.dims = found if found is not None else (None, None)
+    def bind_meshes(self, meshes, instances=None) -> None:
+        """Read the attribute from ``meshes`` (the scene's
+        :class:`~gptrace.shapes.mesh.MeshSet`) and from the mesh sets of the groups of
+        ``instances`` (an :class:`~gptrace.shapes.instance.InstanceSet`, or None)."""
+        groups = [(meshes, False)] + [(g.meshes, True) for g in
+                                      (instances.groups if instances is not None else ())
+                                      if g.meshes is not None]
+        self.sets = [(m, *m.attributes[self.attribute], in_group) for m, in_group in groups
+                     if self.attribute in m.attributes]
+        self.instances = instances
 
     def _raw(self, si, active) -> tuple[Array3f, UInt32]:
         """(the attribute's channels, padded with 0, and its size) at ``si``."""
-        if self.meshes is None:
+        if self.sets is None:
             raise ValueError(f"{self.where}: mesh_attribute '{self.attribute}' is "
                              "evaluated outside a scene (it reads the scene's meshes)")
-        m = self.meshes
-        dim = dr.gather(UInt32, self.dims, si.shape, active)
-        active = Bool(active) & (dim > 0)
+        value, size = Array3f(0.0), UInt32(0)
+        for m, values, dims, in_group in self.sets:
+            # A shape belongs to one mesh set: its size is 0 in the others.
+            dim = dr.gather(UInt32, dims, si.shape, active)
+            here = Bool(active) & (dim > 0)
+            p = si.p if not in_group else self.instances.to_group(si.instance, si.p, here)
+            value = dr.select(here, self._at(m, values, si.prim, p, here), value)
+            size = dr.select(here, dim, size)
+        return value, size
+
+    def _at(self, m, values: Float, prim: UInt32, p: Array3f, active) -> Array3f:
+        """The attribute ``values`` of mesh set ``m`` at point ``p`` of its triangle
+        ``prim`` (in the set's space)."""
         if not self.vertex:
-            return dr.gather(Array3f, self.values, si.prim, active), dim
-        idx = dr.gather(Array3u, m.faces, si.prim, active)
+            return dr.gather(Array3f, values, prim, active)
+        idx = dr.gather(Array3u, m.faces, prim, active)
         corners = (idx.x, idx.y, idx.z)
         p0, p1, p2 = [dr.gather(Array3f, m.positions, i, active) for i in corners]
-        rel, du, dv = si.p - p0, p1 - p0, p2 - p0
+        rel, du, dv = p - p0, p1 - p0, p2 - p0
         b1, b2 = dr.dot(du, rel), dr.dot(dv, rel)
         a11, a12, a22 = dr.dot(du, du), dr.dot(du, dv), dr.dot(dv, dv)
         inv_det = dr.rcp(a11 * a22 - a12 * a12)
         u = dr.fma(a22, b1, -a12 * b2) * inv_det
         v = dr.fma(-a12, b1, a11 * b2) * inv_det
         w = 1.0 - u - v
-        v0, v1, v2 = [dr.gather(Array3f, self.values, i, active) for i in corners]
-        return v0 * w + v1 * u + v2 * v, dim
+        v0, v1, v2 = [dr.gather(Array3f, values, i, active) for i in corners]
+        return v0 * w + v1 * u + v2 * v
 
     def eval(self, si, active=True) -> Array3f:
-        if self.meshes is not None and self.values is None:   # no mesh has it
+        if self.sets == []:   # no mesh has it
             return Array3f(0.0)
         value, dim = self._raw(si, active)
         value = dr.select(dim == 1, Array3f(value.x), dr.select(dim == 3, value, 0.0))
         return value * self.scale
 
     def eval_1(self, si, active=True) -> Float:
-        if self.meshes is not None and self.values is None:
+        if self.sets == []:
             return Float(0.0)
         value, dim = self._raw(si, active)
         return dr.select(dim == 1, value.x, 0.0) * self.scale

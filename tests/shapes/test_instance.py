@@ -172,15 +172,10 @@ def test04_thousand_instances_hold_one_copy(grid_obj):
       "g": {"type": "shapegroup", "m": {"type": "merge", "i": {
           "type": "instance", "h": {"type": "ref", "id": "h"}}}}},
      "nested instancing is not permitted .shape 'm' holds an instance."),
-    ({"g": {"type": "shapegroup", "m": {"type": "cube", "bsdf": {"type": "twosided", "b": {
-        "type": "diffuse", "reflectance": {"type": "mesh_attribute", "name": "vertex_color"}}}}}},
-     "'m': a shapegroup's shape whose BSDF reads mesh attributes .mesh_attribute. is not "
-     "supported yet"),
 ])
 def test05_bad_input(scene, message):
-    """Mitsuba's rules of what an instance and a shapegroup hold, and gptrace's one
-    limit (no mesh_attribute texture on a group's shape: the scene's attribute buffers
-    do not hold instanced meshes), each refused naming the element and the value."""
+    """Mitsuba's rules of what an instance and a shapegroup hold, each refused naming
+    the element and the value."""
     with pytest.raises(SceneError, match=message):
         load_dict({"type": "scene", **scene})
 
