@@ -278,6 +278,12 @@ SUITE: list[Entry] = [
            {"type": "randomwalk", "sampling": "cosine"}, {"type": "path"}),
           ("path-bsdf", "rect-light.xml", ["rectangle", "cube", "area"],
            {"type": "path_bsdf"}, {"type": "path"}),
+          # Light tracing splatted to the film: against Mitsuba's ptracer, and against
+          # path, which has the same expectation (the statistical check of the splats).
+          ("ptracer", "rect-light.xml", ["rectangle", "cube", "area", "box"],
+           {"type": "ptracer"}, "same"),
+          ("ptracer-path", "rect-light.xml", ["rectangle", "cube", "area", "box"],
+           {"type": "ptracer", "max_depth": 4}, {"type": "path", "max_depth": 4}),
           ("path-bsdf-dielectric", "dielectric.xml",
            ["dielectric", "checkerboard", "sphere", "rectangle", "area", "constant"],
            {"type": "path_bsdf", "max_depth": 10}, {"type": "path", "max_depth": 10}),

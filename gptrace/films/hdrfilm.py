@@ -30,7 +30,7 @@ import math
 
 import numpy as np
 
-from gptrace.backend import Array2f, Array3f, Array4f, Float, Int32, UInt32, dr
+from gptrace.backend import Array2f, Array3f, Array4f, Bool, Float, Float64, Int32, Int64, UInt32, dr
 from gptrace import limits
 from gptrace.core.color import SRGB_TO_XYZ, luminance
 from gptrace.filters.box import BoxFilter
@@ -226,6 +226,10 @@ class Film(Plugin):
             out.append(buf)
         return out if isinstance(L, (list, tuple)) else out[0]
 
+    def splat_block(self) -> "SplatBlock":
+        """An empty :class:`SplatBlock` of the image, for a light tracer's pass."""
+        return SplatBlock(self)
+
     def develop(self, buffer: np.ndarray) -> np.ndarray:
         """Normalised (H, W, 3) image from an accumulated (H*W*4,) buffer (or the
         (rows, W, 3) image of a buffer of whole rows)."""
@@ -234,3 +238,71 @@ class Film(Plugin):
         out = np.zeros(b.shape[:-1] + (3,))
         # In float64 (the inputs cast in the ufunc's buffers, not copied first).
         return np.divide(b[..., :3], w, out=out, where=w != 0, dtype=np.float64)
+
+
+#: A splat's value in the splat block's integers: fixed point with 28 fraction bits
+#: (a resolution of 3.7e-9).
+SPLAT_SCALE = 2.0 ** 28
+#: The largest splat value kept (larger ones are clamped): a pixel's sum in one pass may
+#: reach 2^63 / 2^28 = 2^35, 2^10 splats at the limit.
+SPLAT_MAX = 2.0 ** 25
+
+
+class SplatBlock:
+    """The splats of one light-tracing pass (Mitsuba's ``ImageBlock::put`` of a
+    normalised block, weight channel unused), added deterministically.
+
+    A splat of value ``L`` at image position ``p`` adds ``L w_ij / Σ w`` to each pixel
+    (i, j) of its filter footprint (``w_ij = w(i + 0.5 - p.x) w(j + 0.5 - p.y)``, the
+    sum over the whole footprint, pixels outside the image included, which receive
+    nothing). Splats land on any pixel from any lane, so they are added with atomic
+    scatters; floating-point atomics add in a run-dependent order, so the block holds
+    each channel as a 64-bit integer in fixed point (``round(v 2^28)``): integer sums do
+    not depend on the order, and a pass's sums are bit-identical run to run. Splat
+    values are clamped to ±``SPLAT_MAX``; non-finite ones are left out.
+    """
+
+    def __init__(self, film: Film):
+        self.film = film
+        W, H = film.crop_size
+        self.sums = dr.zeros(Int64, W * H * 3)
+
+    def put(self, pos: Array2f, value: Array3f, active=True) -> None:
+        """Splat ``value`` (radiance, recorded as the film's pixel format says) at image
+        position ``pos``."""
+        film, f = self.film, self.film.rfilter
+        W, H = film.crop_size
+        v = film.record(Array3f(value))
+        q = [Int64(dr.round(dr.clip(c, -SPLAT_MAX, SPLAT_MAX) * SPLAT_SCALE))
+             for c in (v.x, v.y, v.z)]
+        # A non-finite splat has no integer: it is left out (not counted).
+        active = Bool(active) & dr.isfinite(v.x) & dr.isfinite(v.y) & dr.isfinite(v.z)
+        if isinstance(f, BoxFilter):
+            taps = [(Int32(dr.floor(pos.x)), Int32(dr.floor(pos.y)), Float(1.0))]
+        else:
+            # The pixels whose centres lie within the radius: x0 + k, k < ceil(2 r) + 1.
+            n = math.ceil(2 * f.radius) + 1
+            x0 = Int32(dr.ceil(pos.x - 0.5 - f.radius))
+            y0 = Int32(dr.ceil(pos.y - 0.5 - f.radius))
+            wx = [f.eval(Float(x0 + k) + 0.5 - pos.x) for k in range(n)]
+            wy = [f.eval(Float(y0 + k) + 0.5 - pos.y) for k in range(n)]
+            norm = dr.rcp(sum(wx[1:], wx[0]) * sum(wy[1:], wy[0]))
+            taps = [(x0 + i, y0 + j, wx[i] * wy[j] * norm) for j in range(n) for i in range(n)]
+        for x, y, w in taps:
+            ok = active & (x >= 0) & (y >= 0) & (x < W) & (y < H) & (w != 0)
+            index = (UInt32(y) * W + UInt32(x)) * 3
+            for c in range(3):
+                qc = q[c] if isinstance(f, BoxFilter) else Int64(
+                    dr.round(dr.clip(v[c] * w, -SPLAT_MAX, SPLAT_MAX) * SPLAT_SCALE))
+                dr.scatter_add(self.sums, qc, index + c, ok)
+
+    def film_sums(self, spp: int) -> Float:
+        """The pass's (H*W*4,) film buffer: (Σ splats, spp) per pixel, the sums in float32
+        from the exact integers, so that a pixel's ratio is Σ splats / spp."""
+        W, H = self.film.crop_size
+        rgb = Float(Float64(self.sums) * (1.0 / SPLAT_SCALE))
+        pixel = dr.arange(UInt32, W * H)
+        s = [dr.gather(Float, rgb, pixel * 3 + c) for c in range(3)]
+        buf = dr.empty(Float, W * H * CHANNELS)
+        dr.scatter(buf, Array4f(s[0], s[1], s[2], dr.full(Float, float(spp), W * H)), pixel)
+        return buf

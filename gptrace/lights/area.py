@@ -9,7 +9,10 @@ from __future__ import annotations
 
 from gptrace import param
 from gptrace.backend import Bool, dr
+from gptrace.core.frame import Frame
 from gptrace.core.interaction import SurfaceInteraction
+from gptrace.core.ray import spawn_ray
+from gptrace.core.warp import square_to_cosine_hemisphere
 from gptrace.registry import register
 
 from .emitter import ShapeEmitter, direction_sample
@@ -23,17 +26,34 @@ class AreaLight(ShapeEmitter):
         front = Bool(active) & si.valid & (si.wi.z > 0)
         return dr.select(front, self.radiance.eval(si, front), 0.0)
 
+    def _radiance_at(self, p, uv, active):
+        """The radiance of the point ``p`` (``uv``), as a ray hitting it there sees it."""
+        si = dr.zeros(SurfaceInteraction, dr.width(p))
+        si.p, si.uv, si.valid = p, uv, Bool(True)
+        return self.radiance.eval(si, active)
+
     def sample_direction(self, ref, u, active=True):
         active = Bool(active)
         p, n, uv, pdf = self.shapes.sample_direction(self.shape, ref.p, u, active)
         ds = direction_sample(ref.p, p, pdf, delta=False)
         front = dr.dot(ds.d, n) < 0  # one-sided: the light must face ref
-        # The radiance of the sampled point, as a ray hitting it there would see it.
-        si = dr.zeros(SurfaceInteraction, dr.width(p))
-        si.p, si.uv, si.valid = p, uv, Bool(True)
-        Le = self.radiance.eval(si, active)
+        Le = self._radiance_at(p, uv, active)
         ok = active & front & (pdf > 0)
         return ds, dr.select(ok, Le / pdf, 0.0)
+
+    def sample_position(self, u, active=True):
+        # Mitsuba's area.cpp: the shape's point by area, weight 1 / pdf_A (times Le).
+        active = Bool(active)
+        p, n, uv, pdf = self.shapes.sample_position(self.shape, u, active)
+        ok = active & (pdf > 0)
+        return p, n, dr.select(ok, self._radiance_at(p, uv, ok) / pdf, 0.0)
+
+    def sample_ray(self, u_pos, u_dir, active=True):
+        # Mitsuba's area.cpp: a point by area, then a cosine-weighted direction about its
+        # normal (pdf_ω = cos θ / π), so the weight Le cos θ / (pdf_A pdf_ω) = π Le / pdf_A.
+        p, n, weight = self.sample_position(u_pos, active)
+        d = Frame.from_normal(n).to_world(square_to_cosine_hemisphere(u_dir))
+        return spawn_ray(p, n, d), weight * dr.pi
 
     def pdf_direction(self, ref, si, active=True):
         # As sample_direction, one-sided: 0 where ref sees the back of the light.

@@ -20,7 +20,7 @@ import numpy as np
 from gptrace import param
 from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
 from gptrace.core.interaction import Interaction, SurfaceInteraction
-from gptrace.core.ray import RAY_EPSILON
+from gptrace.core.ray import RAY_EPSILON, Ray
 from gptrace.plugin import Plugin, PluginTable
 
 
@@ -78,6 +78,18 @@ class Emitter(Plugin):
 
     def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
         raise NotImplementedError
+
+    def sample_position(self, u: Array2f, active=True):
+        """(p, n, Le / pdf_A): a point on the emitter by area, for a light tracer's
+        emitters seen by the camera (Mitsuba's ``sample_position`` times its radiance)."""
+        raise NotImplementedError(f"emitter '{self.name}' cannot start light paths "
+                                  "(sample_position) in gptrace")
+
+    def sample_ray(self, u_pos: Array2f, u_dir: Array2f, active=True):
+        """(Ray, Le cos θ / (pdf_A pdf_ω)): a ray leaving the emitter, for a light tracer
+        (Mitsuba's ``sample_ray``, its position sample first)."""
+        raise NotImplementedError(f"emitter '{self.name}' cannot start light paths "
+                                  "(sample_ray) in gptrace")
 
 
 class DeltaEmitter(Emitter):
@@ -191,3 +203,31 @@ class EmitterTable:
         ds.pdf = ds.pdf * self.pmf
         ok = active & (ds.pdf > 0)
         return ds, dr.select(ok, weight / self.pmf, 0.0)
+
+    def _pick(self, u: Float):
+        """(emitter index, the sample reused) of a uniform pick (Mitsuba's
+        ``sample_emitter``)."""
+        index = dr.minimum(UInt32(u * float(self.count)), self.count - 1)
+        return index, u * float(self.count) - Float(index)
+
+    def sample_position(self, u_pick: Float, u: Array2f, active=True):
+        """Pick an emitter uniformly, then a point on it by area: (p, n, Le / (pmf pdf_A))."""
+        width = dr.width(u.x)
+        active = Bool(active)
+        index, _ = self._pick(u_pick)
+        p, n, weight = self.table.dispatch(index, active,
+                                           lambda e, here: e.sample_position(u, here),
+                                           (dr.zeros(Array3f, width),
+                                            dr.zeros(Array3f, width),
+                                            dr.zeros(Array3f, width)))
+        return p, n, weight / self.pmf
+
+    def sample_ray(self, u_pick: Float, u_pos: Array2f, u_dir: Array2f, active=True):
+        """Pick an emitter uniformly, then a ray leaving it: (Ray, its weight / pmf)."""
+        width = dr.width(u_pos.x)
+        active = Bool(active)
+        index, _ = self._pick(u_pick)
+        ray, weight = self.table.dispatch(index, active,
+                                          lambda e, here: e.sample_ray(u_pos, u_dir, here),
+                                          (dr.zeros(Ray, width), dr.zeros(Array3f, width)))
+        return ray, weight / self.pmf

@@ -79,9 +79,30 @@ def _scrub(L: Array3f):
     return dr.select(nan | inf | neg, Array3f(0.0), L), (nan, inf, neg)
 
 
+def _trace_splats(scene, seed: UInt32, spp: int, offset: UInt32):
+    """The device side of a light-tracing pass (an integrator with ``splats``): lane ``i``
+    traces light path ``offset + i % spp`` of "pixel" ``i // spp`` (only the sampler's
+    address: its splats land anywhere), into the film's :class:`SplatBlock`, whose
+    integer sums do not depend on the order of the splats. The film buffer is
+    (Σ splats, spp) per pixel; its bad samples are not counted (zeros)."""
+    film, sampler = scene.film, scene.sampler
+    W, H = film.crop_size
+    n = dr.opaque(UInt32, spp)
+    idx = dr.arange(UInt32, W * H * spp)
+    sampler.start(seed, idx // n, idx % n + offset)
+    block = film.splat_block()
+    scene.integrator.sample_splats(scene, sampler, block)
+    buffers = [block.film_sums(spp)]
+    counts = dr.zeros(UInt32, W * H * len(BAD_KINDS))
+    dr.eval(buffers, counts)
+    return buffers, counts
+
+
 def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
     """The device side of a pass (two kernels: the paths, then the film's sums with the
     bad-sample counts): its film buffers and its per-pixel counts of bad samples."""
+    if getattr(scene.integrator, "splats", False):
+        return _trace_splats(scene, seed, spp, offset)
     film, camera, sampler = scene.film, scene.camera, scene.sampler
     W, H = film.crop_size
     GW, GH = film.sample_grid   # the image's pixels and, with sample_border, its border

@@ -1,0 +1,139 @@
+r"""``ptracer``: light tracing (particle tracing) that splats to the film, as Mitsuba's.
+
+The light-side mirror of ``path_nee``: paths start on the emitters and, at every vertex,
+connect to the camera (next-event estimation towards the sensor), splatting what they
+carry at the image position the connection lands on. Estimator of the measurement
+``I_j = ∫ We_j L dA dω`` of pixel j, along one light path y₀ (on an emitter), y₁, y₂, …:
+
+    I_j ≈ [Le(y₀) We_j(y₀) cos θ₀ / (p_A(y₀) d₀²)]  +  Σ_{k≥1} α_k f(y_k) We_j(y_k) V(y_k, c) / d_k²
+
+with ``α_1 = Le(y₀) cos θ₀ / (p_A(y₀) p_ω(y₀→y₁))`` and ``α_{k+1} = α_k f |cos θ| / p_bsdf``
+(divided by the Russian-roulette survival probabilities), ``f`` evaluated from the
+direction the light came from towards the camera point ``c``, ``We = 1 / (A cos³θ_c)``
+the pinhole's importance and d_k the distance to it (``PerspectiveCamera.
+sample_direction``). The first term, the emitters the camera sees, has a light sample of
+its own (``hide_emitters`` leaves it out). Each splat adds to its pixel's filter
+footprint, normalised (:class:`gptrace.films.hdrfilm.SplatBlock`); a pass of n samples
+per pixel traces n W H light paths and its image is Σ splats / n. No MIS: a light path
+reaches the camera only by the connection, as in Mitsuba's ``ptracer``.
+
+Parameters, with Mitsuba's meaning: ``max_depth`` (default -1; 1 shows only visible
+emitters, 2 adds direct light), ``rr_depth`` (default 5: Russian roulette once the path
+has more vertices than that; survival ``min(max(α) η², 0.95)``), ``hide_emitters``
+(default false), ``samples_per_pass`` (accepted; gptrace's passes are its own).
+
+Scope: area emitters, the perspective camera and diffuse BSDFs, refused otherwise.
+Mitsuba evaluates BSDFs in importance mode (``TransportMode::Importance``); the diffuse
+BSDF is symmetric, so its radiance-mode value is the same, while dielectrics (η² scaling)
+would need the adjoint. The shading-normal correction of Veach (1997, p. 155) is applied
+as Mitsuba does (1 where shading and geometric normals agree).
+"""
+from __future__ import annotations
+
+from gptrace.backend import Bool, Float, UInt32, dr
+from gptrace.core.ray import spawn_ray_to
+from gptrace.registry import register
+from gptrace.sensors.perspective import PerspectiveCamera
+from gptrace.materials.diffuse import Diffuse
+
+from .common import Integrator, path_options, russian_roulette
+
+
+@register("integrator", "ptracer")
+class ParticleTracerIntegrator(Integrator):
+    #: Its passes splat to the film (gptrace/render/loop.py's ``_trace_splats``).
+    splats = True
+
+    def __init__(self, props):
+        self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
+        samples_per_pass = props.int("samples_per_pass", -1)
+        if samples_per_pass == 0 or samples_per_pass < -1:
+            raise props.error(f"samples_per_pass must be -1 or >= 1 (got {samples_per_pass})")
+
+    @staticmethod
+    def check(scene) -> None:
+        """Refuse what this light tracer does not handle (the module docstring)."""
+        if type(scene.camera) is not PerspectiveCamera:
+            raise ValueError("ptracer: only the perspective camera is supported")
+        if scene.film.alpha:
+            raise ValueError("ptracer: films with an alpha channel are not supported")
+        for e in scene.emitters.emitters:
+            if type(e).__name__ != "AreaLight":
+                raise ValueError(f"ptracer: emitter '{e.name}' is not an area emitter")
+        for b in scene.bsdfs.bsdfs:
+            if not isinstance(b, Diffuse):
+                raise ValueError(f"ptracer: BSDF '{b.name}' is not diffuse")
+
+    def connect(self, scene, block, si, weight, active):
+        """Splat ``weight`` f(y → c) We / d² at the camera point's image position, where
+        the camera sees ``si``; ``si.wi`` is the direction the light came from."""
+        ds, pos, sensor_weight = scene.camera.sample_direction(si.p, active)
+        active = Bool(active) & (ds.pdf > 0)
+        active &= ~scene.ray_test(si.spawn_ray_to(ds.p), active)   # visibility
+        wo = si.to_local(ds.d)
+        f, _ = scene.bsdfs.eval_pdf(si, wo, active)
+        # Adjoint BSDF for shading normals (Veach 1997, p. 155), on the geometric normal.
+        wi_dot_n, wo_dot_n = dr.dot(si.n, si.to_world(si.wi)), dr.dot(si.n, ds.d)
+        active &= (wi_dot_n * si.wi.z > 0) & (wo_dot_n * wo.z > 0)
+        correction = dr.abs(si.wi.z * wo_dot_n / (wo.z * wi_dot_n))
+        block.put(pos, weight * f * correction * sensor_weight, active)
+
+    @dr.syntax
+    def sample_splats(self, scene, sampler, block):
+        """Trace one light path per lane, splatting every connection to ``block``."""
+        self.check(scene)
+        if dr.hint(self.max_depth == 0 or scene.emitters.count == 0, mode="scalar"):
+            return
+
+        # ---------------------- Visible emitters ----------------------
+        # A point on an emitter by area, seen by the camera: Le cos θ We / (p_A d²).
+        if dr.hint(not self.hide_emitters, mode="scalar"):
+            p, n_e, Le = scene.emitters.sample_position(sampler.next_1d(), sampler.next_2d())
+            ds, pos, sensor_weight = scene.camera.sample_direction(p)
+            cos_theta = dr.dot(n_e, ds.d)   # one-sided: the emitter must face the camera
+            seen = (ds.pdf > 0) & (cos_theta > 0) & dr.any(Le != 0)
+            seen &= ~scene.ray_test(spawn_ray_to(p, n_e, ds.p), seen)
+            block.put(pos, Le * cos_theta * sensor_weight, seen)
+
+        # --------------------- Configure loop state ----------------------
+        ray, throughput = scene.emitters.sample_ray(sampler.next_1d(), sampler.next_2d(),
+                                                    sampler.next_2d())  # α: Le cos / (p_A p_ω)
+        n = dr.width(ray.o)
+        eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
+        depth = dr.full(UInt32, 1, n)              # vertices of the path, y₀ included
+        si = scene.ray_intersect(ray, dr.any(throughput != 0))
+        active = si.valid & (depth < self.max_depth)
+
+        while dr.hint(active, label="ptracer"):
+            # ------------------- Connect to the camera -------------------
+            self.connect(scene, block, si, throughput, active)
+
+            # ----------------------- BSDF sampling -----------------------
+            u1 = sampler.next_1d()
+            u2 = sampler.next_2d()
+            bs, bsdf_weight = scene.bsdfs.sample(si, u1, u2, active)
+            wo_world = si.to_world(bs.wo)
+            # No light leaks through shading normals (Mitsuba's ptracer, geometric normal).
+            wi_dot_n, wo_dot_n = dr.dot(si.n, -ray.d), dr.dot(si.n, wo_world)
+            active &= (wi_dot_n * si.wi.z > 0) & (wo_dot_n * bs.wo.z > 0)
+            correction = dr.abs(si.wi.z * wo_dot_n / (bs.wo.z * wi_dot_n))
+
+            # ---------------- Update loop variables ----------------
+            throughput *= bsdf_weight * correction
+            eta *= bs.eta
+            active &= dr.any(throughput != 0)
+            ray = si.spawn_ray(wo_world)
+            si = scene.ray_intersect(ray, active)
+            depth += 1
+            active &= si.valid & (depth < self.max_depth)
+
+            # -------------------- Stopping criterion --------------------
+            # Russian roulette once the path has more than rr_depth vertices (Mitsuba's
+            # ptracer: depth > rr_depth), q following α η².
+            throughput, survived = russian_roulette(throughput, sampler.next_1d(),
+                                                    depth > self.rr_depth, eta)
+            active &= survived
+
+    def sample(self, scene, sampler, ray, active=True):
+        raise ValueError("ptracer traces light paths: its passes splat to the film "
+                         "(sample_splats), it estimates no radiance along a camera ray")

@@ -1,0 +1,185 @@
+"""``ptracer``: what it needs pointwise against Mitsuba (an area emitter's ``sample_ray``
+and ``sample_position``, the perspective camera's ``sample_direction``), splat passes as
+deterministic as the others (same seed, resume, passes finished out of order), agreement
+with ``path`` in expectation and with Mitsuba's ``ptracer``, and what it refuses.
+The suite's ``ptracer`` and ``ptracer-path`` scenes repeat the last two at larger sizes
+(``tests/test_validation.py``)."""
+import itertools
+
+import numpy as np
+import pytest
+
+from gptrace.core.transform import rotate, scale, translate
+from gptrace.loader import load_dict, load_file, load_plugin
+from gptrace.render import Accumulator, PassSpec, plan_passes, render, trace_pass
+from gptrace.render import loop
+from gptrace.render.checkpoint import Checkpoint
+from gptrace.validation.suite import SCENES
+
+from ..adapters import array3, load_both, numpy3, uniform
+from .ladder import assert_agrees
+
+LAMP = {"type": "rectangle",
+        "to_world": translate([0.2, 2.2, -0.3]) @ rotate([1, 0, 0], 70) @ scale(0.4),
+        "emitter": {"type": "area", "radiance": {"type": "rgb", "value": [10, 5, 2]}}}
+CAMERA = {"type": "perspective", "fov": 50,
+          "to_world": np.array([[-1, 0, 0, 0.3], [0, 1, 0, 1.0], [0, 0, -1, 3.5],
+                                [0, 0, 0, 1]], np.float64),
+          "film": {"type": "hdrfilm", "width": 40, "height": 30}}
+
+
+def rect_light(integrator: dict, res: int = 16):
+    scene = load_file(SCENES / "rect-light.xml", res=res)
+    scene.integrator = load_plugin(integrator, "integrator")
+    return scene
+
+
+def test01_area_sample_ray_and_position_equal_mitsubas(mi):
+    """A point by area, then a cosine-weighted direction about the normal, weight
+    π Le / pdf_A (Mitsuba's area.cpp), within float rounding, on a sphere (gptrace's
+    rectangles are meshes, whose points are drawn triangle by triangle, not as
+    Mitsuba's rectangle draws them); origins are gptrace's spawned rays', off the
+    surface by RayEpsilon."""
+    ours, theirs = load_both(mi, {"lamp": {"type": "sphere", "center": [0.2, 1.0, -0.3],
+                                           "radius": 0.3, "emitter": LAMP["emitter"]}})
+    n = 4096
+    _, u_pos = uniform(n, 1)
+    _, u_dir = uniform(n, 2)
+    ray, w = ours.emitters.emitters[0].sample_ray(u_pos, u_dir)
+    mray, mw = theirs.emitters()[0].sample_ray(0.0, 0.5, mi.Point2f(u_pos.x, u_pos.y),
+                                               mi.Point2f(u_dir.x, u_dir.y))
+    assert np.allclose(numpy3(ray.o), numpy3(mray.o), atol=1e-4)
+    assert np.allclose(numpy3(ray.d), numpy3(mray.d), atol=2e-6)
+    assert np.allclose(numpy3(w), numpy3(mw), rtol=1e-5)
+    p, normal, w = ours.emitters.emitters[0].sample_position(u_pos)
+    ps, mw = theirs.emitters()[0].sample_position(0.0, mi.Point2f(u_pos.x, u_pos.y))
+    Le = np.array([10, 5, 2])
+    assert np.allclose(numpy3(p), numpy3(ps.p), atol=1e-6)
+    assert np.allclose(numpy3(normal), numpy3(ps.n), atol=1e-6)
+    assert np.allclose(numpy3(w), np.asarray(mw)[:, None] * Le, rtol=1e-5)  # 1 / pdf_A
+
+
+def test02_perspective_sample_direction_equals_mitsubas(mi):
+    """The image position (pixels), the direction to the pinhole, its distance and
+    We / d² of points in front of, beside and behind a camera of aspect 4:3, as
+    Mitsuba's ``sample_direction`` gives them (its zero-density lanes: zero weight)."""
+    ours, theirs = load_both(mi, {"camera": CAMERA})
+    rng = np.random.default_rng(3)
+    pts = rng.uniform([-4, -3, -3], [4, 5, 2], (4096, 3))
+    ds, pos, w = ours.camera.sample_direction(array3(pts))
+    it = mi.Interaction3f()
+    it.p = mi.Point3f(*np.float32(pts).T)
+    mds, mw = theirs.sensors()[0].sample_direction(it, mi.Point2f(0.5, 0.5))
+    seen = np.asarray(mds.pdf) > 0
+    assert np.array_equal(np.asarray(ds.pdf) > 0, seen) and 0.1 < seen.mean() < 0.9
+    uv = np.stack([np.asarray(mds.uv.x), np.asarray(mds.uv.y)], 1)
+    ours_uv = np.stack([np.asarray(pos.x), np.asarray(pos.y)], 1)
+    assert np.allclose(ours_uv[seen], uv[seen], atol=2e-4)
+    for a, b in ((numpy3(ds.p), numpy3(mds.p)), (numpy3(ds.d), numpy3(mds.d))):
+        a, b = (np.broadcast_to(x, (len(pts), 3)) for x in (a, b))   # p: one lane each
+        assert np.allclose(a[seen], b[seen], atol=2e-6)
+    assert np.allclose(np.asarray(ds.dist)[seen], np.asarray(mds.dist)[seen], rtol=1e-6)
+    w, mw = np.asarray(w), numpy3(mw)[:, 0]   # a number a lane; Mitsuba: a grey colour
+    assert np.allclose(w[seen], mw[seen], rtol=1e-5) and not w[~seen].any()
+
+
+def test03_splat_passes_are_bit_identical_run_to_run_resumed_and_out_of_order(tmp_path):
+    """Splats reach any pixel from any lane; their fixed-point sums do not depend on the
+    order of the atomic adds, so a seed gives one image: rendered twice, resumed from a
+    checkpoint of three passes, and merged in pass order from passes traced newest
+    first (as a cluster's may finish), with a gaussian filter's footprint too."""
+    for rfilter in ("box", "gaussian"):
+        scene = rect_light({"type": "ptracer"})
+        if rfilter == "gaussian":
+            scene.film.rfilter = load_plugin({"type": "gaussian"}, "rfilter")
+        a = render(scene, spp=12, seed=5, max_lanes=256 * 2)
+        b = render(scene, spp=12, seed=5, max_lanes=256 * 2)
+        assert a.pass_spp == [2] * 6 and np.array_equal(a.image, b.image)
+        assert np.array_equal(a.stderr, b.stderr)
+        assert a.image.mean() > 0.1
+
+        plan = plan_passes(256, 1, 12, 256 * 2, 4)
+        acc = Accumulator(scene.film, 1)
+        traced = {}
+        offsets = itertools.accumulate([0] + plan[:-1])
+        for k, (spp, offset) in reversed(list(enumerate(zip(plan, offsets)))):
+            traced[k] = trace_pass(scene, PassSpec(k, 5, spp, offset))
+        for k in range(len(plan)):
+            acc.add(traced[k])
+        assert np.array_equal(acc.image(), a.image)
+
+        ck = Checkpoint(tmp_path / f"{rfilter}.exr.checkpoint", {})
+        trace, count = loop.LocalPasses.next_done, itertools.count(1)
+
+        def failing(self):
+            if next(count) == 4:
+                raise RuntimeError("pass 4 failed")
+            return trace(self)
+
+        loop.LocalPasses.next_done = failing
+        try:
+            with pytest.raises(RuntimeError, match="pass 4"):
+                render(scene, spp=12, seed=5, max_lanes=256 * 2, checkpoint=ck)
+        finally:
+            loop.LocalPasses.next_done = trace
+        resumed = render(scene, spp=12, seed=5, max_lanes=256 * 2, checkpoint=ck,
+                         resume=True)
+        assert resumed.resumed_passes == 3
+        assert np.array_equal(resumed.image, a.image)
+        assert np.array_equal(resumed.stderr, a.stderr)
+
+
+def test04_agrees_with_path():
+    """The same expectation as ``path``: unbounded, and up to 3 segments (one bounce)."""
+    assert_agrees("rect-light.xml", {"type": "ptracer"}, {"type": "path"}, spp=32)
+    assert_agrees("rect-light.xml", {"type": "ptracer", "max_depth": 3},
+                  {"type": "path", "max_depth": 3}, spp=32)
+
+
+@pytest.mark.parametrize("rfilter", ["box", "gaussian"])
+def test05_agrees_with_mitsubas_ptracer(tmp_path, rfilter):
+    """Against Mitsuba's ``ptracer`` on the same scene, with roulette from the start; the
+    gaussian filter's splats normalised over their footprint as Mitsuba's image block
+    does (the edge pixels, whose footprints leave the image, would differ otherwise)."""
+    from gptrace.validation.validate import validate
+    xml = (SCENES / "rect-light.xml").read_text().replace(
+        '<rfilter type="box"/>', f'<rfilter type="{rfilter}"/>')
+    (tmp_path / "scene.xml").write_text(xml)
+    v = validate(str(tmp_path / "scene.xml"), integrator={"type": "ptracer", "rr_depth": 1},
+                 res=16, spp=32, passes=8)
+    c = v.comparison
+    assert v.passed, f"p={c.p_value:.3g}, rel.diff {c.rel_diff:+.3%} ± {c.rel_ci99:.3%}"
+
+
+def test06_max_depth_and_hidden_emitters():
+    """max_depth 1 shows only the emitters the camera sees (the lamp, seen from below:
+    some pixels, not all); hiding them leaves nothing; max_depth 0 renders black."""
+    seen = render(rect_light({"type": "ptracer", "max_depth": 1}), spp=8).image
+    assert 0 < (seen > 0).any(axis=2).mean() < 0.2
+    for params in ({"max_depth": 1, "hide_emitters": True}, {"max_depth": 0}):
+        assert not render(rect_light({"type": "ptracer", **params}), spp=4).image.any()
+
+
+@pytest.mark.parametrize("change,message", [
+    (lambda d: d.update(point={"type": "point", "position": [0, 1, 0]}), "area emitter"),
+    (lambda d: d["lamp"].update(bsdf={"type": "dielectric"}), "not diffuse"),
+    (lambda d: d["camera"].update(type="thinlens", aperture_radius=0.1),
+     "perspective camera"),
+    (lambda d: d["camera"].update(film={"type": "hdrfilm", "pixel_format": "rgba"}),
+     "alpha"),
+], ids=["point", "dielectric", "thinlens", "rgba"])
+def test07_refuses_what_it_does_not_handle(change, message):
+    """Emitters other than area lights, BSDFs other than diffuse, cameras other than the
+    perspective one and films with alpha are refused by name (module docstring)."""
+    scene = {"type": "scene", "integrator": {"type": "ptracer"},
+             "camera": {**CAMERA, "film": {"type": "hdrfilm", "width": 8, "height": 8}},
+             "lamp": dict(LAMP)}
+    change(scene)
+    with pytest.raises(ValueError, match=message):
+        render(load_dict(scene), spp=1)
+
+
+def test08_samples_per_pass_is_accepted_and_checked():
+    assert load_plugin({"type": "ptracer", "samples_per_pass": 4}, "integrator").splats
+    with pytest.raises(Exception, match="samples_per_pass"):
+        load_plugin({"type": "ptracer", "samples_per_pass": 0}, "integrator")
