@@ -1,7 +1,8 @@
 """``ptracer``: what it needs pointwise against Mitsuba (an area emitter's ``sample_ray``
 and ``sample_position``, the perspective camera's ``sample_direction``), splat passes as
-deterministic as the others (same seed, resume, passes finished out of order), agreement
-with ``path`` in expectation and with Mitsuba's ``ptracer``, and what it refuses.
+deterministic as the others (same seed, resume, passes finished out of order, a cluster
+of two worker processes), agreement with ``path`` in expectation and with Mitsuba's
+``ptracer``, and what it refuses.
 The suite's ``ptracer`` and ``ptracer-path`` scenes repeat the last two at larger sizes
 (``tests/test_validation.py``)."""
 import itertools
@@ -183,3 +184,24 @@ def test08_samples_per_pass_is_accepted_and_checked():
     assert load_plugin({"type": "ptracer", "samples_per_pass": 4}, "integrator").splats
     with pytest.raises(Exception, match="samples_per_pass"):
         load_plugin({"type": "ptracer", "samples_per_pass": 0}, "integrator")
+
+
+def test09_cluster_render_is_bit_identical_to_one_process(tmp_path):
+    """Splat passes on a Dask LocalCluster of 2 worker processes, merged in pass order:
+    the image and its standard errors of one process, bit for bit."""
+    pytest.importorskip("distributed")
+    from gptrace.render import cluster
+    from gptrace.scene_files import read_scene
+    xml = tmp_path / "scene.xml"
+    xml.write_text((SCENES / "rect-light.xml").read_text().replace(
+        '<integrator type="path">', '<integrator type="ptracer">'))
+    source = read_scene(xml, res="16")
+    scene = load_dict(source.scene, source=str(xml))
+    plan = dict(spp=12, seed=5, max_lanes=16 * 16 * 2)
+    local = render(scene, **plan)
+    with cluster.connect("local:2") as (client, threads):
+        pkg = cluster.package(source, threads=threads)
+        remote = render(scene, executor=cluster.ClusterPasses(client, pkg), **plan)
+    assert local.pass_spp == remote.pass_spp == [2] * 6
+    assert np.array_equal(local.image, remote.image)
+    assert np.array_equal(local.stderr, remote.stderr)
