@@ -12,17 +12,20 @@ with ``α_1 = Le(y₀) cos θ₀ / (p_A(y₀) p_ω(y₀→y₁))`` and ``α_{k+1
 direction the light came from towards the camera point ``c``, ``We = 1 / (A cos³θ_c)``
 the pinhole's importance and d_k the distance to it (``PerspectiveCamera.
 sample_direction``). The first term, the emitters the camera sees, has a light sample of
-its own (``hide_emitters`` leaves it out). Each splat adds to its pixel's filter
-footprint, normalised (:class:`gptrace.films.hdrfilm.SplatBlock`); a pass of n samples
-per pixel traces n W H light paths and its image is Σ splats / n. No MIS: a light path
-reaches the camera only by the connection, as in Mitsuba's ``ptracer``.
+its own (``hide_emitters`` leaves it out). From a point light of intensity I, y₀ is its
+position and the direction uniform: ``α_1 = 4π I``. Each splat adds to its pixel's
+filter footprint, normalised (:class:`gptrace.films.hdrfilm.SplatBlock`); a pass of n
+samples per pixel traces n W H light paths and its image is Σ splats / n. No MIS: a
+light path reaches the camera only by the connection, as in Mitsuba's ``ptracer``.
 
 Parameters, with Mitsuba's meaning: ``max_depth`` (default -1; 1 shows only visible
 emitters, 2 adds direct light), ``rr_depth`` (default 5: Russian roulette once the path
 has more vertices than that; survival ``min(max(α) η², 0.95)``), ``hide_emitters``
 (default false), ``samples_per_pass`` (accepted; gptrace's passes are its own).
 
-Scope: area emitters, the perspective camera and diffuse BSDFs, refused otherwise.
+Scope: area and point emitters (a point light, a delta light, has no visible-emitter
+term: no camera sees it, as in Mitsuba), the perspective camera and diffuse BSDFs,
+refused otherwise.
 Mitsuba evaluates BSDFs in importance mode (``TransportMode::Importance``); the diffuse
 BSDF is symmetric, so its radiance-mode value is the same, while dielectrics (η² scaling)
 would need the adjoint. The shading-normal correction of Veach (1997, p. 155) is applied
@@ -58,8 +61,9 @@ class ParticleTracerIntegrator(Integrator):
         if scene.film.alpha:
             raise ValueError("ptracer: films with an alpha channel are not supported")
         for e in scene.emitters.emitters:
-            if type(e).__name__ != "AreaLight":
-                raise ValueError(f"ptracer: emitter '{e.name}' is not an area emitter")
+            if type(e).__name__ not in ("AreaLight", "PointLight"):
+                raise ValueError(f"ptracer: emitter '{e.name}' is not an area or point "
+                                 "emitter")
         for b in scene.bsdfs.bsdfs:
             if not isinstance(b, Diffuse):
                 raise ValueError(f"ptracer: BSDF '{b.name}' is not diffuse")

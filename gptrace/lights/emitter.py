@@ -105,6 +105,11 @@ class DeltaEmitter(Emitter):
     def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
         return Float(0.0)
 
+    def sample_position(self, u: Array2f, active=True):
+        # A light tracer's camera never sees a delta light (Mitsuba's ptracer skips them).
+        width = dr.width(u.x)
+        return dr.zeros(Array3f, width), dr.zeros(Array3f, width), dr.zeros(Array3f, width)
+
 
 class ShapeEmitter(Emitter):
     """An emitter that a shape carries (area, directionalarea): it takes its placement from

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.core.ray import LARGEST, Ray
+from gptrace.core.warp import square_to_uniform_sphere
 from gptrace.plugin import vector
 from gptrace.registry import register
 
@@ -34,3 +36,10 @@ class PointLight(DeltaEmitter):
         ds = direction_sample(ref.p, p, Float(1.0), delta=True)
         I = self.intensity.eval(None, active)
         return ds, dr.select(Bool(active), I / dr.square(ds.dist), 0.0)  # I / d²
+
+    def sample_ray(self, u_pos, u_dir, active=True):
+        # Mitsuba's point.cpp: a uniform direction (pdf 1 / 4π), weight 4π I.
+        d = square_to_uniform_sphere(u_dir)
+        o = dr.zeros(Array3f, dr.width(d.x)) + vector(self.position)
+        I = self.intensity.eval(None, active)
+        return Ray(o, d, Float(LARGEST)), dr.select(Bool(active), I * (4.0 * dr.pi), 0.0)

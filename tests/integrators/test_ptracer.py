@@ -60,6 +60,24 @@ def test01_area_sample_ray_and_position_equal_mitsubas(mi):
     assert np.allclose(numpy3(w), np.asarray(mw)[:, None] * Le, rtol=1e-5)  # 1 / pdf_A
 
 
+def test01b_point_sample_ray_equals_mitsubas(mi):
+    """From the light's position, a uniform direction, weight 4π I (Mitsuba's
+    point.cpp)."""
+    ours, theirs = load_both(mi, {"light": {"type": "point", "position": [0.3, 1.0, -0.2],
+                                            "intensity": {"type": "rgb",
+                                                          "value": [3, 2, 1]}}})
+    _, u_pos = uniform(1024, 1)
+    _, u_dir = uniform(1024, 2)
+    ray, w = ours.emitters.emitters[0].sample_ray(u_pos, u_dir)
+    mray, mw = theirs.emitters()[0].sample_ray(0.0, 0.5, mi.Point2f(u_pos.x, u_pos.y),
+                                               mi.Point2f(u_dir.x, u_dir.y))
+    o, mo = (np.broadcast_to(numpy3(x), (1024, 3)) for x in (ray.o, mray.o))
+    assert np.allclose(o, mo, atol=1e-7)
+    assert np.allclose(numpy3(ray.d), numpy3(mray.d), atol=2e-6)
+    w, mw = (np.broadcast_to(numpy3(x), (1024, 3)) for x in (w, mw))
+    assert np.allclose(w, mw, rtol=1e-6)
+
+
 def test02_perspective_sample_direction_equals_mitsubas(mi):
     """The image position (pixels), the direction to the pinhole, its distance and
     We / d² of points in front of, beside and behind a camera of aspect 4:3, as
@@ -131,10 +149,12 @@ def test03_splat_passes_are_bit_identical_run_to_run_resumed_and_out_of_order(tm
 
 
 def test04_agrees_with_path():
-    """The same expectation as ``path``: unbounded, and up to 3 segments (one bounce)."""
+    """The same expectation as ``path``: unbounded, up to 3 segments (one bounce), and
+    under a point light."""
     assert_agrees("rect-light.xml", {"type": "ptracer"}, {"type": "path"}, spp=32)
     assert_agrees("rect-light.xml", {"type": "ptracer", "max_depth": 3},
                   {"type": "path", "max_depth": 3}, spp=32)
+    assert_agrees("point-light.xml", {"type": "ptracer"}, {"type": "path"}, spp=32)
 
 
 @pytest.mark.parametrize("rfilter", ["box", "gaussian"])
@@ -162,15 +182,16 @@ def test06_max_depth_and_hidden_emitters():
 
 
 @pytest.mark.parametrize("change,message", [
-    (lambda d: d.update(point={"type": "point", "position": [0, 1, 0]}), "area emitter"),
+    (lambda d: d.update(spot={"type": "spot", "to_world": translate([0, 1, 0])}),
+     "area or point emitter"),
     (lambda d: d["lamp"].update(bsdf={"type": "dielectric"}), "not diffuse"),
     (lambda d: d["camera"].update(type="thinlens", aperture_radius=0.1),
      "perspective camera"),
     (lambda d: d["camera"].update(film={"type": "hdrfilm", "pixel_format": "rgba"}),
      "alpha"),
-], ids=["point", "dielectric", "thinlens", "rgba"])
+], ids=["spot", "dielectric", "thinlens", "rgba"])
 def test07_refuses_what_it_does_not_handle(change, message):
-    """Emitters other than area lights, BSDFs other than diffuse, cameras other than the
+    """Emitters other than area and point lights, BSDFs other than diffuse, cameras other than the
     perspective one and films with alpha are refused by name (module docstring)."""
     scene = {"type": "scene", "integrator": {"type": "ptracer"},
              "camera": {**CAMERA, "film": {"type": "hdrfilm", "width": 8, "height": 8}},
