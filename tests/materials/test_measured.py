@@ -183,8 +183,9 @@ BAD = [
 def test08_bad_files(mi, tmp_path, make, message, mitsuba_refuses):
     """A malformed file: the error names the file, the field and what is wrong. Mitsuba
     refuses the same files (its messages do not name the field), but negative,
-    non-finite or all-zero tables, which it renders, and a file cut off inside its data, which it
-    maps past the file's end."""
+    non-finite or all-zero tables and a file cut off inside its data, which it accepts:
+    those are not handed to Mitsuba here, as reading them can crash its process (a
+    segmentation fault seen in a test run)."""
     path = tmp_path / "bad.bsdf"
     make(path)
     with pytest.raises(SceneError, match=re.escape(str(path)) + ".*" + re.escape(message)):
@@ -192,8 +193,6 @@ def test08_bad_files(mi, tmp_path, make, message, mitsuba_refuses):
     if mitsuba_refuses:
         with pytest.raises(Exception):
             mi.load_dict({"type": "measured", "filename": str(path)})
-    else:
-        mi.load_dict({"type": "measured", "filename": str(path)})
 
 
 def test09_error_names_file_element_and_value(tmp_path):
