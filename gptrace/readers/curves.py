@@ -1,10 +1,11 @@
-"""Mitsuba's curve files (``.txt``), read by ``linearcurve``.
+"""Mitsuba's curve files (``.txt``), read by ``linearcurve`` and ``bsplinecurve``.
 
 The format (Mitsuba's ``src/shapes/linearcurve.cpp``): one control point per line, four
 numbers ``x y z radius`` separated by spaces or tabs; a line that holds only whitespace
 ends the curve before it, and the next control point begins a new one. A curve needs at
-least two control points. Mitsuba also refuses a file without control points, a line of
-1024 characters or more, and numbers that do not parse or are not finite; gptrace
+least two control points (``linearcurve``) or four (``bsplinecurve``). Mitsuba also
+refuses a file without control points, a line of 1024 characters or more, and numbers
+that do not parse or are not finite; gptrace
 refuses, besides, a line of other than four numbers (Mitsuba ignores what follows the
 fourth), a negative radius, and a control point at its predecessor's position (a
 segment without an axis).

@@ -32,12 +32,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from gptrace.accel.box_bvh import BoxBVH
 from gptrace.backend import Array2f, Array3f, Bool, Float, UInt32, device_array, dr
-from gptrace.readers.curves import read_curves
 from gptrace.registry import register
 
-from .primitive_cloud import PrimitiveCloud
+from .curve_file import CurveShape
 
 #: Floats per segment in the device table: p0, r0, p1, r1, the next control point's
 #: p2, r2 (p1, r1 for a curve's last), 1 if it begins a curve, 1 if it ends one.
@@ -57,27 +55,15 @@ def segments(points: np.ndarray, firsts: np.ndarray):
 
 
 @register("shape", "linearcurve")
-class LinearCurve(PrimitiveCloud):
+class LinearCurve(CurveShape):
     """Linear curves from a curve file, their segments the primitives."""
 
+    NAME, MIN_POINTS = "linearcurve", 2
+
     def __init__(self, props):
-        if props.has("flip_normals"):
-            raise props.error("unsupported parameter(s) 'flip_normals' (Mitsuba's "
-                              "linearcurve does not read it)")
         super().__init__(props)
-        if self.emitter is not None or self.sensor is not None:
-            raise props.error("an emitter or sensor on linearcurve is not supported "
-                              "(Mitsuba's linearcurve has no surface area and no sampling "
-                              "routines)")
-        path = props.string("filename")
-        try:
-            points, firsts = read_curves(path)
-        except (OSError, ValueError) as e:
-            raise props.error(str(e)) from None
-        m = props.transform("to_world")
-        pos = (points[:, :3].astype(np.float64) @ m[:3, :3].T + m[:3, 3]).astype(np.float32)
-        radius = points[:, 3]
-        start, first, last = segments(points, firsts)
+        pos, radius, firsts = self.pos, self.radius, self.firsts
+        start, first, last = segments(pos, firsts)
         self.count = len(start)
         cp = np.concatenate([pos, radius[:, None]], axis=1)
         after = np.where(last, start + 1, start + 2)
@@ -86,15 +72,8 @@ class LinearCurve(PrimitiveCloud):
         self.table = device_array(Float, table.astype(np.float32))
         r = np.stack([radius[start], radius[start + 1]], 1).astype(np.float64)
         p0, p1 = pos[start].astype(np.float64), pos[start + 1].astype(np.float64)
-        self.lo = np.minimum(p0 - r[:, :1], p1 - r[:, 1:])
-        self.hi = np.maximum(p0 + r[:, :1], p1 + r[:, 1:])
-        self.box = (np.min(pos - radius[:, None], 0).astype(np.float64),
-                    np.max(pos + radius[:, None], 0).astype(np.float64))
-        self.bvh = BoxBVH(self.lo, self.hi)
-        self.inv_area = 0.0
-
-    def bbox(self):
-        return self.box
+        self.build(np.minimum(p0 - r[:, :1], p1 - r[:, 1:]),
+                   np.maximum(p0 + r[:, :1], p1 + r[:, 1:]))
 
     # --- kernels -----------------------------------------------------------------------
     def _segment(self, prim: UInt32, active, n: int = SEGMENT_FLOATS) -> list:

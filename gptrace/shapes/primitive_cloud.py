@@ -1,6 +1,6 @@
 """Analytic shapes made of many primitives, each with a BVH of its own over the
 primitives' boxes (:class:`~gptrace.accel.box_bvh.BoxBVH`): ``ellipsoids``,
-``ellipsoidsmesh``, ``sdfgrid``, ``linearcurve``.
+``ellipsoidsmesh``, ``sdfgrid``, ``linearcurve``, ``bsplinecurve``.
 
 A subclass sets ``self.bvh`` and implements ``_hit_t(ray, prim, t_max, active)``, the
 distance of primitive ``prim``'s hit in (0, t_max) or inf, for the ray
