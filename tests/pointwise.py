@@ -279,7 +279,7 @@ def point_texture_rows(mi, tmp) -> list[Row]:
     the points random rays hit: the cases of their tests."""
     from gptrace.backend import dr
     from gptrace.loader import load_plugin
-    from tests.textures import test_mesh_attribute, test_rawconstant, test_volume
+    from tests.textures import attribute_meshes, test_mesh_attribute, test_rawconstant, test_volume
     from tests.textures.test_bitmap import interactions
     raw = Row("rawconstant", "texture")
     si, si_mi = interactions(mi, np.random.default_rng(0).random((2, 64)))
@@ -298,7 +298,7 @@ def point_texture_rows(mi, tmp) -> list[Row]:
         vol.errs["eval"].add(np.array(ours.eval_1(si)), np.array(theirs.eval_1(si_mi)))
         vol.cases, vol.lanes = vol.cases + 1, vol.lanes + dr.width(si.p)
     attr = Row("mesh_attribute", "texture")
-    path = test_mesh_attribute._grid_mesh(tmp)
+    path = attribute_meshes.grid_mesh(tmp)
     for name in test_mesh_attribute.NAMES + ["vertex_flow"]:
         texture = {"type": "mesh_attribute", "name": name, "scale": 2.0}
         (a, a1), (b, b1), same = test_mesh_attribute.ray_values(mi, path, texture)

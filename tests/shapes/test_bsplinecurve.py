@@ -10,7 +10,7 @@ from ..adapters import (array3, assert_interactions_match, columns, intersect_bo
                         random_rays, unit)
 from .ellipsoid_data import assert_image_mean_matches
 from .scene_files import assert_file_refused
-from .test_linearcurve import FIELDS, load_curves_both, write_curves
+from .curve_data import FIELDS, load_curves_both, write_curves
 
 
 def random_curves(seed: int = 0, count: int = 6) -> list[np.ndarray]:

@@ -11,7 +11,7 @@ from gptrace.core.transform import rotate, scale, translate
 from gptrace.scenes import HERE as SCENES
 
 from ..adapters import intersect_both, load_both
-from ..textures.test_mesh_attribute import _grid_mesh
+from ..textures.attribute_meshes import grid_mesh
 
 #: The turned, unevenly scaled and mirrored instance; the identity one; the plain mesh.
 TURNED = translate([2.6, 0.1, 0.0]) @ rotate([1, 0, 0], -20) @ rotate([0, 0, 1], 30) \
@@ -22,7 +22,7 @@ FACES = 32   # the grid's triangles
 
 @pytest.fixture(scope="module")
 def grid(tmp_path_factory):
-    return str(_grid_mesh(tmp_path_factory.mktemp("instance-attributes")))
+    return str(grid_mesh(tmp_path_factory.mktemp("instance-attributes")))
 
 
 def _bsdf(name: str) -> dict:

@@ -9,13 +9,10 @@ import pytest
 from gptrace.loader import load_dict
 from gptrace.scenes import HERE
 
-from ..adapters import assert_interactions_match, columns, intersect_both, mi_dict, random_rays
+from ..adapters import assert_interactions_match, columns, intersect_both, random_rays
+from .curve_data import FIELDS, load_curves_both, write_curves
 from .ellipsoid_data import assert_image_mean_matches
 from .scene_files import assert_file_refused
-
-FIELDS = ("t", "p", "n", "sh_frame.n", "sh_frame.s", "sh_frame.t", "wi", "uv", "dp_du",
-          "dp_dv")
-
 
 def random_curves(seed: int = 0, count: int = 8) -> list[np.ndarray]:
     """``count`` random walks of 2 to 6 control points (N, 4) ``x y z radius`` in about
@@ -30,12 +27,6 @@ def random_curves(seed: int = 0, count: int = 8) -> list[np.ndarray]:
         p = rng.uniform(-1, 1, 3) + np.concatenate([np.zeros((1, 3)), np.cumsum(steps, 0)])
         out.append(np.concatenate([p, rng.uniform(0.03, 0.2, (n, 1))], 1))
     return out
-
-
-def write_curves(path, parts: list[np.ndarray]) -> str:
-    path.write_text("\n\n".join("\n".join(" ".join(f"{x:.7g}" for x in row) for row in c)
-                                for c in parts) + "\n")
-    return str(path)
 
 
 def round_cone_distance(p: np.ndarray, a, b, r1: float, r2: float) -> np.ndarray:
@@ -87,11 +78,6 @@ def segment_points(parts: list[np.ndarray], m=np.eye(4)) -> np.ndarray:
         cp = np.concatenate([p, c[:, 3:]], 1)
         segs += [cp[i:i + 2] for i in range(len(c) - 1)]
     return np.array(segs)
-
-
-def load_curves_both(mi, plugin: dict):
-    scene = {"type": "scene", "c": plugin}
-    return load_dict(scene), mi.load_dict(mi_dict(mi, scene))
 
 
 def test01_hits_are_the_exact_surface(tmp_path):

@@ -9,62 +9,7 @@ from gptrace.errors import SceneError
 from gptrace.loader import load_dict, load_plugin
 from gptrace.readers.ply import read_ply
 
-_NP = {"float": "f4", "double": "f8", "uchar": "u1", "int": "i4", "ushort": "u2"}
-
-
-def _write_ply(path, fmt, vertex, face_props, faces):
-    """A PLY file: ``vertex`` and ``face_props`` are lists of (name, type, column); the
-    faces' index list comes first in each face row."""
-    head = [f"ply\nformat {fmt} 1.0\nelement vertex {len(vertex[0][2])}"]
-    head += [f"property {t} {n}" for n, t, _ in vertex]
-    head += [f"element face {len(faces)}", "property list uchar int vertex_indices"]
-    head += [f"property {t} {n}" for n, t, _ in face_props]
-    head = ("\n".join(head) + "\nend_header\n").encode()
-    if fmt == "ascii":
-        rows = [" ".join(repr(c[2][i].item()) for c in vertex) for i in range(len(vertex[0][2]))]
-        rows += [" ".join([str(len(f))] + [str(i) for i in f] +
-                          [repr(c[2][k].item()) for c in face_props])
-                 for k, f in enumerate(faces)]
-        path.write_bytes(head + ("\n".join(rows) + "\n").encode())
-        return path
-    vt = np.dtype([(n, "<" + _NP[t]) for n, t, _ in vertex])
-    v = np.empty(len(vertex[0][2]), vt)
-    for n, _, c in vertex:
-        v[n] = c
-    ft = np.dtype([("n", "u1"), ("i", "<i4", 3)] + [(n, "<" + _NP[t]) for n, t, _ in face_props])
-    f = np.empty(len(faces), ft)
-    f["n"], f["i"] = 3, faces
-    for n, _, c in face_props:
-        f[n] = c
-    path.write_bytes(head + v.tobytes() + f.tobytes())
-    return path
-
-
-def _grid_mesh(folder, fmt="binary_little_endian", seed=0):
-    """A bumpy 5 x 5 vertex grid over [-1, 1]² (32 triangles) with attributes of every
-    kind Mitsuba reads: colours (red green blue), a 1-channel and an ``_r _g _b`` vertex
-    attribute, a 2-channel one and an unpostfixed property (both left out), face colours
-    (r g b, uchar) and a 1-channel face attribute."""
-    rng = np.random.default_rng(seed)
-    g = np.linspace(-1.0, 1.0, 5)
-    x, y = [a.ravel() for a in np.meshgrid(g, g)]
-    z = 0.1 * rng.standard_normal(x.size)
-    faces = []
-    for j in range(4):
-        for i in range(4):
-            a, b, c, d = j * 5 + i, j * 5 + i + 1, (j + 1) * 5 + i, (j + 1) * 5 + i + 1
-            faces += [[a, b, d], [a, d, c]]
-    n, m = x.size, len(faces)
-    vertex = [("x", "float", x), ("y", "float", y), ("z", "float", z),
-              ("red", "float", rng.random(n)), ("green", "float", rng.random(n)),
-              ("blue", "float", rng.random(n)), ("density_x", "float", rng.random(n)),
-              ("flow_x", "float", rng.random(n)), ("flow_y", "float", rng.random(n)),
-              ("tint_r", "double", rng.random(n)), ("tint_g", "double", rng.random(n)),
-              ("tint_b", "double", rng.random(n)), ("quality", "float", rng.random(n))]
-    face = [("r", "uchar", rng.integers(0, 256, m)), ("g", "uchar", rng.integers(0, 256, m)),
-            ("b", "uchar", rng.integers(0, 256, m)), ("id_0", "float", rng.random(m))]
-    return _write_ply(folder / f"grid-{fmt}.ply", fmt, vertex, face, np.array(faces))
-
+from .attribute_meshes import grid_mesh
 
 NAMES = ["vertex_color", "vertex_density", "vertex_tint_color", "face_color", "face_id"]
 
@@ -73,7 +18,7 @@ NAMES = ["vertex_color", "vertex_density", "vertex_tint_color", "face_color", "f
 def test01_ply_attributes_are_mitsubas(mi, tmp_path, fmt):
     """The attributes of a PLY file, their names, sizes and values, are those Mitsuba
     reads from it (``mi.traverse`` of its shape)."""
-    path = _grid_mesh(tmp_path, fmt)
+    path = grid_mesh(tmp_path, fmt)
     ours = read_ply(path).attributes
     mi.set_log_level(mi.LogLevel.Error)   # its warnings about the left-out properties
     params = mi.traverse(mi.load_dict({"type": "ply", "filename": str(path)}))
@@ -149,7 +94,7 @@ def test03_texture_matches_mitsuba_on_random_rays(mi, tmp_path, name):
     renderers hit the same triangle (all but those within float error of an edge);
     AMD EPYC (AVX2), znver3 code and the forced avx2 target alike."""
     texture = {"type": "mesh_attribute", "name": name, "scale": 2.0}
-    (ours, ours_1), (theirs, theirs_1), same = ray_values(mi, _grid_mesh(tmp_path), texture)
+    (ours, ours_1), (theirs, theirs_1), same = ray_values(mi, grid_mesh(tmp_path), texture)
     np.testing.assert_allclose(ours[:, same], theirs[:, same], rtol=1e-5, atol=1e-5)
     np.testing.assert_allclose(ours_1[same], theirs_1[same], rtol=1e-5, atol=1e-5)
 
@@ -181,7 +126,7 @@ def test06_bad_name_in_a_file_names_file_and_element(tmp_path):
     from gptrace.loader import load_file
     path = tmp_path / "attr.xml"
     path.write_text('<scene version="3.0.0">\n<shape type="ply">\n'
-                    f'<string name="filename" value="{_grid_mesh(tmp_path)}"/>\n'
+                    f'<string name="filename" value="{grid_mesh(tmp_path)}"/>\n'
                     '<bsdf type="diffuse">\n<texture type="mesh_attribute" name="reflectance">\n'
                     '<string name="name" value="colour"/>\n</texture>\n</bsdf>\n</shape>\n'
                     '</scene>\n')
