@@ -42,7 +42,7 @@ from gptrace.backend import Array2f, Array3f, Bool, Float, UInt32, device_array,
 from gptrace.core.frame import coordinate_system
 from gptrace.registry import register
 
-from .curve_file import CurveShape
+from .curve_file import CurveShape, segment_starts
 
 #: Floats per segment in the device table: its four control points' x, y, z, radius.
 SEGMENT_FLOATS = 16
@@ -79,13 +79,6 @@ def evaluate(cp: list, u: Float):
     return c, dc, ddc, r, dr_
 
 
-def segments(firsts: np.ndarray, count: int) -> np.ndarray:
-    """Index of each segment's first control point (S,), of curves starting at control
-    points ``firsts`` of ``count``, in the file's order."""
-    ends = np.append(firsts[1:], count)
-    return np.concatenate([np.arange(f, e - 3) for f, e in zip(firsts, ends)])
-
-
 @register("shape", "bsplinecurve")
 class BSplineCurve(CurveShape):
     """Cubic B-spline curves from a curve file, their segments the primitives."""
@@ -95,7 +88,7 @@ class BSplineCurve(CurveShape):
     def __init__(self, props):
         super().__init__(props)
         pos, radius, firsts = self.pos, self.radius, self.firsts
-        start = segments(firsts, len(pos))
+        start = segment_starts(firsts, len(pos), 4)
         self.count = len(start)
         cp = np.concatenate([pos, radius[:, None]], axis=1)
         table = np.concatenate([cp[start + i] for i in range(4)], axis=1)

@@ -36,6 +36,15 @@ def control_points(props, min_points: int) -> tuple[np.ndarray, np.ndarray, np.n
     return pos, points[:, 3], firsts
 
 
+
+def segment_starts(firsts: np.ndarray, count: int, span: int) -> np.ndarray:
+    """Index of each segment's first control point (S,), in the file's order, of curves
+    starting at control points ``firsts`` of ``count``, a segment spanning ``span``
+    consecutive control points (2 for a linear curve, 4 for a cubic B-spline)."""
+    ends = np.append(firsts[1:], count)
+    return np.concatenate([np.arange(f, e - span + 1) for f, e in zip(firsts, ends)])
+
+
 class CurveShape(PrimitiveCloud):
     """A curve shape: sets ``pos``, ``radius`` and ``firsts`` (:func:`control_points`) of
     curves of at least ``MIN_POINTS`` control points, for the shape ``NAME``, and its box;

@@ -35,7 +35,7 @@ import numpy as np
 from gptrace.backend import Array2f, Array3f, Bool, Float, UInt32, device_array, dr
 from gptrace.registry import register
 
-from .curve_file import CurveShape
+from .curve_file import CurveShape, segment_starts
 
 #: Floats per segment in the device table: p0, r0, p1, r1, the next control point's
 #: p2, r2 (p1, r1 for a curve's last), 1 if it begins a curve, 1 if it ends one.
@@ -49,8 +49,8 @@ def segments(points: np.ndarray, firsts: np.ndarray):
     """(index of each segment's first control point (S,), whether it begins a curve,
     whether it ends one) of curves starting at control points ``firsts``, in the file's
     order."""
+    start = segment_starts(firsts, len(points), 2)
     ends = np.append(firsts[1:], len(points))
-    start = np.concatenate([np.arange(f, e - 1) for f, e in zip(firsts, ends)])
     return start, np.isin(start, firsts), np.isin(start + 2, ends)
 
 
