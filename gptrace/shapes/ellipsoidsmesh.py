@@ -4,7 +4,10 @@ parameters, data, PLY layout and attributes), each tessellated as a shell of tri
 Conventions (Mitsuba's ``src/shapes/ellipsoidsmesh.cpp``, and its ``Mesh``):
 - ``shell`` (default ``ico_sphere``, also ``default``, ``box`` or ``uv_sphere``) is a
   template around the unit sphere (:mod:`~gptrace.shapes.ellipsoid_shells`), placed per
-  ellipsoid by ``c + R diag(extent s) v`` and stored in float32;
+  ellipsoid by ``c + R diag(extent s) v`` and stored in float32; a nested mesh as
+  ``shell`` gives its world-space float32 vertices and faces, divided by the smallest
+  norm of a vertex or a face centre so that the shell encloses the unit sphere
+  (:func:`enclosing_template`);
 - triangles are culled from behind (Mitsuba's filter drops hits with
   ``dot(d, cross(p1 - p0, p2 - p0)) > 0``): a ray meets a shell only from outside, so
   one that starts inside passes its own shell;
@@ -14,9 +17,10 @@ Conventions (Mitsuba's ``src/shapes/ellipsoidsmesh.cpp``, and its ``Mesh``):
   ``uv`` the barycentrics ``(b1, b2)``, ``dp_du = p1 - p0``, ``dp_dv = p2 - p0``;
 - ``face_normals`` is read and changes nothing (there are no vertex normals).
 
-Refused as well as what ``ellipsoids`` refuses: a ``shell`` name Mitsuba does not know.
-Not supported yet: a nested mesh as ``shell``. As on ``ellipsoids``, no emitter or
-sensor (Mitsuba skips its mesh's initialisation, which builds the sampling distribution).
+Refused as well as what ``ellipsoids`` refuses: a ``shell`` name Mitsuba does not know,
+and a nested ``shell`` that is not a mesh in Mitsuba (``sphere``, ``disk``, ``rectangle``:
+Mitsuba's cast to its ``Mesh`` fails there). As on ``ellipsoids``, no emitter or sensor
+(Mitsuba skips its mesh's initialisation, which builds the sampling distribution).
 """
 from __future__ import annotations
 
@@ -30,6 +34,21 @@ from gptrace.registry import register
 from .ellipsoid_shells import SHELLS
 from .ellipsoids import Ellipsoids
 
+#: Nested shapes that are meshes in Mitsuba 3.9.1 (its ``rectangle`` is analytic).
+MESH_SHELLS = ("obj", "ply", "serialized", "cube")
+
+
+def enclosing_template(positions: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """float32 ``positions`` divided by the smallest norm of a vertex of ``faces`` or of
+    a face centre, so that every vertex and face centre lies on or outside the unit
+    sphere (Mitsuba's ``EllipsoidsMesh`` constructor, in its float32 arithmetic)."""
+    v = np.asarray(positions, np.float32)
+    corners = v[np.asarray(faces)]                                   # (F, 3, xyz)
+    centres = (corners[:, 0] + corners[:, 1] + corners[:, 2]) / np.float32(3)
+    norms = np.sqrt(np.concatenate([(corners * corners).sum(-1).reshape(-1),
+                                    (centres * centres).sum(-1)]))
+    return v / norms.min()
+
 
 @register("shape", "ellipsoidsmesh")
 class EllipsoidsMesh(Ellipsoids):
@@ -38,18 +57,30 @@ class EllipsoidsMesh(Ellipsoids):
     stored as its three float32 vertices and indexed by a BVH over the triangles."""
 
     READS_FLIP_NORMALS = True   # Mitsuba's Mesh reads it
+    NESTED_PARAMETERS = ("shell",)
 
     def __init__(self, props):
         shell = props.raw("shell", "default")
-        if not isinstance(shell, str):
-            raise props.error("a nested mesh as 'shell' is not supported yet (give "
-                              "'box', 'ico_sphere' or 'uv_sphere')")
-        if shell not in SHELLS:
+        if isinstance(shell, dict):
+            self.template, self.faces = self._nested_shell(props, shell)
+        elif shell in SHELLS:
+            self.template, self.faces = SHELLS[shell]
+        else:
             raise props.error(f"shell type '{shell}' is not supported; should be one of "
-                              f"{', '.join(sorted(SHELLS))}")
-        self.template, self.faces = SHELLS[shell]
+                              f"{', '.join(sorted(SHELLS))} or a nested mesh")
         props.bool("face_normals", False)
         super().__init__(props)
+
+    @staticmethod
+    def _nested_shell(props, d: dict):
+        """(template, faces) of the nested mesh ``d``."""
+        d = props.ctx.resolve(d)
+        if d.get("type") not in MESH_SHELLS:
+            raise props.error(f"a nested 'shell' must be a mesh ({', '.join(MESH_SHELLS)}); "
+                              f"got '{d.get('type')}'")
+        mesh = props.ctx.build(d, "shape", "shell")
+        faces = np.asarray(mesh.data.faces, np.int64)
+        return enclosing_template(mesh.data.positions, faces), faces
 
     def build(self, props, centers, rot, semi) -> None:
         """The shells' vertices ``c + R diag(semi) v`` for the template's ``v``, their

@@ -60,6 +60,9 @@ class Shape(Plugin):
     emitter = param.host()   # its emitter dict entry, built by the loader
     media = param.host()     # "interior"/"exterior" -> medium dict entry, built by the loader
     sensor = param.host()    # its sensor dict entry (an irradiance meter), built by the loader
+    #: Names of nested plugins that are the subclass's own parameters (``ellipsoidsmesh``'s
+    #: ``shell`` mesh), left to it.
+    NESTED_PARAMETERS: tuple[str, ...] = ()
 
     def __init__(self, props):
         super().__init__(props)
@@ -68,6 +71,8 @@ class Shape(Plugin):
         self.emitter = self.sensor = None
         self.media = {}
         for key, child in props.children():
+            if key in self.NESTED_PARAMETERS:
+                continue
             kind = registry.kind_of(child.get("type"))
             if kind == "bsdf":
                 self.bsdf = (key, child)

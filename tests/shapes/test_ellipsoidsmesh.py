@@ -10,6 +10,7 @@ from gptrace.loader import load_dict
 from gptrace.shapes.ellipsoid_shells import SHELLS
 
 from ..adapters import assert_interactions_match, columns, intersect_both, random_rays
+from .meshes import write_grid_obj
 from .ellipsoid_data import (assert_image_mean_matches, load_cloud_both,
                              random_ellipsoids, write_ply)
 from .scene_files import assert_file_refused
@@ -63,6 +64,32 @@ def test02_interactions_match_mitsuba(mi, shell, inside):
     assert_interactions_match(si, ref, min_hits=1500)
 
 
+def nested_shells(tmp_path):
+    """Nested meshes as shells: a scaled cube, and a bumpy OBJ grid with a transform
+    (open, with vertices of several norms, so that the scaling to the unit sphere shows)."""
+    grid = write_grid_obj(tmp_path / "grid.obj", nx=3, ny=2)
+    return {"cube": {"type": "cube", "to_world": scale([1.0, 0.5, 2.0])},
+            "obj": {"type": "obj", "filename": grid, "face_normals": True,
+                    "to_world": translate([0.1, -0.2, 0.3]) @ rotate([1, 0, 0], 40)}}
+
+
+@pytest.mark.parametrize("nested", ["cube", "obj"])
+def test02b_nested_mesh_shells_are_mitsubas(mi, tmp_path, nested):
+    """A nested mesh as ``shell``: the placed triangles (its world-space vertices and
+    faces scaled to enclose the unit sphere) and the interactions agree with Mitsuba's."""
+    plugin = {"type": "ellipsoidsmesh", "data": DATA,
+              "shell": nested_shells(tmp_path)[nested]}
+    ours, theirs = load_cloud_both(mi, plugin)
+    mesh = theirs.shapes()[0]
+    v = np.asarray(mesh.vertex_positions_buffer()).reshape(-1, 3)
+    f = np.asarray(mesh.faces_buffer()).reshape(-1, 3)
+    table = np.asarray(ours.shapes.shapes[0].table).reshape(-1, 3, 3)
+    assert table.shape == v[f].shape
+    assert np.allclose(table, v[f], rtol=0, atol=2e-6)
+    si, ref = intersect_both(mi, ours, theirs, *rays(ours, inside=True))
+    assert_interactions_match(si, ref, min_hits=1000)
+
+
 def test03_flipped_normals_are_mitsubas(mi):
     """``flip_normals`` negates the normals and keeps the hits (the culling follows the
     winding, not the flag), as Mitsuba's Mesh does."""
@@ -108,14 +135,14 @@ def test05_extent_and_adaptive_clamping(mi, extra):
 @pytest.mark.parametrize("params, message", [
     ({"data": DATA[:3], "shell": "sphere"}, "shell type 'sphere' is not supported; should "
      "be one of box, default, ico_sphere, uv_sphere"),
-    ({"data": DATA[:3], "shell": {"type": "cube"}}, "a nested mesh as 'shell' is not "
-     "supported yet"),
+    ({"data": DATA[:3], "shell": {"type": "sphere"}}, "a nested 'shell' must be a mesh "
+     r"\(obj, ply, serialized, cube\); got 'sphere'"),
     ({"data": DATA[:3], "emitter": {"type": "area"}}, "an emitter or sensor on "
      "ellipsoidsmesh is not supported"),
     ({"data": DATA[:3, :9]}, r"'data' must have shape \(N, 10\)"),
 ])
 def test06_bad_input(params, message):
-    """A shell Mitsuba does not know, a nested mesh as shell (not supported yet), an
+    """A shell Mitsuba does not know, a nested shell that is no mesh in Mitsuba, an
     emitter, and what ``ellipsoids`` refuses are refused, naming the value."""
     with pytest.raises(SceneError, match=message):
         load_dict({"type": "scene", "e": {"type": "ellipsoidsmesh", **params}})
