@@ -3,12 +3,23 @@
 - ``harness``: render K independent passes of a scene per renderer.
 - ``compare``: ``two_sample``, block-wise Welch tests with Holm's correction plus an
   image-mean test; ``one_sample``, the same against known expectations.
-- ``validate``: both together for one scene; ``suite``: the validation scenes.
+- ``validate``: both together for one scene; :func:`validate_renderer`, any renderer
+  (``candidate``: a command template or a Python callable) against a reference: Mitsuba
+  in any variant, gptrace, or a stored one (``stored_reference``); ``suite``: the
+  validation scenes.
 - ``sequential``: passes added in rounds until the comparison reaches set precision
   (the default of ``gptrace validate SCENE``).
-- ``report``: JSON, EXR, PNG and HTML output; ``cli``: ``gptrace validate``.
+- ``report``: JSON, EXR, PNG and HTML output; ``junit``: JUnit XML for CI; ``cli``:
+  ``gptrace validate``.
 - ``analytic``: closed-form checks (furnaces, a plane under a point light).
 - ``calibrate``: measured false-rejection rates and power.
 - ``stats``: distributions (``scipy.stats``) and tests.
 - ``convergence``: ``gptrace compare``, estimators' error at equal spp and equal time.
 """
+
+
+def validate_renderer(scene, candidate, **kw):
+    """Test any renderer against a reference: :func:`validation.validate.validate_renderer`
+    (imported on first use, so that importing the package stays light)."""
+    from .validate import validate_renderer as run
+    return run(scene, candidate, **kw)

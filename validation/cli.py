@@ -1,4 +1,5 @@
-"""``gptrace validate``: cross-validate gptrace against Mitsuba 3 on one scene or the suite."""
+"""``gptrace validate``: cross-validate gptrace, or any renderer (``--candidate``), against
+Mitsuba 3, gptrace or a stored reference, on one scene or the suite."""
 from __future__ import annotations
 
 import json
@@ -6,6 +7,8 @@ import sys
 
 from .compare import DEFAULT_ALPHA, DEFAULT_BLOCK
 from .sequential import EXIT_CODES, FIRST_PASSES, RES, SPP, TIME
+
+STORED_PASSES = 64         # passes of a stored reference by default (--write-reference)
 
 HELP = "test that gptrace agrees with Mitsuba 3 in expectation (one scene or the suite)"
 DESCRIPTION = """\
@@ -16,8 +19,19 @@ mean, whether the two agree in expectation. The film keeps the scene's aspect ra
 rounds until the 99% interval of the image mean is within 0.5% and the median block's
 within 1%, or --time runs out (then INCONCLUSIVE, unless a look rejected). Without SCENE,
 runs the validation suite (--full by default). Writes a JSON record, EXRs of both means
-with standard errors, PNGs and an HTML report. Exit status: 0 PASS, 1 FAIL (any scene of
-the suite without a known issue), 2 error, 3 INCONCLUSIVE."""
+with standard errors, PNGs and an HTML report (--junit: a JUnit XML report besides).
+--candidate 'CMD' validates any renderer instead of gptrace: CMD is run once per pass
+with {scene}, {seed}, {spp}, {out} (the OpenEXR file it writes), {res} and {params}
+(the -D parameters) filled in. --reference picks the reference: mitsuba (llvm_ad_rgb),
+mitsuba:VARIANT, gptrace, or stored:DIR (written by --write-reference DIR). Exit status:
+0 PASS, 1 FAIL (any scene of the suite without a known issue), 2 error, 3
+INCONCLUSIVE."""
+
+EXIT_ERROR = 2
+
+
+class UsageError(Exception):
+    """Bad arguments or input: reported in one line, exit status 2."""
 
 
 def _integrator(text):
@@ -29,7 +43,7 @@ def _integrator(text):
         try:
             return json.loads(text)
         except json.JSONDecodeError as e:
-            raise SystemExit(f"gptrace validate: error: --integrator is not valid JSON ({e})")
+            raise UsageError(f"--integrator is not valid JSON ({e})")
     return text
 
 
@@ -74,6 +88,22 @@ def add_validate_parser(subparsers):
     v.add_argument("--alpha", type=float, default=DEFAULT_ALPHA,
                    help=f"family-wise error rate per scene (default {DEFAULT_ALPHA})")
     v.add_argument("--seed", type=int, default=0, help="first pass seed (default 0)")
+    v.add_argument("--candidate", default=None, metavar="CMD",
+                   help="validate this renderer instead of gptrace: a command run once "
+                        "per pass, with {scene}, {seed}, {spp}, {out} (the EXR it must "
+                        "write), {res} and {params} (the -D parameters) filled in; run "
+                        "without a shell")
+    v.add_argument("--candidate-timeout", type=float, default=None, metavar="SECONDS",
+                   help="seconds a candidate pass may take (default: no limit)")
+    v.add_argument("--reference", default="mitsuba", metavar="REF",
+                   help="the reference: mitsuba (llvm_ad_rgb; default), mitsuba:VARIANT, "
+                        "gptrace, or stored:DIR")
+    v.add_argument("--write-reference", default=None, metavar="DIR",
+                   help="render the reference's passes (--passes, default "
+                        f"{STORED_PASSES}, x --spp) and store them in DIR for "
+                        "--reference stored:DIR, then exit")
+    v.add_argument("--junit", default=None, metavar="FILE",
+                   help="also write the verdicts as a JUnit XML report")
     v.add_argument("-o", "--output", default="validation-report",
                    help="output folder (default: ./validation-report)")
     v.set_defaults(func=cmd_validate)
@@ -81,6 +111,24 @@ def add_validate_parser(subparsers):
 
 
 def cmd_validate(args) -> int:
+    """``gptrace validate``; bad input is one line on stderr and exit status 2."""
+    from gptrace.errors import SceneError
+
+    from .candidate import CandidateError
+    try:
+        return _cmd_validate(args)
+    except (UsageError, CandidateError, SceneError, FileNotFoundError, ValueError) as e:
+        print(f"gptrace validate: error: {e}", file=sys.stderr)
+        return EXIT_ERROR
+
+
+def _junit(args, records) -> None:
+    if args.junit:
+        from .junit import write_junit
+        write_junit(args.junit, records)
+
+
+def _cmd_validate(args) -> int:
     from gptrace.cli import _parse_defines
 
     from . import report, suite
@@ -98,91 +146,178 @@ def cmd_validate(args) -> int:
     in_suite = args.scene in suite.BY_NAME
     fixed = args.quick or args.full
     if args.time is not None and (fixed or args.scene is None):
-        raise SystemExit("gptrace validate: error: --time needs one scene without "
-                         "--quick/--full")
+        raise UsageError("--time needs one scene without --quick/--full")
+    one = ("--candidate" if args.candidate else "--write-reference" if args.write_reference
+           else "--reference" if args.reference != "mitsuba" else None)
+    if one and args.scene is None:
+        raise UsageError(f"{one} needs a scene")
+    if args.write_reference:
+        return _write_reference(args, params, integ, log)
+    if args.candidate:
+        return _validate_candidate(args, params, integ, ref_integ, log)
     if args.scene is not None and not fixed:
         return _validate_to_precision(args, params, integ, ref_integ, log)
     if args.scene is None or in_suite:
         if params or args.ref_scene:
-            raise SystemExit("gptrace validate: error: -D and --ref-scene need a scene file")
+            raise UsageError("-D and --ref-scene need a scene file")
+        if args.reference != "mitsuba":
+            raise UsageError("--reference with a suite scene needs its file, without "
+                             "--quick/--full")
         mode = "quick" if args.quick else "full"
         names = [args.scene] if in_suite else args.suite
         try:
             records = suite.run_suite(mode, names, args.output, args.alpha, args.seed, log=log,
                                       integrator=integ, ref_integrator=ref_integ, **overrides)
         except KeyError as e:
-            raise SystemExit(f"gptrace validate: error: {e.args[0]}")
+            raise UsageError(e.args[0])
+        _junit(args, records)
         ok = suite.suite_passed(records)
         log(f"{'PASS' if ok else 'FAIL'}: {sum(1 for r in records if r.get('passed'))} passed, "
             f"{sum(1 for r in records if 'passed' in r and not r['passed'])} failed, "
             f"{sum(1 for r in records if 'skipped' in r)} skipped -> {args.output}/index.html")
         return 0 if ok else 1
 
-    from gptrace.errors import SceneError
-
     from .validate import validate
     s = dict(suite.QUICK if not args.full else suite.FULL)
     s.update({k: v for k, v in overrides.items() if v is not None})
-    try:
-        v = validate(args.scene, integrator=integ, ref_integrator=ref_integ,
-                     ref_scene=args.ref_scene, params=params, res=s["res"], spp=s["spp"],
-                     passes=s["passes"],
-                     block=s.get("block") or DEFAULT_BLOCK, alpha=args.alpha, seed=args.seed)
-    except (SceneError, FileNotFoundError, ValueError) as e:
-        print(f"gptrace validate: error: {e}", file=sys.stderr)
-        return 2
+    v = validate(args.scene, integrator=integ, ref_integrator=ref_integ,
+                 ref_scene=args.ref_scene, params=params, res=s["res"], spp=s["spp"],
+                 passes=s["passes"], block=s.get("block") or DEFAULT_BLOCK, alpha=args.alpha,
+                 seed=args.seed, reference=args.reference)
+    return _finish_fixed(args, v, log)
+
+
+def _finish_fixed(args, v, log) -> int:
+    """Report a validation of fixed passes; its exit status."""
+    from . import report
     rec = report.write_scene(v, args.output)
     report.write_index([rec], args.output, {"mode": "full" if args.full else "quick"})
+    _junit(args, [rec])
     log(f"{v.name}: {v.verdict}  p={rec['p_value']:.3g}  rel.diff "
         f"{rec['rel_diff']:+.3%} ± {rec['rel_ci99']:.3%} (99% CI)  max|t| {rec['max_abs_t']:.2f}"
         f"  rejected blocks {rec['rejected_blocks']} -> {args.output}/{rec['dir']}/report.html")
     return EXIT_CODES[v.verdict]
 
 
-def _validate_to_precision(args, params, integ, ref_integ, log) -> int:
-    """One scene (a file, a built-in or a suite entry) at the precision it reaches."""
-    from gptrace.errors import SceneError
-
-    from . import report, suite
-    from .sequential import validate_to_precision
-    kw = dict(integrator=integ, ref_integrator=ref_integ, params=params,
-              ref_scene=args.ref_scene, block=args.block or DEFAULT_BLOCK, spp=args.spp or SPP)
+def _suite_scene(args, params, integ, kw) -> str:
+    """The scene file of SCENE; a suite entry's name also sets ``kw``'s parameters,
+    block, spp and integrators as the entry does."""
+    from . import suite
     scene = args.scene
-    if scene in suite.BY_NAME:
-        if params or args.ref_scene:
-            raise SystemExit("gptrace validate: error: -D and --ref-scene need a scene file")
-        e = suite.BY_NAME[scene]
-        s = e.settings("quick")     # its $name parameters and, for samplers, its spp
-        kw.update(params=s["params"], block=args.block or e.block, spp=args.spp or s["spp"],
-                  ref_params={**s["params"], **e.ref_params} if e.ref_params else None,
-                  name=e.name)
-        if integ is None:
-            kw.update(integrator=e.integrator)
-            if ref_integ == "same":
-                kw.update(ref_integrator=e.ref_integrator)
-        scene = str(e.path)
-    budget = TIME if args.time is None else args.time
-    log(f"{kw.get('name') or scene}: adding passes until the image mean is within "
-        f"±0.5% and the median block within ±1% (99% CI), or {budget:g} s")
-    try:
-        v = validate_to_precision(scene, res=args.res or RES,
-                                  first_passes=args.passes or FIRST_PASSES,
-                                  time_budget=budget, alpha=args.alpha,
-                                  seed=args.seed, log=log, **kw)
-    except (SceneError, FileNotFoundError, ValueError) as e:
-        print(f"gptrace validate: error: {e}", file=sys.stderr)
-        return 2
-    rec = report.write_scene(v, args.output)
-    report.write_index([rec], args.output, {"mode": "precision"})
+    if scene not in suite.BY_NAME:
+        return scene
+    if params or args.ref_scene:
+        raise UsageError("-D and --ref-scene need a scene file")
+    e = suite.BY_NAME[scene]
+    s = e.settings("quick")     # its $name parameters and, for samplers, its spp
+    kw.update(params=s["params"], block=args.block or e.block, spp=args.spp or s["spp"],
+              ref_params={**s["params"], **e.ref_params} if e.ref_params else None,
+              name=e.name)
+    if integ is None and "integrator" in kw:
+        kw.update(integrator=e.integrator)
+        if kw.get("ref_integrator") == "same":
+            kw.update(ref_integrator=e.ref_integrator)
+    elif e.integrator is not None and "integrator" not in kw:
+        raise UsageError(f"suite scene {e.name} sets its integrator ({e.integrator}), "
+                         "which a candidate command cannot be given: validate its scene "
+                         f"file {e.path} with that integrator in it")
+    return str(e.path)
+
+
+def _log_outcome(args, v, rec, log) -> None:
     o, c = v.outcome, v.comparison
     d = o.detectable
+    ratio = v.settings.get("candidate_variance_ratio")
+    stated = (f"\n  the candidate's own variance layer over the measured pass variance: "
+              f"{ratio:.3g}" if ratio is not None else "")
     log(f"{v.name}: {o.verdict} ({o.reason}) after {c.passes_a} passes x {v.settings['spp']} "
         f"spp per side at {v.settings['size'][0]}x{v.settings['size'][1]}, "
         f"{v.seconds:.0f} s\n"
         f"  rel. diff of image means {c.rel_diff:+.3%} ± {c.rel_ci99:.3%} (99% CI), "
         f"p = {c.p_value:.3g}, max|t| {c.max_abs_t:.2f}, rejected blocks {c.rejected_blocks}\n"
         f"  detectable bias (99% CI half-width): image mean ±{d['image_mean']:.2%}, "
-        f"median {c.block}x{c.block} block ±{d['median_block']:.2%}"
+        f"median {c.block}x{c.block} block ±{d['median_block']:.2%}{stated}"
         f"  -> {args.output}/{rec['dir']}/report.html")
-    return EXIT_CODES[o.verdict]
+
+
+def _validate_candidate(args, params, integ, ref_integ, log) -> int:
+    """One scene rendered by the command ``--candidate``, against ``--reference``."""
+    from . import report
+    from .validate import validate_renderer
+    if integ is not None:
+        raise UsageError("--integrator applies to gptrace; a candidate renders the scene's "
+                         "own (--ref-integrator sets the reference's)")
+    kw = dict(ref_integrator=None if ref_integ == "same" else ref_integ, params=params,
+              ref_scene=args.ref_scene, block=args.block or DEFAULT_BLOCK,
+              spp=args.spp or SPP)
+    scene = _suite_scene(args, params, integ, kw)
+    fixed = args.quick or args.full
+    if fixed:
+        from . import suite
+        s = dict(suite.FULL if args.full else suite.QUICK)
+        kw.update(spp=args.spp or s["spp"], passes=args.passes or s["passes"],
+                  sequential=False)
+    else:
+        budget = TIME if args.time is None else args.time
+        kw.update(passes=args.passes or FIRST_PASSES, time_budget=budget, log=log)
+        log(f"{kw.get('name') or scene}: adding passes until the image mean is within "
+            f"±0.5% and the median block within ±1% (99% CI), or {budget:g} s")
+    v = validate_renderer(scene, args.candidate, reference=args.reference, res=args.res,
+                          alpha=args.alpha, seed=args.seed, timeout=args.candidate_timeout,
+                          **kw)
+    if fixed:
+        return _finish_fixed(args, v, log)
+    rec = report.write_scene(v, args.output)
+    report.write_index([rec], args.output, {"mode": "precision"})
+    _junit(args, [rec])
+    _log_outcome(args, v, rec, log)
+    return EXIT_CODES[v.verdict]
+
+
+def _write_reference(args, params, integ, log) -> int:
+    """Render ``--reference``'s passes of SCENE and store them (``stored_reference``)."""
+    from .harness import make_side, render_passes
+    from .sequential import MAX_PASSES
+    from .stored_reference import write_reference
+    if args.reference.startswith("stored:"):
+        raise UsageError("--write-reference renders a reference: mitsuba, "
+                         "mitsuba:VARIANT or gptrace")
+    kw = dict(params=params, integrator=integ, ref_integrator="same", block=None,
+              spp=args.spp or SPP)
+    scene = _suite_scene(args, params, integ, kw)
+    # A suite entry's reference renders with its reference's parameters and integrator.
+    params = kw.get("ref_params") or kw["params"]
+    integ = kw["integrator"] if kw["ref_integrator"] == "same" else kw["ref_integrator"]
+    side = make_side(args.reference, scene, params, integ, res=args.res or RES)
+    passes, spp = args.passes or STORED_PASSES, kw["spp"]
+    log(f"{args.reference}: {passes} passes x {spp} spp of {scene} at "
+        f"{side.size[0]}x{side.size[1]}")
+    # Seeds from seed + MAX_PASSES, disjoint from those of a run against it.
+    p = render_passes(side, passes, spp, args.seed + MAX_PASSES)
+    out = write_reference(args.write_reference, p, {
+        "renderer": args.reference, "scene": str(scene), "params": params or {},
+        "integrator": integ, "mono": bool(getattr(side, "mono", False))})
+    log(f"stored {p.count} passes ({p.count * spp} spp) in {out} ({p.seconds:.1f} s)")
+    return 0
+
+
+def _validate_to_precision(args, params, integ, ref_integ, log) -> int:
+    """One scene (a file, a built-in or a suite entry) at the precision it reaches."""
+    from . import report
+    from .sequential import validate_to_precision
+    kw = dict(integrator=integ, ref_integrator=ref_integ, params=params,
+              ref_scene=args.ref_scene, block=args.block or DEFAULT_BLOCK, spp=args.spp or SPP)
+    scene = _suite_scene(args, params, integ, kw)
+    budget = TIME if args.time is None else args.time
+    log(f"{kw.get('name') or scene}: adding passes until the image mean is within "
+        f"±0.5% and the median block within ±1% (99% CI), or {budget:g} s")
+    v = validate_to_precision(scene, res=args.res or RES,
+                              first_passes=args.passes or FIRST_PASSES, time_budget=budget,
+                              alpha=args.alpha, seed=args.seed, reference=args.reference,
+                              log=log, **kw)
+    rec = report.write_scene(v, args.output)
+    report.write_index([rec], args.output, {"mode": "precision"})
+    _junit(args, [rec])
+    _log_outcome(args, v, rec, log)
+    return EXIT_CODES[v.verdict]
 

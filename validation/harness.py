@@ -16,12 +16,20 @@ Scenes are given as an XML path, a Mitsuba-style dict, or a name: a built-in sce
 scene's aspect ratio (:func:`fitted_size`). Each side loads the scene as it is, its own
 parameters (``$res`` too) left to the file, and then gives the film that size, so that
 both sides render the same one (:meth:`gptrace.scene.Scene.resize_film`,
-:func:`resize_mitsuba_film`).
+:func:`resize_mitsuba_film`). ``size`` instead gives the film an exact (W, H), that of a
+candidate's image (``candidate``), which must have the scene's aspect ratio.
+
+Renderers are named as ``gptrace validate --reference`` names them (:func:`make_side`):
+``gptrace``, ``mitsuba`` (variant ``llvm_ad_rgb``), ``mitsuba:VARIANT`` (any installed
+variant; a monochrome one's single channel is repeated in all three, and a spectral
+one's film develops linear sRGB) and ``stored:DIR`` (``stored_reference``: passes
+rendered once and kept, a *fixed* side that renders nothing more).
 """
 from __future__ import annotations
 
 import copy
 import math
+import re
 import time
 from dataclasses import dataclass, field
 
@@ -59,6 +67,25 @@ def resize_mitsuba_film(mi, sensor, width: int, height: int) -> None:
     p.update()
 
 
+def target_size(current, res: int | None = None, size=None):
+    """The (W, H) to give a film of size ``current``: ``size`` if given (it must have the
+    film's aspect ratio, to the pixel), else :func:`fitted_size` for ``res``; None where
+    the film keeps its own size."""
+    current = tuple(int(x) for x in current)
+    if size is not None:
+        size = tuple(int(x) for x in size)
+        if size == current:
+            return None
+        if fitted_size(current, min(size)) != size:
+            raise ValueError(f"an image of {size[0]}x{size[1]} pixels does not have the "
+                             f"aspect ratio of the scene's {current[0]}x{current[1]} film")
+        return size
+    if res is None:
+        return None
+    fitted = fitted_size(current, res)
+    return None if fitted == current else fitted
+
+
 def _integrator_dict(spec) -> dict | None:
     if spec is None:
         return None
@@ -75,7 +102,7 @@ class GptraceSide:
     name = "gptrace"
 
     def __init__(self, scene, params: dict | None = None, integrator=None,
-                 res: int | None = None):
+                 res: int | None = None, size=None):
         from gptrace.loader import load_dict, load_file
         src = resolve_scene(scene)
         if isinstance(src, dict):
@@ -84,9 +111,9 @@ class GptraceSide:
             self.scene = load_file(src, **(params or {}))
         film = self.scene.film
         # A cropped film renders at its own size: its crop window is in its pixels.
-        if res is not None and film.crop_size == film.size:
-            size = fitted_size(film.size, res)
-            if size != tuple(film.size):
+        if film.crop_size == film.size:
+            size = target_size(film.size, res, size)
+            if size is not None:
                 self.scene.resize_film(*size)
         self.source = src if isinstance(src, str) else "<dict>"
         d = _integrator_dict(integrator)
@@ -105,24 +132,31 @@ class GptraceSide:
                           dtype=np.float64)
 
 
-def mitsuba():
-    """The ``mitsuba`` module, in the ``llvm_ad_rgb`` variant."""
+def mitsuba(variant: str = MITSUBA_VARIANT):
+    """The ``mitsuba`` module, in ``variant`` (``llvm_ad_rgb`` by default); a variant
+    this build lacks is a ValueError listing those it has."""
     import mitsuba as mi
-    if mi.variant() != MITSUBA_VARIANT:
-        mi.set_variant(MITSUBA_VARIANT)
+    if mi.variant() != variant:
+        if variant not in mi.variants():
+            raise ValueError(f"Mitsuba has no variant {variant!r} (installed: "
+                             f"{', '.join(mi.variants())})")
+        mi.set_variant(variant)
     return mi
 
 
 class MitsubaSide:
-    """Mitsuba 3 (``llvm_ad_rgb``) rendering ``scene``; ``integrator`` (a type name or a
-    plugin dict) replaces the scene's own."""
+    """Mitsuba 3 in ``variant`` (``llvm_ad_rgb``) rendering ``scene``; ``integrator`` (a
+    type name or a plugin dict) replaces the scene's own. Each load and render first
+    selects the side's variant, so sides of two variants can alternate."""
 
     name = "mitsuba"
 
     def __init__(self, scene, params: dict | None = None, integrator=None,
-                 res: int | None = None):
-        mi = mitsuba()
-        self.mi = mi
+                 res: int | None = None, size=None, variant: str = MITSUBA_VARIANT):
+        mi = mitsuba(variant)
+        self.mi, self.variant = mi, variant
+        if variant != MITSUBA_VARIANT:
+            self.name = f"mitsuba-{variant}"
         src = resolve_scene(scene)
         if isinstance(src, dict):
             self.scene = mi.load_dict(copy.deepcopy(src))
@@ -136,32 +170,50 @@ class MitsubaSide:
         self.integrator = mi.load_dict(d) if d is not None else None
         self.sensor = self.scene.sensors()[0]
         film = self.sensor.film()
-        if res is not None and tuple(film.crop_size()) == tuple(film.size()):
-            size = fitted_size(film.crop_size(), res)
-            if size != tuple(int(s) for s in film.crop_size()):
+        if tuple(film.crop_size()) == tuple(film.size()):
+            size = target_size(film.crop_size(), res, size)
+            if size is not None:
                 resize_mitsuba_film(mi, self.sensor, *size)
         self.size = tuple(int(s) for s in self.sensor.film().crop_size())
+        self.mono = "mono" in variant or "pixel_format = y" in str(self.sensor.film())
 
     def render(self, spp: int, seed: int) -> np.ndarray:
+        mitsuba(self.variant)
         img = self.mi.render(self.scene, sensor=self.sensor, spp=spp, seed=seed,
                              integrator=self.integrator)
         img = np.asarray(img, dtype=np.float64)
-        # A luminance film's one colour channel, in all three as gptrace records it.
-        luminance = "pixel_format = y" in str(self.sensor.film())
-        return np.repeat(img[..., :1], 3, axis=2) if luminance else img[..., :3]
+        # A luminance film's (or a monochrome variant's) one colour channel, in all
+        # three as gptrace records it.
+        return np.repeat(img[..., :1], 3, axis=2) if self.mono else img[..., :3]
 
 
 SIDES = {"gptrace": GptraceSide, "mitsuba": MitsubaSide}
+REFERENCES = "gptrace, mitsuba, mitsuba:VARIANT or stored:DIR"
 
 
-def make_side(renderer: str, scene, params=None, integrator=None, res=None):
-    """A side by renderer name, ``"gptrace"`` or ``"mitsuba"``; ``res``: pixels on the
-    film's short side, the scene's aspect ratio kept (None: the scene's own film)."""
+def same_renderer(a: str, b: str) -> bool:
+    """Whether renderer or side names ``a`` and ``b`` (``mitsuba:VARIANT``, a side's
+    ``mitsuba-VARIANT``) are one renderer, two Mitsuba variants included (they draw the
+    same samples from one seed), so that their passes need disjoint seeds."""
+    return re.split("[:-]", a)[0] == re.split("[:-]", b)[0]
+
+
+def make_side(renderer: str, scene, params=None, integrator=None, res=None, size=None):
+    """A side by renderer name (module docstring: ``gptrace``, ``mitsuba``,
+    ``mitsuba:VARIANT``, ``stored:DIR``); ``res``: pixels on the film's short side, the
+    scene's aspect ratio kept (None: the scene's own film), or ``size``: (W, H)."""
+    kind, sep, arg = renderer.partition(":")
+    if kind == "stored" and sep:
+        from .stored_reference import StoredSide
+        return StoredSide(arg)
+    if kind == "mitsuba" and sep:
+        return MitsubaSide(scene, params=params, integrator=integrator, res=res, size=size,
+                           variant=arg)
     try:
         cls = SIDES[renderer]
     except KeyError:
-        raise ValueError(f"unknown renderer {renderer!r} (expected one of {', '.join(SIDES)})")
-    return cls(scene, params=params, integrator=integrator, res=res)
+        raise ValueError(f"unknown renderer {renderer!r} (expected {REFERENCES})") from None
+    return cls(scene, params=params, integrator=integrator, res=res, size=size)
 
 
 @dataclass

@@ -59,8 +59,10 @@ import math
 import time
 from dataclasses import asdict, dataclass
 
+import numpy as np
+
 from . import compare as cmp
-from .harness import render_passes
+from .harness import render_passes, same_renderer
 
 MEAN_TARGET = 0.005
 BLOCK_TARGET = 0.01
@@ -146,36 +148,44 @@ def run_looks(side_a, side_b, *, spp: int = SPP, first_passes: int = FIRST_PASSE
     if first_passes < 2:
         raise ValueError(f"the first round needs at least 2 passes (got {first_passes})")
     if ref_seed is None:
-        ref_seed = seed + max_passes if side_a.name == side_b.name else seed
+        ref_seed = seed + max_passes if same_renderer(side_a.name, side_b.name) else seed
     start = clock()
     a = render_passes(side_a, first_passes, spp, seed)
-    b = render_passes(side_b, first_passes, spp, ref_seed)
+    fixed = getattr(side_b, "fixed", False)      # a stored reference: its passes as kept
+    b = side_b.passes if fixed else render_passes(side_b, first_passes, spp, ref_seed)
+    # What a fixed reference alone allows: the precision as the candidate's passes grow
+    # without end (its spread vanishing), from its own spread and its pass count.
+    floor = (cmp.precision(np.repeat(b.mean[None], 2, axis=0), b.images, block)
+             if fixed else None)
     looks, rejected_early = [], False
     while True:
         k = a.count
         # The scene p-value does not depend on the level; the comparison's rejection
         # maps do, and are those of the final level unless an interim look rejects.
         c = cmp.two_sample(a.images, b.images, block=block, alpha=final_level(alpha),
-                        spp=(spp, spp))
+                           spp=(spp, b.spp))
         prec = cmp.Precision(c.mean_ci99, c.block_ci99)
         elapsed = clock() - start
         met = prec.met(mean_target, block_target)
         # Seconds per pair of passes, from the passes after each side's first (which
         # holds kernel compilation).
-        per_pair = sum(_typical(p.pass_seconds) for p in (a, b))
+        per_pair = sum(_typical(p.pass_seconds) for p in ((a,) if fixed else (a, b)))
         room = max_passes - k
         if math.isfinite(time_budget):
             room = min(room, max(0, int((time_budget - elapsed) // max(per_pair, 1e-9))))
         target = next_passes(k, prec, mean_target, block_target)
-        final = met or room < 1
+        unreachable = floor is not None and not floor.met(mean_target, block_target)
+        final = met or room < 1 or unreachable
         level = final_level(alpha) if final else interim_level(len(looks) + 1, alpha)
         rejected = c.p_value <= level     # compare's verdict at that level
         if rejected and not final:
-            c = cmp.two_sample(a.images, b.images, block=block, alpha=level, spp=(spp, spp))
+            c = cmp.two_sample(a.images, b.images, block=block, alpha=level,
+                               spp=(spp, b.spp))
         looks.append(Look(k, prec.mean_ci99, prec.block_ci99, c.p_value, level, final,
                           elapsed))
         if log:
-            log(f"  look {len(looks)}: {k} passes per side, image mean ±{prec.mean_ci99:.3%}, "
+            per = f"against the {b.count} stored" if fixed else "per side"
+            log(f"  look {len(looks)}: {k} passes {per}, image mean ±{prec.mean_ci99:.3%}, "
                 f"median block ±{prec.block_ci99:.3%}, p = {c.p_value:.3g} (level "
                 f"{level:.2g}), {elapsed:.0f} s")
         if rejected and not final:
@@ -186,7 +196,8 @@ def run_looks(side_a, side_b, *, spp: int = SPP, first_passes: int = FIRST_PASSE
             break
         more = min(target - k, room)
         a = a.extended(render_passes(side_a, more, spp, seed + k, minimum=1))
-        b = b.extended(render_passes(side_b, more, spp, ref_seed + k, minimum=1))
+        if not fixed:
+            b = b.extended(render_passes(side_b, more, spp, ref_seed + k, minimum=1))
     last = looks[-1]
     if rejected_early and stop_early:
         verdict, reason = FAIL, f"rejected at interim look {len(looks)}"
@@ -195,6 +206,10 @@ def run_looks(side_a, side_b, *, spp: int = SPP, first_passes: int = FIRST_PASSE
         reason = "rejected at the final look" if rejected else "rejected at an interim look"
     elif met:
         verdict, reason = PASS, "precision targets met"
+    elif unreachable:
+        verdict = INCONCLUSIVE
+        reason = (f"the stored reference alone resolves only ±{floor.mean_ci99:.2%} (image "
+                  f"mean) and ±{floor.block_ci99:.2%} (median block), short of the targets")
     else:
         verdict = INCONCLUSIVE
         reason = ("pass limit reached" if last.passes >= max_passes else
@@ -215,25 +230,29 @@ def validate_to_precision(scene, *, integrator=None, ref_integrator="same", ref_
                           first_passes: int = FIRST_PASSES, block: int = cmp.DEFAULT_BLOCK,
                           alpha: float = cmp.DEFAULT_ALPHA, time_budget: float = TIME,
                           mean_target: float = MEAN_TARGET, block_target: float = BLOCK_TARGET,
-                          seed: int = 0, renderer: str = "gptrace", reference: str = "mitsuba",
-                          name: str | None = None, log=None):
+                          seed: int = 0, ref_seed: int | None = None,
+                          renderer: str = "gptrace", reference: str = "mitsuba",
+                          name: str | None = None, log=None, sides=None):
     """:func:`run_looks` on ``scene`` (arguments as ``validate.validate``: the film gets
-    ``res`` pixels on its short side, at the scene's aspect ratio). Returns a
-    ``validate.Validation`` whose ``outcome`` holds the verdict."""
+    ``res`` pixels on its short side, at the scene's aspect ratio; ``sides`` two loaded
+    sides). Returns a ``validate.Validation`` whose ``outcome`` holds the verdict."""
     from .validate import Validation, describe, make_sides, scene_name
     t0 = time.perf_counter()
     if ref_integrator == "same":
         ref_integrator = integrator if isinstance(integrator, (str, dict)) else None
-    side_a, side_b = make_sides(scene, ref_scene, renderer, reference, params, ref_params,
-                                integrator, ref_integrator, res)
-    ref_seed = seed + MAX_PASSES if renderer == reference else seed
+    if sides is None:
+        sides = make_sides(scene, ref_scene, renderer, reference, params, ref_params,
+                           integrator, ref_integrator, res)
+    side_a, side_b = sides
+    if ref_seed is None:
+        ref_seed = seed + MAX_PASSES if same_renderer(renderer, reference) else seed
     outcome, c, a, b = run_looks(side_a, side_b, spp=spp, first_passes=first_passes,
                                  seed=seed, ref_seed=ref_seed, block=block, alpha=alpha,
                                  mean_target=mean_target, block_target=block_target,
                                  time_budget=time_budget, log=log)
     settings = describe(scene, ref_scene, renderer, reference, integrator, ref_integrator,
                         params, ref_params, mode="precision", res=res,
-                        size=list(side_a.size), spp=spp, passes=a.count, ref_spp=spp,
+                        size=list(side_a.size), spp=spp, passes=a.count, ref_spp=b.spp,
                         ref_passes=b.count, block=block, alpha=alpha, seed=seed,
                         ref_seed=ref_seed, time=time_budget)
     return Validation(scene_name(scene, name), settings, c, a, b, time.perf_counter() - t0,

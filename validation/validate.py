@@ -2,7 +2,8 @@
 
 By default gptrace is tested against Mitsuba 3 (``llvm_ad_rgb``); either side may be
 either renderer, which the calibration uses (Mitsuba against Mitsuba, gptrace against
-gptrace, with disjoint seeds).
+gptrace, with disjoint seeds). :func:`validate_renderer` tests any renderer, a command
+or a Python callable (``candidate``), against any reference (``harness.make_side``).
 """
 from __future__ import annotations
 
@@ -12,7 +13,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import compare as cmp
-from .harness import Passes, make_side, render_passes
+from .harness import Passes, make_side, render_passes, same_renderer
+from .sequential import FIRST_PASSES, MAX_PASSES, SPP, TIME
 
 
 @dataclass
@@ -79,7 +81,7 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
     ref_passes = ref_passes or passes
     ref_spp = ref_spp or spp
     if ref_seed is None:
-        ref_seed = seed + passes if renderer == reference else seed
+        ref_seed = seed + passes if same_renderer(renderer, reference) else seed
     if sides is None:
         sides = make_sides(scene, ref_scene, renderer, reference, params, ref_params,
                            integrator, ref_integrator, res)
@@ -88,7 +90,11 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
         raise ValueError(f"film sizes differ: {renderer} {side_a.size}, "
                          f"{reference} {side_b.size}")
     a = render_passes(side_a, passes, spp, seed)
-    b = render_passes(side_b, ref_passes, ref_spp, ref_seed)
+    if getattr(side_b, "fixed", False):      # a stored reference: its passes as kept
+        b = side_b.passes
+        ref_passes, ref_spp = b.count, b.spp
+    else:
+        b = render_passes(side_b, ref_passes, ref_spp, ref_seed)
     c = cmp.two_sample(a.images, b.images, block=block, alpha=alpha, spp=(spp, ref_spp))
     settings = describe(scene, ref_scene, renderer, reference, integrator, ref_integrator,
                         params, ref_params, res=res, size=list(side_a.size), spp=spp,
@@ -100,10 +106,15 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
 def make_sides(scene, ref_scene, renderer, reference, params, ref_params, integrator,
                ref_integrator, res=None):
     """The two sides of a validation (arguments as :func:`validate`); their film sizes
-    must agree."""
-    a = make_side(renderer, scene, params, integrator, res)
-    b = make_side(reference, scene if ref_scene is None else ref_scene,
-                  params if ref_params is None else ref_params, ref_integrator, res)
+    must agree. A stored reference is read first: the other side renders its size."""
+    ref_args = (scene if ref_scene is None else ref_scene,
+                params if ref_params is None else ref_params, ref_integrator)
+    if reference.startswith("stored:"):
+        b = make_side(reference, *ref_args)
+        a = make_side(renderer, scene, params, integrator, size=b.size)
+    else:
+        a = make_side(renderer, scene, params, integrator, res)
+        b = make_side(reference, *ref_args, res)
     if a.size != b.size:
         raise ValueError(f"film sizes differ: {renderer} {a.size}, {reference} {b.size}")
     return a, b
@@ -127,3 +138,66 @@ def scene_name(scene, name: str | None = None) -> str:
     if name is not None:
         return name
     return Path(os.fspath(scene)).stem if isinstance(scene, (str, os.PathLike)) else "dict"
+
+
+def validate_renderer(scene, candidate, *, reference: str = "mitsuba",
+                      params: dict | None = None, res: int | None = None, spp: int = SPP,
+                      passes: int = FIRST_PASSES, sequential: bool = True,
+                      time_budget: float = TIME,
+                      ref_scene=None, ref_params: dict | None = None, ref_integrator=None,
+                      block: int = cmp.DEFAULT_BLOCK, alpha: float = cmp.DEFAULT_ALPHA,
+                      seed: int = 0, name: str | None = None, timeout: float | None = None,
+                      log=None) -> Validation:
+    """Test the renderer ``candidate`` against ``reference`` on the scene file ``scene``.
+
+    ``candidate`` is a command template (``candidate.CommandCandidate``: ``{scene}``,
+    ``{seed}``, ``{spp}``, ``{out}``, ``{res}``, ``{params}``) or a callable
+    ``(scene_path, seed, spp, params) -> image`` (an (H, W, 3) array, or an
+    (image, variance) pair). It renders the scene as it is, with the ``-D`` parameters
+    ``params``; ``res``, where given, is passed to it as ``{res}`` (a callable finds it
+    as ``params["res"]``). The reference renders the film size of the candidate's first
+    image, which must have the scene's aspect ratio. ``reference``: ``mitsuba``
+    (``llvm_ad_rgb``), ``mitsuba:VARIANT``, ``gptrace`` or ``stored:DIR``; a monochrome
+    reference (``llvm_ad_mono``) needs a monochrome candidate, one channel or R = G = B,
+    since an RGB render's luminance is not a monochrome render of a coloured scene.
+    ``ref_scene``, ``ref_params``, ``ref_integrator`` change the reference's scene,
+    parameters (default: ``params``) and integrator (default: the scene's own).
+
+    ``sequential`` (default): passes of ``spp`` samples are added in rounds, the first
+    of ``passes``, until the precision targets or ``time_budget`` seconds
+    (``sequential.validate_to_precision``: PASS, FAIL or INCONCLUSIVE); else exactly
+    ``passes`` passes per side (PASS or FAIL). The reference's seeds are disjoint from the
+    candidate's (``seed + 4096, ...``), as it may be the same renderer. ``timeout``:
+    seconds per candidate pass. Returns the :class:`Validation`; bad input or a failing
+    candidate raises ``candidate.CandidateError`` or ValueError with a message that
+    names the cause."""
+    from .candidate import CandidateError, make_candidate, stated_variance_ratio
+    from .harness import make_side
+    from .sequential import validate_to_precision
+    side_a = make_candidate(candidate, scene, params, res, timeout=timeout)
+    side_a.probe(spp, seed)
+    side_b = make_side(reference, side_a.scene if ref_scene is None else ref_scene,
+                       params if ref_params is None else ref_params, ref_integrator,
+                       size=side_a.size)
+    if getattr(side_b, "mono", False) and not side_a.mono:
+        raise CandidateError(
+            f"the reference {reference} renders monochrome; the candidate's image is RGB. "
+            "A monochrome simulation of a coloured scene is not the luminance of an RGB "
+            "one, so the candidate must render monochrome too (a Y channel, or R = G = B)")
+    if side_a.size != side_b.size:
+        raise ValueError(f"film sizes differ: the candidate's image is "
+                         f"{side_a.size[0]}x{side_a.size[1]}, the reference {reference} "
+                         f"{side_b.size[0]}x{side_b.size[1]}")
+    kw = dict(ref_scene=ref_scene, params=params, ref_params=ref_params,
+              ref_integrator=ref_integrator, res=res, spp=spp, block=block, alpha=alpha,
+              seed=seed, ref_seed=seed + MAX_PASSES, renderer=side_a.name,
+              reference=reference, name=name, sides=(side_a, side_b))
+    if sequential:
+        v = validate_to_precision(scene, first_passes=passes, time_budget=time_budget,
+                                  log=log, **kw)
+    else:
+        v = validate(scene, passes=passes, **kw)
+    v.settings["candidate"] = (candidate if isinstance(candidate, str) else
+                               getattr(candidate, "__qualname__", type(candidate).__name__))
+    v.settings["candidate_variance_ratio"] = stated_variance_ratio(side_a, v.a)
+    return v

@@ -1,0 +1,106 @@
+"""Any renderer validated as a candidate: command templates, Python callables, their
+errors (validation/candidate.py, validate.validate_renderer)."""
+import re
+
+import numpy as np
+import pytest
+
+from gptrace.validation import validate_renderer
+from gptrace.validation.candidate import CandidateError, Template
+
+from .candidates import PARAMS, SCENE, InProcess, command
+
+
+@pytest.mark.parametrize("template, says", [
+    ("render {scene} --seed {seed}", "has no {out}"),
+    ("render {scene} -o {out}", "has no {seed}"),
+    ("render {scene} -o {out} --seed {sed}", "unknown placeholder {sed}"),
+    ("render -o {out} --seed {seed} -p{params}", "must stand alone"),
+    ("render -o {out} --seed {seed:04d}", "no format specification"),
+    ("render -o {out} --seed {seed} 'open", "No closing quotation"),
+])
+def test_bad_templates_are_refused_by_name(template, says):
+    with pytest.raises(CandidateError, match=re.escape(says)):
+        Template(template)
+
+
+def test_template_fills_arguments_without_a_shell():
+    t = Template("r '{scene}' --seed={seed} -o {out} {params} {{x}}")
+    argv = t.argv(scene="a b.xml", seed=3, spp=4, out="o.exr", res=None,
+                  params={"res": "16", "k": "v w"})
+    assert argv == ["r", "a b.xml", "--seed=3", "-o", "o.exr", "-D", "res=16", "-D",
+                    "k=v w", "{x}"]
+    with pytest.raises(CandidateError, match=r"\{res\}"):
+        Template("r {res} -o {out} {seed}").argv(scene="s", seed=0, spp=1, out="o",
+                                                 res=None, params={})
+
+
+@pytest.mark.parametrize("flags, says", [
+    (("--fail", "3"), r"(?s)failed with exit status 3.*failing as asked"),
+    (("--no-file",), "exited with status 0 but wrote no file"),
+])
+def test_a_failing_command_is_named_with_its_status(flags, says):
+    with pytest.raises(CandidateError, match=says) as e:
+        validate_renderer(SCENE, command(*flags), reference="gptrace", params=PARAMS,
+                          spp=1, passes=2, sequential=False)
+    assert "candidate_renderer.py" in str(e.value) and "--seed 0" in str(e.value)
+
+
+def test_cli_reports_candidate_errors_in_one_line(tmp_path, capsys):
+    from gptrace.cli import main
+    rc = main(["validate", SCENE, "-D", "res=16", "--candidate", command("--fail", "5"),
+               "--quick", "-o", str(tmp_path)])
+    err = capsys.readouterr().err
+    assert rc == 2 and "exit status 5" in err and "Traceback" not in err
+    rc = main(["validate", SCENE, "--candidate", "render {scene}", "-o", str(tmp_path)])
+    assert rc == 2 and "has no {out}" in capsys.readouterr().err
+
+
+def test_nan_and_resized_images_are_refused():
+    def nan(scene, seed, spp, params):
+        img = np.ones((16, 16, 3))
+        img[3, 5, 1] = np.nan
+        return img
+
+    with pytest.raises(CandidateError, match=r"1 pixels are NaN .* \(5, 3\)"):
+        validate_renderer(SCENE, nan, reference="gptrace", spp=1, passes=2,
+                          sequential=False)
+
+    def grows(scene, seed, spp, params):
+        return np.ones((16, 16 + seed, 3))
+
+    with pytest.raises(CandidateError, match="wrote a 17x16 image, but its first pass was "
+                                             "16x16"):
+        validate_renderer(SCENE, grows, reference="gptrace", spp=1, passes=2,
+                          sequential=False)
+    with pytest.raises(ValueError, match="aspect ratio"):
+        validate_renderer(SCENE, lambda *a: np.ones((16, 20, 3)), reference="gptrace",
+                          spp=1, passes=2, sequential=False)
+
+
+def test_command_candidate_passes_and_a_biased_one_fails():
+    """gptrace in another process, run as a command, agrees with gptrace in this one;
+    the same command with its image 5% too bright is rejected, by a run whose
+    detectable bias of the image mean is a fraction of that."""
+    kw = dict(reference="gptrace", params=PARAMS, spp=16, passes=5, sequential=False)
+    v = validate_renderer(SCENE, command(), **kw)
+    assert v.verdict == "PASS" and v.comparison.passes_a == 5
+    assert v.settings["size"] == [16, 16] and v.a.renderer == "candidate"
+    assert set(v.a.seeds).isdisjoint(v.b.seeds)
+    # gptrace's stated standard error layer, against the spread between passes.
+    assert 0.5 < v.settings["candidate_variance_ratio"] < 2.0
+    bad = validate_renderer(SCENE, command("--scale", "1.05"), **kw)
+    assert bad.verdict == "FAIL" and bad.comparison.mean_ci99 < 0.02
+    assert bad.comparison.rel_diff == pytest.approx(0.05, abs=0.015)
+
+
+def test_callable_candidate_against_mitsuba(mi):
+    """A Python callable through the sequential procedure: unbiased passes, its red
+    channel 5% high fails (at an interim look or the final one)."""
+    kw = dict(reference="mitsuba", params=PARAMS, spp=16, passes=8, time_budget=3)
+    v = validate_renderer(SCENE, InProcess(), **kw)
+    assert v.verdict in ("PASS", "INCONCLUSIVE") and v.outcome is not None
+    assert v.comparison.p_value > 0.01 and v.b.renderer == "mitsuba"
+    bad = validate_renderer(SCENE, InProcess((1.05, 1.0, 1.0)), **kw)
+    assert bad.verdict == "FAIL"
+    assert bad.comparison.rel_diff_rgb[0] == pytest.approx(0.05, abs=0.02)
