@@ -122,6 +122,7 @@ class GptraceSide:
         elif integrator is not None:
             self.scene.integrator = integrator
         self.size = tuple(self.scene.film.crop_size)  # (W, H) of the image
+        self.mono = getattr(self.scene.film, "pixel_format", "rgb") in ("y", "luminance")
 
     def render(self, spp: int, seed: int) -> np.ndarray:
         """One independent pass (H, W, 3), float64."""
@@ -140,7 +141,11 @@ def mitsuba(variant: str = MITSUBA_VARIANT):
         if variant not in mi.variants():
             raise ValueError(f"Mitsuba has no variant {variant!r} (installed: "
                              f"{', '.join(mi.variants())})")
-        mi.set_variant(variant)
+        try:
+            mi.set_variant(variant)
+        except Exception as e:  # a CUDA variant without a GPU, say
+            raise ValueError(f"Mitsuba's variant {variant} cannot be used here: {e}") \
+                from None
     return mi
 
 
@@ -189,6 +194,17 @@ class MitsubaSide:
 
 SIDES = {"gptrace": GptraceSide, "mitsuba": MitsubaSide}
 REFERENCES = "gptrace, mitsuba, mitsuba:VARIANT or stored:DIR"
+
+
+def check_channels(a, b, reference: str) -> None:
+    """A monochrome reference side ``b`` (a ``mono`` variant, a luminance film) needs a
+    monochrome side ``a``: a monochrome simulation of a coloured scene is not the
+    luminance of an RGB one, so no conversion makes the two comparable."""
+    if getattr(b, "mono", False) and not getattr(a, "mono", False):
+        raise ValueError(f"the reference {reference} renders monochrome, {a.name} RGB: a "
+                         "monochrome render of a coloured scene is not the luminance of "
+                         "an RGB one, so the renderer under test must render monochrome "
+                         "too (a Y channel, or R = G = B)")
 
 
 def same_renderer(a: str, b: str) -> bool:

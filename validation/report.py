@@ -218,8 +218,15 @@ def _scene_html(rec: dict, v) -> str:
             ("blocks", f"{rec['blocks'][0]} × {rec['blocks'][1]} of {rec['block']} px, {rec['tests']} tests"),
             ("rejected blocks (Holm, α/2)", rec["rejected_blocks"]),
             ("largest |t|", f"{rec['max_abs_t']:.3f} at block {rec['max_t_where']}"),
+            ("compared", f"{v.a.renderer} (under test) against {v.b.renderer} "
+                         f"(reference: {rec['settings'].get('reference')})"),
             ("settings", json.dumps(rec["settings"])),
             ("seconds", json.dumps(rec["seconds"]))]
+    ratio = rec["settings"].get("candidate_variance_ratio")
+    if ratio is not None:
+        rows.insert(-2, ("the candidate's own variance layer / the measured pass variance",
+                         f"{ratio:.3g} (1 where its error estimate is right; not used "
+                         "in the verdict)"))
     if seq:
         rows.insert(2, ("looks (passes per side: image mean, median block, p, level)",
                         "; ".join(f"{x['passes']}: ±{x['mean_ci99']:.3%}, ±{x['block_ci99']:.3%}, "

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import compare as cmp
-from .harness import Passes, make_side, render_passes, same_renderer
+from .harness import Passes, check_channels, make_side, render_passes, same_renderer
 from .sequential import FIRST_PASSES, MAX_PASSES, SPP, TIME
 
 
@@ -117,6 +117,7 @@ def make_sides(scene, ref_scene, renderer, reference, params, ref_params, integr
         b = make_side(reference, *ref_args, res)
     if a.size != b.size:
         raise ValueError(f"film sizes differ: {renderer} {a.size}, {reference} {b.size}")
+    check_channels(a, b, reference)
     return a, b
 
 
@@ -171,19 +172,14 @@ def validate_renderer(scene, candidate, *, reference: str = "mitsuba",
     seconds per candidate pass. Returns the :class:`Validation`; bad input or a failing
     candidate raises ``candidate.CandidateError`` or ValueError with a message that
     names the cause."""
-    from .candidate import CandidateError, make_candidate, stated_variance_ratio
-    from .harness import make_side
+    from .candidate import make_candidate, stated_variance_ratio
     from .sequential import validate_to_precision
     side_a = make_candidate(candidate, scene, params, res, timeout=timeout)
     side_a.probe(spp, seed)
     side_b = make_side(reference, side_a.scene if ref_scene is None else ref_scene,
                        params if ref_params is None else ref_params, ref_integrator,
                        size=side_a.size)
-    if getattr(side_b, "mono", False) and not side_a.mono:
-        raise CandidateError(
-            f"the reference {reference} renders monochrome; the candidate's image is RGB. "
-            "A monochrome simulation of a coloured scene is not the luminance of an RGB "
-            "one, so the candidate must render monochrome too (a Y channel, or R = G = B)")
+    check_channels(side_a, side_b, reference)
     if side_a.size != side_b.size:
         raise ValueError(f"film sizes differ: the candidate's image is "
                          f"{side_a.size[0]}x{side_a.size[1]}, the reference {reference} "
