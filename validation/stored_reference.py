@@ -21,7 +21,18 @@ whole of ``validate``'s procedure unchanged. The passes are kept because the blo
 image-mean tests need the variance of a mean over many pixels, which per-pixel
 variances cannot give: a reconstruction filter wider than a pixel (Mitsuba's default
 Gaussian) correlates neighbouring pixels, and a block mean's variance holds their
-covariances. A folder without ``ref_passes.exr`` is refused with that reason.
+covariances.
+
+A folder with only the mean, the variance and ``reference.json`` (``spp`` at least: a
+Mitsuba render test's pair, say, rendered at 32000 spp) is compared with the variance of
+each block mean bounded instead: by Cauchy–Schwarz, Var(Σ x_i / n) ≤ (Σ σ_i / n)²
+whatever the correlations, equality when they are all 1. :func:`bounding_passes` makes
+K = 32 pseudo-passes ``mean + σ_i e_k`` (σ_i² = K var_i / spp, one e_k for all pixels,
+Σ e_k = 0, Σ e_k² = K − 1), whose per-pixel variance of the mean is var_i / spp and whose
+block means have exactly that bound as theirs: the same tests are then conservative
+(never rejecting more than their α), with K − 1 = 31 degrees of freedom where the
+reference has spp − 1. The bound costs little when the reference has many more samples
+than the candidate, as such references do.
 
 A stored reference cannot render more passes: in a sequential run its precision is a
 floor, and a run whose targets lie below it ends INCONCLUSIVE at once
@@ -80,12 +91,20 @@ def read_reference(folder) -> tuple[Passes, dict]:
     if not (d / META).is_file():
         raise ValueError(f"stored reference {d}: no {META} (its sample count and size)")
     meta = json.loads((d / META).read_text())
+    if "spp" not in meta:
+        raise ValueError(f"stored reference {d}: {META} gives no spp (its sample count)")
     if not (d / PASSES).is_file():
-        raise ValueError(
-            f"stored reference {d}: no {PASSES}. A mean and a per-pixel variance alone "
-            "cannot give the variance of a block's mean (a reconstruction filter wider "
-            "than a pixel correlates neighbouring pixels), so the block tests need the "
-            "passes; write the reference with `gptrace validate SCENE --write-reference`")
+        rgb = {}
+        for f in (MEAN, VARIANCE):
+            if not (d / f).is_file():
+                raise ValueError(f"stored reference {d}: neither {PASSES} nor {f}")
+            ch = read_exr(d / f)
+            if not all(c in ch for c in "RGB"):
+                raise ValueError(f"stored reference {d}: {f} has no R, G, B channels")
+            rgb[f] = np.stack([ch[c] for c in "RGB"], axis=-1).astype(np.float64)
+        meta = {**meta, "bounded": True}
+        return bounding_passes(rgb[MEAN], rgb[VARIANCE], int(meta["spp"]),
+                               meta.get("renderer", "stored")), meta
     ch = read_exr(d / PASSES)
     K, n = int(meta["passes"]), int(meta["pass_spp"])
     try:
@@ -105,6 +124,25 @@ def read_reference(folder) -> tuple[Passes, dict]:
     return passes, meta
 
 
+BOUND_PASSES = 32
+
+
+def bounding_passes(mean: np.ndarray, variance: np.ndarray, spp: int,
+                    renderer: str = "stored", count: int = BOUND_PASSES) -> Passes:
+    """``count`` pseudo-passes (module docstring) of a stored ``mean`` and per-sample
+    ``variance`` at ``spp`` samples: their mean is ``mean``, each pixel's variance of the
+    mean ``variance / spp``, and each block mean's the Cauchy–Schwarz bound."""
+    if count % 2 or count < 2:
+        raise ValueError("the pseudo-passes come in pairs")
+    if spp < 1 or not np.isfinite(variance).all() or (variance < 0).any():
+        raise ValueError("a stored reference needs spp >= 1 and finite variances >= 0")
+    # e_k = ±sqrt((K − 1) / K), alternating: mean 0, sample variance (ddof 1) 1.
+    e = np.tile([1.0, -1.0], count // 2) * np.sqrt((count - 1) / count)
+    sigma = np.sqrt(variance * count / spp)
+    images = mean[None] + sigma[None] * e[:, None, None, None]
+    return Passes(renderer, images, max(1, spp // count), [])
+
+
 class StoredSide:
     """A stored reference as a side (``harness``): *fixed*, its passes read, none
     rendered."""
@@ -117,7 +155,7 @@ class StoredSide:
         self.name = "stored-" + self.passes.renderer.replace(":", "-")
         self.passes.renderer = self.name
         self.source = self.folder
-        self.size = tuple(self.meta["size"])
+        self.size = (self.passes.images.shape[2], self.passes.images.shape[1])
         self.mono = bool(self.meta.get("mono", False))
 
     def render(self, spp: int, seed: int):

@@ -83,6 +83,39 @@ def test_stored_reference_round_trip(tmp_path, capsys):
     assert v.verdict == "INCONCLUSIVE" and "stored reference alone" in v.outcome.reason
     assert len(v.outcome.looks) == 1
     (coarse / PASSES).unlink()
+    (coarse / "ref_var.exr").unlink()
     capsys.readouterr()
     assert main(["validate", SCENE, "--reference", f"stored:{coarse}"]) == 2
-    assert "block tests need the passes" in capsys.readouterr().err
+    assert "neither ref_passes.exr nor ref_var.exr" in capsys.readouterr().err
+
+
+def test_bounding_passes_carry_the_stored_moments():
+    """Pseudo-passes of a mean and a per-sample variance: the mean, each pixel's
+    variance of the mean var / spp, and every block mean's variance the Cauchy–Schwarz
+    bound (the mean of the pixels' standard errors, squared)."""
+    from gptrace.validation.compare import block_means
+    from gptrace.validation.stored_reference import bounding_passes
+    rng = np.random.default_rng(1)
+    mean, var = rng.uniform(0.1, 1, (8, 12, 3)), rng.uniform(0, 2, (8, 12, 3))
+    p = bounding_passes(mean, var, 1000)
+    assert p.count == 32 and np.allclose(p.mean, mean)
+    assert np.allclose(p.images.var(0, ddof=1) / p.count, var / 1000)
+    blocks = block_means(p.images, 4)
+    bound = block_means(np.sqrt(var / 1000)[None], 4)[0] ** 2
+    assert np.allclose(blocks.var(0, ddof=1) / p.count, bound)
+
+
+def test_mean_and_variance_only_reference(tmp_path):
+    """A reference of a mean, a variance and its count alone (as Mitsuba's render tests
+    keep theirs): the candidate passes against it, and the biased one still fails."""
+    from gptrace.cli import main
+    from gptrace.validation.stored_reference import PASSES
+    ref = tmp_path / "ref"
+    assert main(["validate", SCENE, "--res", "16", "--reference", "gptrace", "--passes",
+                 "16", "--spp", "256", "--write-reference", str(ref)]) == 0
+    (ref / PASSES).unlink()
+    kw = dict(reference=f"stored:{ref}", params=PARAMS, spp=16, passes=16,
+              sequential=False)
+    v = validate_renderer(SCENE, InProcess(), **kw)
+    assert v.verdict == "PASS" and v.comparison.passes_b == 32
+    assert validate_renderer(SCENE, InProcess((1.0, 1.0, 1.05)), **kw).verdict == "FAIL"
