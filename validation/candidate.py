@@ -30,6 +30,7 @@ NaN or infinite pixels, and one whose size differs from the first pass's.
 from __future__ import annotations
 
 import os
+import re
 import shlex
 import string
 import subprocess
@@ -264,7 +265,7 @@ class CallableCandidate(_Candidate):
     def _render(self, spp, seed, what):
         params = dict(self.params)
         if self.res is not None:
-            params.setdefault("res", self.res)
+            params.setdefault("res", str(self.res))
         out = self.fn(self.scene, seed, spp, params)
         if isinstance(out, tuple):
             if len(out) != 2:
@@ -281,6 +282,27 @@ def _tail(text: str) -> str:
     if len(text) > STDERR_TAIL:
         text = "..." + text[-STDERR_TAIL:]
     return ";\nits standard error ends:\n" + text
+
+
+def declares(scene_path, name: str) -> bool:
+    """Whether the scene file declares the parameter ``$name`` (``<default name=...>``)."""
+    try:
+        text = Path(scene_path).read_text(errors="replace")
+    except OSError:
+        return False
+    return re.search(rf'<default\s+name\s*=\s*["\']{re.escape(name)}["\']', text) is not None
+
+
+def with_res(scene_path, params: dict | None, res: int | None) -> dict:
+    """``params`` with ``res`` as ``$res`` where the scene file declares it, so that a
+    candidate whose template has no ``{res}`` renders that film size too."""
+    params = dict(params or {})
+    if res is None or not declares(scene_path, "res"):
+        return params
+    if "res" in params and str(params["res"]) != str(res):
+        raise ValueError(f"res is given twice: -D res={params['res']} and --res {res}")
+    params["res"] = str(res)
+    return params
 
 
 def make_candidate(candidate, scene, params=None, res=None, name=None,

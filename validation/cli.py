@@ -20,12 +20,13 @@ rounds until the 99% interval of the image mean is within 0.5% and the median bl
 within 1%, or --time runs out (then INCONCLUSIVE, unless a look rejected). Without SCENE,
 runs the validation suite (--full by default). Writes a JSON record, EXRs of both means
 with standard errors, PNGs and an HTML report (--junit: a JUnit XML report besides).
---candidate 'CMD' validates any renderer instead of gptrace: CMD is run once per pass
-with {scene}, {seed}, {spp}, {out} (the OpenEXR file it writes), {res} and {params}
-(the -D parameters) filled in. --reference picks the reference: mitsuba (llvm_ad_rgb),
-mitsuba:VARIANT, gptrace, or stored:DIR (written by --write-reference DIR). Exit status:
-0 PASS, 1 FAIL (any scene of the suite without a known issue), 2 error, 3
-INCONCLUSIVE."""
+--candidate 'CMD' validates any renderer instead of gptrace, on one scene or the suite:
+CMD is run once per pass with {scene}, {seed}, {spp}, {out} (the OpenEXR file it
+writes), {res} and {params} (the -D parameters) filled in; --candidate mitsuba:VARIANT
+puts that Mitsuba variant under test. --reference picks the reference: mitsuba
+(llvm_ad_rgb), mitsuba:VARIANT, gptrace, or stored:DIR (written by --write-reference
+DIR). Exit status: 0 PASS, 1 FAIL (any scene of the suite without a known issue), 2
+error (bad input, or a candidate that could not render a scene), 3 INCONCLUSIVE."""
 
 EXIT_ERROR = 2
 
@@ -92,7 +93,7 @@ def add_validate_parser(subparsers):
                    help="validate this renderer instead of gptrace: a command run once "
                         "per pass, with {scene}, {seed}, {spp}, {out} (the EXR it must "
                         "write), {res} and {params} (the -D parameters) filled in; run "
-                        "without a shell")
+                        "without a shell. Or a renderer's name: mitsuba:VARIANT")
     v.add_argument("--candidate-timeout", type=float, default=None, metavar="SECONDS",
                    help="seconds a candidate pass may take (default: no limit)")
     v.add_argument("--reference", default="mitsuba", metavar="REF",
@@ -122,6 +123,22 @@ def cmd_validate(args) -> int:
         return EXIT_ERROR
 
 
+def _candidate(text):
+    """(template, renderer) of ``--candidate``: a command template (it has placeholders)
+    and gptrace, or None and a renderer's name (``mitsuba:scalar_rgb``, ...)."""
+    from .harness import SIDES
+    if text is None:
+        return None, "gptrace"
+    if "{" in text:
+        from .candidate import Template
+        Template(text)          # refused here, before anything renders
+        return text, "gptrace"
+    if text in SIDES or text.startswith("mitsuba:"):
+        return None, text
+    raise UsageError(f"--candidate {text!r} is neither a command template (with {{out}} and "
+                     "{seed}) nor a renderer (gptrace, mitsuba, mitsuba:VARIANT)")
+
+
 def _junit(args, records) -> None:
     if args.junit:
         from .junit import write_junit
@@ -147,35 +164,39 @@ def _cmd_validate(args) -> int:
     fixed = args.quick or args.full
     if args.time is not None and (fixed or args.scene is None):
         raise UsageError("--time needs one scene without --quick/--full")
-    one = ("--candidate" if args.candidate else "--write-reference" if args.write_reference
-           else "--reference" if args.reference != "mitsuba" else None)
-    if one and args.scene is None:
-        raise UsageError(f"{one} needs a scene")
     if args.write_reference:
+        if args.scene is None:
+            raise UsageError("--write-reference needs a scene")
         return _write_reference(args, params, integ, log)
-    if args.candidate:
+    template, renderer = _candidate(args.candidate)
+    if template and args.scene is not None and not (in_suite and fixed):
         return _validate_candidate(args, params, integ, ref_integ, log)
     if args.scene is not None and not fixed:
-        return _validate_to_precision(args, params, integ, ref_integ, log)
+        return _validate_to_precision(args, params, integ, ref_integ, log, renderer)
     if args.scene is None or in_suite:
         if params or args.ref_scene:
             raise UsageError("-D and --ref-scene need a scene file")
-        if args.reference != "mitsuba":
-            raise UsageError("--reference with a suite scene needs its file, without "
-                             "--quick/--full")
+        if args.reference.startswith("stored:"):
+            raise UsageError("a stored reference is of one scene: give its file")
         mode = "quick" if args.quick else "full"
         names = [args.scene] if in_suite else args.suite
         try:
             records = suite.run_suite(mode, names, args.output, args.alpha, args.seed, log=log,
-                                      integrator=integ, ref_integrator=ref_integ, **overrides)
+                                      integrator=integ, ref_integrator=ref_integ,
+                                      renderer=renderer, reference=args.reference,
+                                      candidate=template, timeout=args.candidate_timeout,
+                                      **overrides)
         except KeyError as e:
             raise UsageError(e.args[0])
         _junit(args, records)
-        ok = suite.suite_passed(records)
-        log(f"{'PASS' if ok else 'FAIL'}: {sum(1 for r in records if r.get('passed'))} passed, "
+        failed = not suite.suite_passed([r for r in records if "error" not in r])
+        errors = sum(1 for r in records if "error" in r)
+        log(f"{'FAIL' if failed else 'ERROR' if errors else 'PASS'}: "
+            f"{sum(1 for r in records if r.get('passed'))} passed, "
             f"{sum(1 for r in records if 'passed' in r and not r['passed'])} failed, "
-            f"{sum(1 for r in records if 'skipped' in r)} skipped -> {args.output}/index.html")
-        return 0 if ok else 1
+            f"{errors} not rendered, {sum(1 for r in records if 'skipped' in r)} skipped "
+            f"-> {args.output}/index.html")
+        return 1 if failed else EXIT_ERROR if errors else 0
 
     from .validate import validate
     s = dict(suite.QUICK if not args.full else suite.FULL)
@@ -183,7 +204,7 @@ def _cmd_validate(args) -> int:
     v = validate(args.scene, integrator=integ, ref_integrator=ref_integ,
                  ref_scene=args.ref_scene, params=params, res=s["res"], spp=s["spp"],
                  passes=s["passes"], block=s.get("block") or DEFAULT_BLOCK, alpha=args.alpha,
-                 seed=args.seed, reference=args.reference)
+                 seed=args.seed, renderer=renderer, reference=args.reference)
     return _finish_fixed(args, v, log)
 
 
@@ -301,7 +322,7 @@ def _write_reference(args, params, integ, log) -> int:
     return 0
 
 
-def _validate_to_precision(args, params, integ, ref_integ, log) -> int:
+def _validate_to_precision(args, params, integ, ref_integ, log, renderer="gptrace") -> int:
     """One scene (a file, a built-in or a suite entry) at the precision it reaches."""
     from . import report
     from .sequential import validate_to_precision
@@ -313,8 +334,8 @@ def _validate_to_precision(args, params, integ, ref_integ, log) -> int:
         f"±0.5% and the median block within ±1% (99% CI), or {budget:g} s")
     v = validate_to_precision(scene, res=args.res or RES,
                               first_passes=args.passes or FIRST_PASSES, time_budget=budget,
-                              alpha=args.alpha, seed=args.seed, reference=args.reference,
-                              log=log, **kw)
+                              alpha=args.alpha, seed=args.seed, renderer=renderer,
+                              reference=args.reference, log=log, **kw)
     rec = report.write_scene(v, args.output)
     report.write_index([rec], args.output, {"mode": "precision"})
     _junit(args, [rec])

@@ -9,7 +9,8 @@ INCONCLUSIVE scene is ``<skipped>``, with the reason and the biases the run coul
 detect: it has no verdict, and the exit status (3) still tells CI that it did not pass.
 A suite entry skipped for a missing file is ``<skipped>`` too, and a FAIL of an entry
 with a known issue is ``<skipped>`` with the issue, as it does not fail the suite's exit
-status either. Every scene's figures are in its ``<system-out>``.
+status either. A scene a candidate could not render (a plugin it lacks) is an
+``<error>`` with the message. Every verdict's figures are in its ``<system-out>``.
 """
 from __future__ import annotations
 
@@ -41,6 +42,9 @@ def testcase(r: dict) -> tuple[ET.Element, str]:
     if r.get("skipped"):
         ET.SubElement(case, "skipped", message=f"skipped: {r['skipped']}")
         return case, "skipped"
+    if r.get("error"):
+        ET.SubElement(case, "error", type="error", message=r["error"])
+        return case, "error"
     verdict = r.get("verdict") or ("PASS" if r["passed"] else "FAIL")
     figures = _figures(r)
     reason = (r.get("sequential") or {}).get("reason")
@@ -66,7 +70,7 @@ def write_junit(path, records: list[dict], name: str = CLASSNAME) -> Path:
     """Write the scene ``records`` (``Validation.record``, or the suite's) as JUnit XML
     at ``path``; returns the path."""
     suite = ET.Element("testsuite", name=name)
-    counts = {"failure": 0, "skipped": 0}
+    counts = {"failure": 0, "skipped": 0, "error": 0}
     total = 0.0
     for r in records:
         case, outcome = testcase(r)
@@ -75,7 +79,7 @@ def write_junit(path, records: list[dict], name: str = CLASSNAME) -> Path:
         suite.append(case)
     suite.set("tests", str(len(records)))
     suite.set("failures", str(counts["failure"]))
-    suite.set("errors", "0")
+    suite.set("errors", str(counts["error"]))
     suite.set("skipped", str(counts["skipped"]))
     suite.set("time", f"{total:.3f}")
     root = ET.Element("testsuites")

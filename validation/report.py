@@ -254,8 +254,10 @@ _VERDICT_STYLE = {"PASS": "color:#1a7f37", "FAIL": "color:#b3141b;font-weight:bo
 
 def _index_row(r: dict) -> str:
     name = html.escape(r["name"])
-    if r.get("skipped"):
-        return f"<tr><td>{name}</td><td colspan=9>skipped: {html.escape(r['skipped'])}</td></tr>"
+    if r.get("skipped") or r.get("error"):
+        what = "skipped" if r.get("skipped") else "error"
+        return (f"<tr><td></td><td>{name}</td><td colspan=8>{what}: "
+                f"{html.escape(r[what])}</td></tr>")
     link = f'<a href="{r["dir"]}/report.html">{name}</a>' if "dir" in r else name
     thumb = (f'<img src="{r["dir"]}/{r["files"]["png_a"]}" width=48>'
              if "dir" in r and "files" in r else "")
@@ -289,8 +291,8 @@ def write_index(records: list[dict], outdir, meta: dict | None = None) -> Path:
     (out / "summary.json").write_text(json.dumps({"meta": meta, "scenes": slim}, indent=1))
     counts: dict[str, int] = {}
     for r in records:
-        v = "skipped" if r.get("skipped") else (r.get("verdict") or
-                                                ("PASS" if r["passed"] else "FAIL"))
+        v = "skipped" if r.get("skipped") else "error" if r.get("error") else (
+            r.get("verdict") or ("PASS" if r["passed"] else "FAIL"))
         if r.get("known_issue") and v == "FAIL":
             v = "FAIL (known issue)"
         counts[v] = counts.get(v, 0) + 1

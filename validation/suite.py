@@ -457,25 +457,52 @@ def selected(names=None, mode: str = "full") -> list[Entry]:
 
 
 def run_entry(entry: Entry, mode: str = "quick", alpha: float = DEFAULT_ALPHA, seed: int = 0,
-              integrator=None, ref_integrator="same", **overrides):
-    """Validate one entry (gptrace against Mitsuba); ``overrides`` replace settings
-    (res, spp, passes, block)."""
-    from .validate import validate
+              integrator=None, ref_integrator="same", renderer: str = "gptrace",
+              reference: str = "mitsuba", candidate=None, timeout=None, **overrides):
+    """Validate one entry (``renderer``, gptrace by default, or a ``candidate``: a
+    command template or a callable, ``validate.validate_renderer``, against
+    ``reference``); ``overrides`` replace settings (res, spp, passes, block). A candidate
+    renders the entry's scene file with its integrator, so an entry that sets another
+    is a ValueError."""
+    from .validate import validate, validate_renderer
     s = entry.settings(mode)
     s.update({k: v for k, v in overrides.items() if v is not None})
+    tested = integrator if integrator is not None else entry.integrator
     if integrator is None and ref_integrator == "same":
         ref_integrator = entry.ref_integrator
+        both = (renderer, reference)
+        if all(r.startswith("mitsuba") for r in both) and ref_integrator != "same":
+            # Mitsuba against Mitsuba: both sides get the entry's Mitsuba integrator
+            # (None: the scene's own).
+            tested = ref_integrator
     ref_params = {**s["params"], **entry.ref_params} if entry.ref_params else None
-    return validate(str(entry.path), integrator=integrator if integrator is not None
-                    else entry.integrator, ref_integrator=ref_integrator,
-                    params=s["params"], ref_params=ref_params, res=s["res"], spp=s["spp"],
-                    passes=s["passes"], block=s.get("block", entry.block), alpha=alpha, seed=seed,
-                    name=entry.name)
+    kw = dict(ref_params=ref_params, res=s["res"], spp=s["spp"], passes=s["passes"],
+              block=s.get("block", entry.block), alpha=alpha, seed=seed, name=entry.name,
+              reference=reference)
+    if candidate is not None:
+        if not_for_candidates(entry):
+            raise ValueError(f"{entry.name}: {not_for_candidates(entry)}")
+        return validate_renderer(str(entry.path), candidate, params=s["params"],
+                                 ref_integrator=None if ref_integrator == "same"
+                                 else ref_integrator, sequential=False, timeout=timeout,
+                                 **kw)
+    return validate(str(entry.path), integrator=tested, ref_integrator=ref_integrator,
+                    params=s["params"], renderer=renderer, **kw)
+
+
+def not_for_candidates(entry: Entry) -> str | None:
+    """Why a candidate renderer cannot be validated on ``entry`` (None: it can)."""
+    if entry.integrator is not None:
+        return (f"sets its integrator ({entry.integrator}), which a candidate command "
+                "cannot be given")
+    return None
 
 
 def suite_passed(records: list[dict]) -> bool:
-    """Whether every validated entry without a known issue passed."""
-    return all(r.get("passed", True) or r.get("known_issue") for r in records)
+    """Whether every validated entry without a known issue passed (an entry a
+    candidate could not render, with an ``error``, did not)."""
+    return all((r.get("passed", True) and "error" not in r) or r.get("known_issue")
+               for r in records)
 
 
 def run_suite(mode: str = "quick", names=None, outdir=None, alpha: float = DEFAULT_ALPHA,
@@ -483,17 +510,32 @@ def run_suite(mode: str = "quick", names=None, outdir=None, alpha: float = DEFAU
     """Validate every selected entry; returns their records (skipped entries included,
     with a ``skipped`` reason). With ``outdir``, writes each scene's report and the
     suite's ``summary.json`` / ``index.html``."""
+    from gptrace.errors import SceneError
+
     from . import report
     records = []
     t0 = time.perf_counter()
     for e in selected(names, mode):
-        if not e.available:
-            rec = {"name": e.name, "skipped": f"scene file not found: {e.scene}"}
+        why = (f"scene file not found: {e.scene}" if not e.available else
+               not_for_candidates(e) if overrides.get("candidate") is not None else None)
+        if why:
+            rec = {"name": e.name, "skipped": why}
             records.append(rec)
             if log:
                 log(f"{e.name:24s} skipped ({rec['skipped']})")
             continue
-        v = run_entry(e, mode, alpha, seed, **overrides)
+        try:
+            v = run_entry(e, mode, alpha, seed, **overrides)
+        except (RuntimeError, SceneError, ValueError) as x:
+            # A candidate or another renderer that cannot render one scene (a plugin
+            # it lacks) fails that scene only; gptrace's errors still end the run.
+            if overrides.get("candidate") is None and \
+                    overrides.get("renderer", "gptrace") == "gptrace":
+                raise
+            records.append({"name": e.name, "error": str(x)})
+            if log:
+                log(f"{e.name:24s} error: {x}")
+            continue
         rec = report.write_scene(v, outdir) if outdir else v.record()
         if e.known_issue:
             rec["known_issue"] = e.known_issue

@@ -155,8 +155,9 @@ def validate_renderer(scene, candidate, *, reference: str = "mitsuba",
     ``{seed}``, ``{spp}``, ``{out}``, ``{res}``, ``{params}``) or a callable
     ``(scene_path, seed, spp, params) -> image`` (an (H, W, 3) array, or an
     (image, variance) pair). It renders the scene as it is, with the ``-D`` parameters
-    ``params``; ``res``, where given, is passed to it as ``{res}`` (a callable finds it
-    as ``params["res"]``). The reference renders the film size of the candidate's first
+    ``params``; ``res``, where given, is passed to it as ``{res}`` and, where the scene
+    file declares ``$res``, as the parameter ``res`` (a callable finds it in ``params``
+    either way). The reference renders the film size of the candidate's first
     image, which must have the scene's aspect ratio. ``reference``: ``mitsuba``
     (``llvm_ad_rgb``), ``mitsuba:VARIANT``, ``gptrace`` or ``stored:DIR``; a monochrome
     reference (``llvm_ad_mono``) needs a monochrome candidate, one channel or R = G = B,
@@ -172,8 +173,11 @@ def validate_renderer(scene, candidate, *, reference: str = "mitsuba",
     seconds per candidate pass. Returns the :class:`Validation`; bad input or a failing
     candidate raises ``candidate.CandidateError`` or ValueError with a message that
     names the cause."""
-    from .candidate import make_candidate, stated_variance_ratio
+    from .candidate import make_candidate, stated_variance_ratio, with_res
     from .sequential import validate_to_precision
+    from gptrace.scenes import resolve
+    if isinstance(resolve(scene), (str, os.PathLike)):
+        params = with_res(resolve(scene), params, res)
     side_a = make_candidate(candidate, scene, params, res, timeout=timeout)
     side_a.probe(spp, seed)
     side_b = make_side(reference, side_a.scene if ref_scene is None else ref_scene,

@@ -78,20 +78,17 @@ def test_nan_and_resized_images_are_refused():
                           spp=1, passes=2, sequential=False)
 
 
-def test_command_candidate_passes_and_a_biased_one_fails():
-    """gptrace in another process, run as a command, agrees with gptrace in this one;
-    the same command with its image 5% too bright is rejected, by a run whose
-    detectable bias of the image mean is a fraction of that."""
-    kw = dict(reference="gptrace", params=PARAMS, spp=16, passes=5, sequential=False)
-    v = validate_renderer(SCENE, command(), **kw)
+def test_command_candidate_passes():
+    """gptrace in another process, run as a command, agrees with gptrace in this one,
+    at a precision that rejects the same command 5% too bright (test_junit)."""
+    v = validate_renderer(SCENE, command(), reference="gptrace", params=PARAMS, spp=16,
+                          passes=5, sequential=False)
     assert v.verdict == "PASS" and v.comparison.passes_a == 5
+    assert v.comparison.mean_ci99 < 0.02 and v.comparison.p_value > 0.01
     assert v.settings["size"] == [16, 16] and v.a.renderer == "candidate"
     assert set(v.a.seeds).isdisjoint(v.b.seeds)
     # gptrace's stated standard error layer, against the spread between passes.
     assert 0.5 < v.settings["candidate_variance_ratio"] < 2.0
-    bad = validate_renderer(SCENE, command("--scale", "1.05"), **kw)
-    assert bad.verdict == "FAIL" and bad.comparison.mean_ci99 < 0.02
-    assert bad.comparison.rel_diff == pytest.approx(0.05, abs=0.015)
 
 
 def test_callable_candidate_against_mitsuba(mi):

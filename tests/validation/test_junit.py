@@ -51,5 +51,31 @@ def test_cli_candidate_against_a_stored_reference_writes_junit(tmp_path):
     assert list(c) == ["point-light"] and suite.get("failures") == "1"
     rec = json.loads((tmp_path / "out" / "point-light" / "result.json").read_text())
     assert abs(rec["rel_diff"] - 0.05) < 0.015 and rec["verdict"] == "FAIL"
+    assert rec["detectable"]["image_mean"] < 0.02
     assert f"{rec['rel_diff']:+.4%}" in c["point-light"].find("failure").get("message")
     assert (tmp_path / "out" / "point-light" / "b-stored-gptrace.exr").is_file()
+
+
+def test_cli_suite_with_candidates(tmp_path, mi):
+    """The suite with a candidate: a command that fails is an <error> for its scene (exit
+    status 2) and an entry that sets its own integrator is skipped; a Mitsuba variant
+    named as the candidate is validated with the entries' Mitsuba integrators."""
+    from gptrace.cli import main
+    out = tmp_path / "junit.xml"
+    rc = main(["validate", "--quick", "--suite", "point-light", "ao", "--candidate",
+               command("--fail", "4"), "--junit", str(out), "-o", str(tmp_path / "a")])
+    suite, c = cases(out)
+    assert rc == 2 and (suite.get("errors"), suite.get("skipped")) == ("1", "1")
+    assert "exit status 4" in c["point-light"].find("error").get("message")
+    assert "sets its integrator" in c["ao"].find("skipped").get("message")
+    try:
+        rc = main(["validate", "--quick", "--suite", "ao", "--candidate",
+                   "mitsuba:scalar_rgb", "--res", "8", "--passes", "6", "--spp", "8",
+                   "--junit", str(out), "-o", str(tmp_path / "b")])
+    finally:
+        mi.set_variant("llvm_ad_rgb")
+    suite, c = cases(out)
+    assert rc == 0 and list(c) == ["ao"] and suite.get("failures") == "0"
+    rec = json.loads((tmp_path / "b" / "ao" / "result.json").read_text())
+    assert rec["settings"]["renderer"] == "mitsuba:scalar_rgb"
+    assert rec["settings"]["integrator"] is None       # Mitsuba's own, not gptrace's ao
