@@ -24,9 +24,23 @@ METADATA_PREFIX = "gptrace:"
 def plain_file_mode() -> int:
     """The permissions ``open(path, "w")`` gives a new file (0666 less the umask):
     ``mkstemp``'s own 0600 would make a render readable by its owner only."""
-    umask = os.umask(0)
+    return 0o666 & ~_umask()
+
+
+def _umask() -> int:
+    """The process's umask, read where the system shows it (Linux's ``Umask:`` line)
+    rather than set and restored: ``os.umask`` can only read it by changing it, and a
+    file another thread creates in between would get mode 0666."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    umask = os.umask(0o077)   # the strictest value while it is changed
     os.umask(umask)
-    return 0o666 & ~umask
+    return umask
 
 
 @contextlib.contextmanager

@@ -162,13 +162,18 @@ def test06_render_command_writes_metadata_and_the_chosen_preview(tmp_path):
     assert np.array_equal(png, preview_8bit(rgb, 1.0, "agx"))
 
 
-def test07_outputs_get_a_new_files_usual_permissions(tmp_path):
+@pytest.mark.parametrize("umask, mode", [(0o022, 0o644), (0o027, 0o640)])
+def test07_outputs_get_a_new_files_usual_permissions(tmp_path, umask, mode):
     """The atomic writes (EXR, PNG, checkpoint) leave 0666 less the umask, as
-    ``open(path, "w")`` does, not the temporary file's 0600."""
+    ``open(path, "w")`` does, not the temporary file's 0600; reading the umask leaves
+    it as it was."""
+    from gptrace.image_io import plain_file_mode
     from gptrace.render.checkpoint import ARRAYS, Checkpoint
 
-    old = os.umask(0o022)
+    old = os.umask(umask)
     try:
+        assert plain_file_mode() == mode
+        assert os.umask(umask) == umask
         write_exr(tmp_path / "a.exr", {"R": np.zeros((2, 3), np.float32)})
         write_png(tmp_path / "a.png", np.zeros((2, 3, 3), np.float32))
         cp = Checkpoint(str(tmp_path / "a.checkpoint"), {"scene": "x"})
@@ -176,7 +181,7 @@ def test07_outputs_get_a_new_files_usual_permissions(tmp_path):
         plain = tmp_path / "plain"
         plain.write_bytes(b"")
         for name in ("a.exr", "a.png", "a.checkpoint"):
-            assert (tmp_path / name).stat().st_mode & 0o777 == 0o644, name
-        assert plain.stat().st_mode & 0o777 == 0o644
+            assert (tmp_path / name).stat().st_mode & 0o777 == mode, name
+        assert plain.stat().st_mode & 0o777 == mode
     finally:
         os.umask(old)
