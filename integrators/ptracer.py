@@ -5,39 +5,49 @@ connect to the camera (next-event estimation towards the sensor), splatting what
 carry at the image position the connection lands on. Estimator of the measurement
 ``I_j = ∫ We_j L dA dω`` of pixel j, along one light path y₀ (on an emitter), y₁, y₂, …:
 
-    I_j ≈ [Le(y₀) We_j(y₀) cos θ₀ / (p_A(y₀) d₀²)]  +  Σ_{k≥1} α_k f(y_k) We_j(y_k) V(y_k, c) / d_k²
+    I_j ≈ [Le(y₀) We_j(y₀) cos θ₀ / (p_A(y₀) d₀²)]  +  Σ_{k≥1} α_k f*(y_k) We_j(y_k) V(y_k, c) / d_k²
 
-with ``α_1 = Le(y₀) cos θ₀ / (p_A(y₀) p_ω(y₀→y₁))`` and ``α_{k+1} = α_k f |cos θ| / p_bsdf``
-(divided by the Russian-roulette survival probabilities), ``f`` evaluated from the
-direction the light came from towards the camera point ``c``, ``We = 1 / (A cos³θ_c)``
-the pinhole's importance and d_k the distance to it (``PerspectiveCamera.
-sample_direction``). The first term, the emitters the camera sees, has a light sample of
-its own (``hide_emitters`` leaves it out). From a point light of intensity I, y₀ is its
-position and the direction uniform: ``α_1 = 4π I``. Each splat adds to its pixel's
-filter footprint, normalised (:class:`gptrace.films.hdrfilm.SplatBlock`); a pass of n
-samples per pixel traces n W H light paths and its image is Σ splats / n. No MIS: a
-light path reaches the camera only by the connection, as in Mitsuba's ``ptracer``.
+with ``α_1 = Le(y₀) cos θ₀ / (p_A(y₀) p_ω(y₀→y₁))`` (the emitter's ``sample_ray``
+weight) and ``α_{k+1} = α_k f* |cos θ| / p_bsdf`` (divided by the Russian-roulette
+survival probabilities), ``f*`` the adjoint BSDF evaluated from the direction the light
+came from towards the camera point ``c``, ``We = 1 / (A cos³θ_c)`` the camera's
+importance and d_k the distance to it (the camera's ``sample_direction``:
+:meth:`gptrace.sensors.projective.ProjectiveCamera.connect`). The first term, the
+emitters the camera sees, has a light sample of its own (``hide_emitters`` leaves it
+out): a point of a shape emitter by area, or of the environment towards a direction
+drawn from the camera's position, whose term is then ``Le We / p_ω``
+(``EmitterTable.sample_visible``). Delta lights (point, spot, directional, projector,
+directionalarea) have no such term: no camera sees them, as in Mitsuba. Each splat adds
+to its pixel's filter footprint, normalised (:class:`gptrace.films.hdrfilm.SplatBlock`);
+a pass of n samples per pixel traces n W H light paths and its image is Σ splats / n. No
+MIS: a light path reaches the camera only by the connection, as in Mitsuba's
+``ptracer``, so light that reaches the camera by a delta BSDF (a mirror or smooth glass
+the camera sees) is missing, and so are caustics from delta lights in ``path`` (the two
+have the same expectation only without both).
 
 Parameters, with Mitsuba's meaning: ``max_depth`` (default -1; 1 shows only visible
 emitters, 2 adds direct light), ``rr_depth`` (default 5: Russian roulette once the path
 has more vertices than that; survival ``min(max(α) η², 0.95)``), ``hide_emitters``
 (default false), ``samples_per_pass`` (accepted; gptrace's passes are its own).
 
-Scope: area and point emitters (a point light, a delta light, has no visible-emitter
-term: no camera sees it, as in Mitsuba), the perspective camera and diffuse BSDFs,
-refused otherwise.
-Mitsuba evaluates BSDFs in importance mode (``TransportMode::Importance``); the diffuse
-BSDF is symmetric, so its radiance-mode value is the same, while dielectrics (η² scaling)
-would need the adjoint. The shading-normal correction of Veach (1997, p. 155) is applied
-as Mitsuba does (1 where shading and geometric normals agree).
+Scope, as Mitsuba's: every emitter with a ``sample_ray`` (all of gptrace's), every
+BSDF, and every sensor with a ``sample_direction`` (perspective and thinlens; Mitsuba's
+orthographic, radiancemeter and distant have none either, and gptrace's irradiancemeter
+and batch none yet): others are refused by name, and so are media (which Mitsuba's
+ptracer ignores) and films with alpha. BSDFs are evaluated for importance
+(:func:`materials.bsdf.importance_transport`, Mitsuba's ``TransportMode::Importance``:
+refraction without radiance's η² scaling), and the shading-normal correction of Veach
+(1997, §5.3, p. 155), ``|wi·n_s wo·n_g / (wo·n_s wi·n_g)|``, multiplies both the
+connections and the sampled bounces, as Mitsuba's; a light path that crosses the
+geometric and shading hemispheres differently is dropped, as there.
 """
 from __future__ import annotations
 
 from gptrace.backend import Bool, Float, UInt32, dr
 from gptrace.core.ray import spawn_ray_to
+from gptrace.lights.emitter import Emitter
+from gptrace.materials.bsdf import importance_transport
 from gptrace.registry import register
-from gptrace.sensors.perspective import PerspectiveCamera
-from gptrace.materials.diffuse import Diffuse
 
 from .common import Integrator, path_options, russian_roulette
 
@@ -56,22 +66,31 @@ class ParticleTracerIntegrator(Integrator):
     @staticmethod
     def check(scene) -> None:
         """Refuse what this light tracer does not handle (the module docstring)."""
-        if type(scene.camera) is not PerspectiveCamera:
-            raise ValueError("ptracer: only the perspective camera is supported")
+        camera = scene.camera
+        if not hasattr(camera, "sample_direction"):
+            raise ValueError(f"ptracer: sensor '{camera.name}' ({type(camera).__name__}) "
+                             "cannot be connected to (no sample_direction; Mitsuba's "
+                             "ptracer needs it too): use a perspective or thinlens camera")
         if scene.film.alpha:
             raise ValueError("ptracer: films with an alpha channel are not supported")
+        if scene.media is not None and scene.media.count:
+            raise ValueError("ptracer: scenes with media are not supported (Mitsuba's "
+                             "ptracer ignores them)")
         for e in scene.emitters.emitters:
-            if type(e).__name__ not in ("AreaLight", "PointLight"):
-                raise ValueError(f"ptracer: emitter '{e.name}' is not an area or point "
-                                 "emitter")
-        for b in scene.bsdfs.bsdfs:
-            if not isinstance(b, Diffuse):
-                raise ValueError(f"ptracer: BSDF '{b.name}' is not diffuse")
+            if type(e).sample_ray is Emitter.sample_ray:
+                raise ValueError(f"ptracer: emitter '{e.name}' cannot start light paths "
+                                 "(no sample_ray)")
 
-    def connect(self, scene, block, si, weight, active):
+    @staticmethod
+    def sensor_sample(scene, sampler):
+        """The camera's aperture sample, drawn only for a camera that reads one."""
+        return sampler.next_2d() if scene.camera.needs_aperture_sample else None
+
+    def connect(self, scene, sampler, block, si, weight, active):
         """Splat ``weight`` f(y → c) We / d² at the camera point's image position, where
         the camera sees ``si``; ``si.wi`` is the direction the light came from."""
-        ds, pos, sensor_weight = scene.camera.sample_direction(si.p, active)
+        u = self.sensor_sample(scene, sampler)
+        ds, pos, sensor_weight = scene.camera.sample_direction(si.p, u, active)
         active = Bool(active) & (ds.pdf > 0)
         active &= ~scene.ray_test(si.spawn_ray_to(ds.p), active)   # visibility
         wo = si.to_local(ds.d)
@@ -82,22 +101,30 @@ class ParticleTracerIntegrator(Integrator):
         correction = dr.abs(si.wi.z * wo_dot_n / (wo.z * wi_dot_n))
         block.put(pos, weight * f * correction * sensor_weight, active)
 
-    @dr.syntax
     def sample_splats(self, scene, sampler, block):
-        """Trace one light path per lane, splatting every connection to ``block``."""
+        """Trace one light path per lane, splatting every connection to ``block``; BSDFs
+        evaluated for importance."""
         self.check(scene)
-        if dr.hint(self.max_depth == 0 or scene.emitters.count == 0, mode="scalar"):
+        if self.max_depth == 0 or scene.emitters.count == 0:
             return
+        with importance_transport():
+            self.trace(scene, sampler, block)
 
+    @dr.syntax
+    def trace(self, scene, sampler, block):
         # ---------------------- Visible emitters ----------------------
-        # A point on an emitter by area, seen by the camera: Le cos θ We / (p_A d²).
+        # A point of an emitter seen by the camera: on a shape by area,
+        # Le cos θ We / (p_A d²); of the environment by direction from the camera's
+        # position, Le We / p_ω (its p_A = p_ω / d²). Delta lights: none.
         if dr.hint(not self.hide_emitters, mode="scalar"):
-            p, n_e, Le = scene.emitters.sample_position(sampler.next_1d(), sampler.next_2d())
-            ds, pos, sensor_weight = scene.camera.sample_direction(p)
+            p, n_e, Le, surface = scene.emitters.sample_visible(
+                sampler.next_1d(), sampler.next_2d(), scene.camera.to_world[:3, 3])
+            u = self.sensor_sample(scene, sampler)
+            ds, pos, sensor_weight = scene.camera.sample_direction(p, u)
             cos_theta = dr.dot(n_e, ds.d)   # one-sided: the emitter must face the camera
             seen = (ds.pdf > 0) & (cos_theta > 0) & dr.any(Le != 0)
             seen &= ~scene.ray_test(spawn_ray_to(p, n_e, ds.p), seen)
-            block.put(pos, Le * cos_theta * sensor_weight, seen)
+            block.put(pos, Le * dr.select(surface, cos_theta, 1.0) * sensor_weight, seen)
 
         # --------------------- Configure loop state ----------------------
         ray, throughput = scene.emitters.sample_ray(sampler.next_1d(), sampler.next_2d(),
@@ -110,7 +137,7 @@ class ParticleTracerIntegrator(Integrator):
 
         while dr.hint(active, label="ptracer"):
             # ------------------- Connect to the camera -------------------
-            self.connect(scene, block, si, throughput, active)
+            self.connect(scene, sampler, block, si, throughput, active)
 
             # ----------------------- BSDF sampling -----------------------
             u1 = sampler.next_1d()

@@ -6,12 +6,21 @@ Conventions (stated once, for every BSDF): directions are local to the shading f
 the BSDF times the foreshortening, ``f(wi, wo) |cos θo|``, and ``sample`` returns ``wo``
 with the weight ``f |cos θo| / pdf``.
 
+Transport mode (Mitsuba's ``TransportMode``): BSDFs evaluate for *radiance* (camera
+paths), or, inside :func:`importance_transport`, for *importance* (light paths,
+``ptracer``). The two differ only where light refracts: radiance is compressed with the
+solid angle across the interface, by η_ti² = (η_i / η_t)² (Veach 1997, §5.2), importance
+is not; the BSDFs that refract take that factor from :func:`radiance_scale`. The mode is
+read while a kernel is traced, as a constant of the kernel. The shading-normal correction
+of the adjoint BSDF (Veach 1997, §5.3) is the light tracer's, as in Mitsuba.
+
 A shape binds a *front* BSDF and a *back* BSDF (none: one-sided). Hits on the back side
 (``wi.z < 0``) of a shape with a back BSDF are evaluated with it after mirroring both
 directions through the tangent plane (``twosided``, :meth:`BSDF.sides`).
 """
 from __future__ import annotations
 
+from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -28,6 +37,31 @@ class BSDFSample:
     eta: Float = field(default_factory=Float)     # relative IOR along wo (1 for reflection)
     null: Bool = field(default_factory=Bool)      # passed straight through (null lobe: wo = -wi)
     DRJIT_STRUCT = {"wo": Array3f, "pdf": Float, "delta": Bool, "eta": Float, "null": Bool}
+
+
+_importance = False   # the transport mode of the kernels being traced (module docstring)
+
+
+@contextmanager
+def importance_transport():
+    """BSDFs traced within evaluate for importance (Mitsuba's ``TransportMode::
+    Importance``), as a light tracer needs them."""
+    global _importance
+    before, _importance = _importance, True
+    try:
+        yield
+    finally:
+        _importance = before
+
+
+def transports_importance() -> bool:
+    return _importance
+
+
+def radiance_scale(eta_ti):
+    """The factor of light refracted into a medium of relative index 1 / ``eta_ti``:
+    ``eta_ti²`` for radiance, 1 for importance (module docstring)."""
+    return 1.0 if _importance else dr.square(eta_ti)
 
 
 def mirror(w: Array3f, sign) -> Array3f:

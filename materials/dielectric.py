@@ -10,7 +10,8 @@ Mitsuba's ``src/bsdfs/dielectric.cpp``. The relative index is ``eta = int_ior / 
 - refraction by Snell's law otherwise: probability ``1 - F``, weight
   ``specular_transmittance · eta_ti²`` and ``bs.eta = eta_it``. The factor ``eta_ti²`` is
   radiance's change of solid angle across the interface (Veach 1997, §5.2), which
-  Mitsuba applies when tracing radiance.
+  Mitsuba applies when tracing radiance; tracing importance the weight is
+  ``specular_transmittance`` (:func:`materials.bsdf.radiance_scale`).
 
 The sample's ``pdf`` is the chosen lobe's probability, as in Mitsuba. ``eval`` and ``pdf``
 are 0: no direction is hit by chance. :class:`GlassInterface` is what the glass BSDFs
@@ -24,7 +25,7 @@ from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.registry import register
 
-from .bsdf import BSDF, BSDFSample
+from .bsdf import BSDF, BSDFSample, radiance_scale
 from .fresnel import fresnel, reflect, refract
 from .ior import dielectric_ior
 
@@ -67,7 +68,7 @@ class Dielectric(SmoothInterface):
         reflected = active & (u1 <= r)
         refracted = active & ~reflected
         weight = dr.select(reflected, self.specular_reflectance.eval(si, reflected),
-                           self.specular_transmittance.eval(si, refracted) * dr.square(eta_ti))
+                           self.specular_transmittance.eval(si, refracted) * radiance_scale(eta_ti))
         bs = BSDFSample(wo=dr.select(reflected, reflect(si.wi), refract(si.wi, cos_t, eta_ti)),
                         pdf=dr.select(active, dr.select(reflected, r, 1.0 - r), 0.0),
                         delta=Bool(True), eta=dr.select(reflected, 1.0, eta_it),

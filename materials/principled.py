@@ -18,7 +18,7 @@ with separable Smith shadowing and ``F`` the dielectric Fresnel at ``wi·h``::
 ``F_p`` (:func:`~.principled_lobes.principled_fresnel`) blends the dielectric, metallic
 and tinted responses from outside and is ``bsdf F`` from inside; the diffuse,
 clearcoat and sheen lobes exist on the front side only, the main lobe on both (the
-transmission carries radiance's ``1/η²``). Sampling picks cosine-weighted diffuse, GTR1 clearcoat, or a GGX visible
+transmission carries radiance's ``1/η²``, not importance's). Sampling picks cosine-weighted diffuse, GTR1 clearcoat, or a GGX visible
 normal (reflected or refracted) with the probabilities Mitsuba gives them (the sampling
 rates times the lobe weights, the dielectric ``F`` splitting the main lobe) and
 returns ``eval / pdf`` of the whole mixture at the sampled direction.
@@ -36,7 +36,7 @@ from gptrace.backend import Array3f, Bool, Float, dr
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.registry import register
 
-from .bsdf import BSDFSample
+from .bsdf import BSDFSample, radiance_scale
 from .fresnel import fresnel, reflect, refract
 from .microfacet import GGX, MicrofacetDistribution
 from .principled_lobes import (GTR1, DisneyBSDF, burley_diffuse, clearcoat_g, compatible,
@@ -146,11 +146,11 @@ class Principled(DisneyBSDF):
                                  eta, self.has["metallic"], self.has["spec_tint"])
         value += dr.select(spec_on, f_p * D * G / (4.0 * dr.abs(cos_i)), 0.0)
 
-        # Specular transmission, with radiance's 1/η² (Veach 1997, §5.2).
+        # Specular transmission, with radiance's 1/η² (Veach 1997, §5.2; not importance's).
         if self.has["spec_trans"]:
             trans_on = active & (bsdf > 0.0) & refracted & refract_ok & (f < 1.0)
             inv_eta_path = dr.select(front, inv_eta, eta)
-            t = dr.abs(dr.square(inv_eta_path) * (1.0 - f) * D * G * eta_path * eta_path *
+            t = dr.abs(radiance_scale(inv_eta_path) * (1.0 - f) * D * G * eta_path * eta_path *
                        wi_h * wo_h / (cos_i * dr.square(wi_h + eta_path * wo_h)))
             value += dr.select(trans_on, dr.sqrt(base_color) * bsdf * t, 0.0)
 

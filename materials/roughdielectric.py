@@ -10,7 +10,8 @@ Surfaces" (EGSR 2007), as Mitsuba's ``src/bsdfs/roughdielectric.cpp`` computes i
   ``f |cos θo| = F D G / (4 |cos θi|)``;
 - refraction, ``m = normalize(wi + η wo)`` turned to the +z side:
   ``f |cos θo| = |(1 - F) D G (wi·m)(wo·m) / (cos θi (wi·m + η wo·m)²)|``, eq. 21 with
-  the radiance scale ``1/η²`` of crossing the interface (Veach 1997, §5.2);
+  the radiance scale ``1/η²`` of crossing the interface (Veach 1997, §5.2), η² times
+  that tracing importance (:func:`materials.bsdf.radiance_scale`);
 
 times ``specular_reflectance`` or ``specular_transmittance``; zero unless ``wi`` and
 ``wo`` lie each on the side of ``m`` that their own hemisphere faces.
@@ -34,7 +35,7 @@ from gptrace import param
 from gptrace.backend import Bool, dr
 from gptrace.registry import register
 
-from .bsdf import BSDFSample
+from .bsdf import BSDFSample, radiance_scale, transports_importance
 from .dielectric import GlassInterface
 from .fresnel import fresnel, reflect, refract
 from .microfacet import MicrofacetDistribution, read_distribution
@@ -89,9 +90,11 @@ class RoughDielectric(GlassInterface):
         F = fresnel(dot_wi_m, self.eta)[0]
         eval_r, eval_t = active & reflected, active & ~reflected
         value_r = F * D * G / (4.0 * dr.abs(cos_i))
-        # Walter's η² (eq. 21) cancels against the radiance scale 1/η².
+        # Walter's η² (eq. 21) cancels against the radiance scale 1/η² (not importance's).
         value_t = dr.abs((1.0 - F) * D * G * dot_wi_m * dot_wo_m /
                          (cos_i * dr.square(dot_wi_m + eta * dot_wo_m)))
+        if transports_importance():
+            value_t = value_t * dr.square(eta)
         value = dr.select(eval_r, value_r * self.specular_reflectance.eval(si, eval_r),
                           value_t * self.specular_transmittance.eval(si, eval_t))
 
@@ -122,7 +125,7 @@ class RoughDielectric(GlassInterface):
         active &= dr.select(reflected, cos_i * wo.z > 0, crossed) & \
             (dot_wi_m * cos_i > 0) & (dot_wo_m * wo.z > 0)
         weight = dr.select(reflected, self.specular_reflectance.eval(si, reflected),
-                           self.specular_transmittance.eval(si, refracted) * dr.square(eta_ti))
+                           self.specular_transmittance.eval(si, refracted) * radiance_scale(eta_ti))
         dwh_dwo = dr.select(reflected, dr.rcp(4.0 * dot_wo_m), dr.square(eta_o) * dot_wo_m /
                             dr.square(dot_wi_m + eta_o * dot_wo_m))
         if self.sample_visible:

@@ -312,6 +312,27 @@ SUITE: list[Entry] = [
           ("aov", "point-light.xml", ["point", "sphere", "cube", "rectangle"],
            {"type": "aov", "aovs": "dd:depth,nn:sh_normal", "image": {"type": "path"}},
            "same"))],
+    # Light tracing with every emitter that has sample_ray, BSDFs in importance mode and
+    # the thin lens: against Mitsuba's ptracer, and against path where no delta light
+    # makes a caustic that only light paths find (integrators/ptracer.py).
+    *[Entry(name, f"{scene}.xml", ["ptracer", "hdrfilm", "independent", "diffuse", "box"]
+            + plugins, integrator={"type": "ptracer"}, ref_integrator=ref, params=params)
+      for name, scene, plugins, ref, params in (
+          ("ptracer-lights", "ptracer-lights",
+           ["perspective", "spot", "directional", "projector", "bitmap", "roughconductor",
+            "dielectric", "plastic", "sphere", "cube", "rectangle"], "same", {}),
+          ("ptracer-glass", "ptracer-glass",
+           ["thinlens", "area", "constant", "dielectric", "roughdielectric",
+            "roughconductor", "sphere", "cube", "rectangle"], "same", {}),
+          ("ptracer-glass-path", "ptracer-glass",
+           ["thinlens", "area", "constant", "roughdielectric", "roughconductor"],
+           {"type": "path"}, {"glass": "rough"}),
+          ("ptracer-envmap", "ptracer-envmap",
+           ["perspective", "envmap", "directionalarea", "disk", "roughplastic", "principled",
+            "sphere", "rectangle"], "same", {}),
+          ("ptracer-envmap-path", "ptracer-envmap",
+           ["perspective", "envmap", "principled", "roughplastic"], {"type": "path"},
+           {"darea": 0}))],
     # moment's image is its first nested integrator's radiance (path, not direct).
     Entry("moment", "moment.xml", _CORE + ["moment", "direct", "constant", "sphere", "disk",
                                            "area", "box"]),

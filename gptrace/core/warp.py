@@ -56,11 +56,15 @@ def square_to_uniform_sphere_pdf(w: Array3f) -> Float:
 
 
 def square_to_uniform_cone(u: Array2f, cos_cutoff) -> Array3f:
-    """Uniform directions within angle acos(cos_cutoff) of +z; pdf 1/(2π(1-cos_cutoff))."""
-    cos_theta = (1.0 - u.y) + u.y * cos_cutoff
-    sin_theta = dr.safe_sqrt(1.0 - cos_theta * cos_theta)
-    s, c = dr.sincos(2.0 * dr.pi * u.x)
-    return Array3f(c * sin_theta, s * sin_theta, cos_theta)
+    """Uniform directions within angle acos(cos_cutoff) of +z; pdf 1/(2π(1-cos_cutoff)).
+
+    Mitsuba's mapping (``warp::square_to_uniform_cone``): the concentric disk point p,
+    lifted to cos θ = 1 - |p|² (1 - cos_cutoff) along its own azimuth."""
+    one_minus = 1.0 - cos_cutoff
+    p = square_to_uniform_disk_concentric(u)
+    pn = dr.squared_norm(p)
+    xy_scale = dr.safe_sqrt(one_minus * (2.0 - pn * one_minus))
+    return Array3f(p.x * xy_scale, p.y * xy_scale, dr.fma(-pn, one_minus, 1.0))
 
 
 def square_to_uniform_cone_pdf(w: Array3f, cos_cutoff) -> Float:

@@ -10,7 +10,6 @@ from __future__ import annotations
 from gptrace import param
 from gptrace.backend import Bool, dr
 from gptrace.core.frame import Frame
-from gptrace.core.interaction import SurfaceInteraction
 from gptrace.core.ray import spawn_ray
 from gptrace.core.warp import square_to_cosine_hemisphere
 from gptrace.registry import register
@@ -26,12 +25,6 @@ class AreaLight(ShapeEmitter):
         front = Bool(active) & si.valid & (si.wi.z > 0)
         return dr.select(front, self.radiance.eval(si, front), 0.0)
 
-    def _radiance_at(self, p, uv, active):
-        """The radiance of the point ``p`` (``uv``), as a ray hitting it there sees it."""
-        si = dr.zeros(SurfaceInteraction, dr.width(p))
-        si.p, si.uv, si.valid = p, uv, Bool(True)
-        return self.radiance.eval(si, active)
-
     def sample_direction(self, ref, u, active=True):
         active = Bool(active)
         p, n, uv, pdf = self.shapes.sample_direction(self.shape, ref.p, u, active)
@@ -43,10 +36,7 @@ class AreaLight(ShapeEmitter):
 
     def sample_position(self, u, active=True):
         # Mitsuba's area.cpp: the shape's point by area, weight 1 / pdf_A (times Le).
-        active = Bool(active)
-        p, n, uv, pdf = self.shapes.sample_position(self.shape, u, active)
-        ok = active & (pdf > 0)
-        return p, n, dr.select(ok, self._radiance_at(p, uv, ok) / pdf, 0.0)
+        return self.point_by_area(u, active)
 
     def sample_ray(self, u_pos, u_dir, active=True):
         # Mitsuba's area.cpp: a point by area, then a cosine-weighted direction about its

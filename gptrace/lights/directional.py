@@ -3,7 +3,10 @@ deliver the irradiance ``irradiance`` (W/m², on a surface facing the beam).
 
 The direction of travel is ``direction``, or the local +z axis of ``to_world`` (not
 both; the default is +z). A delta light in direction: it is reached only by emitter
-sampling, with density 1 and weight ``E``. The point sampled for a shadow ray lies
+sampling, with density 1 and weight ``E``. Light paths (``sample_ray``) start on the
+disk of the sphere's radius normal to the beam, one radius behind the sphere's centre,
+the disk's axes those of ``to_world`` (or, for ``direction``, Mitsuba's ``look_at``
+frame). The point sampled for a shadow ray lies
 beyond everything, at ``p − 2R d`` with R the radius of the scene's bounding sphere, or
 the distance from its centre to ``p`` where that is larger (Mitsuba's
 ``src/emitters/directional.cpp``; the radius is padded by a relative ``RayEpsilon``, and
@@ -15,10 +18,14 @@ use the scaled vector as a direction, which scales the light it delivers.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.core.ray import LARGEST, Ray
+from gptrace.core.warp import square_to_uniform_disk_concentric
 from gptrace.plugin import vector
 from gptrace.registry import register
 
@@ -29,6 +36,8 @@ from .emitter import DeltaEmitter, DirectionSample, padded_bounding_sphere
 class DirectionalLight(DeltaEmitter):
     irradiance = param.texture("irradiance", 1.0, "emission")
     direction = param.vector()
+    #: The disk that light paths start from spans these (the frame's x and y axes).
+    axis_x, axis_y = param.vector(), param.vector()
 
     def __init__(self, props):
         super().__init__(props)
@@ -39,8 +48,19 @@ class DirectionalLight(DeltaEmitter):
             length = np.linalg.norm(d)
             if not length > 0:
                 raise props.error(f"'direction' must not be zero (got {d.tolist()})")
+            # Mitsuba's frame for a direction: look_at(0, d, up), up from Duff et al.
+            z = d / length
+            sign = math.copysign(1.0, z[2])
+            a = -1.0 / (sign + z[2])
+            up = np.array([1.0 + sign * z[0] * z[0] * a, sign * z[0] * z[1] * a,
+                           -sign * z[0]])
+            x = np.cross(up, z)
+            x /= np.linalg.norm(x)
+            self.axis_x, self.axis_y = x, np.cross(z, x)
         else:
-            d = props.transform("to_world")[:3, 2]  # the image of local +z
+            to_world = props.transform("to_world")
+            d = to_world[:3, 2]  # the image of local +z
+            self.axis_x, self.axis_y = to_world[:3, 0], to_world[:3, 1]
             length = np.linalg.norm(d)
             if not abs(length - 1.0) < 1e-5:
                 raise props.error("'to_world' must not scale the light's direction (it "
@@ -67,3 +87,15 @@ class DirectionalLight(DeltaEmitter):
                              delta=dr.full(Bool, True, width))
         E = self.irradiance.eval(None, active)
         return ds, dr.select(Bool(active), E, 0.0)
+
+    def sample_ray(self, u_pos, u_dir, active=True):
+        # Mitsuba's directional.cpp: from a point of the disk of the bounding sphere's
+        # radius through its centre, normal to the beam, moved back by the radius; weight
+        # E π R² (the disk's area).
+        offset = square_to_uniform_disk_concentric(u_pos)
+        d = dr.zeros(Array3f, dr.width(offset.x)) + vector(self.direction)
+        perp = vector(self.axis_x) * offset.x + vector(self.axis_y) * offset.y
+        o = dr.fma(perp - d, self.bsphere_radius, vector(self.bsphere_center))
+        E = self.irradiance.eval(None, active)
+        weight = E * float(np.float32(math.pi * np.float32(self.bsphere_radius) ** 2))
+        return Ray(o, d, Float(LARGEST)), dr.select(Bool(active), weight, 0.0)

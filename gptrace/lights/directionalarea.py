@@ -6,8 +6,11 @@ Light leaving each point in exactly one direction is met by no ray traced from t
 camera or from a surface, and no point of it can be sampled towards a given reference
 point (the normal there would have to point at it), so for every gptrace integrator it
 is dark: ``sample_direction`` fails (density 0, weight 0), ``pdf_direction`` and
-``eval`` are 0, as in Mitsuba, whose camera-side integrators likewise never see it; only
-a light tracer (Mitsuba's ``ptracer``, which starts paths on it) could.
+``eval`` are 0, as in Mitsuba, whose camera-side integrators likewise never see it. Only
+a light tracer (``ptracer``) sees it, by its light paths: ``sample_ray`` starts one at a
+point of the shape by area, along the normal there, with weight ``Le / pdf_A`` (Mitsuba's
+``area · Le``, its points being uniform by area); a camera never sees it directly (its
+``sample_position`` is a delta light's, as Mitsuba's ``ptracer`` skips delta emitters).
 
 It still counts as an emitter as Mitsuba counts it: it takes its share of the uniform
 emitter selection (the other lights are sampled less often, and weighed up for it), its
@@ -19,6 +22,7 @@ from __future__ import annotations
 
 from gptrace import param
 from gptrace.backend import Array3f, dr
+from gptrace.core.ray import spawn_ray
 from gptrace.registry import register
 
 from .emitter import DeltaEmitter, DirectionSample, ShapeEmitter
@@ -29,9 +33,13 @@ class DirectionalAreaLight(ShapeEmitter, DeltaEmitter):
     """On a shape (ShapeEmitter) and delta in direction: its radiance on a hit and its
     density are zero (DeltaEmitter), and so is every sample of it."""
 
-    #: Read, as Mitsuba reads it, for the light paths it would start (none here yet).
+    #: The radiance of the light paths it starts (sample_ray).
     radiance = param.texture("radiance", 1.0, "emission")
 
     def sample_direction(self, ref, u, active=True):
         width = dr.width(ref.p)
         return dr.zeros(DirectionSample, width), dr.zeros(Array3f, width)
+
+    def sample_ray(self, u_pos, u_dir, active=True):
+        p, n, weight = self.point_by_area(u_pos, active)
+        return spawn_ray(p, n, n), weight

@@ -130,6 +130,20 @@ class ShapeEmitter(Emitter):
     def attach(self, shape_index: int, shapes) -> None:
         self.shape, self.shapes = shape_index, shapes
 
+    def _radiance_at(self, p, uv, active):
+        """The radiance (``self.radiance``) of the point ``p`` (``uv``), as a ray hitting
+        it there sees it."""
+        si = dr.zeros(SurfaceInteraction, dr.width(p))
+        si.p, si.uv, si.valid = p, uv, Bool(True)
+        return self.radiance.eval(si, active)
+
+    def point_by_area(self, u, active=True):
+        """(p, n, Le / pdf_A): a point of the shape as it samples one by area."""
+        active = Bool(active)
+        p, n, uv, pdf = self.shapes.sample_position(self.shape, u, active)
+        ok = active & (pdf > 0)
+        return p, n, dr.select(ok, self._radiance_at(p, uv, ok) / pdf, 0.0)
+
 
 class EmitterTable:
     """The emitters of a scene, the shape each area emitter sits on, and the environment."""
@@ -215,17 +229,30 @@ class EmitterTable:
         index = dr.minimum(UInt32(u * float(self.count)), self.count - 1)
         return index, u * float(self.count) - Float(index)
 
-    def sample_position(self, u_pick: Float, u: Array2f, active=True):
-        """Pick an emitter uniformly, then a point on it by area: (p, n, Le / (pmf pdf_A))."""
+    def sample_visible(self, u_pick: Float, u: Array2f, ref_p, active=True):
+        """Pick an emitter uniformly, then a point of it for a light tracer's camera to
+        see (Mitsuba's ``ptracer``): on a shape by area (:meth:`Emitter.sample_position`),
+        of the environment towards a direction drawn from ``ref_p`` (the sensor's
+        position) by ``sample_direction``, its weight ``Le / pdf_ω`` times the squared
+        distance (per unit area of the far sphere, whose normal faces ``ref_p``); none of
+        a delta light. (p, n, weight / pmf, whether p lies on a surface.)"""
         width = dr.width(u.x)
         active = Bool(active)
         index, _ = self._pick(u_pick)
-        p, n, weight = self.table.dispatch(index, active,
-                                           lambda e, here: e.sample_position(u, here),
-                                           (dr.zeros(Array3f, width),
-                                            dr.zeros(Array3f, width),
-                                            dr.zeros(Array3f, width)))
-        return p, n, weight / self.pmf
+        ref = Interaction(p=dr.zeros(Array3f, width) + Array3f(*map(float, ref_p)),
+                          n=dr.zeros(Array3f, width))
+
+        def one(e, here):
+            if e.environment:
+                ds, weight = e.sample_direction(ref, u, here)
+                return ds.p, -ds.d, weight * dr.square(ds.dist), dr.zeros(Bool, width)
+            p, n, weight = e.sample_position(u, here)
+            return p, n, weight, dr.full(Bool, True, width)
+
+        p, n, weight, surface = self.table.dispatch(
+            index, active, one, (dr.zeros(Array3f, width), dr.zeros(Array3f, width),
+                                 dr.zeros(Array3f, width), dr.zeros(Bool, width)))
+        return p, n, weight / self.pmf, surface
 
     def sample_ray(self, u_pick: Float, u_pos: Array2f, u_dir: Array2f, active=True):
         """Pick an emitter uniformly, then a ray leaving it: (Ray, its weight / pmf)."""

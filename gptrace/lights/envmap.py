@@ -19,6 +19,13 @@ from the grid first (Karlík et al., "MIS compensation", 2019), unless that woul
 it nearly constant. The sampled point lies beyond everything, at twice the radius of the
 scene's bounding sphere (grown to hold the reference point).
 
+Light paths (``sample_ray``, Mitsuba's) take a direction as ``sample_direction`` draws it
+and start on the disk of the bounding sphere's radius R normal to it, one radius out, with
+weight ``π R² Le / pdf``. The disk is normal to the world direction: Mitsuba 3.9.1 builds
+its frame about the direction before ``to_world``, so for a rotated map its disk is
+tilted against its rays (they then miss part of the scene and carry too much); the two
+agree for an unrotated map.
+
 The image needs at least 2 columns and 3 rows; 8-bit files are sRGB decoded, grey ones
 give grey radiance, alpha is dropped.
 """
@@ -29,6 +36,9 @@ import math
 import numpy as np
 
 from gptrace.backend import NAME, Array2f, Array3f, Array4f, Bool, Float, UInt32, device_array, dr
+from gptrace.core.frame import Frame
+from gptrace.core.ray import LARGEST, Ray
+from gptrace.core.warp import square_to_uniform_disk_concentric
 from gptrace.plugin import vector
 from gptrace.core.color import LUMINANCE
 from gptrace.readers.image import read_image
@@ -240,7 +250,8 @@ class EnvironmentMap(Emitter):
         d = self._apply(self.to_local, -si.wi)  # si.wi = −ray direction, in world space
         return dr.select(miss, self._radiance(self._uv(d), miss), 0.0)
 
-    def sample_direction(self, ref, u, active=True):
+    def _sample_uv(self, u, active):
+        """(uv, the world direction towards it, its density per solid angle, active)."""
         active = Bool(active)
         uv, pdf = self.warp.sample(u, active)
         uv = Array2f(uv.x + self.half_texel, uv.y)  # grid points are texel centres
@@ -250,12 +261,29 @@ class EnvironmentMap(Emitter):
         inv_sin_theta = dr.rcp(dr.maximum(sin_theta, dr.epsilon(Float)))
         d = self._apply(self.to_world, Array3f(sin_phi * sin_theta, cos_theta,
                                                -cos_phi * sin_theta))
+        return uv, d, pdf * inv_sin_theta * INV_2PI2, active
+
+    def sample_direction(self, ref, u, active=True):
+        uv, d, pdf, active = self._sample_uv(u, active)
         radius = dr.maximum(self.bsphere_radius, dr.norm(ref.p - vector(self.bsphere_center)))
-        pdf = dr.select(active, pdf * inv_sin_theta * INV_2PI2, 0.0)
+        pdf = dr.select(active, pdf, 0.0)
         dist = 2.0 * radius
         ds = DirectionSample(p=dr.fma(d, dist, ref.p), d=d, dist=dist, pdf=pdf,
                              delta=dr.zeros(Bool, dr.width(pdf)))
         return ds, dr.select(active, self._radiance(uv, active) / pdf, 0.0)
+
+    def sample_ray(self, u_pos, u_dir, active=True):
+        # Mitsuba's envmap.cpp: a direction as sample_direction draws it, the ray along
+        # its opposite from a point of the disk of the bounding sphere's radius normal to
+        # it, one radius out; weight π R² Le / pdf_ω.
+        uv, d, pdf, active = self._sample_uv(u_dir, active)
+        offset = square_to_uniform_disk_concentric(u_pos)
+        perp = Frame.from_normal(d).to_world(Array3f(offset.x, offset.y, 0.0))
+        radius = self.bsphere_radius
+        o = dr.fma(perp + d, radius, vector(self.bsphere_center))
+        area = float(F32(math.pi) * F32(radius) * F32(radius))
+        weight = dr.select(active, self._radiance(uv, active) * (area / pdf), 0.0)
+        return Ray(o, -d, Float(LARGEST)), weight
 
     def pdf_direction(self, ref, si, active=True):
         miss = Bool(active) & ~si.valid

@@ -22,9 +22,13 @@ light receives that times cos θ: the irradiance π · scale · irradiance(u, v)
 projection of a constant texture onto a plane is truly constant" (Mitsuba's
 documentation; a constant intensity would fall off as cos³ θ there), and the π makes a
 white Lambertian screen there show the radiance scale · irradiance(u, v), the image
-itself. (Mitsuba's
-``sample_ray``, for light tracing, which gptrace does not do yet, multiplies by the
-image plane's area at z = 1 instead.)
+itself.
+
+Light paths (``sample_ray``, Mitsuba's) leave through a point (u, v) of the image drawn
+with the direction sample, with weight ``π · scale · irradiance(u, v) · A / pdf(u, v)``,
+A = 1 / (u_factor v_factor) the image plane's area at z = 1. gptrace draws (u, v)
+uniformly (pdf 1), as Mitsuba does for an untextured irradiance; for a bitmap Mitsuba
+draws it in proportion to the image (the same expectation, other samples).
 
 A delta light (position): only emitter sampling reaches it, with density 1 inside the
 frustum (0 outside, where the sample fails, as in Mitsuba). ``scale`` and the
@@ -40,9 +44,10 @@ import math
 import numpy as np
 
 from gptrace import param
-from gptrace.backend import Array2f, Array3f, Bool, dr
+from gptrace.backend import Array2f, Array3f, Bool, Float, dr
 from gptrace.core.fov import parse_fov
 from gptrace.core.interaction import SurfaceInteraction
+from gptrace.core.ray import LARGEST, Ray
 from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
@@ -55,9 +60,12 @@ class Projector(DeltaEmitter):
     position = param.vector()
     #: Rows of the world-to-local linear map: a world vector v is (x·v, y·v, z·v).
     local_x, local_y, local_z = param.vector(), param.vector(), param.vector()
+    #: Columns of the local-to-world linear map (light paths leave along them).
+    world_x, world_y, world_z = param.vector(), param.vector(), param.vector()
     #: ½ cot(fov_x / 2), and that times the aspect ratio W / H.
     u_factor, v_factor = param.float(), param.float()
     intensity = param.float()   # π scale
+    image_area = param.float()  # of the image plane at z = 1
 
     def __init__(self, props):
         super().__init__(props)
@@ -73,6 +81,7 @@ class Projector(DeltaEmitter):
                               "Mitsuba would multiply the light by its scale")
         self.position = to_world[:3, 3]
         self.local_x, self.local_y, self.local_z = np.linalg.inv(to_world[:3, :3])
+        self.world_x, self.world_y, self.world_z = m.T
 
         width, height = getattr(self.irradiance, "resolution", (1, 1))
         fov_x = parse_fov(props, width, height)
@@ -80,6 +89,7 @@ class Projector(DeltaEmitter):
         self.u_factor = f32(half_cot)
         self.v_factor = f32(half_cot * width / height)
         self.intensity = f32(math.pi * f32(scale))
+        self.image_area = f32(1.0 / (f32(half_cot) * f32(half_cot * width / height)))
 
     def to_local(self, v: Array3f) -> Array3f:
         return Array3f(dr.dot(vector(self.local_x), v), dr.dot(vector(self.local_y), v),
@@ -102,3 +112,17 @@ class Projector(DeltaEmitter):
         cos_theta = -dr.dot(vector(self.local_z), ds.d)
         return ds, dr.select(lit, E * (self.intensity / (dr.square(local.z) * cos_theta)),
                              0.0)
+
+    def sample_ray(self, u_pos, u_dir, active=True):
+        # Mitsuba's projector.cpp: through the image point uv, uniform here (pdf 1).
+        uv = Array2f(u_dir)
+        width = dr.width(uv.x)
+        local = dr.normalize(Array3f((0.5 - uv.x) / self.u_factor,
+                                     (0.5 - uv.y) / self.v_factor, 1.0))
+        si = dr.zeros(SurfaceInteraction, width)
+        si.p, si.uv = dr.zeros(Array3f, width) + vector(self.position), uv
+        E = self.irradiance.eval(si, active)
+        d = (vector(self.world_x) * local.x + vector(self.world_y) * local.y
+             + vector(self.world_z) * local.z)
+        return Ray(si.p, d, Float(LARGEST)), dr.select(
+            Bool(active), E * (self.intensity * self.image_area), 0.0)

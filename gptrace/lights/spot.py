@@ -27,6 +27,8 @@ import numpy as np
 from gptrace import param
 from gptrace.backend import Array2f, Array3f, Bool, Float, dr
 from gptrace.core.interaction import SurfaceInteraction
+from gptrace.core.ray import LARGEST, Ray
+from gptrace.core.warp import square_to_uniform_cone, square_to_uniform_cone_pdf
 from gptrace.textures.texture import ConstantTexture
 from gptrace.plugin import f32, vector
 from gptrace.registry import register
@@ -41,6 +43,8 @@ class SpotLight(DeltaEmitter):
     position = param.vector()
     #: Rows of the world-to-local linear map: a world vector v is (x·v, y·v, z·v).
     local_x, local_y, local_z = param.vector(), param.vector(), param.vector()
+    #: Columns of the local-to-world linear map (light paths leave along them).
+    world_x, world_y, world_z = param.vector(), param.vector(), param.vector()
     cutoff, cos_cutoff, cos_beam = param.float(), param.float(), param.float()
     inv_transition, uv_factor = param.float(), param.float()
 
@@ -49,6 +53,7 @@ class SpotLight(DeltaEmitter):
         to_world = props.transform("to_world")
         self.position = to_world[:3, 3]
         self.local_x, self.local_y, self.local_z = np.linalg.inv(to_world[:3, :3])
+        self.world_x, self.world_y, self.world_z = to_world[:3, :3].T
 
         if self.intensity.constant is None:
             raise props.error("'intensity' cannot be spatially varying; project a "
@@ -96,3 +101,18 @@ class SpotLight(DeltaEmitter):
         si.p, si.uv = p, self.texture_uv(local)
         I = self.intensity.eval(si, lit) * self.texture.eval(si, lit)
         return ds, dr.select(lit, I * falloff / dr.square(ds.dist), 0.0)
+
+    def sample_ray(self, u_pos, u_dir, active=True):
+        # Mitsuba's spot.cpp: a direction uniform in the cutoff cone, drawn with the
+        # position sample, weight I T(uv) falloff / pdf_cone.
+        local = square_to_uniform_cone(u_pos, self.cos_cutoff)
+        pdf = square_to_uniform_cone_pdf(local, self.cos_cutoff)
+        width = dr.width(local.x)
+        si = dr.zeros(SurfaceInteraction, width)
+        si.p, si.uv = dr.zeros(Array3f, width) + vector(self.position), self.texture_uv(local)
+        lit = Bool(active)
+        I = self.intensity.eval(si, lit) * self.texture.eval(si, lit)
+        d = (vector(self.world_x) * local.x + vector(self.world_y) * local.y
+             + vector(self.world_z) * local.z)
+        return Ray(si.p, d, Float(LARGEST)), dr.select(lit, I * (self.falloff(local) / pdf),
+                                                       0.0)

@@ -8,18 +8,12 @@ converted to the horizontal one, ``fov_x``; a film of another size keeps it. Ray
 sit on the near plane.
 
 For a light tracer, :meth:`PerspectiveCamera.sample_direction` connects a point to the
-pinhole: its image position and the importance ``We = 1 / (A cos³θ)`` per unit solid
-angle and film area (``A`` the image plane's area at distance 1, θ the angle to the
-optical axis), divided by the squared distance, as Mitsuba's ``sample_direction`` and
-``importance`` give them.
+pinhole (:meth:`ProjectiveCamera.connect`).
 """
 from __future__ import annotations
 
-import numpy as np
-
-from gptrace.backend import Array2f, Array3f, Bool, dr
+from gptrace.backend import Array2f, Array3f, dr
 from gptrace.core.ray import Ray
-from gptrace.lights.emitter import DirectionSample
 from gptrace.registry import register
 
 from .projective import ProjectiveCamera
@@ -53,28 +47,8 @@ class PerspectiveCamera(ProjectiveCamera):
         o = dr.fma(d, self.near_clip * inv_z, origin)
         return Ray(o, d, (self.far_clip - self.near_clip) * inv_z)
 
-    def sample_direction(self, p: Array3f, active=True):
+    def sample_direction(self, p: Array3f, u: Array2f | None = None, active=True):
         """(DirectionSample from ``p`` to the pinhole (pdf 1 where it sees ``p``, else 0),
-        the image position of ``p`` in pixels of the crop window, We / dist²)."""
-        m = self.to_world
-        inv = np.linalg.inv(m)
-        o = Array3f(float(m[0, 3]), float(m[1, 3]), float(m[2, 3]))
-        q = p - o
-        local = Array3f(*(float(inv[r, 0]) * q.x + float(inv[r, 1]) * q.y
-                          + float(inv[r, 2]) * q.z for r in range(3)))
-        ok = Bool(active) & (local.z >= self.near_clip) & (local.z <= self.far_clip)
-        # The inverse of sample_ray's map: x / z = (1 - 2u) tan(fov_x/2), likewise v.
-        inv_z = dr.rcp(local.z)
-        u = 0.5 - 0.5 * local.x * inv_z / self.tan_half
-        v = 0.5 - 0.5 * local.y * inv_z * (self.aspect / self.tan_half)
-        ok &= (u >= 0) & (u <= 1) & (v >= 0) & (v <= 1)
-        ox, oy = self.film.crop_offset
-        pos = Array2f(u * self.width - ox, v * self.height - oy)
-        dist = dr.norm(local)
-        inv_dist = dr.rcp(dist)
-        cos_theta = local.z * inv_dist
-        area = 4.0 * self.tan_half * self.tan_half / self.aspect   # image plane at z = 1
-        We = dr.rcp(area * cos_theta * cos_theta * cos_theta)
-        ds = DirectionSample(p=o, d=(o - p) * inv_dist, dist=dist,
-                             pdf=dr.select(ok, 1.0, 0.0), delta=Bool(True))
-        return ds, pos, dr.select(ok, We * inv_dist * inv_dist, 0.0)
+        the image position of ``p`` in pixels of the crop window, We / dist²); ``u``,
+        the aperture sample of other cameras, is not used."""
+        return self.connect(p, Array3f(0.0), None, active)

@@ -12,12 +12,17 @@ along the ray to local depth ``near_clip``, and it ends at depth ``far_clip``.
 epsilon (with a warning); a negative radius, and a focus distance that is not positive,
 are errors here (Mitsuba accepts them: the first mirrors the aperture, the second turns
 the rays backwards).
+
+For a light tracer, :meth:`ThinLensCamera.sample_direction` connects a point to a point
+of the aperture drawn as ``sample_ray`` draws it (uniform, density 1 / (π r²))
+(:meth:`~gptrace.sensors.projective.ProjectiveCamera.connect`), as Mitsuba's.
 """
 from __future__ import annotations
 
+import math
 import warnings
 
-from gptrace.backend import Array2f, Array3f, dr
+from gptrace.backend import Array2f, Array3f, Float, dr
 from gptrace.core.ray import Ray
 from gptrace.core.warp import square_to_uniform_disk_concentric
 from gptrace.plugin import apply_rows, literal_rows
@@ -64,3 +69,10 @@ class ThinLensCamera(ProjectiveCamera):
         inv_z = dr.rcp(local.z)
         near_t = self.near_clip * inv_z
         return Ray(dr.fma(d, near_t, o), d, self.far_clip * inv_z - near_t)
+
+    def sample_direction(self, p: Array3f, u: Array2f, active=True):
+        """(DirectionSample from ``p`` to the aperture point of ``u``, the image position
+        of ``p`` through it in pixels of the crop window, We / dist²)."""
+        lens = square_to_uniform_disk_concentric(u) * self.aperture_radius
+        inv_area = 1.0 / (math.pi * self.aperture_radius ** 2)
+        return self.connect(p, Array3f(lens.x, lens.y, 0.0), Float(inv_area), active)

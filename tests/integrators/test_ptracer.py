@@ -1,10 +1,12 @@
 """``ptracer``: what it needs pointwise against Mitsuba (an area emitter's ``sample_ray``
-and ``sample_position``, the perspective camera's ``sample_direction``), splat passes as
+and ``sample_position``, the perspective and thin-lens cameras' ``sample_direction``; the
+other emitters' ``sample_ray`` in ``tests/lights/test_sample_ray.py``, BSDFs for
+importance in ``test_ptracer_bsdfs.py``), splat passes as
 deterministic as the others (same seed, resume, passes finished out of order, a cluster
 of two worker processes), agreement with ``path`` in expectation and with Mitsuba's
 ``ptracer``, and what it refuses.
-The suite's ``ptracer`` and ``ptracer-path`` scenes repeat the last two at larger sizes
-(``tests/test_validation.py``)."""
+The suite's ``ptracer*`` scenes repeat the last two at larger sizes, with every kind of
+emitter, glass and the thin lens (``tests/test_validation.py``)."""
 import itertools
 
 import numpy as np
@@ -78,17 +80,25 @@ def test01b_point_sample_ray_equals_mitsubas(mi):
     assert np.allclose(w, mw, rtol=1e-6)
 
 
-def test02_perspective_sample_direction_equals_mitsubas(mi):
-    """The image position (pixels), the direction to the pinhole, its distance and
-    We / d² of points in front of, beside and behind a camera of aspect 4:3, as
-    Mitsuba's ``sample_direction`` gives them (its zero-density lanes: zero weight)."""
-    ours, theirs = load_both(mi, {"camera": CAMERA})
+@pytest.mark.parametrize("camera", [
+    CAMERA, {**CAMERA, "type": "thinlens", "aperture_radius": 0.15, "focus_distance": 2.5}],
+    ids=["perspective", "thinlens"])
+def test02_camera_sample_direction_equals_mitsubas(mi, camera):
+    """The image position (pixels), the direction to the camera point, its distance,
+    density and We / d² of points in front of, beside and behind a camera of aspect 4:3,
+    as Mitsuba's ``sample_direction`` gives them (its zero-density lanes: zero weight).
+    The pinhole: density 1 (a delta); the thin lens: a point of the aperture by the
+    sample (uniform), the image position where the line from it through the point meets
+    the focal plane, and the pinhole's We / d² (its importance over the lens area, times
+    that area over the density)."""
+    ours, theirs = load_both(mi, {"camera": camera})
     rng = np.random.default_rng(3)
     pts = rng.uniform([-4, -3, -3], [4, 5, 2], (4096, 3))
-    ds, pos, w = ours.camera.sample_direction(array3(pts))
+    _, u = uniform(4096, 6)
+    ds, pos, w = ours.camera.sample_direction(array3(pts), u)
     it = mi.Interaction3f()
     it.p = mi.Point3f(*np.float32(pts).T)
-    mds, mw = theirs.sensors()[0].sample_direction(it, mi.Point2f(0.5, 0.5))
+    mds, mw = theirs.sensors()[0].sample_direction(it, mi.Point2f(u.x, u.y))
     seen = np.asarray(mds.pdf) > 0
     assert np.array_equal(np.asarray(ds.pdf) > 0, seen) and 0.1 < seen.mean() < 0.9
     uv = np.stack([np.asarray(mds.uv.x), np.asarray(mds.uv.y)], 1)
@@ -97,7 +107,9 @@ def test02_perspective_sample_direction_equals_mitsubas(mi):
     for a, b in ((numpy3(ds.p), numpy3(mds.p)), (numpy3(ds.d), numpy3(mds.d))):
         a, b = (np.broadcast_to(x, (len(pts), 3)) for x in (a, b))   # p: one lane each
         assert np.allclose(a[seen], b[seen], atol=2e-6)
-    assert np.allclose(np.asarray(ds.dist)[seen], np.asarray(mds.dist)[seen], rtol=1e-6)
+    for a, b in ((ds.dist, mds.dist), (ds.pdf, mds.pdf)):
+        a, b = (np.broadcast_to(np.asarray(x), len(pts)) for x in (a, b))
+        assert np.allclose(a[seen], b[seen], rtol=2e-6)
     w, mw = np.asarray(w), numpy3(mw)[:, 0]   # a number a lane; Mitsuba: a grey colour
     assert np.allclose(w[seen], mw[seen], rtol=1e-5) and not w[~seen].any()
 
@@ -182,17 +194,18 @@ def test06_max_depth_and_hidden_emitters():
 
 
 @pytest.mark.parametrize("change,message", [
-    (lambda d: d.update(spot={"type": "spot", "to_world": translate([0, 1, 0])}),
-     "area or point emitter"),
-    (lambda d: d["lamp"].update(bsdf={"type": "dielectric"}), "not diffuse"),
-    (lambda d: d["camera"].update(type="thinlens", aperture_radius=0.1),
-     "perspective camera"),
+    (lambda d: d.update(camera={**{k: v for k, v in d["camera"].items() if k != "fov"},
+                                "type": "orthographic"}), "no sample_direction"),
     (lambda d: d["camera"].update(film={"type": "hdrfilm", "pixel_format": "rgba"}),
      "alpha"),
-], ids=["spot", "dielectric", "thinlens", "rgba"])
+    (lambda d: d.update(fog={"type": "homogeneous", "id": "fog"},
+                        box={"type": "cube", "interior": {"type": "ref", "id": "fog"}}),
+     "media"),
+], ids=["orthographic", "rgba", "medium"])
 def test07_refuses_what_it_does_not_handle(change, message):
-    """Emitters other than area and point lights, BSDFs other than diffuse, cameras other than the
-    perspective one and films with alpha are refused by name (module docstring)."""
+    """Sensors without sample_direction (Mitsuba's orthographic has none either), films
+    with alpha and media (which Mitsuba's ptracer ignores) are refused by name (module
+    docstring)."""
     scene = {"type": "scene", "integrator": {"type": "ptracer"},
              "camera": {**CAMERA, "film": {"type": "hdrfilm", "width": 8, "height": 8}},
              "lamp": dict(LAMP)}

@@ -13,11 +13,13 @@
 """
 from __future__ import annotations
 
+import contextlib
+
 import numpy as np
 
 from gptrace.backend import Array2f, UInt32, dr
 from gptrace.core.frame import Frame
-from gptrace.materials.bsdf import BSDFTable
+from gptrace.materials.bsdf import BSDFTable, importance_transport
 
 from ..adapters import array3, chi2_p_value, columns, local_interaction, numpy3, uniform, unit
 from ..agreement import DISCRETE, assert_agree, assert_same
@@ -161,23 +163,36 @@ def mi_interaction(mi, wi, uv=None):
     return si
 
 
-def eval_pdf_local(mi, ours, theirs, wi, wo, uv=None):
-    """(value, pdf) of gptrace's and Mitsuba's BSDF at (wi, wo): four (N, k) arrays."""
-    value, pdf = ours.eval_pdf(local_at(wi, uv), array3(wo))
-    ref_value, ref_pdf = theirs.eval_pdf(mi.BSDFContext(), mi_interaction(mi, wi, uv),
+def transport(mi, importance: bool):
+    """(gptrace's transport-mode context, Mitsuba's BSDFContext) for radiance, or for
+    importance (``importance``)."""
+    if importance:
+        return importance_transport(), mi.BSDFContext(mi.TransportMode.Importance)
+    return contextlib.nullcontext(), mi.BSDFContext()
+
+
+def eval_pdf_local(mi, ours, theirs, wi, wo, uv=None, importance: bool = False):
+    """(value, pdf) of gptrace's and Mitsuba's BSDF at (wi, wo): four (N, k) arrays (for
+    importance where ``importance``)."""
+    mode, ctx = transport(mi, importance)
+    with mode:
+        value, pdf = ours.eval_pdf(local_at(wi, uv), array3(wo))
+    ref_value, ref_pdf = theirs.eval_pdf(ctx, mi_interaction(mi, wi, uv),
                                          mi.Vector3f(*np.float32(wo).T))
     dr.eval(value, pdf, ref_value, ref_pdf)
     n = len(wi)
     return lanes(value, n), lanes(pdf, n), lanes(ref_value, n), lanes(ref_pdf, n)
 
 
-def sample_local(mi, ours, theirs, wi, uv=None, seed: int = 5):
+def sample_local(mi, ours, theirs, wi, uv=None, seed: int = 5, importance: bool = False):
     """Samples of both BSDFs from ``wi`` with the same uniform numbers, as dicts of (N, k)
     arrays: wo, weight, pdf, delta, eta, and ``ok`` (a sample that carries light)."""
     n = len(wi)
     u1, u2 = uniform(n, seed)
-    bs, weight = ours.sample(local_at(wi, uv), u1, u2)
-    ref_bs, ref_weight = theirs.sample(mi.BSDFContext(), mi_interaction(mi, wi, uv),
+    mode, ctx = transport(mi, importance)
+    with mode:
+        bs, weight = ours.sample(local_at(wi, uv), u1, u2)
+    ref_bs, ref_weight = theirs.sample(ctx, mi_interaction(mi, wi, uv),
                                        mi.Float(np.asarray(u1)),
                                        mi.Point2f(np.asarray(u2.x), np.asarray(u2.y)))
     dr.eval(bs, weight, ref_bs, ref_weight)
