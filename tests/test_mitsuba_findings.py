@@ -2,15 +2,15 @@
 Mitsuba, every script compiles, and the cheapest findings still hold in the installed
 Mitsuba (where one fails, Mitsuba has changed and the page must be rerun)."""
 import py_compile
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import gptrace.loader
 import gptrace.render
+from gptrace.scenes import HERE
 
-FINDINGS = Path(__file__).resolve().parents[1] / "scenes" / "findings"
+FINDINGS = HERE / "findings"
 SCENES = sorted(FINDINGS.glob("*.xml"))
 SCRIPTS = sorted(FINDINGS.glob("*.py"))
 

@@ -29,8 +29,9 @@ for mirror in (1, -1):
     out = p * [[1], [1], [0]] / np.linalg.norm(p[:2], axis=0)   # the radial direction
     si = scene.ray_intersect(mi.Ray3f(mi.Point3f((p + 2 * out).astype(np.float32)),
                                       mi.Vector3f((-out).astype(np.float32))))
-    cos = np.sum(n * np.asarray(si.n), axis=0)
+    cos, out_hit = np.sum(n * np.asarray(si.n), axis=0), np.sum(out * np.asarray(si.n), axis=0)
     print(f"scale x {mirror:+d}: sampled normal . hit normal from {cos.min():+.3f} to {cos.max():+.3f}"
+          f", hit normal . outward from {out_hit.min():+.3f} to {out_hit.max():+.3f}"
           f" (hit within {np.abs(np.asarray(si.p) - p).max():.1e} of the sample)")
 
 for mirror in (1, -1):

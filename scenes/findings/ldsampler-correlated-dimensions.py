@@ -7,10 +7,12 @@ disagree with ``independent``'s.
    of that indicator over the unit square). Mitsuba's draws give 1/2.
 2. A render: ``ldsampler-correlated-dimensions.xml`` with each sampler, 32 passes of
    64 spp; Welch's t of 8 x 8 blocks of 4 x 4 pixels between the two (|t| > 4 has
-   chance 6e-5 a block if both have the same expectation).
+   chance 2e-4 a block if both have the same expectation). An argument sets the
+   scene's ``max_depth`` (3, one indirect bounce, by default).
 
-    python scenes/findings/ldsampler-correlated-dimensions.py
+    python scenes/findings/ldsampler-correlated-dimensions.py [max_depth]
 """
+import sys
 from pathlib import Path
 
 try:  # gptrace, where installed, points Dr.Jit at a working libLLVM
@@ -37,14 +39,15 @@ for name in ("ldsampler", "independent"):
 PASSES = 32
 means = {}
 for name in ("independent", "ldsampler"):
-    scene = mi.load_file(str(Path(__file__).with_suffix(".xml")), sampler=name)
+    scene = mi.load_file(str(Path(__file__).with_suffix(".xml")), sampler=name,
+                         max_depth=sys.argv[1] if len(sys.argv) > 1 else "3")
     images = np.stack([np.asarray(mi.render(scene, seed=k)).mean(axis=2) for k in range(PASSES)])
     means[name] = images.reshape(PASSES, 8, 4, 8, 4).mean(axis=(2, 4))
 a, b = means["independent"], means["ldsampler"]
 diff = b.mean(0) - a.mean(0)
 t = diff / np.sqrt((a.var(0, ddof=1) + b.var(0, ddof=1)) / PASSES)
 worst = tuple(int(i) for i in np.unravel_index(np.abs(t).argmax(), t.shape))
-print(f"render, {PASSES} passes of 64 spp each: {np.count_nonzero(np.abs(t) > 4)} of 64 blocks "
+print(f"render, max_depth {sys.argv[1] if len(sys.argv) > 1 else 3}, {PASSES} passes of 64 spp each: {np.count_nonzero(np.abs(t) > 4)} of 64 blocks "
       f"with |t| > 4, largest |t| {np.abs(t).max():.1f} (block {worst}, row and column: ldsampler "
       f"{diff[worst] / a.mean(0)[worst]:+.1%} against independent); image means "
       f"{b.mean():.4f} and {a.mean():.4f}")

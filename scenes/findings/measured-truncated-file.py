@@ -29,9 +29,10 @@ si = dr.zeros(mi.SurfaceInteraction3f, 100_000)
 si.wi, si.sh_frame = mi.Vector3f(0.3, 0.2, 0.93), mi.Frame3f(mi.Vector3f(0, 0, 1))
 u = np.random.default_rng(0).random((3, 100_000), np.float32)
 _, weight = bsdf.sample(mi.BSDFContext(), si, mi.Float(u[0]), mi.Point2f(u[1:]))
-w = np.asarray(weight)
-print(f"loaded; sample weights: {np.mean(~np.isfinite(w)):.1%} not finite, mean of the rest "
-      f"{w[np.isfinite(w)].mean():.4f}")
+w = np.asarray(weight, np.float64)
+bad = ~np.isfinite(w) | (np.abs(w) > 1)   # a passive BSDF's weight lies in [0, 1] here
+print(f"loaded; sample weights not finite or outside [-1, 1]: {np.mean(bad):.1%}; "
+      f"median {np.median(w):.4f}")
 """
 FILE = Path(__file__).resolve().parents[1] / "validation" / "bsdfs" / "ggx-iso.bsdf"
 
