@@ -91,6 +91,7 @@ class Film(Plugin):
         if self.rfilter is None:
             self.rfilter = props.ctx.build({"type": "gaussian"}, "rfilter", "rfilter")
         # component_format only shapes Mitsuba's output file: gptrace writes float32.
+        props.raw("banner")   # read and ignored, whatever its value, as by Mitsuba 3.9.1
         self.width, self.height = width, height
 
     @property

@@ -6,7 +6,9 @@ A sensor turns a *film sample* ``film_uv`` in [0, 1]² (the position on the whol
 says so, an *aperture sample* in [0, 1]² into a ray and the weight of what that ray
 measures (:meth:`Sensor.sample`). The render loop draws the film sample as the first 2D
 sample of every path and the aperture sample as the second, only for the sensors that
-need one, as Mitsuba does: the other sensors' sampler dimensions stay where they were.
+need one, then a 1D time sample where the shutter is open for a while
+(:attr:`Sensor.shutter_open_time` > 0), as Mitsuba does: the other sensors' sampler
+dimensions stay where they were.
 
 The film and the sampler are nested in the sensor or referenced by id from it
 (``<ref id="..."/>``, ``{"type": "ref", "id": ...}``); without them the sensor gets
@@ -56,9 +58,15 @@ class Sensor(Plugin):
         self.film = film or props.ctx.build({"type": "hdrfilm"}, "film", "film")
         self.sampler = sampler or props.ctx.build({"type": "independent"}, "sampler", "sampler")
         self.sampler.set_film_size(*self.film.size)
-        for name in ("shutter_open", "shutter_close"):
-            if props.has(name) and props.float(name) != 0:
-                raise props.error(f"'{name}' other than 0 is not supported")
+        # Mitsuba's shutter: the time of a ray is drawn in [open, close]. Nothing in a
+        # Mitsuba 3.9.1 scene moves (it has no animated transforms), so the time only
+        # takes its sampler dimension (``shutter_open_time``, drawn by the render loop).
+        self.shutter_open = props.float("shutter_open", 0.0)
+        close = props.float("shutter_close", 0.0)
+        if close < self.shutter_open:
+            raise props.error(f"the shutter closes ('shutter_close' {close:g}) before it "
+                              f"opens ('shutter_open' {self.shutter_open:g})")
+        self.shutter_open_time = close - self.shutter_open
 
     @property
     def width(self) -> int:
