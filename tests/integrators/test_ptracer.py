@@ -196,16 +196,19 @@ def test06_max_depth_and_hidden_emitters():
 @pytest.mark.parametrize("change,message", [
     (lambda d: d.update(camera={**{k: v for k, v in d["camera"].items() if k != "fov"},
                                 "type": "orthographic"}), "no sample_direction"),
+    (lambda d: d.update(camera={"type": "rectangle", "sensor": {
+        "type": "irradiancemeter", "film": {"type": "hdrfilm", "width": 1, "height": 1}}}),
+     "no sample_direction"),
     (lambda d: d["camera"].update(film={"type": "hdrfilm", "pixel_format": "rgba"}),
      "alpha"),
     (lambda d: d.update(fog={"type": "homogeneous", "id": "fog"},
                         box={"type": "cube", "interior": {"type": "ref", "id": "fog"}}),
      "media"),
-], ids=["orthographic", "rgba", "medium"])
+], ids=["orthographic", "irradiancemeter", "rgba", "medium"])
 def test07_refuses_what_it_does_not_handle(change, message):
-    """Sensors without sample_direction (Mitsuba's orthographic has none either), films
-    with alpha and media (which Mitsuba's ptracer ignores) are refused by name (module
-    docstring)."""
+    """Sensors without sample_direction (Mitsuba's orthographic has none either; its
+    irradiancemeter's is wrong), films with alpha and media (which Mitsuba's ptracer
+    ignores) are refused by name (module docstring)."""
     scene = {"type": "scene", "integrator": {"type": "ptracer"},
              "camera": {**CAMERA, "film": {"type": "hdrfilm", "width": 8, "height": 8}},
              "lamp": dict(LAMP)}
