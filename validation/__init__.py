@@ -18,8 +18,10 @@
 """
 
 
-def validate_renderer(scene, candidate, **kw):
-    """Test any renderer against a reference: :func:`validation.validate.validate_renderer`
-    (imported on first use, so that importing the package stays light)."""
-    from .validate import validate_renderer as run
-    return run(scene, candidate, **kw)
+def __getattr__(name):
+    # ``validate_renderer`` (validate.py) on first use: the ``gptrace`` command imports
+    # this package for its parser, and should not pay for SciPy to render.
+    if name == "validate_renderer":
+        from .validate import validate_renderer
+        return validate_renderer
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
