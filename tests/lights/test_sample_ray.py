@@ -11,7 +11,7 @@ import pytest
 
 from gptrace.backend import Array3f, Bool, dr
 from gptrace.core.interaction import SurfaceInteraction
-from gptrace.core.transform import rotate, translate
+from gptrace.core.transform import rotate, scale, translate
 from gptrace.core.warp import square_to_uniform_cone_pdf
 from gptrace.image_io import write_exr
 from gptrace.loader import load_dict
@@ -138,7 +138,9 @@ def test05_projector(mi):
 def test06_shape_emitters(mi, shape, emitter):
     """area: a point by area, a cosine direction about the normal, weight π Le / pdf_A;
     directionalarea: the point, along its normal, weight Le A. gptrace's origins are
-    spawned off the surface by RayEpsilon."""
+    spawned off the surface by RayEpsilon. (Meshes, rectangles and cubes among them,
+    draw their points by area otherwise than Mitsuba's, the same density with other
+    samples: test12.)"""
     lamp = {**shape, "emitter": {"type": emitter,
                                  "radiance": {"type": "rgb", "value": [4, 2, 1]}}}
     ours, theirs = both_rays(mi, {"lamp": lamp})
@@ -220,3 +222,22 @@ def test11_chi2_projector_image_points():
     hx, hy = 0.5 / e.u_factor, 0.5 / e.v_factor
     H, _, _ = np.histogram2d(x, y, bins=(12, 12), range=((-hx, hx), (-hy, hy)))
     assert H.sum() == len(d) and chi2_test(H.ravel(), np.full(144, len(d) / 144))[2] > ALPHA
+
+
+def test12_chi2_mesh_area_light_rays():
+    """An area light on a mesh (a rectangle, two triangles, rotated and scaled): origins
+    uniform over its area, directions cosine-distributed about its normal."""
+    frame = translate([0.2, 1.0, -0.3]) @ rotate([1, 0, 0], 70) @ scale([0.5, 0.3, 1.0])
+    scene = load_dict({"type": "scene", "lamp": {"type": "rectangle", "to_world": frame,
+                                                 "emitter": {"type": "area"}}})
+    e = scene.emitters.emitters[0]
+    ray, w = e.sample_ray(uniform_2d(200_000, 3), uniform_2d(200_000, 4))
+    o, d = numpy3(ray.o), numpy3(ray.d)
+    m = np.asarray(frame.matrix)
+    local = (o - m[:3, 3]) @ np.linalg.inv(m[:3, :3]).T   # on [-1, 1]² x {0}
+    H, _, _ = np.histogram2d(local[:, 0], local[:, 1], bins=12, range=((-1, 1), (-1, 1)))
+    assert H.sum() == len(o) and chi2_test(H.ravel(), np.full(144, len(o) / 144))[2] > ALPHA
+    n = m[:3, 2] / np.linalg.norm(m[:3, 2])
+    H, _ = np.histogram(np.clip(d @ n, 0, 1) ** 2, bins=20, range=(0, 1))
+    assert chi2_test(H, np.full(20, len(d) / 20))[2] > ALPHA
+    assert np.allclose(numpy3(w), np.pi * 4 * 0.5 * 0.3, rtol=1e-5)   # π Le A
