@@ -22,8 +22,8 @@ to its pixel's filter footprint, normalised (:class:`gptrace.films.hdrfilm.Splat
 a pass of n samples per pixel traces n W H light paths and its image is Σ splats / n. No
 MIS: a light path reaches the camera only by the connection, as in Mitsuba's
 ``ptracer``, so light that reaches the camera by a delta BSDF (a mirror or smooth glass
-the camera sees) is missing, and so are caustics from delta lights in ``path`` (the two
-have the same expectation only without both).
+the camera sees) is missing here, as caustics from delta lights are in ``path``: the two
+have the same expectation in scenes with neither.
 
 Parameters, with Mitsuba's meaning: ``max_depth`` (default -1; 1 shows only visible
 emitters, 2 adds direct light), ``rr_depth`` (default 5: Russian roulette once the path
