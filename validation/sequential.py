@@ -236,6 +236,7 @@ def validate_to_precision(scene, *, integrator=None, ref_integrator="same", ref_
     """:func:`run_looks` on ``scene`` (arguments as ``validate.validate``: the film gets
     ``res`` pixels on its short side, at the scene's aspect ratio; ``sides`` two loaded
     sides). Returns a ``validate.Validation`` whose ``outcome`` holds the verdict."""
+    from .stored_reference import stored_about
     from .validate import Validation, describe, make_sides, scene_name
     t0 = time.perf_counter()
     if ref_integrator == "same":
@@ -244,6 +245,7 @@ def validate_to_precision(scene, *, integrator=None, ref_integrator="same", ref_
         sides = make_sides(scene, ref_scene, renderer, reference, params, ref_params,
                            integrator, ref_integrator, res)
     side_a, side_b = sides
+    about = stored_about(side_b, scene)
     if ref_seed is None:
         ref_seed = seed + MAX_PASSES if same_renderer(renderer, reference) else seed
     outcome, c, a, b = run_looks(side_a, side_b, spp=spp, first_passes=first_passes,
@@ -254,6 +256,6 @@ def validate_to_precision(scene, *, integrator=None, ref_integrator="same", ref_
                         params, ref_params, mode="precision", res=res,
                         size=list(side_a.size), spp=spp, passes=a.count, ref_spp=b.spp,
                         ref_passes=b.count, block=block, alpha=alpha, seed=seed,
-                        ref_seed=ref_seed, time=time_budget)
+                        ref_seed=ref_seed, time=time_budget, **about)
     return Validation(scene_name(scene, name), settings, c, a, b, time.perf_counter() - t0,
                       outcome)

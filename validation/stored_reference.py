@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import json
 import time
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -141,6 +142,20 @@ def bounding_passes(mean: np.ndarray, variance: np.ndarray, spp: int,
     sigma = np.sqrt(variance * count / spp)
     images = mean[None] + sigma[None] * e[:, None, None, None]
     return Passes(renderer, images, max(1, spp // count), [])
+
+
+def stored_about(side, scene) -> dict:
+    """``{"stored": reference.json}`` for a stored reference ``side`` (else {}), for a
+    validation's settings; warns where it was rendered from a scene file of another name
+    than ``scene``."""
+    meta = getattr(side, "meta", None)
+    if meta is None:
+        return {}
+    if isinstance(scene, str) and meta.get("scene") and \
+            Path(meta["scene"]).name != Path(scene).name:
+        warnings.warn(f"the stored reference {side.folder} was rendered from "
+                      f"{meta['scene']}, not {scene}", stacklevel=2)
+    return {"stored": meta}
 
 
 class StoredSide:

@@ -15,6 +15,7 @@ from pathlib import Path
 from . import compare as cmp
 from .harness import Passes, check_channels, make_side, render_passes, same_renderer
 from .sequential import FIRST_PASSES, MAX_PASSES, SPP, TIME
+from .stored_reference import stored_about
 
 
 @dataclass
@@ -71,10 +72,13 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
     spec when that is a name or dict, else to the scene's own. ``params`` are ``$name``
     overrides for both sides (``ref_params`` replaces them for the reference); ``res`` is
     the number of pixels on the film's short side, the scene's aspect ratio kept
-    (``harness.fitted_size``; None: the scene's own film). Seeds: ``seed, seed+1, ...``; the
-    reference uses ``ref_seed`` (default: ``seed``, or ``seed + passes`` when both sides
-    are the same renderer, so their passes are disjoint). ``sides`` may pass two already
-    loaded sides to skip loading."""
+    (``harness.fitted_size``; None: the scene's own film). ``renderer`` and
+    ``reference`` are named as ``harness.make_side`` names them (``gptrace``,
+    ``mitsuba``, ``mitsuba:VARIANT``; ``stored:DIR`` for the reference, whose passes are
+    read, not rendered). Seeds: ``seed, seed+1, ...``; the reference uses ``ref_seed``
+    (default: ``seed``, or ``seed + passes`` when both sides are the same renderer, two
+    Mitsuba variants included, so their passes are disjoint). ``sides`` may pass two
+    already loaded sides to skip loading."""
     t0 = time.perf_counter()
     if ref_integrator == "same":
         ref_integrator = integrator if isinstance(integrator, (str, dict)) else None
@@ -89,6 +93,7 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
     if side_a.size != side_b.size:
         raise ValueError(f"film sizes differ: {renderer} {side_a.size}, "
                          f"{reference} {side_b.size}")
+    about = stored_about(side_b, scene)
     a = render_passes(side_a, passes, spp, seed)
     if getattr(side_b, "fixed", False):      # a stored reference: its passes as kept
         b = side_b.passes
@@ -99,7 +104,7 @@ def validate(scene, *, integrator=None, ref_integrator="same", ref_scene=None,
     settings = describe(scene, ref_scene, renderer, reference, integrator, ref_integrator,
                         params, ref_params, res=res, size=list(side_a.size), spp=spp,
                         passes=passes, ref_spp=ref_spp, ref_passes=ref_passes, block=block,
-                        alpha=alpha, seed=seed, ref_seed=ref_seed)
+                        alpha=alpha, seed=seed, ref_seed=ref_seed, **about)
     return Validation(scene_name(scene, name), settings, c, a, b, time.perf_counter() - t0)
 
 

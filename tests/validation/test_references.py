@@ -72,7 +72,7 @@ def test_stored_reference_round_trip(tmp_path, capsys):
               time_budget=5)
     v = validate_renderer(SCENE, InProcess(), **kw)
     assert v.verdict == "PASS" and v.comparison.passes_b == 48
-    assert v.b.renderer == "stored-gptrace"
+    assert v.b.renderer == "stored-gptrace" and v.settings["stored"]["spp"] == 768
     bad = validate_renderer(SCENE, InProcess((1.0, 1.0, 1.04)), **kw)
     assert bad.verdict == "FAIL"
 
