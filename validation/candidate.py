@@ -175,7 +175,7 @@ class _Candidate:
         self.name = name
         self.size = None            # (W, H), from the first pass
         self.mono = None            # whether the first pass was monochrome
-        self.variances = []         # per pass, where the candidate states one
+        self.stated = []            # per pass, the mean variance the candidate states
         self._kept = None
 
     def probe(self, spp: int, seed: int) -> tuple[int, int]:
@@ -203,7 +203,7 @@ class _Candidate:
         if var is not None:
             var = as_image(var, what + " (variance)")
             if var.shape == img.shape and np.isfinite(var).all():
-                self.variances.append(var)
+                self.stated.append(float(var.mean()))
         return img
 
     def describe(self, spp, seed) -> str:
@@ -321,8 +321,8 @@ def stated_variance_ratio(side, passes) -> float | None:
     """The candidate's stated per-pixel variance of a pass, averaged over its passes and
     pixels, over the variance measured between its passes: near 1 where its own error
     estimate is right (None where it states none, or none can be measured)."""
-    stated = getattr(side, "variances", None)
+    stated = getattr(side, "stated", None)
     if not stated or passes.count < 2:
         return None
     measured = float(passes.images.var(axis=0, ddof=1).mean())
-    return float(np.mean([v.mean() for v in stated]) / measured) if measured > 0 else None
+    return float(np.mean(stated) / measured) if measured > 0 else None

@@ -159,7 +159,9 @@ def validate_renderer(scene, candidate, *, reference: str = "mitsuba",
     ``candidate`` is a command template (``candidate.CommandCandidate``: ``{scene}``,
     ``{seed}``, ``{spp}``, ``{out}``, ``{res}``, ``{params}``) or a callable
     ``(scene_path, seed, spp, params) -> image`` (an (H, W, 3) array, or an
-    (image, variance) pair). It renders the scene as it is, with the ``-D`` parameters
+    (image, variance) pair, the variance of each pixel value: reported against the
+    spread between passes as ``settings["candidate_variance_ratio"]``, never used in
+    the verdict). It renders the scene as it is, with the ``-D`` parameters
     ``params``; ``res``, where given, is passed to it as ``{res}`` and, where the scene
     file declares ``$res``, as the parameter ``res`` (a callable finds it in ``params``
     either way). The reference renders the film size of the candidate's first

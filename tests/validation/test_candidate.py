@@ -101,3 +101,20 @@ def test_callable_candidate_against_mitsuba(mi):
     bad = validate_renderer(SCENE, InProcess((1.05, 1.0, 1.0)), **kw)
     assert bad.verdict == "FAIL"
     assert bad.comparison.rel_diff_rgb[0] == pytest.approx(0.05, abs=0.02)
+
+
+def test_a_stated_variance_is_reported_against_the_measured_spread():
+    """A callable's (image, variance) pair: the variance it states is compared with the
+    spread between its passes (a ratio near 1 when right, 4 when twice the standard
+    error), and the verdict does not depend on it."""
+    def noisy(stated):
+        def render(scene, seed, spp, params):
+            rng = np.random.default_rng(seed)
+            return 0.5 + 0.1 * rng.standard_normal((16, 16, 3)), np.full((16, 16, 3), stated)
+        return render
+
+    kw = dict(reference="gptrace", params=PARAMS, spp=1, passes=8, sequential=False)
+    right, wrong = (validate_renderer(SCENE, noisy(s), **kw) for s in (0.01, 0.04))
+    assert right.settings["candidate_variance_ratio"] == pytest.approx(1.0, rel=0.15)
+    assert wrong.settings["candidate_variance_ratio"] == pytest.approx(4.0, rel=0.15)
+    assert right.comparison.p_value == wrong.comparison.p_value
