@@ -167,8 +167,14 @@ def _cmd_validate(args) -> int:
     if args.write_reference:
         if args.scene is None:
             raise UsageError("--write-reference needs a scene")
+        if args.candidate or args.junit:
+            raise UsageError("--write-reference renders --reference and validates nothing: "
+                             "leave out --candidate and --junit")
         return _write_reference(args, params, integ, log)
     template, renderer = _candidate(args.candidate)
+    if template and integ is not None:
+        raise UsageError("--integrator applies to gptrace; a candidate renders the scene's "
+                         "own (--ref-integrator sets the reference's)")
     if template and args.scene is not None and not (in_suite and fixed):
         return _validate_candidate(args, params, integ, ref_integ, log)
     if args.scene is not None and not fixed:
@@ -265,9 +271,6 @@ def _validate_candidate(args, params, integ, ref_integ, log) -> int:
     """One scene rendered by the command ``--candidate``, against ``--reference``."""
     from . import report
     from .validate import validate_renderer
-    if integ is not None:
-        raise UsageError("--integrator applies to gptrace; a candidate renders the scene's "
-                         "own (--ref-integrator sets the reference's)")
     kw = dict(ref_integrator=None if ref_integ == "same" else ref_integ, params=params,
               ref_scene=args.ref_scene, block=args.block or DEFAULT_BLOCK,
               spp=args.spp or SPP)
