@@ -142,6 +142,9 @@ def read_candidate_exr(path, what: str):
         raise CandidateError(f"{what}: cannot read its output: {e}") from None
     if all(c in ch for c in "RGB"):
         names = list("RGB")
+    elif all(c in ch for c in "XYZ"):
+        raise CandidateError(f"{what}: its output {path} holds X, Y, Z: write linear sRGB "
+                             "as R, G, B (or Y alone, a monochrome render)")
     elif "Y" in ch:
         names = ["Y"]
     else:

@@ -118,3 +118,27 @@ def test_a_stated_variance_is_reported_against_the_measured_spread():
     assert right.settings["candidate_variance_ratio"] == pytest.approx(1.0, rel=0.15)
     assert wrong.settings["candidate_variance_ratio"] == pytest.approx(4.0, rel=0.15)
     assert right.comparison.p_value == wrong.comparison.p_value
+
+
+def test_candidate_exr_channels_and_layers(tmp_path):
+    """What a command's file may hold: R, G, B or Y alone (monochrome, repeated), a
+    stderr layer (squared) or a variance layer; anything else is refused by name."""
+    from gptrace.image_io import write_exr
+    from gptrace.validation.candidate import read_candidate_exr
+    a = np.arange(12, dtype=np.float32).reshape(3, 4)
+    write_exr(tmp_path / "y.exr", {"Y": a, "stderr.Y": a / 10})
+    img, var = read_candidate_exr(tmp_path / "y.exr", "c")
+    assert img.shape == (3, 4, 1) and np.allclose(var[..., 0], (a / 10) ** 2)
+    write_exr(tmp_path / "rgb.exr", {**{c: a for c in "RGB"},
+                                     **{f"variance.{c}": a for c in "RGB"}})
+    img, var = read_candidate_exr(tmp_path / "rgb.exr", "c")
+    assert img.shape == (3, 4, 3) and np.array_equal(var, img)
+    write_exr(tmp_path / "xyz.exr", {c: a for c in "XYZ"})
+    with pytest.raises(CandidateError, match="holds X, Y, Z: write linear sRGB"):
+        read_candidate_exr(tmp_path / "xyz.exr", "c")
+    write_exr(tmp_path / "uv.exr", {c: a for c in "UV"})
+    with pytest.raises(CandidateError, match=r"no R, G, B or Y channels \(it has U, V\)"):
+        read_candidate_exr(tmp_path / "uv.exr", "c")
+    (tmp_path / "bad.exr").write_bytes(b"not an image")
+    with pytest.raises(CandidateError, match="c: cannot read its output: .*not an OpenEXR"):
+        read_candidate_exr(tmp_path / "bad.exr", "c")
