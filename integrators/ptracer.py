@@ -42,7 +42,11 @@ Mitsuba's ptracer ignores) and films with alpha. BSDFs are evaluated for importa
 refraction without radiance's η² scaling), and the shading-normal correction of Veach
 (1997, §5.3, p. 155), ``|wi·n_s wo·n_g / (wo·n_s wi·n_g)|``, multiplies both the
 connections and the sampled bounces, as Mitsuba's; a light path that crosses the
-geometric and shading hemispheres differently is dropped, as there.
+geometric and shading hemispheres differently is dropped, as there. ``path`` keeps what
+such paths carry, so where a normal map tilts the shading normal far (``normalmap.xml``)
+the two differ in expectation: its normal-mapped panel shows stripes against Mitsuba's
+``path`` (max |t| 15, 4 blocks rejected after 16 passes), none against Mitsuba's
+``ptracer`` (1024 passes, max |t| 2.76).
 """
 from __future__ import annotations
 

@@ -332,7 +332,11 @@ SUITE: list[Entry] = [
             "sphere", "rectangle"], "same", {}),
           ("ptracer-envmap-path", "ptracer-envmap",
            ["perspective", "envmap", "principled", "roughplastic"], {"type": "path"},
-           {"darea": 0}))],
+           {"darea": 0}),
+          # The shading-normal correction, and the light leaks it drops (not path's).
+          ("ptracer-normalmap", "normalmap",
+           ["perspective", "normalmap", "bitmap", "roughconductor", "rectangle", "sphere",
+            "area", "constant"], "same", {}))],
     # moment's image is its first nested integrator's radiance (path, not direct).
     Entry("moment", "moment.xml", _CORE + ["moment", "direct", "constant", "sphere", "disk",
                                            "area", "box"]),
