@@ -65,3 +65,20 @@ def test_planted_bug_is_far_off(gptrace_means, bug):
     # comparison (2% of the mean); green and blue by less (10% to 30%).
     diff, se, t, _, _ = welch(tiny_means(bug), gptrace_means)
     assert np.all(diff > 0) and t[0] > 8, t
+
+
+def test_validate_renderer_passes_it_and_fails_its_bug(mi):
+    # The tutorial's Python route, at a small fixed size against Mitsuba: 8 passes of
+    # 32 spp per side at 16 x 16 (4 blocks). Measured: the renderer p = 1 (+0.4% +-
+    # 8.7%); with the missing cosine p = 2e-20 (+33%, all 4 blocks rejected).
+    from gptrace.validation import validate_renderer
+    t = tiny()
+
+    def candidate(bug):
+        return lambda scene, seed, spp, params: t.render(t.Scene(scene, params), spp,
+                                                         seed, bug)
+
+    kw = dict(params={"res": RES}, sequential=False, passes=8, spp=32)
+    assert validate_renderer(default_scene_path(), candidate(None), **kw).verdict == "PASS"
+    v = validate_renderer(default_scene_path(), candidate("missing-cosine"), **kw)
+    assert v.verdict == "FAIL" and v.comparison.p_value < 1e-6

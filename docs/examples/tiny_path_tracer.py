@@ -4,8 +4,9 @@ such as the Cornell box of ``scenes/cornell-box.xml``. It is the renderer under 
 
 It estimates the radiance reaching the camera through each film sample with next-event
 estimation (a light sample at every vertex) and no MIS: emission that a scattered ray
-finds is not counted, only the emission the camera ray sees (Veach 1997, sec. 8.2.2;
-Pharr et al., PBRT 4th ed., sec. 13.4). Along a path x_1, x_2, ... from the camera,
+finds is not counted, only the emission the camera ray sees (pbrt-v4's
+SimplePathIntegrator with light sampling: Pharr, Jakob and Humphreys, Physically Based
+Rendering, 4th ed., sec. 13.3). Along a path x_1, x_2, ... from the camera,
 
     L = Le(x_1) + sum_k  T_k  f(x_k)  Le(y_k)  G(x_k, y_k) / p_A(y_k)             (1)
     G(x, y) = V(x, y) cos(theta_x) cos(theta_y) / |x - y|^2                        (2)
@@ -113,7 +114,8 @@ class Scene:
 
         def get(el, name, default=None):    # a parameter's value, $names substituted
             v = next((c.get("value") for c in el if c.get("name") == name), default)
-            return v if v is None else re.sub(r"\$(\w+)", lambda m: values[m[1]], str(v))
+            return v if v is None else re.sub(r"\$(\w+)", lambda m: str(values[m[1]]),
+                                            str(v))
 
         integrator, sensor = root.find("integrator"), root.find("sensor")
         film, rfilter = sensor.find("film"), sensor.find("film/rfilter")
