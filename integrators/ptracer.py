@@ -31,8 +31,8 @@ has more vertices than that; survival ``min(max(α) η², 0.95)``), ``hide_emitt
 (default false), ``samples_per_pass`` (accepted; gptrace's passes are its own).
 
 Scope, as Mitsuba's: every emitter with a ``sample_ray`` (all of gptrace's), every
-BSDF, and every sensor with a ``sample_direction`` (perspective and thinlens; Mitsuba's
-orthographic, radiancemeter and distant have none either, gptrace's batch none).
+BSDF, and every sensor with a ``sample_direction`` (perspective, thinlens, and a batch
+of them; Mitsuba's orthographic, radiancemeter and distant have none either).
 Mitsuba's irradiancemeter has one, but it returns the weight π whatever the point
 (neither the density of the meter's point nor its cosine): Mitsuba 3.9.1's ptracer
 gives ``irradiancemeter.xml`` about 840 where its path gives 1.04 (max_depth 3), so
@@ -74,10 +74,11 @@ class ParticleTracerIntegrator(Integrator):
     def check(scene) -> None:
         """Refuse what this light tracer does not handle (the module docstring)."""
         camera = scene.camera
-        if not hasattr(camera, "sample_direction"):
-            raise ValueError(f"ptracer: sensor '{camera.name}' ({type(camera).__name__}) "
-                             "cannot be connected to (no sample_direction; Mitsuba's "
-                             "ptracer needs it too): use a perspective or thinlens camera")
+        for s in [camera, *getattr(camera, "sensors", [])]:   # a batch's too
+            if not hasattr(s, "sample_direction"):
+                raise ValueError(f"ptracer: sensor '{s.name}' ({type(s).__name__}) cannot "
+                                 "be connected to (no sample_direction; Mitsuba's ptracer "
+                                 "needs it too): use a perspective or thinlens camera")
         if scene.film.alpha:
             raise ValueError("ptracer: films with an alpha channel are not supported")
         if scene.media is not None and scene.media.count:
@@ -87,6 +88,14 @@ class ParticleTracerIntegrator(Integrator):
             if type(e).sample_ray is Emitter.sample_ray:
                 raise ValueError(f"ptracer: emitter '{e.name}' cannot start light paths "
                                  "(no sample_ray)")
+
+    @staticmethod
+    def camera_position(camera):
+        """Where the environment seen by the camera is sampled from: the origin of the
+        camera's to_world (of a batch's own, the world origin, as Mitsuba's
+        ``world_transform`` of a batch)."""
+        m = getattr(camera, "to_world", None)
+        return (0.0, 0.0, 0.0) if m is None else m[:3, 3]
 
     @staticmethod
     def sensor_sample(scene, sampler):
@@ -125,7 +134,7 @@ class ParticleTracerIntegrator(Integrator):
         # position, Le We / p_ω (its p_A = p_ω / d²). Delta lights: none.
         if dr.hint(not self.hide_emitters, mode="scalar"):
             p, n_e, Le, surface = scene.emitters.sample_visible(
-                sampler.next_1d(), sampler.next_2d(), scene.camera.to_world[:3, 3])
+                sampler.next_1d(), sampler.next_2d(), self.camera_position(scene.camera))
             u = self.sensor_sample(scene, sampler)
             ds, pos, sensor_weight = scene.camera.sample_direction(p, u)
             cos_theta = dr.dot(n_e, ds.d)   # one-sided: the emitter must face the camera

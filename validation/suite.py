@@ -337,6 +337,13 @@ SUITE: list[Entry] = [
           ("ptracer-normalmap", "normalmap",
            ["perspective", "normalmap", "bitmap", "roughconductor", "rectangle", "sphere",
             "area", "constant"], "same", {}))],
+    # A batch's light paths connect to one of its sensors (reservoir sampling, Mitsuba's);
+    # the film keeps its size (Mitsuba's batch does not resize its sensors' films).
+    Entry("ptracer-batch", "ptracer-batch.xml",
+          ["ptracer", "batch", "perspective", "thinlens", "hdrfilm", "independent", "diffuse",
+           "box", "rectangle", "cube", "area"], integrator={"type": "ptracer"},
+          quick={"params": {"res": 32, "width": 64}},
+          full={"params": {"res": 64, "width": 128}}),
     # moment's image is its first nested integrator's radiance (path, not direct).
     Entry("moment", "moment.xml", _CORE + ["moment", "direct", "constant", "sphere", "disk",
                                            "area", "box"]),

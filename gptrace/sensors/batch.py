@@ -7,11 +7,18 @@ sample ``(u, v)`` goes to sensor ``k = min(floor(n u), n - 1)`` as ``(n u - floo
 v)``, with the aperture sample unchanged; the batch draws an aperture sample when any of
 its sensors needs one. A nested shape stands for the sensor nested in it (an irradiance
 meter then measures on that shape alone, which is not part of the scene).
+
+For a light tracer (:meth:`BatchSensor.sample_direction`, Mitsuba's): every nested
+sensor connects to the point, and one of the m that see it is picked uniformly by
+reservoir sampling (the sample's x reused after each); its density is divided and its
+weight multiplied by m / n (1 / m for the pick, n because each strip gets the light
+paths of the whole film), its image position moved to its strip. It needs every nested
+sensor to have a ``sample_direction``.
 """
 from __future__ import annotations
 
 from gptrace import registry
-from gptrace.backend import Array2f, Float, UInt32, dr
+from gptrace.backend import Array2f, Bool, Float, UInt32, dr
 from gptrace.core.ray import Ray
 from gptrace.registry import register
 
@@ -80,3 +87,30 @@ class BatchSensor(Sensor):
     def sample_ray(self, film_uv: Array2f, aperture_uv: Array2f | None = None) -> Ray:
         return self.sample(film_uv, aperture_uv)[0]
 
+
+    def sample_direction(self, p, u: Array2f, active=True):
+        """(DirectionSample, image position, weight) of one nested sensor that sees
+        ``p``, picked by reservoir sampling (the module docstring)."""
+        count = len(self.sensors)
+        active = Bool(active)
+        u = Array2f(u)
+        valid = dr.zeros(UInt32, dr.width(p))
+        result = None
+        for k, s in enumerate(self.sensors):
+            ds, pos, weight = s.sample_direction(p, u, active)
+            ok = active & (ds.pdf != 0)
+            valid += dr.select(ok, 1, 0)
+            x = u.x * Float(valid)
+            accept = ok & (UInt32(x) == valid - 1)
+            u = Array2f(dr.select(ok, x - Float(UInt32(x)), u.x), u.y)
+            pos = Array2f(pos.x + k * s.width, pos.y)
+            if result is None:
+                result = dr.zeros(type(ds), dr.width(p)), dr.zeros(Array2f, dr.width(p)), \
+                    dr.zeros(Float, dr.width(p))
+            result = tuple(dr.select(accept, new, old) for new, old in
+                           zip((ds, pos, weight), result))
+        ds, pos, weight = result
+        ox, oy = self.film.crop_offset
+        share = Float(dr.select(valid > 0, valid, 1)) / count
+        ds.pdf = ds.pdf / share
+        return ds, Array2f(pos.x - ox, pos.y - oy), weight * share

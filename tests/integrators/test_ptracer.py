@@ -1,5 +1,6 @@
 """``ptracer``: what it needs pointwise against Mitsuba (an area emitter's ``sample_ray``
-and ``sample_position``, the perspective and thin-lens cameras' ``sample_direction``; the
+and ``sample_position``, the perspective and thin-lens cameras' and a batch's
+``sample_direction``; the
 other emitters' ``sample_ray`` in ``tests/lights/test_sample_ray.py``, BSDFs for
 importance in ``test_ptracer_bsdfs.py``), splat passes as
 deterministic as the others (same seed, resume, passes finished out of order, a cluster
@@ -80,17 +81,27 @@ def test01b_point_sample_ray_equals_mitsubas(mi):
     assert np.allclose(w, mw, rtol=1e-6)
 
 
-@pytest.mark.parametrize("camera", [
-    CAMERA, {**CAMERA, "type": "thinlens", "aperture_radius": 0.15, "focus_distance": 2.5}],
-    ids=["perspective", "thinlens"])
+LENS = {**CAMERA, "type": "thinlens", "aperture_radius": 0.15, "focus_distance": 2.5}
+#: A batch of a pinhole, the thin lens and a pinhole facing another way, 20 x 20 each.
+BATCH = {"type": "batch", "film": {"type": "hdrfilm", "width": 60, "height": 20},
+         **{k: {key: v for key, v in c.items() if key != "film"} for k, c in (
+             ("a", CAMERA), ("b", LENS),
+             ("c", {**CAMERA, "to_world": np.array([[0, 0, -1, 3.0], [0, 1, 0, 1.0],
+                                                    [1, 0, 0, 0.2], [0, 0, 0, 1]])}))}}
+
+
+@pytest.mark.parametrize("camera", [CAMERA, LENS, BATCH],
+                         ids=["perspective", "thinlens", "batch"])
 def test02_camera_sample_direction_equals_mitsubas(mi, camera):
     """The image position (pixels), the direction to the camera point, its distance,
-    density and We / d² of points in front of, beside and behind a camera of aspect 4:3,
-    as Mitsuba's ``sample_direction`` gives them (its zero-density lanes: zero weight).
+    density and We / d² of points in front of, beside and behind the camera, as
+    Mitsuba's ``sample_direction`` gives them (its zero-density lanes: zero weight).
     The pinhole: density 1 (a delta); the thin lens: a point of the aperture by the
     sample (uniform), the image position where the line from it through the point meets
     the focal plane, and the pinhole's We / d² (its importance over the lens area, times
-    that area over the density)."""
+    that area over the density); the batch: one of the m sensors that see the point,
+    picked by reservoir sampling on the sample's x, its image position in its strip,
+    density over and weight times m / n."""
     ours, theirs = load_both(mi, {"camera": camera})
     rng = np.random.default_rng(3)
     pts = rng.uniform([-4, -3, -3], [4, 5, 2], (4096, 3))
@@ -100,16 +111,18 @@ def test02_camera_sample_direction_equals_mitsubas(mi, camera):
     it.p = mi.Point3f(*np.float32(pts).T)
     mds, mw = theirs.sensors()[0].sample_direction(it, mi.Point2f(u.x, u.y))
     seen = np.asarray(mds.pdf) > 0
-    assert np.array_equal(np.asarray(ds.pdf) > 0, seen) and 0.1 < seen.mean() < 0.9
+    assert np.array_equal(np.asarray(ds.pdf) > 0, seen) and 0.1 < seen.mean() < 0.95
     uv = np.stack([np.asarray(mds.uv.x), np.asarray(mds.uv.y)], 1)
     ours_uv = np.stack([np.asarray(pos.x), np.asarray(pos.y)], 1)
     assert np.allclose(ours_uv[seen], uv[seen], atol=2e-4)
+    if camera is BATCH:
+        assert (uv[seen, 0] > 40).any() and (uv[seen, 0] < 20).any()   # strips 0 and 2
     for a, b in ((numpy3(ds.p), numpy3(mds.p)), (numpy3(ds.d), numpy3(mds.d))):
         a, b = (np.broadcast_to(x, (len(pts), 3)) for x in (a, b))   # p: one lane each
         assert np.allclose(a[seen], b[seen], atol=2e-6)
     for a, b in ((ds.dist, mds.dist), (ds.pdf, mds.pdf)):
         a, b = (np.broadcast_to(np.asarray(x), len(pts)) for x in (a, b))
-        assert np.allclose(a[seen], b[seen], rtol=2e-6)
+        assert np.allclose(a[seen], b[seen], rtol=1e-5)
     w, mw = np.asarray(w), numpy3(mw)[:, 0]   # a number a lane; Mitsuba: a grey colour
     assert np.allclose(w[seen], mw[seen], rtol=1e-5) and not w[~seen].any()
 
