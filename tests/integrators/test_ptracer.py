@@ -206,6 +206,26 @@ def test06_max_depth_and_hidden_emitters():
         assert not render(rect_light({"type": "ptracer", **params}), spp=4).image.any()
 
 
+@pytest.mark.parametrize("camera", [CAMERA, LENS], ids=["perspective", "thinlens"])
+def test06b_visible_environment_is_its_radiance(camera):
+    """A constant environment seen directly (a sphere behind the camera gives the scene
+    its bounds; a box filter, whose splats stay in their pixel): every pixel's
+    expectation is the radiance, so the image mean of the environment's own light
+    sample (drawn by direction from the camera, weighed per area of the far sphere) is
+    0.7 within its noise (1.1% over seeds at 256 spp), on the edge rows and columns too;
+    hidden, the image is black."""
+    film = {"type": "hdrfilm", "width": 32, "height": 24, "rfilter": {"type": "box"}}
+    scene = {"type": "scene", "camera": {**camera, "film": film},
+             "env": {"type": "constant", "radiance": 0.7},
+             "ball": {"type": "sphere", "center": [0.3, 1.0, 6.0], "radius": 0.5}}
+    image = render(load_dict({**scene, "integrator": {"type": "ptracer"}}), spp=256).image
+    assert abs(image.mean() / 0.7 - 1) < 0.025 and np.ptp(image.mean(axis=(0, 1))) < 1e-6
+    edges = np.concatenate([image[[0, -1]].ravel(), image[:, [0, -1]].ravel()])
+    assert abs(edges.mean() / 0.7 - 1) < 0.06
+    hidden = load_dict({**scene, "integrator": {"type": "ptracer", "hide_emitters": True}})
+    assert not render(hidden, spp=4).image.any()
+
+
 @pytest.mark.parametrize("change,message", [
     (lambda d: d.update(camera={**{k: v for k, v in d["camera"].items() if k != "fov"},
                                 "type": "orthographic"}), "no sample_direction"),
