@@ -1,5 +1,6 @@
-"""The tutorial's renderer under test (docs/examples/tiny_path_tracer.py): it agrees with
-gptrace in expectation on the built-in Cornell box, and each planted bug does not."""
+"""The tutorial's renderer under test (docs/examples/tiny_path_tracer.py): on the built-in
+Cornell box it agrees in expectation with gptrace and, through validate_renderer, with
+Mitsuba; its two gross planted bugs do not."""
 import importlib.util
 import subprocess
 import sys

@@ -105,7 +105,8 @@ def faces(shape_type):
 
 class Scene:
     """Film, camera and integrator settings, and the faces as rows of the arrays P (a
-    corner), E1, E2 (edges), N (unit normal), RHO (reflectance), LE (emitted radiance)."""
+    corner), E1, E2 (edges), N (unit normal), AREA, D1, D2 (dual edges), RHO
+    (reflectance) and LE (emitted radiance)."""
 
     def __init__(self, path, params=None):
         root = ET.parse(path).getroot()
