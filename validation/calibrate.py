@@ -15,24 +15,34 @@
   verdict at every α: rejected iff some interim look r has p_r ≤ α_r(α) or the final
   look has p ≤ α_F(α).
 
+- **Candidate rates** (:func:`candidate_rates`): the path an external renderer takes,
+  ``validate_renderer`` with a candidate, against the reference ``gptrace``. The
+  candidate is gptrace in process (:class:`GptraceCandidate`), the reference's own
+  estimator, so the null holds exactly; scaled by s it is biased by exactly s − 1.
+  False rejections of the unbiased one, rejections of scaled ones beside the power the
+  image-mean test alone predicts (:func:`mean_test_power`), and a few trials through a
+  command template, ``gptrace render`` in another process, at the callable's seeds.
+
 ``python -m gptrace.validation.calibrate [--trials N] [--full] [-o FILE]`` runs the
-fixed-settings calibration, ``--sequential`` the sequential one, and writes the figures
-as JSON.
+fixed-settings calibration, ``--sequential`` the sequential one, ``--candidate-rates``
+the candidate one, and writes the figures as JSON.
 """
 from __future__ import annotations
 
 import argparse
 import json
 import math
+import shlex
 import sys
 import time
+from pathlib import Path
 
 from . import sequential as seq
 from .compare import DEFAULT_ALPHA
-from .harness import make_side
+from .harness import GptraceSide, make_side
 from .report import machine
 from .suite import BY_NAME
-from .validate import validate
+from .validate import validate, validate_renderer
 
 ALPHAS = (0.01, 0.05, 0.1, 0.2)
 CALIBRATION_SCENES = ("cbox", "max-depth-unbounded", "filter-gaussian")
@@ -199,6 +209,148 @@ def calibrate_sequential(renderer: str = "gptrace", trials: int = 200, settings=
             "date": time.strftime("%Y-%m-%d"), "runs": runs}
 
 
+#: The candidate calibration's settings: ``point-light`` (smooth: one point light, a box
+#: filter) at 16 x 16 pixels, each side 8 passes of 4 spp, the fixed-settings test.
+CANDIDATE = {"scene": "point-light", "res": 16, "spp": 4, "passes": 8}
+SCALES = (1.01, 1.02, 1.03)
+
+
+class GptraceCandidate:
+    """gptrace as a Python candidate ``(scene_path, seed, spp, params) -> image``, the
+    image times ``scale``; the scene is loaded once per (path, parameters)."""
+
+    def __init__(self, scale: float = 1.0):
+        self.scale, self._sides = scale, {}
+
+    def __call__(self, scene, seed, spp, params):
+        key = (scene, tuple(sorted(params.items())))
+        if key not in self._sides:
+            self._sides[key] = GptraceSide(scene, params=params)
+        return self._sides[key].render(spp, seed) * self.scale
+
+
+def gptrace_render_template() -> str:
+    """``gptrace render`` as a candidate command template: the ``gptrace`` beside this
+    interpreter where there is one (a virtual environment), else the one on PATH."""
+    exe = Path(sys.executable).with_name("gptrace")
+    return (shlex.quote(str(exe)) if exe.is_file() else "gptrace") + \
+        " render {scene} --seed {seed} --spp {spp} -o {out} {params} --no-png" \
+        " --no-checkpoint -q"
+
+
+def mean_test_power(bias: float, se: float, dof: float, alpha: float = DEFAULT_ALPHA) -> float:
+    """Power of the image-mean test alone (two-sided at α/2, Student t with ``dof``)
+    against a relative bias ``bias`` whose estimate has standard error ``se``: the
+    noncentral t with noncentrality bias / se. The scene test also rejects on blocks, so
+    its power is at least this."""
+    from scipy.stats import nct, t
+    crit = float(t.isf(alpha / 4, dof))
+    nc = bias / se
+    # The lower tail as the upper one of -T: scipy's nct.cdf is NaN far in the tail.
+    return float(nct.sf(crit, dof, nc) + nct.sf(crit, dof, -nc))
+
+
+def _candidate_trials(candidate, trials, s, path, params, alpha, timeout=None):
+    """``trials`` fixed-settings validations of ``candidate`` against gptrace; trial t's
+    candidate passes have seeds K t ... K t + K − 1, its reference passes MAX_PASSES more."""
+    K, out = s["passes"], []
+    for t in range(trials):
+        v = validate_renderer(path, candidate, reference="gptrace", params=params,
+                              res=s["res"], spp=s["spp"], passes=K, sequential=False,
+                              alpha=alpha, seed=K * t, timeout=timeout)
+        c = v.comparison
+        out.append({"p_value": c.p_value, "passed": c.passed, "rel_diff": c.rel_diff,
+                    "rel_ci99": c.rel_ci99, "dof_image": c.dof_image,
+                    "stated_variance_ratio": v.settings["candidate_variance_ratio"]})
+    return out
+
+
+def candidate_rates(trials: int = 100, scales=SCALES, power_trials: int | None = None,
+                    command_trials: int = 10, settings=None, alpha: float = DEFAULT_ALPHA,
+                    log=None) -> dict:
+    """Error rates of ``validate_renderer`` with a candidate (module docstring): the
+    unbiased :class:`GptraceCandidate` in ``trials`` trials, each of ``scales`` in
+    ``power_trials`` (default ``trials``), and ``gptrace render`` as a command in
+    ``command_trials`` trials at the seeds of the unbiased one's first trials, all at
+    ``CANDIDATE`` (``settings`` override it)."""
+    from .stats import t_quantile2
+    s = dict(CANDIDATE, **(settings or {}))
+    power_trials = trials if power_trials is None else power_trials
+    if s["passes"] * max(trials, power_trials) > seq.MAX_PASSES:
+        raise ValueError(f"{max(trials, power_trials)} trials of {s['passes']} passes would "
+                         f"reach the reference's seeds (from {seq.MAX_PASSES})")
+    if command_trials > trials:
+        raise ValueError(f"{command_trials} command trials need as many unbiased trials "
+                         f"to compare with (there are {trials})")
+    e = BY_NAME[s["scene"]]
+    path, params = str(e.path), e.settings("quick")["params"]
+    out = {"settings": s, "alpha": alpha, "alphas": list(ALPHAS), "machine": machine(),
+           "date": time.strftime("%Y-%m-%d")}
+
+    t0 = time.perf_counter()
+    null = _candidate_trials(GptraceCandidate(), trials, s, path, params, alpha)
+    out["null"] = {"trials": trials, "seconds": time.perf_counter() - t0,
+                   "false_rejection": rates(null),
+                   "binomial_se": {str(a): math.sqrt(a * (1 - a) / trials) for a in ALPHAS},
+                   "p_values": [r["p_value"] for r in null]}
+    if log:
+        log(f"unbiased candidate, {trials} trials: false rejections " + ", ".join(
+            f"α={a}: {v:.3f} (binomial s.e. at α {out['null']['binomial_se'][a]:.3f})"
+            for a, v in out["null"]["false_rejection"].items())
+            + f"  ({out['null']['seconds']:.0f} s)")
+
+    out["power"] = {}
+    for scale in scales:
+        t0 = time.perf_counter()
+        recs = _candidate_trials(GptraceCandidate(scale), power_trials, s, path, params,
+                                 alpha)
+        # The standard error of rel_diff from each trial's 99% half-width; pooled as a
+        # root mean square, which averages the variance estimates without bias.
+        se = math.sqrt(sum((r["rel_ci99"] / t_quantile2(0.01, r["dof_image"])) ** 2
+                           for r in recs) / len(recs))
+        dof = sum(r["dof_image"] for r in recs) / len(recs)
+        rate = sum(not r["passed"] for r in recs) / power_trials
+        out["power"][str(scale)] = {
+            "trials": power_trials, "bias": scale - 1, "rejection_rate": rate,
+            "binomial_se": math.sqrt(rate * (1 - rate) / power_trials),
+            "predicted_by_mean_test": mean_test_power(scale - 1, se, dof, alpha),
+            "rel_se": se, "dof_image": dof,
+            "mean_rel_diff": sum(r["rel_diff"] for r in recs) / power_trials,
+            "mean_rel_ci99": sum(r["rel_ci99"] for r in recs) / power_trials,
+            "seconds": time.perf_counter() - t0}
+        if log:
+            p = out["power"][str(scale)]
+            log(f"candidate x{scale}: rejected {rate:.2f} of {power_trials} trials at "
+                f"α={alpha} (s.e. {p['binomial_se']:.2f}); the image-mean test alone "
+                f"predicts {p['predicted_by_mean_test']:.2f} (rel.diff "
+                f"{p['mean_rel_diff']:+.3%} ± {p['mean_rel_ci99']:.3%})  "
+                f"({p['seconds']:.0f} s)")
+
+    if command_trials:
+        t0 = time.perf_counter()
+        template = gptrace_render_template()
+        cmd = _candidate_trials(template, command_trials, s, path, params, alpha,
+                                timeout=300)
+        same = sum(a["passed"] == b["passed"] for a, b in zip(cmd, null))
+        dp = max(abs(a["p_value"] - b["p_value"]) for a, b in zip(cmd, null))
+        ratios = [r["stated_variance_ratio"] for r in cmd
+                  if r["stated_variance_ratio"] is not None]
+        out["command"] = {
+            "template": template, "trials": command_trials,
+            "rejections": sum(not r["passed"] for r in cmd),
+            "same_verdicts": same, "max_abs_p_difference": dp,
+            "p_values": [r["p_value"] for r in cmd],
+            "mean_stated_variance_ratio": sum(ratios) / len(ratios) if ratios else None,
+            "seconds": time.perf_counter() - t0}
+        if log:
+            c = out["command"]
+            log(f"command `{template}`, {command_trials} trials at the callable's seeds: "
+                f"{c['rejections']} rejected, {same} of {command_trials} verdicts the "
+                f"callable's, max |Δp| {dp:.2g}, stated/measured variance "
+                f"{c['mean_stated_variance_ratio']:.3f}  ({c['seconds']:.0f} s)")
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m gptrace.validation.calibrate",
                                  description="Measure the false-rejection rate of the "
@@ -210,9 +362,24 @@ def main(argv=None) -> int:
     ap.add_argument("--sequential", action="store_true",
                     help="the precision-driven procedure (sequential.py) instead, with "
                          "the settings of calibrate.SEQUENTIAL")
+    ap.add_argument("--candidate-rates", action="store_true",
+                    help="validate_renderer with gptrace as a candidate against gptrace: "
+                         "false rejections unbiased, rejections scaled by --scales, and "
+                         "--command-trials trials through `gptrace render` as a command "
+                         "(settings of calibrate.CANDIDATE)")
+    ap.add_argument("--scales", nargs="+", type=float, default=list(SCALES))
+    ap.add_argument("--power-trials", type=int, default=None,
+                    help="trials per scale (default --trials)")
+    ap.add_argument("--command-trials", type=int, default=10)
     ap.add_argument("-o", "--output", default="calibration.json")
     args = ap.parse_args(argv)
     log = lambda s: print(s, file=sys.stderr, flush=True)  # noqa: E731
+    if args.candidate_rates:
+        res = candidate_rates(args.trials, args.scales, args.power_trials,
+                              args.command_trials, log=log)
+        with open(args.output, "w") as f:
+            json.dump(res, f, indent=1)
+        return 0
     if args.sequential:
         res = {"sequential": [calibrate_sequential(r, args.trials, log=log)
                               for r in args.renderers]}
