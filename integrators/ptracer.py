@@ -37,7 +37,9 @@ Mitsuba's irradiancemeter has one, but it returns the weight π whatever the poi
 (neither the density of the meter's point nor its cosine): Mitsuba 3.9.1's ptracer
 gives ``irradiancemeter.xml`` about 840 where its path gives 1.04 (max_depth 3), so
 gptrace's meter has none. Others are refused by name, and so are media (which
-Mitsuba's ptracer ignores) and films with alpha. BSDFs are evaluated for importance
+Mitsuba's ptracer ignores), films with alpha, and emitters whose emission is a texture
+other than a bitmap (checkerboard, volume, mesh_attribute: Mitsuba's ptracer fails on
+them, as their ``sample_spectrum`` is not implemented). BSDFs are evaluated for importance
 (:func:`materials.bsdf.importance_transport`, Mitsuba's ``TransportMode::Importance``:
 refraction without radiance's η² scaling), and the shading-normal correction of Veach
 (1997, §5.3, p. 155), ``|wi·n_s wo·n_g / (wo·n_s wi·n_g)|``, multiplies both the
@@ -55,6 +57,7 @@ from gptrace.core.ray import spawn_ray_to
 from gptrace.lights.emitter import Emitter
 from gptrace.materials.bsdf import importance_transport
 from gptrace.registry import register
+from gptrace.textures.bitmap import Bitmap
 
 from .common import Integrator, path_options, russian_roulette
 
@@ -88,6 +91,14 @@ class ParticleTracerIntegrator(Integrator):
             if type(e).sample_ray is Emitter.sample_ray:
                 raise ValueError(f"ptracer: emitter '{e.name}' cannot start light paths "
                                  "(no sample_ray)")
+            for name, p in e.PARAMS.items():
+                t = getattr(e, name, None) if p.declared_as() == "texture" else None
+                if t is not None and t.constant is None and not isinstance(t, Bitmap):
+                    raise ValueError(
+                        f"ptracer: emitter '{e.name}': its '{name}' is a {t.name} "
+                        "texture, which Mitsuba's ptracer cannot sample light from "
+                        "(Texture::sample_spectrum: not implemented); only a bitmap or a "
+                        "uniform value can emit light paths")
 
     @staticmethod
     def camera_position(camera):

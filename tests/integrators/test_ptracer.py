@@ -237,14 +237,17 @@ def test06b_visible_environment_is_its_radiance(camera):
     (lambda d: d.update(fog={"type": "homogeneous", "id": "fog"},
                         box={"type": "cube", "interior": {"type": "ref", "id": "fog"}}),
      "media"),
-], ids=["orthographic", "irradiancemeter", "rgba", "medium"])
+    (lambda d: d["lamp"]["emitter"].update(radiance={"type": "checkerboard"}),
+     "checkerboard texture"),
+], ids=["orthographic", "irradiancemeter", "rgba", "medium", "checkerboard"])
 def test07_refuses_what_it_does_not_handle(change, message):
     """Sensors without sample_direction (Mitsuba's orthographic has none either; its
-    irradiancemeter's is wrong), films with alpha and media (which Mitsuba's ptracer
-    ignores) are refused by name (module docstring)."""
+    irradiancemeter's is wrong), films with alpha, media (which Mitsuba's ptracer
+    ignores) and emission textures Mitsuba's ptracer cannot sample are refused by name
+    (module docstring)."""
     scene = {"type": "scene", "integrator": {"type": "ptracer"},
              "camera": {**CAMERA, "film": {"type": "hdrfilm", "width": 8, "height": 8}},
-             "lamp": dict(LAMP)}
+             "lamp": {**LAMP, "emitter": dict(LAMP["emitter"])}}
     change(scene)
     with pytest.raises(ValueError, match=message):
         render(load_dict(scene), spp=1)
