@@ -23,8 +23,9 @@ Light paths (``sample_ray``, Mitsuba's) take a direction as ``sample_direction``
 and start on the disk of the bounding sphere's radius R normal to it, one radius out, with
 weight ``π R² Le / pdf``. The disk is normal to the world direction: Mitsuba 3.9.1 builds
 its frame about the direction before ``to_world``, so for a rotated map its disk is
-tilted against its rays (they then miss part of the scene and carry too much); the two
-agree for an unrotated map.
+tilted against its rays (they then miss part of the scene and carry too much: its
+ptracer's image is 33% brighter than its path's on a rotated map, docs/validation.md);
+the two agree for an unrotated map.
 
 The image needs at least 2 columns and 3 rows; 8-bit files are sRGB decoded, grey ones
 give grey radiance, alpha is dropped.
