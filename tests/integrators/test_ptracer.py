@@ -182,6 +182,20 @@ def test04_agrees_with_path():
     assert_agrees("point-light.xml", {"type": "ptracer"}, {"type": "path"}, spp=32)
 
 
+def test04b_agrees_with_path_under_a_rotated_envmap(tmp_path):
+    """``ptracer-envmap.xml`` (no directionalarea light) with its map rotated: the light
+    paths' disks normal to their rays, the same expectation as ``path`` (Mitsuba
+    3.9.1's ptracer is 33% too bright here: docs/validation.md)."""
+    xml = (SCENES / "ptracer-envmap.xml").read_text().replace(
+        '<string name="filename" value="images/sky.exr"/>',
+        f'<string name="filename" value="{SCENES / "images" / "sky.exr"}"/><transform '
+        'name="to_world"><rotate x="1" angle="60"/><rotate y="1" angle="40"/></transform>')
+    assert 'angle="60"' in xml
+    (tmp_path / "scene.xml").write_text(xml)
+    assert_agrees(str(tmp_path / "scene.xml"), {"type": "ptracer"}, {"type": "path"},
+                  spp=32, darea=0)
+
+
 @pytest.mark.parametrize("rfilter", ["box", "gaussian"])
 def test05_agrees_with_mitsubas_ptracer(tmp_path, rfilter):
     """Against Mitsuba's ``ptracer`` on the same scene, with roulette from the start; the
