@@ -3,14 +3,14 @@ deliver the irradiance ``irradiance`` (W/m², on a surface facing the beam).
 
 The direction of travel is ``direction``, or the local +z axis of ``to_world`` (not
 both; the default is +z). A delta light in direction: it is reached only by emitter
-sampling, with density 1 and weight ``E``. Light paths (``sample_ray``) start on the
-disk of the sphere's radius normal to the beam, one radius behind the sphere's centre,
-the disk's axes those of ``to_world`` (or, for ``direction``, Mitsuba's ``look_at``
-frame). The point sampled for a shadow ray lies
+sampling, with density 1 and weight ``E``. The point sampled for a shadow ray lies
 beyond everything, at ``p − 2R d`` with R the radius of the scene's bounding sphere, or
 the distance from its centre to ``p`` where that is larger (Mitsuba's
 ``src/emitters/directional.cpp``; the radius is padded by a relative ``RayEpsilon``, and
-a scene without shapes has the sphere of radius ``RayEpsilon`` about the origin).
+a scene without shapes has the sphere of radius ``RayEpsilon`` about the origin). Light
+paths (``sample_ray``) start uniformly on the disk of radius R normal to the beam, one
+radius behind the sphere's centre, with weight ``E π R²``; the disk's axes are those of
+``to_world`` (for a ``direction``, Mitsuba's ``look_at`` frame of it).
 
 As in Mitsuba, ``irradiance`` must be the same everywhere (the light has no surface to
 map a texture on). A ``to_world`` that scales the direction is an error: Mitsuba would

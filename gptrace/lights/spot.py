@@ -17,6 +17,8 @@ and computes the same).
 A delta light: it is reached only by emitter sampling, and the irradiance it delivers
 at distance ``d`` is ``I falloff T / d²``. As in Mitsuba, ``intensity`` must be the same
 everywhere and ``texture``, when given, must vary (a constant belongs in ``intensity``).
+Light paths (``sample_ray``, Mitsuba's) leave in directions uniform in the cutoff cone
+(``square_to_uniform_cone`` of the position sample), with weight ``I falloff T / pdf``.
 """
 from __future__ import annotations
 
