@@ -30,16 +30,17 @@ emitters, 2 adds direct light), ``rr_depth`` (default 5: Russian roulette once t
 has more vertices than that; survival ``min(max(α) η², 0.95)``), ``hide_emitters``
 (default false), ``samples_per_pass`` (accepted; gptrace's passes are its own).
 
-Scope, as Mitsuba's: every emitter with a ``sample_ray`` (all of gptrace's), every
-BSDF, and every sensor with a ``sample_direction`` (perspective, thinlens, and a batch
-of them; Mitsuba's orthographic, radiancemeter and distant have none either).
-Mitsuba's irradiancemeter has one, but it returns the weight π whatever the point
-(neither the density of the meter's point nor its cosine): Mitsuba 3.9.1's ptracer
-gives ``irradiancemeter.xml`` about 840 where its path gives 1.04 (max_depth 3), so
-gptrace's meter has none. Others are refused by name, and so are media (which
-Mitsuba's ptracer ignores), films with alpha, and emitters whose emission is a texture
-other than a bitmap (checkerboard, volume, mesh_attribute: Mitsuba's ptracer fails on
-them, as their ``sample_spectrum`` is not implemented). BSDFs are evaluated for importance
+Scope, as Mitsuba's: every emitter with a ``sample_ray`` (point, spot, directional,
+area, constant, envmap, projector, directionalarea; one without is refused), every BSDF,
+and every sensor with a ``sample_direction`` (perspective, thinlens, and a batch of
+them; Mitsuba's orthographic, radiancemeter and distant have none either). Mitsuba's
+irradiancemeter has one, but it returns the weight π whatever the point (neither the
+density of the meter's point nor its cosine): Mitsuba 3.9.1's ptracer gives
+``irradiancemeter.xml`` about 840 where its path gives 1.04 (max_depth 3), so gptrace's
+meter has none. Others are refused by name, and so are media (which Mitsuba's ptracer
+ignores), films with alpha, and emitters whose emission is a texture other than a bitmap
+(checkerboard, volume, mesh_attribute: Mitsuba's ptracer fails on them, as their
+``sample_spectrum`` is not implemented). BSDFs are evaluated for importance
 (:func:`materials.bsdf.importance_transport`, Mitsuba's ``TransportMode::Importance``:
 refraction without radiance's η² scaling), and the shading-normal correction of Veach
 (1997, §5.3, p. 155), ``|wi·n_s wo·n_g / (wo·n_s wi·n_g)|``, multiplies both the
