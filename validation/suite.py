@@ -229,6 +229,13 @@ SUITE: list[Entry] = [
       for name, params in (("envmap-exr", {}),
                            ("envmap-hdr", {"envmap": "images/sky.hdr"}),
                            ("envmap-mis-compensation", {"mis_compensation": "true"}))],
+    # The Hosek-Wilkie sky and sun of a date and place: a uniform sun disk, and the
+    # limb-darkened one widened to 3 degrees in a hazier sky.
+    *[Entry(name, "sunsky.xml", _CORE + ["sunsky", "roughconductor", "disk", "sphere", "cube",
+                                        "box"], params=params)
+      for name, params in (("sunsky", {}),
+                           ("sunsky-complex", {"complex_sun": "true", "sun_aperture": 3,
+                                               "turbidity": 7.5}))],
     *[Entry(name, "null.xml", _CORE + ["null", "sphere", "cube", "rectangle", "area",
                                        "constant", "box"], params=params)
       for name, params in (("null", {}), ("null-hide-emitters", {"hide_emitters": "true"}))],

@@ -1,0 +1,242 @@
+r"""The Hošek–Wilkie sky and sun in RGB, and the sampling densities Mitsuba 3.9.1 fits to
+them (its ``include/mitsuba/render/sunsky.h``), for ``sunsky``.
+
+Frame: the model's local frame is z-up; a direction ``ω`` has ``cos θ = ω.z`` and the sun
+lies at the polar angle ``θs`` and azimuth ``φs`` (``ωs = (cos φs sin θs, sin φs sin θs,
+cos θs)``); its elevation is ``η = π/2 − θs``. ``γ`` is the angle between ``ω`` and ``ωs``.
+
+Sky (Hošek and Wilkie 2012, "An analytic model for full spectral sky-dome radiance",
+eq. 9), per channel, with the nine coefficients ``A..I`` and the mean radiance ``L_M``::
+
+    L = (1 + A exp(B / (cos θ + 0.01))) · (C + D exp(E γ) + F cos²γ + G χ(H, γ)
+        + I √cos θ) · L_M,      χ(H, γ) = (1 + cos²γ) / (1 + H² − 2 H cos γ)^{3/2}
+
+(the dataset's coefficient order is A, B, C, D, E, F, G, I, H). The coefficients and
+``L_M`` are interpolated linearly in turbidity T ∈ [1, 10] (levels 1..10), then in ground
+albedo a ∈ [0, 1] (levels 0, 1; per channel), then along the quintic Bézier curve of
+their six control points at ``x = (η / (π/2))^{1/3}`` (the paper's §5).
+
+Sun (Hošek and Wilkie 2013, "Adding a solar-radiance function to the Hošek–Wilkie
+skylight model"): inside the disk of half-aperture ``α`` about ``ωs``, with
+``complex_sun`` the radiance is the RGB polynomial of Mitsuba's table, its limb
+darkening folded in, ``Σ_{k<4, j<6} c_{s,k,j} x^k cos^j ψ`` with ``e = π/2 − θ`` the
+elevation of ``ω``, segment ``s = ⌊(2e/π)^{1/3} · 45⌋`` (at most 44),
+``x = e − (π/2)(s / 45)³`` and ``cos ψ = √(1 − sin²γ / sin²α)``; without it the disk is
+uniform, the sun's irradiance over the disk's solid angle, ``E(T, ηs) / (2π (1 − cos
+α₀))`` (α₀ = 0.2679°, the real sun's half-aperture; Mitsuba computes ``1 − cos α₀`` in
+float32, which the radiance keeps). ``E`` is interpolated linearly in T and in ηs over
+ηs = 2°, 5°, ..., 89° (clamped). Either is scaled by ``(1 − cos α₀) / (1 − cos α)``,
+which keeps the sun's power for any ``sun_aperture``, and by Mitsuba's constant
+``SPEC_TO_RGB_SUN_CONV``. The sum ``sky_scale · L_sky + sun_scale · L_sun`` is
+multiplied by ``MI_CIE_Y_NORMALIZATION``, as Mitsuba's RGB mode does.
+
+Sampling (Mitsuba 3.9.1's ``sample_direction``): the sky with probability
+``w = s_sky Y_sky / (s_sky Y_sky + s_sun Y_sun)`` (the tabulated luminances of the sky's
+and the sun's irradiance, interpolated as ``E``), else the sun's cone uniformly
+(density ``1 / (2π (1 − cos α))``). The sky's density is a mixture over
+``(cos θ, φ − φs)``: with probability ``1 − m₀`` a warp of parameter ``m₁``,
+``cos θ = m₁ u / √(u² (m₁² − 1) + 1)``, φ uniform (density
+``1 / (2π m₁ (cos²θ (1/m₁² − 1) + 1)^{3/2})``), and with probability ``m₀`` a Gaussian
+of mean (m₂, 0) and deviations (m₃, m₄) truncated to [0, 1] x [−π, π] (sampled by
+inverting its CDFs with erfinv). ``m`` is interpolated linearly in ηs over 30 elevations
+from 2° to 88° (clamped) and in T. The densities combine as ``w p_sky + (1 − w) p_sun``.
+"""
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from gptrace.backend import Array3f, Float, UInt32, device_array, dr
+
+F32 = np.float32
+DATA = Path(__file__).resolve().parent / "data" / "sunsky_rgb.npz"
+
+#: The real sun's half-aperture (radians; Mitsuba's ``SUN_HALF_APERTURE``).
+SUN_HALF_APERTURE = math.pi * (0.5 * 0.5358) / 180
+#: Mitsuba's constant from the spectral to the RGB sun (``SPEC_TO_RGB_SUN_CONV``).
+SPEC_TO_RGB_SUN_CONV = 467.069280386
+#: The sun table's elevation segments, polynomial degrees and limb-darkening degrees.
+SUN_SEGMENTS, SUN_CTRL_PTS, SUN_LD_PARAMS = 45, 4, 6
+EARTH_MEAN_RADIUS = 6371.01       # km
+ASTRONOMICAL_UNIT = 149597890.0   # km
+
+
+@lru_cache(maxsize=None)
+def tables() -> dict[str, np.ndarray]:
+    """The float32 tables of ``data/sunsky_rgb.npz`` (``scenes/validation/
+    make_sunsky_data.py`` writes them from Mitsuba's)."""
+    with np.load(DATA) as z:
+        return {k: z[k] for k in z.files}
+
+
+def _lerp_index(x: float, n: int) -> tuple[int, float]:
+    """(i, f) of a linear lookup at the fractional index x over n levels, clamped."""
+    x = min(max(x, 0.0), n - 1.0)
+    i = min(int(math.floor(x)), n - 2)
+    return i, x - i
+
+
+def _take(table: np.ndarray, x: float, axis: int = 0) -> np.ndarray:
+    """Linear interpolation along ``axis`` at the fractional index ``x`` (Dr.Jit's
+    ``take_interp``), in float32."""
+    i, f = _lerp_index(x, table.shape[axis])
+    a, b = np.take(table, i, axis), np.take(table, i + 1, axis)
+    return (a * F32(1 - f) + b * F32(f)).astype(F32)
+
+
+def sky_coefficients(turbidity: float, albedo: np.ndarray, eta: float):
+    """(coefficients (3, 9), mean radiance (3,)) of the sky at turbidity T, the ground
+    albedo per channel and the sun's elevation η (radians, ≥ 0)."""
+    t = tables()
+    x = F32((max(eta, 0.0) / (math.pi / 2)) ** (1 / 3))
+    bezier = np.array([(1 - x) ** 5, 5 * (1 - x) ** 4 * x, 10 * (1 - x) ** 3 * x ** 2,
+                       10 * (1 - x) ** 2 * x ** 3, 5 * (1 - x) * x ** 4, x ** 5], F32)
+    out = []
+    for name in ("sky_params", "sky_rad"):
+        by_albedo = _take(t[name], turbidity - 1)              # (2, 6, 3, ...)
+        a = np.asarray(albedo, F32).reshape((1, 1, 3) + (1,) * (by_albedo.ndim - 3))
+        mixed = by_albedo[0] * (1 - a[0]) + by_albedo[1] * a[0]   # (6, 3, ...)
+        out.append(np.tensordot(bezier, mixed, axes=(0, 0)).astype(F32))
+    return out[0], out[1]
+
+
+def sun_table(turbidity: float) -> np.ndarray:
+    """The complex sun's coefficients at turbidity T, (45 · 3 · 4 · 6,) float32."""
+    return _take(tables()["sun_rad"], turbidity - 1).ravel()
+
+
+def _elevation_lookup(name: str, turbidity: float, eta: float, lo: float, hi: float):
+    """A table (turbidity 10, elevation 30, ...) at T and η, its 30 elevations spread
+    evenly over [lo, hi] degrees, clamped."""
+    by_eta = _take(tables()[name], turbidity - 1)
+    return _take(by_eta, (math.degrees(eta) - lo) / (hi - lo) * 29)
+
+
+def sun_irradiance(turbidity: float, eta: float) -> np.ndarray:
+    """The sun's RGB irradiance at T and the sun's elevation η (elevations 2°..89°)."""
+    return _elevation_lookup("sun_irradiance_rgb", turbidity, eta, 2.0, 89.0)
+
+
+def sky_probability(turbidity: float, eta: float, sky_scale: float, sun_scale: float):
+    """The probability w of sampling the sky rather than the sun."""
+    sky = sky_scale * float(_elevation_lookup("sky_luminance", turbidity, eta, 2.0, 89.0))
+    sun = sun_scale * float(_elevation_lookup("sun_luminance", turbidity, eta, 2.0, 89.0))
+    return float(F32(sky / (sky + sun))) if sky + sun > 0 else 1.0
+
+
+def mixture_weights(turbidity: float, eta: float) -> np.ndarray:
+    """The sky's sampling mixture (m₀..m₄) at T and η (elevations 2°..88°)."""
+    by_eta = _take(np.moveaxis(tables()["sampling_weights"], 1, 0), turbidity - 1)
+    return _take(by_eta, (math.degrees(eta) - 2.0) / 86.0 * 29)
+
+
+def sun_coordinates(year: int, month: int, day: int, hour: float, minute: float,
+                    second: float, latitude: float, longitude: float, timezone: float):
+    """(θs, φs): the sun's polar angle and azimuth seen from (latitude, longitude) at the
+    local date and time, by Blanco-Muriel et al., "Computing the solar vector" (Solar
+    Energy 70(5), 2001), in float32 as Mitsuba's ``sun_coordinates`` computes them (its
+    Julian day carries a quarter-day float32 rounding, kept here), with its parallax
+    correction; φs is the paper's azimuth minus π, as Mitsuba returns it."""
+    def c(v):
+        return dr.opaque(Float, float(F32(v)))
+
+    def trunc_div(a: int, b: int) -> int:   # C's integer division (Mitsuba's Int32)
+        q = abs(a) // abs(b)
+        return q if (a >= 0) == (b >= 0) else -q
+
+    dec_hours = c(hour) - c(timezone) + (c(minute) + c(second) / 60.0) / 60.0
+    aux1 = trunc_div(month - 14, 12)
+    aux2 = (trunc_div(1461 * (year + 4800 + aux1), 4)
+            + trunc_div(367 * (month - 2 - 12 * aux1), 12)
+            - trunc_div(3 * trunc_div(year + 4900 + aux1, 100), 4) + day - 32075)
+    julian = dr.opaque(Float, float(F32(aux2))) - 0.5 + dec_hours / 24.0
+    days = julian - 2451545.0
+
+    omega = 2.1429 - 0.0010394594 * days
+    mean_longitude = 4.8950630 + 0.017202791698 * days
+    anomaly = 6.2400600 + 0.0172019699 * days
+    ecl_longitude = (mean_longitude + 0.03341607 * dr.sin(anomaly)
+                     + 0.00034894 * dr.sin(2 * anomaly) - 0.0001134
+                     - 0.0000203 * dr.sin(omega))
+    ecl_obliquity = 0.4090928 - 6.2140e-9 * days + 0.0000396 * dr.cos(omega)
+
+    sin_ecl = dr.sin(ecl_longitude)
+    right_ascension = dr.atan2(dr.cos(ecl_obliquity) * sin_ecl, dr.cos(ecl_longitude))
+    right_ascension += dr.select(right_ascension < 0, dr.two_pi, 0.0)
+    declination = dr.asin(dr.sin(ecl_obliquity) * sin_ecl)
+
+    gmst = 6.6974243242 + 0.0657098283 * days + dec_hours
+    lmst = (gmst * 15 + c(longitude)) * (math.pi / 180)
+    lat = c(latitude) * (math.pi / 180)
+    cos_lat, sin_lat = dr.cos(lat), dr.sin(lat)
+    hour_angle = lmst - right_ascension
+    cos_ha = dr.cos(hour_angle)
+    zenith = dr.acos(cos_lat * cos_ha * dr.cos(declination) + dr.sin(declination) * sin_lat)
+    azimuth = dr.atan2(-dr.sin(hour_angle), dr.tan(declination) * cos_lat - sin_lat * cos_ha)
+    azimuth += dr.select(azimuth < 0, dr.two_pi, 0.0)
+    zenith += float(F32(EARTH_MEAN_RADIUS / ASTRONOMICAL_UNIT)) * dr.sin(zenith)
+    return float((zenith)[0]), float((azimuth - dr.pi)[0])
+
+
+def sun_direction_of(theta: float, phi: float) -> np.ndarray:
+    """The unit vector at polar angle θ and azimuth φ, in float32 as Mitsuba's
+    ``sph_to_dir`` (Dr.Jit's ``sphdir``) computes it."""
+    st, ct = dr.sincos(Float(theta))
+    sp, cp = dr.sincos(Float(phi))
+    return np.array([cp[0] * st[0], sp[0] * st[0], ct[0]], np.float64)
+
+
+def unit_angle_z(v: Array3f) -> Float:
+    """The angle between the unit vector v and +z (Dr.Jit's ``unit_angle_z``)."""
+    temp = dr.asin(0.5 * dr.sqrt(dr.square(v.x) + dr.square(v.y)
+                                 + dr.square(v.z - dr.copysign(1.0, v.z)))) * 2.0
+    return dr.select(v.z >= 0, temp, dr.pi - temp)
+
+
+def eval_sky(cos_theta: Float, gamma: Float, params: np.ndarray, rad: np.ndarray) -> Array3f:
+    """The sky's radiance per channel (Hošek and Wilkie 2012, eq. 9)."""
+    cos_gamma = dr.cos(gamma)
+    cos_gamma2 = dr.square(cos_gamma)
+    out = []
+    for p, r in zip(params.tolist(), rad.tolist()):
+        c1 = 1.0 + p[0] * dr.exp(p[1] / (cos_theta + 0.01))
+        chi = (1.0 + cos_gamma2) / dr.power(1.0 + p[8] * p[8] - 2.0 * p[8] * cos_gamma, 1.5)
+        c2 = (p[2] + p[3] * dr.exp(p[4] * gamma) + p[5] * cos_gamma2 + p[6] * chi
+              + p[7] * dr.safe_sqrt(cos_theta))
+        out.append(c1 * c2 * r)
+    return Array3f(*out)
+
+
+def eval_sun_complex(table: Float, cos_theta: Float, gamma: Float, sin_half_aperture: float,
+                     active) -> Array3f:
+    """The complex sun's RGB radiance (before scaling), the polynomial in the view
+    elevation and in cos ψ of Hošek and Wilkie 2013, as Mitsuba sums it."""
+    elevation = 0.5 * dr.pi - dr.acos(cos_theta)
+    pos = dr.minimum(UInt32(dr.floor(dr.cbrt(2.0 * elevation * dr.inv_pi) * SUN_SEGMENTS)),
+                     SUN_SEGMENTS - 1)
+    segment = Float(pos) / SUN_SEGMENTS
+    x = elevation - 0.5 * dr.pi * segment * segment * segment
+    ar2 = float(1.0 / (sin_half_aperture * sin_half_aperture))
+    sin_gamma = dr.sin(gamma)
+    cos_psi = dr.safe_sqrt(1.0 - ar2 * sin_gamma * sin_gamma)
+    base = pos * (3 * SUN_CTRL_PTS * SUN_LD_PARAMS)
+    x_pow = [Float(1.0), x, x * x, x * x * x]
+    psi_pow = [Float(1.0), cos_psi]
+    for _ in range(SUN_LD_PARAMS - 2):
+        psi_pow.append(psi_pow[-1] * cos_psi)
+    out = []
+    for ch in range(3):
+        acc = Float(0.0)
+        for k in range(SUN_CTRL_PTS):
+            for j in range(SUN_LD_PARAMS):
+                idx = (ch * SUN_CTRL_PTS + k) * SUN_LD_PARAMS + j
+                acc += x_pow[k] * psi_pow[j] * dr.gather(Float, table, base + idx, active)
+        out.append(acc)
+    return dr.select(active, Array3f(*out), 0.0)
+
+
+def load_table(values: np.ndarray) -> Float:
+    return device_array(Float, np.asarray(values, F32))
