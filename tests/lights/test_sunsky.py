@@ -15,7 +15,7 @@ from gptrace.lights import sunsky_model as model
 from gptrace.lights.sunsky import SunskyEmitter
 from gptrace.loader import load_dict, load_file, load_plugin
 
-from ..adapters import (ALPHA, EmitterAdapter, array3, columns, emitter_samples_both, interaction_at,
+from ..adapters import (ALPHA, EmitterAdapter, array3, chi2_p_value, columns, emitter_samples_both, interaction_at,
                         intersect_both, load_both, mi_interaction, numpy3, random_directions,
                         uniform, unit)
 
@@ -199,6 +199,10 @@ def test07_sampling_chi2(kw):
     em = scene.emitters.emitters[0]
     adapter = EmitterAdapter(scene, [0, 0, 0], toward=world_sun(em))
     assert adapter.chi2(res=(32, 16)) > ALPHA
+    d = adapter.sample(200_000)[2]
+    up = em.to_world.astype(np.float64)[:, 2]
+    hemisphere = lambda w: Float(np.where(numpy3(w) @ up >= 0, 1 / (2 * np.pi), 0.0))  # noqa: E731
+    assert chi2_p_value(d, hemisphere, (32, 16), adapter.frame) < 1e-6
 
 
 def test08_below_the_horizon_warns_and_is_black():
