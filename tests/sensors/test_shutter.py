@@ -73,3 +73,25 @@ def test04_the_film_banner_is_read_and_ignored():
     scene = load_dict({"type": "scene", "sensor": {
         "type": "perspective", "film": {"type": "hdrfilm", "banner": False}}})
     assert scene.film.size == (768, 576)
+
+
+def test05_the_light_tracer_draws_the_time_first():
+    """``ptracer`` draws the time as a light path's first sample where the shutter is
+    open (Mitsuba's ptracer): its image changes sample by sample and keeps its mean
+    (within 4 standard errors of 8 renders each)."""
+    from gptrace.loader import load_file, load_plugin
+    from gptrace.render import render
+    from gptrace.validation.suite import SCENES
+
+    def means(open_time):
+        scene = load_file(SCENES / "rect-light.xml", res=16)
+        scene.integrator = load_plugin({"type": "ptracer"}, "integrator")
+        scene.camera.shutter_open_time = open_time
+        images = [render(scene, spp=16, seed=s, min_passes=1).image for s in range(8)]
+        return images, [im.mean() for im in images]
+
+    closed, a = means(0.0)
+    opened, b = means(0.5)
+    assert not np.array_equal(closed[0], opened[0])
+    se = np.hypot(np.std(a, ddof=1), np.std(b, ddof=1)) / np.sqrt(8)
+    assert abs(np.mean(a) - np.mean(b)) < 4 * se, (np.mean(a), np.mean(b), se)
