@@ -29,7 +29,9 @@ four wavelengths of ``L(λ_i)`` times the sRGB matching functions at ``λ_i``, s
 ``MI_CIE_Y_NORMALIZATION``. Those sRGB matching functions are the CIE 1931 table mapped
 through Mitsuba's XYZ-to-sRGB matrix entry by entry (``CIE1932Tables::initialize``) and
 interpolated linearly like the CIE table (:func:`gptrace.core.spectrum.cie1931_xyz`), so
-this is the CIE 1931 XYZ estimate mapped to sRGB.
+this is the CIE 1931 XYZ estimate mapped to sRGB. The film stores these sRGB sums; its
+XYZ and luminance pixel formats are derived from them when it develops, as in the RGB
+variant (``src/films/hdrfilm.cpp``).
 
 **Input.** The kernels take Dr.Jit arrays and follow Mitsuba where a value is out of
 range (a density and matching functions of 0 outside [360, 830] nm): a kernel cannot
