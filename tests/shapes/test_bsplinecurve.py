@@ -71,21 +71,29 @@ def exact_hits(segs: np.ndarray, o: np.ndarray, d: np.ndarray, samples: int = 10
                 (c[:, 3] * dc[:, 3])[:, None] * dc[:, :3]
             return np.linalg.norm(w, axis=1) - c[:, 3], t, np.sum(n * d[lanes], 1)
 
-        every = np.arange(len(o))
+        # h <= 0 at every sample u of every ray: the curve at the samples once, then
+        # blocks of 128 samples for all rays together.
         us = np.linspace(0, 1, samples)
-        inside = np.stack([h(np.full(len(o), x), every)[0] <= 0 for x in us], 1)
-        for j in range(samples - 1):
-            lanes = np.flatnonzero(inside[:, j] != inside[:, j + 1])
-            if not len(lanes):
-                continue
-            lo, hi = np.full(len(lanes), us[j]), np.full(len(lanes), us[j + 1])
-            for _ in range(steps):
-                mid = 0.5 * (lo + hi)
-                same = (h(mid, lanes)[0] <= 0) == inside[lanes, j]
-                lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
-            res, t, dn = h(0.5 * (lo + hi), lanes)
-            ok = (np.abs(res) < 1e-6) & (t > 0) & (dn < 0) & (t < best[lanes])
-            best[lanes[ok]] = t[ok]
+        cu, dcu, _ = bspline(np.broadcast_to(seg, (samples, 4, 4)), us)
+        inside = np.empty((len(o), samples), bool)
+        for k in range(0, samples, 128):
+            c, dc = cu[k:k + 128], dcu[k:k + 128]
+            t = np.einsum("nmi,mi->nm", c[None, :, :3] - o[:, None], dc[:, :3]) / \
+                (d @ dc[:, :3].T)
+            w = o[:, None] + t[..., None] * d[:, None] - c[None, :, :3]
+            inside[:, k:k + 128] = np.linalg.norm(w, axis=-1) - c[None, :, 3] <= 0
+        # Every interval [u_j, u_j+1] where h changes sign, of every ray, bisected at once.
+        lanes, j = np.nonzero(inside[:, :-1] != inside[:, 1:])
+        if not len(lanes):
+            continue
+        lo, hi, start = us[j], us[j + 1], inside[lanes, j]
+        for _ in range(steps):
+            mid = 0.5 * (lo + hi)
+            same = (h(mid, lanes)[0] <= 0) == start
+            lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
+        res, t, dn = h(0.5 * (lo + hi), lanes)
+        ok = (np.abs(res) < 1e-6) & (t > 0) & (dn < 0)
+        np.minimum.at(best, lanes[ok], t[ok])
     return best
 
 
