@@ -381,7 +381,7 @@ def emitter_rows(mi, tmp) -> list[Row]:
     from tests.adapters import load_both, random_directions
     from tests.lights import (test_area, test_constant, test_directional,
                               test_directionalarea, test_envmap, test_point, test_projector,
-                              test_spot)
+                              test_spot, test_sunsky)
     rows = []
     r = Row("point", "emitter")
     for placement in ({"position": test_point.POSITION.tolist()},
@@ -440,6 +440,14 @@ def emitter_rows(mi, tmp) -> list[Row]:
         ours, theirs = load_both(mi, {"env": test_envmap.envmap(maps[name], **kw),
                                       "ball": test_envmap.BALL})
         emitter_case(mi, r, ours, theirs, test_envmap.RNG.uniform(-1.5, 1.5, (20_000, 3)))
+    rows.append(r)
+    r = Row("sunsky", "emitter", note="eval includes the sun's rim, where a float32 ulp of "
+            "the sun's direction moves a ray in or out of the disk (test_sunsky leaves it out)")
+    for k, case in enumerate(test_sunsky.CASES):
+        ours, theirs = load_both(mi, {"env": test_sunsky.sunsky(**case),
+                                      "ball": test_envmap.BALL})
+        rng = np.random.default_rng(10 + k)
+        emitter_case(mi, r, ours, theirs, rng.uniform(-1.5, 1.5, (20_000, 3)))
     rows.append(r)
     return rows
 
