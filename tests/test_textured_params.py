@@ -82,6 +82,9 @@ AUDIT = [
     ("emitter", "envmap", "scale", "float", {"filename": str(IMAGES / "sky.exr")}),
     ("emitter", "directional", "irradiance", "uniform", {}),
     ("emitter", "constant", "radiance", "uniform", {}),
+    ("emitter", "sunsky", "albedo", "uniform", {}),
+    *[("emitter", "sunsky", q, "float", {})
+      for q in ("sun_scale", "sky_scale", "sun_aperture")],  # turbidity: 0.5 is out of range
     ("phase", "hg", "g", "float", {}),
     ("medium", "homogeneous", "sigma_t", "constant volume", {}),
     ("medium", "homogeneous", "albedo", "volume", {}),
