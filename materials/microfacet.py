@@ -14,6 +14,11 @@ al., "Microfacet Models for Refraction through Rough Surfaces", EGSR 2007):
   Simpler and Exact Sampling Routine for the GGX Distribution of Visible Normals",
   2017), for Beckmann by Jakob's numerical inversion ("An Improved Visible Normal
   Sampling Routine for the Beckmann Distribution", 2014); or of ``D(m) cos θm``.
+  Jakob's routine inverts the exact distribution of visible normals, so Beckmann's
+  density takes the exact G1 of wi (:meth:`MicrofacetDistribution.visible_g1`) and the
+  BSDFs' weights the ratio of the two (``visible_weight``), where Mitsuba 3.9.1 takes the
+  approximation and biases its weights by up to 0.3% at grazing angles
+  (docs/mitsuba-findings.md, finding 14).
 
 Roughnesses below 1e-4 are clamped to 1e-4. ``αu`` is the roughness along the shading
 frame's ``s`` (local x), ``αv`` along ``t`` (local y).
@@ -21,12 +26,29 @@ frame's ``s`` (local x), ``αv`` along ``t`` (local y).
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 
 from gptrace.backend import Array2f, Array3f, Float, dr
 from gptrace.core.warp import square_to_uniform_disk_concentric
 
 BECKMANN, GGX = "beckmann", "ggx"
 INV_SQRT_PI = 1.0 / math.sqrt(math.pi)
+#: Set by :func:`mitsuba_visible_density`.
+_MITSUBA_DENSITY = False
+
+
+@contextmanager
+def mitsuba_visible_density():
+    """Inside it, Beckmann's visible-normal densities and weights take Mitsuba 3.9.1's
+    approximate G1 of wi (:meth:`MicrofacetDistribution.visible_g1`), which is not its
+    samples' density: for comparing pdfs and weights with Mitsuba's plugins lane by lane.
+    Read when a kernel is traced."""
+    global _MITSUBA_DENSITY
+    before, _MITSUBA_DENSITY = _MITSUBA_DENSITY, True
+    try:
+        yield
+    finally:
+        _MITSUBA_DENSITY = before
 
 
 def read_distribution(props, default_alpha: float = 0.1, anisotropic: bool = True):
@@ -94,6 +116,34 @@ class MicrofacetDistribution:
         # The back of a microfacet is invisible from the front, and vice versa.
         return dr.select(dr.dot(v, m) * v.z <= 0, 0.0, result)
 
+    def visible_g1(self, v: Array3f, m: Array3f) -> Float:
+        """The G1 of the density of visible normals that :meth:`sample` draws,
+        ``D(m) G1(v, m) |v·m| / cos θv``. For GGX it is :meth:`smith_g1`. For Beckmann
+        it is the exact ``1 / (1 + Λ)``, ``Λ = (erf(a) - 1) / 2 + exp(-a²) / (2 a √π)``
+        (Walter et al. 2007, eq. 25): Jakob's sampler inverts the exact distribution of
+        visible normals, while :meth:`smith_g1` is Walter et al.'s rational
+        approximation (eq. 27), 0.3% off at grazing angles. The BSDFs evaluate with the
+        approximation (Mitsuba's value) and weigh their samples by this density, whose
+        samples they are; Mitsuba 3.9.1 takes the approximation for both, which biases
+        its sample weights by the ratio of the two, -0.28% at 70° to +0.29% at 80° for
+        α = 0.3 (docs/mitsuba-findings.md, finding 14; :func:`mitsuba_visible_density`
+        gives its density for the pointwise tests)."""
+        if self.kind != BECKMANN or _MITSUBA_DENSITY:
+            return self.smith_g1(v, m)
+        xy_alpha_2 = dr.square(self.alpha_u * v.x) + dr.square(self.alpha_v * v.y)
+        a = dr.rsqrt(xy_alpha_2 / dr.square(v.z))
+        result = 2.0 / (1.0 + dr.erf(a) + dr.exp(-dr.square(a)) * INV_SQRT_PI / a)
+        result = dr.select(xy_alpha_2 == 0, 1.0, result)        # normal incidence
+        return dr.select(dr.dot(v, m) * v.z <= 0, 0.0, result)
+
+    def visible_weight(self, wi: Array3f, m: Array3f) -> Float:
+        """``smith_g1(wi, m) / visible_g1(wi, m)``: what is left of G1(wi) in the weight
+        ``f |cos θo| / pdf`` of a visible-normal sample (1 for GGX)."""
+        if self.kind != BECKMANN or _MITSUBA_DENSITY:
+            return Float(1.0)
+        return dr.select(dr.dot(wi, m) * wi.z <= 0, 0.0,
+                         self.smith_g1(wi, m) / self.visible_g1(wi, m))
+
     def G(self, wi: Array3f, wo: Array3f, m: Array3f) -> Float:
         """Separable Smith shadowing-masking ``G1(wi, m) G1(wo, m)``."""
         return self.smith_g1(wi, m) * self.smith_g1(wo, m)
@@ -102,7 +152,7 @@ class MicrofacetDistribution:
         """The density of :meth:`sample` (per solid angle of ``m``)."""
         result = self.eval(m)
         if self.sample_visible:
-            return result * self.smith_g1(wi, m) * dr.abs(dr.dot(wi, m)) / wi.z
+            return result * self.visible_g1(wi, m) * dr.abs(dr.dot(wi, m)) / wi.z
         return result * m.z
 
     def sample(self, wi: Array3f, u: Array2f) -> tuple[Array3f, Float]:
@@ -123,7 +173,7 @@ class MicrofacetDistribution:
         slope = Array2f(dr.fma(cos_phi, slope.x, -sin_phi * slope.y) * self.alpha_u,
                         dr.fma(sin_phi, slope.x, cos_phi * slope.y) * self.alpha_v)
         m = dr.normalize(Array3f(-slope.x, -slope.y, 1.0))
-        return m, self.eval(m) * self.smith_g1(wi, m) * dr.abs(dr.dot(wi, m)) / wi.z
+        return m, self.eval(m) * self.visible_g1(wi, m) * dr.abs(dr.dot(wi, m)) / wi.z
 
     def _sample_all(self, u: Array2f) -> tuple[Array3f, Float]:
         """``m`` with density ``D(m) cos θm`` (Walter et al. 2007, eqs. 28, 35)."""

@@ -69,7 +69,7 @@ class RoughConductor(BSDF):
                  conductor_fresnel(self, si, dr.dot(wi, h), ok) *
                  self.specular_reflectance.eval(si, ok))
         if self.sample_visible:
-            pdf = D * g1_wi / (4.0 * wi.z)
+            pdf = D * distr.visible_g1(wi, h) / (4.0 * wi.z)
         else:
             pdf = distr.pdf(wi, h) / (4.0 * dr.dot(wo, h))
         return dr.select(ok, value, 0.0), dr.select(ok, pdf, 0.0)
@@ -82,7 +82,7 @@ class RoughConductor(BSDF):
         wo = reflect(wi, m)
         ok &= (pdf_m != 0) & (wo.z > 0)
         if self.sample_visible:
-            weight = distr.smith_g1(wo, m)
+            weight = distr.smith_g1(wo, m) * distr.visible_weight(wi, m)
         else:
             weight = distr.G(wi, wo, m) * dr.dot(wi, m) / (wi.z * m.z)
         weight = (weight * conductor_fresnel(self, si, dr.dot(wi, m), ok) *

@@ -129,8 +129,9 @@ class RoughDielectric(GlassInterface):
         dwh_dwo = dr.select(reflected, dr.rcp(4.0 * dot_wo_m), dr.square(eta_o) * dot_wo_m /
                             dr.square(dot_wi_m + eta_o * dot_wo_m))
         if self.sample_visible:
-            # D G1(wi) |wi·m| / cos θi of the density cancels all of f but G1(wo).
-            weight *= distr.smith_g1(wo, m)
+            # D G1(wi) |wi·m| / cos θi of the density cancels all of f but G1(wo) (and,
+            # for Beckmann, the ratio of f's G1 to the density's: visible_weight).
+            weight *= distr.smith_g1(wo, m) * distr.visible_weight(dr.mulsign(wi, cos_i), m)
         else:
             # The density's D' cos θm of the widened lobe leaves D / D'. Mitsuba 3.9.1
             # drops that ratio, so its weight is not its f |cos θo| / pdf here; this is.

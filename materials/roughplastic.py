@@ -88,7 +88,7 @@ class RoughPlastic(Coating):
         g1_i = distr.smith_g1(wi, h)
         # The density of h, times the Jacobian 1 / (4 wo·h) of reflecting about it.
         if self.sample_visible:
-            pdf_specular = D * g1_i / (4.0 * wi.z)
+            pdf_specular = D * distr.visible_g1(wi, h) / (4.0 * wi.z)
         else:
             pdf_specular = D * h.z / (4.0 * dr.dot(wo, h))
         pdf = ps * pdf_specular + pd * square_to_cosine_hemisphere_pdf(wo)

@@ -11,6 +11,7 @@ import numpy as np
 from gptrace.backend import Array2f, Float, UInt32, dr
 from gptrace.loader import load_plugin
 from gptrace.materials.bsdf import BSDFTable
+from gptrace.materials.microfacet import mitsuba_visible_density
 
 from ..adapters import (array3, columns, local_interaction, mi_dict, numpy3,
                         random_directions, uniform, unit)
@@ -88,8 +89,9 @@ def sample_both(mi, ours, theirs, wi, u1, u2, uv):
     """gptrace's and Mitsuba's :class:`Samples` from ``wi`` (N, 3) at ``uv`` (N, 2) with
     the same ``u1`` (N,) and ``u2`` (N, 2)."""
     n = len(wi)
-    bs, weight = ours.sample(interaction(wi, uv), Float(np.float32(u1)),
-                             Array2f(*np.float32(u2).T))
+    with mitsuba_visible_density():   # Mitsuba's density of Beckmann's visible normals
+        bs, weight = ours.sample(interaction(wi, uv), Float(np.float32(u1)),
+                                 Array2f(*np.float32(u2).T))
     bs_m, weight_m = theirs.sample(mi.BSDFContext(), mi_interaction(mi, wi, uv),
                                    mi.Float(np.float32(u1)), mi.Point2f(*np.float32(u2).T))
     dr.eval(bs, weight, bs_m, weight_m)
@@ -107,7 +109,8 @@ def sample_both(mi, ours, theirs, wi, u1, u2, uv):
 def eval_pdf_both(mi, ours, theirs, wi, wo, uv):
     """gptrace's and Mitsuba's ((f |cos θo|) (N, 3), pdf (N,)) at (wi, wo, uv)."""
     n = len(wi)
-    value, pdf = ours.eval_pdf(interaction(wi, uv), array3(wo))
+    with mitsuba_visible_density():
+        value, pdf = ours.eval_pdf(interaction(wi, uv), array3(wo))
     value_m, pdf_m = theirs.eval_pdf(mi.BSDFContext(), mi_interaction(mi, wi, uv),
                                      mi.Vector3f(*np.float32(wo).T))
     dr.eval(value, pdf, value_m, pdf_m)

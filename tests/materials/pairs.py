@@ -20,6 +20,7 @@ import numpy as np
 from gptrace.backend import Array2f, UInt32, dr
 from gptrace.core.frame import Frame
 from gptrace.materials.bsdf import BSDFTable, importance_transport
+from gptrace.materials.microfacet import mitsuba_visible_density
 
 from ..adapters import array3, chi2_p_value, columns, local_interaction, numpy3, uniform, unit
 from ..agreement import DISCRETE, assert_agree, assert_same
@@ -110,7 +111,8 @@ def eval_pdf_both(mi, ours, theirs, both, wo):
     """(value (N, 3), pdf (N,)) of gptrace's and of Mitsuba's BSDF at the interactions
     ``both`` (of :func:`interactions`) and local directions ``wo``."""
     si, ref = both
-    value, pdf = ours.eval_pdf(si, array3(wo))
+    with mitsuba_visible_density():
+        value, pdf = ours.eval_pdf(si, array3(wo))
     ref_value, ref_pdf = theirs.eval_pdf(mi.BSDFContext(), ref, mi.Vector3f(*np.float32(wo).T))
     dr.eval(value, pdf, ref_value, ref_pdf)
     n = len(wo)
@@ -124,7 +126,8 @@ def sample_both(mi, ours, theirs, both, seed: int = 5):
     si, ref = both
     n = dr.width(si.wi)
     u1, u2 = uniform(n, seed)
-    bs, weight = ours.sample(si, u1, u2)
+    with mitsuba_visible_density():
+        bs, weight = ours.sample(si, u1, u2)
     ref_bs, ref_weight = theirs.sample(mi.BSDFContext(), ref, mi.Float(np.asarray(u1)),
                                        mi.Point2f(np.asarray(u2.x), np.asarray(u2.y)))
     dr.eval(bs, weight, ref_bs, ref_weight)
@@ -163,12 +166,20 @@ def mi_interaction(mi, wi, uv=None):
     return si
 
 
+@contextlib.contextmanager
+def _mitsubas(importance: bool):
+    with mitsuba_visible_density(), \
+            (importance_transport() if importance else contextlib.nullcontext()):
+        yield
+
+
 def transport(mi, importance: bool):
-    """(gptrace's transport-mode context, Mitsuba's BSDFContext) for radiance, or for
-    importance (``importance``)."""
+    """(gptrace's context, Mitsuba's BSDFContext) for radiance, or for importance
+    (``importance``); gptrace's with Mitsuba's densities of Beckmann's visible normals
+    (``mitsuba_visible_density``), so that pdfs and weights compare lane by lane."""
     if importance:
-        return importance_transport(), mi.BSDFContext(mi.TransportMode.Importance)
-    return contextlib.nullcontext(), mi.BSDFContext()
+        return _mitsubas(True), mi.BSDFContext(mi.TransportMode.Importance)
+    return _mitsubas(False), mi.BSDFContext()
 
 
 def eval_pdf_local(mi, ours, theirs, wi, wo, uv=None, importance: bool = False):

@@ -12,6 +12,7 @@ from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 from gptrace.materials.bsdf import BSDFTable
 from gptrace.materials.ior import CONDUCTORS
+from gptrace.materials.microfacet import mitsuba_visible_density
 from gptrace.materials.roughconductor import RoughConductor
 
 from ..adapters import ALPHA, BSDFAdapter, array3, numpy3, uniform, unit
@@ -95,7 +96,8 @@ def test02_matches_mitsuba(mi, case):
     # rounding of h = normalize(wi + wo) against m (~1e-7), which a lobe as narrow as
     # α = 1e-3 turns into percents of its density: checked for the others.
     if case != "tiny-alpha":
-        v, p = ours.eval_pdf(local_at(wi[ok]), array3(s["wo"][ok]))
+        with mitsuba_visible_density():   # the density sample_local's samples report
+            v, p = ours.eval_pdf(local_at(wi[ok]), array3(s["wo"][ok]))
         assert_agree(np.asarray(p), s["pdf"][ok], 2e-4, 0, "sampled pdf", DISCRETE,
                      against="eval_pdf")
         assert_agree(numpy3(v) / s["pdf"][ok, None], s["weight"][ok], 2e-4, 1e-6,
