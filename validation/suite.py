@@ -391,6 +391,8 @@ SUITE: list[Entry] = [
            ["heterogeneous", "sggx", "gridvolume", "null", "cube", "rectangle", "area",
             "constant", "orthographic"], {"max_depth": 2}))],
     Entry("medium-sggx", "medium-sggx.xml", ["volpath", "heterogeneous", "sggx", "gridvolume"],
+          full_only="a known issue of Mitsuba's whose quick run takes 10 s; sggx is "
+                    "validated in the quick suite by medium-sggx-single",
           known_issue="Mitsuba 3.9.1's sggx samples normals from R S R^T, not R^T S R (R: the "
                       "frame of wi), so its samples follow its density only for wi = +-z "
                       "(white furnace: Mitsuba 0.971 for the exact 1, gptrace 1.0002); "
@@ -435,7 +437,10 @@ SUITE: list[Entry] = [
             f"../shared/scenes/mi-tests-media/tests/scenes/participating_media/test_{scene}.xml",
             ["moment", integrator, "perspective", "hdrfilm", "independent", "box", "obj",
              "envmap", "isotropic"] + plugins,
-            params={"integrator": integrator} if suffix else {})
+            params={"integrator": integrator} if suffix else {},
+            full_only=("volpathmis on the grid of the volpath entry before it, 13 s a quick "
+                       "run; volpathmis-grid validates it in the quick suite")
+            if scene.startswith("hetero") and suffix else None)
       for scene, suffix, integrator, plugins in (
           ("homo_dielectric_envmap_volpath", "", "volpath", ["homogeneous", "dielectric"]),
           ("homo_dielectric_envmap_volpath", "-volpathmis", "volpathmis",
