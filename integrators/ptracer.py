@@ -110,13 +110,6 @@ class ParticleTracerIntegrator(Integrator):
         return (0.0, 0.0, 0.0) if m is None else m[:3, 3]
 
     @staticmethod
-    def time_sample(scene, sampler) -> None:
-        """The light path's time, Mitsuba's first draw of a light path where the
-        camera's shutter is open a while: nothing moves, so only its dimension counts."""
-        if scene.camera.shutter_open_time > 0:
-            sampler.next_1d()
-
-    @staticmethod
     def sensor_sample(scene, sampler):
         """The camera's aperture sample, drawn only for a camera that reads one."""
         return sampler.next_2d() if scene.camera.needs_aperture_sample else None
@@ -152,7 +145,7 @@ class ParticleTracerIntegrator(Integrator):
         # Le cos θ We / (p_A d²); of the environment by direction from the camera's
         # position, Le We / p_ω (its p_A = p_ω / d²). Delta lights: none.
         if dr.hint(not self.hide_emitters, mode="scalar"):
-            self.time_sample(scene, sampler)
+            scene.camera.draw_time(sampler)   # Mitsuba's first draw
             p, n_e, Le, surface = scene.emitters.sample_visible(
                 sampler.next_1d(), sampler.next_2d(), self.camera_position(scene.camera))
             u = self.sensor_sample(scene, sampler)
@@ -163,7 +156,7 @@ class ParticleTracerIntegrator(Integrator):
             block.put(pos, Le * dr.select(surface, cos_theta, 1.0) * sensor_weight, seen)
 
         # --------------------- Configure loop state ----------------------
-        self.time_sample(scene, sampler)
+        scene.camera.draw_time(sampler)   # Mitsuba's first draw
         ray, throughput = scene.emitters.sample_ray(sampler.next_1d(), sampler.next_2d(),
                                                     sampler.next_2d())  # α: Le cos / (p_A p_ω)
         n = dr.width(ray.o)

@@ -114,8 +114,7 @@ def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
     # The aperture sample is the path's second 2D sample, drawn only for sensors that
     # read one (gptrace/sensors/sensor.py), as in Mitsuba.
     aperture = sampler.next_2d() if camera.needs_aperture_sample else None
-    if camera.shutter_open_time > 0:
-        sampler.next_1d()   # the ray's time, Mitsuba's third draw: nothing moves
+    camera.draw_time(sampler)   # the ray's time, Mitsuba's third draw
     ray, weight = camera.sample(film.film_uv(pos), aperture)
     if hasattr(scene.integrator, "sample_aovs"):
         L, valid, aovs = scene.integrator.sample_aovs(scene, sampler, ray)

@@ -60,13 +60,20 @@ class Sensor(Plugin):
         self.sampler.set_film_size(*self.film.size)
         # Mitsuba's shutter: the time of a ray is drawn in [open, close]. Nothing in a
         # Mitsuba 3.9.1 scene moves (it has no animated transforms), so the time only
-        # takes its sampler dimension (``shutter_open_time``, drawn by the render loop).
+        # takes its sampler dimension (:meth:`draw_time`).
         self.shutter_open = props.float("shutter_open", 0.0)
         close = props.float("shutter_close", 0.0)
         if close < self.shutter_open:
             raise props.error(f"the shutter closes ('shutter_close' {close:g}) before it "
                               f"opens ('shutter_open' {self.shutter_open:g})")
         self.shutter_open_time = close - self.shutter_open
+
+    def draw_time(self, sampler) -> None:
+        """Draw the ray's time where the shutter is open a while (Mitsuba's 1D time
+        sample): nothing moves, so only its sampler dimension counts. The render loop
+        draws it after the film and aperture samples, the light tracer first."""
+        if self.shutter_open_time > 0:
+            sampler.next_1d()
 
     @property
     def width(self) -> int:
