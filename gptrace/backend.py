@@ -226,6 +226,8 @@ UInt32 = _m.UInt
 Int64 = _m.Int64
 Float64 = _m.Float64
 Bool = _m.Bool
+Array0f = _m.Array0f   # the empty array: a variant's absent wavelengths
+Array1f = _m.Array1f
 Array2f = _m.Array2f
 Array3f = _m.Array3f
 Array4f = _m.Array4f
@@ -234,8 +236,8 @@ Array3u = _m.Array3u
 PCG32 = _m.PCG32
 
 __all__ = [
-    "dr", "NAME", "Float", "Float64", "Int32", "UInt32", "Int64", "Bool", "Array2f", "Array3f",
-    "Array4f", "ArrayXf", "Array3u", "PCG32", "device_array",
+    "dr", "NAME", "Float", "Float64", "Int32", "UInt32", "Int64", "Bool", "Array0f", "Array1f",
+    "Array2f", "Array3f", "Array4f", "ArrayXf", "Array3u", "PCG32", "device_array",
 ]
 
 

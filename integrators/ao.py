@@ -55,7 +55,8 @@ class AOIntegrator(Integrator):
         while dr.hint(i < self.shading_samples, label="ao_samples"):
             wo, _ = cosine_hemisphere_facing(si, sampler.next_2d())
             probe = si.spawn_ray(si.to_world(wo))
-            probe = Ray(probe.o, probe.d, Float(self.max_distance))
+            probe = Ray(probe.o, probe.d, Float(self.max_distance), probe.time,
+                        probe.wavelengths)
             blocked = scene.ray_test(probe, active)
             unoccluded = dr.select(active & ~blocked, unoccluded + 1.0, unoccluded)
             i += 1

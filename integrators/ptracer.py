@@ -156,9 +156,10 @@ class ParticleTracerIntegrator(Integrator):
             block.put(pos, Le * dr.select(surface, cos_theta, 1.0) * sensor_weight, seen)
 
         # --------------------- Configure loop state ----------------------
-        scene.camera.draw_time(sampler)   # Mitsuba's first draw
+        time = scene.camera.draw_time(sampler)   # Mitsuba's first draw
         ray, throughput = scene.emitters.sample_ray(sampler.next_1d(), sampler.next_2d(),
                                                     sampler.next_2d())  # α: Le cos / (p_A p_ω)
+        ray.time = time
         n = dr.width(ray.o)
         eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
         depth = dr.full(UInt32, 1, n)              # vertices of the path, y₀ included

@@ -88,7 +88,8 @@ class VolpathIntegrator(Integrator):
         specular_chain = dr.full(Bool, not self.hide_emitters, n)  # only delta vertices so far
         valid_ray = dr.full(Bool, not self.hide_emitters and scene.emitters.env >= 0, n)
         active = dr.full(Bool, True, n) & Bool(active)
-        ray = Ray(ray.o, ray.d, dr.full(Float, 1.0, n) * ray.maxt)
+        ray = Ray(ray.o, ray.d, dr.full(Float, 1.0, n) * ray.maxt, ray.time,
+                  ray.wavelengths)
 
         while dr.hint(active, label="volpath"):
             # -------------------- Stopping criterion --------------------
@@ -152,7 +153,8 @@ class VolpathIntegrator(Integrator):
                 wo, phase_weight, phase_pdf = media.phase_sample(
                     medium, mei, sampler.next_1d(), sampler.next_2d(), act_scatter)
                 act_scatter &= phase_pdf > 0
-                ray = dr.select(act_scatter, Ray(mei.p, wo, Float(LARGEST)), ray)
+                scattered = Ray(mei.p, wo, Float(LARGEST), ray.time, ray.wavelengths)
+                ray = dr.select(act_scatter, scattered, ray)
                 needs_intersection |= act_scatter
                 last_scatter_pdf = dr.select(act_scatter, phase_pdf, last_scatter_pdf)
                 throughput = dr.select(act_scatter, throughput * phase_weight, throughput)

@@ -116,7 +116,8 @@ class VolpathMisIntegrator(Integrator):
         specular_chain = dr.full(Bool, not self.hide_emitters, n)
         valid_ray = dr.full(Bool, not self.hide_emitters and scene.emitters.env >= 0, n)
         active = dr.full(Bool, True, n) & Bool(active)
-        ray = Ray(ray.o, ray.d, dr.full(Float, 1.0, n) * ray.maxt)
+        ray = Ray(ray.o, ray.d, dr.full(Float, 1.0, n) * ray.maxt, ray.time,
+                  ray.wavelengths)
 
         while dr.hint(active, label="volpathmis"):
             # -------------------- Stopping criterion --------------------
@@ -192,7 +193,8 @@ class VolpathMisIntegrator(Integrator):
                 p_over_f_nee = select(act_scatter, p_over_f, p_over_f_nee)
                 wo, phase_weight, phase_pdf = media.phase_sample(
                     medium, mei, sampler.next_1d(), sampler.next_2d(), act_scatter)
-                ray = dr.select(act_scatter, Ray(mei.p, wo, Float(LARGEST)), ray)
+                scattered = Ray(mei.p, wo, Float(LARGEST), ray.time, ray.wavelengths)
+                ray = dr.select(act_scatter, scattered, ray)
                 needs_intersection |= act_scatter
                 phase_val = phase_weight * phase_pdf
                 p_over_f = update(p_over_f, phase_pdf, phase_val, act_scatter)

@@ -8,13 +8,16 @@ Conventions (Mitsuba's, ``include/mitsuba/render/interaction.h``):
 - ``flip_normals`` has already been applied to ``n`` and the shading frame;
 - ``wi`` is in the local shading frame and points back along the incoming ray, away from
   the surface. For a ray that hits nothing the shading frame is the world frame, so
-  ``wi`` is then ``-ray.d`` in world coordinates.
+  ``wi`` is then ``-ray.d`` in world coordinates;
+- ``time`` and ``wavelengths`` are the ray's (:mod:`gptrace.core.ray`), and rays spawned
+  from the interaction carry them on.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 from ..backend import Array2f, Array3f, Bool, Float, UInt32, dr
+from . import variant
 from .frame import Frame, coordinate_system
 from .ray import Ray, spawn_ray, spawn_ray_to
 
@@ -31,6 +34,7 @@ class Interaction:
         return spawn_ray_to(self.p, self.n, target)
 
 
+@variant.carries_wavelengths
 @dataclass
 class SurfaceInteraction:
     valid: Bool = field(default_factory=Bool)       # the ray hit a surface
@@ -46,9 +50,12 @@ class SurfaceInteraction:
     prim: UInt32 = field(default_factory=UInt32)    # triangle index within the scene's meshes
     # (or, on an instance, within its group's meshes)
     instance: UInt32 = field(default_factory=UInt32)  # the instance hit (InstanceSet index)
+    time: Float = field(default_factory=lambda: Float(0.0))       # the ray's time
+    wavelengths: object = field(default_factory=variant.no_wavelengths)  # the ray's
     DRJIT_STRUCT = {"valid": Bool, "t": Float, "p": Array3f, "n": Array3f,
                     "sh_frame": Frame, "uv": Array2f, "dp_du": Array3f, "dp_dv": Array3f,
-                    "wi": Array3f, "shape": UInt32, "prim": UInt32, "instance": UInt32}
+                    "wi": Array3f, "shape": UInt32, "prim": UInt32, "instance": UInt32,
+                    "time": Float, "wavelengths": None}   # the variant's Wavelength
 
     def to_world(self, v: Array3f) -> Array3f:
         return self.sh_frame.to_world(v)
@@ -57,10 +64,10 @@ class SurfaceInteraction:
         return self.sh_frame.to_local(v)
 
     def spawn_ray(self, d: Array3f) -> Ray:
-        return spawn_ray(self.p, self.n, d)
+        return spawn_ray(self.p, self.n, d, self.time, self.wavelengths)
 
     def spawn_ray_to(self, target: Array3f) -> Ray:
-        return spawn_ray_to(self.p, self.n, target)
+        return spawn_ray_to(self.p, self.n, target, self.time, self.wavelengths)
 
 
 def shading_frame(sh_n: Array3f, dp_du: Array3f) -> Frame:

@@ -31,6 +31,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ..backend import Array3f, Array3u, Float, UInt32, dr
+from ..core import variant
+from ..core.wavelengths import sample_wavelengths, spectrum_to_srgb
 from ..films.hdrfilm import ALPHA
 from .accumulator import Accumulator
 from .budget import Budget, BudgetState
@@ -98,6 +100,17 @@ def _trace_splats(scene, seed: UInt32, spp: int, offset: UInt32):
     return buffers, counts
 
 
+def film_rgb(L, wavelengths) -> Array3f:
+    """The linear sRGB a film receives for a sample's spectrum ``L`` (already weighted
+    by its wavelengths' density), as Mitsuba's ``render_sample``: a spectral sample
+    through ``spectrum_to_srgb``, a mono one as the grey ``(L, L, L)``."""
+    if variant.is_spectral():
+        return spectrum_to_srgb(L, wavelengths)
+    if variant.is_mono():
+        return Array3f(L.x, L.x, L.x)
+    return Array3f(L)
+
+
 def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
     """The device side of a pass (two kernels: the paths, then the film's sums with the
     bad-sample counts): its film buffers and its per-pixel counts of bad samples."""
@@ -114,15 +127,21 @@ def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
     # The aperture sample is the path's second 2D sample, drawn only for sensors that
     # read one (gptrace/sensors/sensor.py), as in Mitsuba.
     aperture = sampler.next_2d() if camera.needs_aperture_sample else None
-    camera.draw_time(sampler)   # the ray's time, Mitsuba's third draw
+    time = camera.draw_time(sampler)   # the ray's time, Mitsuba's third draw
+    # The spectral variant's wavelengths: one more 1D sample (Mitsuba's render_sample).
+    wavelength_u = sampler.next_1d() if variant.is_spectral() else None
     ray, weight = camera.sample(film.film_uv(pos), aperture)
+    ray.time = time
+    if wavelength_u is not None:
+        ray.wavelengths, wavelength_weight = sample_wavelengths(wavelength_u)
+        weight = wavelength_weight if weight is None else wavelength_weight * weight
     if hasattr(scene.integrator, "sample_aovs"):
         L, valid, aovs = scene.integrator.sample_aovs(scene, sampler, ray)
     else:
         (L, valid), aovs = scene.integrator.sample(scene, sampler, ray), []
     if weight is not None:   # a meter's factor (the radiance, not the AOVs, as Mitsuba)
-        L = Array3f(L) * weight
-    L, masks = _scrub(Array3f(L))
+        L = L * weight
+    L, masks = _scrub(film_rgb(L, ray.wavelengths))
     # Mitsuba's alpha: valid as 1 or 0, filtered like the radiance.
     aovs = list(aovs) + ([dr.select(valid, 1.0, 0.0)] if film.alpha else [])
     aovs = aovs + [Float(0.0)] * (-len(aovs) % 3)

@@ -77,8 +77,7 @@ class BatchSensor(Sensor):
         for k, s in enumerate(self.sensors[1:], start=1):
             ray_k, weight_k = s.sample(local, aperture_uv)
             here = index == k
-            ray = Ray(dr.select(here, ray_k.o, ray.o), dr.select(here, ray_k.d, ray.d),
-                      dr.select(here, ray_k.maxt, ray.maxt))
+            ray = dr.select(here, ray_k, ray)
             if weight is not None or weight_k is not None:
                 weight = dr.select(here, Float(1.0 if weight_k is None else weight_k),
                                    Float(1.0 if weight is None else weight))

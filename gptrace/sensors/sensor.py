@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from gptrace import registry
-from gptrace.backend import Array2f
+from gptrace.backend import Array2f, Float, dr
 from gptrace.core.ray import Ray
 from gptrace.plugin import Plugin
 
@@ -58,9 +58,7 @@ class Sensor(Plugin):
         self.film = film or props.ctx.build({"type": "hdrfilm"}, "film", "film")
         self.sampler = sampler or props.ctx.build({"type": "independent"}, "sampler", "sampler")
         self.sampler.set_film_size(*self.film.size)
-        # Mitsuba's shutter: the time of a ray is drawn in [open, close]. Nothing in a
-        # Mitsuba 3.9.1 scene moves (it has no animated transforms), so the time only
-        # takes its sampler dimension (:meth:`draw_time`).
+        # Mitsuba's shutter: the time of a ray is drawn in [open, close] (:meth:`draw_time`).
         self.shutter_open = props.float("shutter_open", 0.0)
         close = props.float("shutter_close", 0.0)
         if close < self.shutter_open:
@@ -68,12 +66,14 @@ class Sensor(Plugin):
                               f"opens ('shutter_open' {self.shutter_open:g})")
         self.shutter_open_time = close - self.shutter_open
 
-    def draw_time(self, sampler) -> None:
-        """Draw the ray's time where the shutter is open a while (Mitsuba's 1D time
-        sample): nothing moves, so only its sampler dimension counts. The render loop
-        draws it after the film and aperture samples, the light tracer first."""
+    def draw_time(self, sampler):
+        """The ray's time (a ``Float``): ``shutter_open``, plus Mitsuba's 1D time sample
+        times the shutter's interval where it is open a while. The render loop draws it
+        after the film and aperture samples, the light tracer first. Nothing in a scene
+        moves; the time reaches time-dependent emitters (``timed_sunsky``)."""
         if self.shutter_open_time > 0:
-            sampler.next_1d()
+            return dr.fma(sampler.next_1d(), self.shutter_open_time, self.shutter_open)
+        return Float(self.shutter_open)
 
     @property
     def width(self) -> int:

@@ -114,7 +114,8 @@ class ShapeGroup:
                                                           on_mesh | (on_instance & ~analytic)),
                                                  prim, 0),
                                   instance=instance if on_instance is None else
-                                  dr.select(valid & on_instance, instance, 0))
+                                  dr.select(valid & on_instance, instance, 0),
+                                  time=ray.time, wavelengths=ray.wavelengths)
 
     def occluded(self, ray, active=True) -> Bool:
         """Whether anything lies along ``ray`` within (0, ray.maxt)."""
