@@ -1,31 +1,34 @@
-"""gptrace.core.srgb_model (Jakob and Hanika 2019 through colour-science) against
-Mitsuba 3.9.1's ``llvm_ad_spectral``: its ``srgb`` spectrum plugin, its
-``srgb_model_eval`` and its ``d65`` plugin with a colour (the emitters' upsampling).
+"""gptrace.core.srgb_model (Jakob and Hanika 2019, the coefficient table gptrace fits)
+against Mitsuba 3.9.1's ``llvm_ad_spectral``: its table ``data/srgb.coeff``, its
+``srgb_model_fetch`` and ``srgb`` spectrum plugin, its ``srgb_model_eval`` and its ``d65``
+plugin with a colour (the emitters' upsampling); and against colour-science's fit of the
+same paper.
 
-Measured (``python -m pytest -q tests/test_srgb_model.py``, an AVX-512 Xeon), spectra at
-96 wavelengths over 360..830 nm:
+Measured (``python -m pytest -q tests/test_srgb_model.py``, an AVX-512 Xeon):
 
-- eight random sRGB colours (seed 11): gptrace's fitted spectra and Mitsuba's tabulated
-  ones differ by at most 8.9e-3; the colour each spectrum integrates back to (Mitsuba's
-  RGB-variant rule, :func:`gptrace.core.spectrum.spectrum_to_rgb`) is within 2.6e-3 of
-  the target for gptrace's fit, 1.3e-3 for Mitsuba's table;
-- the corners red, blue and yellow: the spectra differ by up to 0.21 (blue: the
-  sigmoid's edge is steep and the fit's optimum shallow, so the edges lie a few nm
-  apart), yet both integrate back to the corner within 3.1e-3 (gptrace) and 1.8e-3
-  (Mitsuba), and to within 1.4e-3 of each other;
-- greys: coefficients and spectra equal to Mitsuba's (closed form);
+- the whole table (``CoefficientTable.fit_all``): entries equal Mitsuba's to a median
+  relative 1.3e-6; 24 random chains (1,536 colours): spectra within 1.4e-6 (median);
+  6.6% of the entries, saturated colours at the gamut's edge where the optimum is flat,
+  have spectra further apart, whose colours still agree within 3.2e-3;
+- 20 random colours: coefficients within 6.7e-6 (relative) of Mitsuba's fetch; spectra
+  at 96 wavelengths within 1.2e-5 of Mitsuba's ``srgb`` plugin (eight random colours,
+  seed 11), within 4.3e-4 at the saturated corners;
+- greys: closed form, equal to Mitsuba's;
 - ``srgb_model_eval`` with Mitsuba's coefficients: bit-identical on 16000 wavelengths;
-- emitters (1000 x 4 random wavelengths): largest relative difference 1.7e-3 for rgb
-  (2, 1, 0.5), 3.6e-3 for (0.2, 0.01, 0.3), 2.0e-7 for the grey 10; 1.3e-2 for the
-  saturated (0.3, 5, 0.1), not tested.
-
-A fit costs about 0.5 s, so the test fits eight random colours and three corners.
+- emitters (1000 x 4 random wavelengths): relative difference to Mitsuba's ``d65``
+  with a colour at most 2.5e-5;
+- colour-science's ``find_coefficients_Jakob2019`` (needs SciPy): its spectra for two
+  colours within 8.5e-4 of gptrace's (its quadrature and optimiser differ).
 """
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from gptrace.core import spectrum
-from gptrace.core.srgb_model import EmissionSpectrum, srgb_model_eval, srgb_model_fetch
+from gptrace.core.color import SRGB_TO_XYZ
+from gptrace.core.srgb_model import (CoefficientTable, EmissionSpectrum, srgb_model_eval,
+                                     srgb_model_fetch)
 from tests.spectral_mitsuba import mi_spectral, spectral_si  # noqa: F401  (fixture)
 
 WL = np.linspace(spectrum.CIE_MIN, spectrum.CIE_MAX, 96).reshape(-1, 4)
@@ -47,13 +50,78 @@ def integrated(values):
     return spectrum.spectrum_to_rgb(WL.ravel(), values.ravel())
 
 
+def mitsubas_table(mi):
+    """Mitsuba's ``data/srgb.coeff``: (scale (64,), data (3, 64, 64, 64, 3))."""
+    raw = (Path(mi.__file__).parent / "data" / "srgb.coeff").read_bytes()
+    assert raw[:4] == b"SPEC"
+    res = int(np.frombuffer(raw[4:8], np.uint32)[0])
+    scale = np.frombuffer(raw[8:8 + 4 * res], np.float32)
+    data = np.frombuffer(raw[8 + 4 * res:8 + 4 * res + 36 * res ** 3], np.float32)
+    return scale, data.reshape(3, res, res, res, 3)
+
+
+def test_table_chains_equal_mitsubas(mi_spectral):
+    scale, data = mitsubas_table(mi_spectral)
+    table = CoefficientTable(persist=False)
+    assert np.abs(table.scale - scale).max() <= 2.4e-7          # float32 rounding
+    rng = np.random.default_rng(10)
+    chains = np.stack([rng.integers(0, 3, 24), rng.integers(0, 64, 24),
+                       rng.integers(0, 64, 24)], axis=1)
+    table.fit_chains(chains)
+    l, j, i = chains.T
+    mine = table.data[l, :, j, i].reshape(-1, 3)   # every brightness of each chain
+    ref = data[l, :, j, i].reshape(-1, 3)
+    lam = WL.ravel().astype(np.float64)
+
+    def spectra(c):   # the model's R(λ) of many coefficients, in numpy
+        v = (c[:, :1] * lam + c[:, 1:2]) * lam + c[:, 2:3]
+        return 0.5 + 0.5 * v / np.sqrt(1.0 + v * v)
+
+    a, b = spectra(mine.astype(np.float64)), spectra(ref.astype(np.float64))
+    gap = np.abs(a - b).max(axis=1)
+    far = gap > 1e-4
+    colour_gap = np.abs(np.stack([spectrum.spectrum_to_rgb(lam, v) for v in a[far]])
+                        - np.stack([spectrum.spectrum_to_rgb(lam, v) for v in b[far]]))
+    assert np.median(gap) <= 1e-5                              # measured 1.4e-6
+    # Saturated colours near the gamut's edge: the optimum is flat and steep-edged
+    # spectra lie far apart yet have the same colour (metamers of each other).
+    assert np.mean(far) <= 0.12                                # measured 0.066
+    assert colour_gap.max() <= 1e-2                            # measured 3.2e-3
+
+
+def test_fetch_equals_mitsubas(mi_spectral):
+    mi = mi_spectral
+    rgb = np.random.default_rng(1).random((20, 3))
+    mine = srgb_model_fetch(rgb)
+    ref = np.array([np.asarray(mi.srgb_model_fetch(mi.ScalarColor3f(*map(float, c))))
+                    for c in rgb])
+    assert np.abs(mine / ref - 1).max() <= 1e-4                # measured 6.7e-6
+
+
+def test_colour_sciences_fit_gives_the_same_spectra():
+    pytest.importorskip("scipy")
+    from colour import MultiSpectralDistributions, SpectralDistribution
+    from colour.recovery import find_coefficients_Jakob2019
+
+    wl = np.linspace(spectrum.CIE_MIN, spectrum.CIE_MAX, spectrum.CIE_SAMPLES)
+    cmfs = MultiSpectralDistributions(spectrum.cie1931_table().astype(np.float64).T, wl,
+                                      labels=("x_bar", "y_bar", "z_bar"))
+    d65 = SpectralDistribution(spectrum.cie_d65(wl), wl)
+    worst = 0.0
+    for rgb in ([0.8, 0.3, 0.1], [0.1, 0.5, 0.9]):
+        xyz = np.asarray(SRGB_TO_XYZ) @ np.asarray(rgb)
+        theirs, _ = find_coefficients_Jakob2019(xyz, cmfs, d65)
+        worst = max(worst, np.abs(ours(srgb_model_fetch(rgb)) - ours(theirs)).max())
+    assert worst <= 0.01                                       # measured 8.5e-4
+
+
 def test_random_colours_match_mitsubas_spectra(mi_spectral):
     mi = mi_spectral
     for rgb in np.random.default_rng(11).random((8, 3)):
         mine = ours(srgb_model_fetch(rgb))
         ref = mitsubas(mi, {"type": "srgb", "color": rgb.tolist()})
-        assert np.abs(mine - ref).max() <= 0.03                # measured 8.9e-3
-        assert np.abs(integrated(mine) - rgb).max() <= 8e-3    # measured 2.6e-3
+        assert np.abs(mine - ref).max() <= 1e-4                # measured 1.2e-5
+        assert np.abs(integrated(mine) - rgb).max() <= 8e-3    # measured 1.3e-3
 
 
 @pytest.mark.parametrize("rgb", [(1, 0, 0), (0, 0, 1), (1, 1, 0)])
@@ -61,9 +129,8 @@ def test_saturated_corners_integrate_to_their_colour(mi_spectral, rgb):
     mi = mi_spectral
     mine = ours(srgb_model_fetch(rgb))
     ref = mitsubas(mi, {"type": "srgb", "color": list(rgb)})
-    assert np.abs(mine - ref).max() <= 0.4                     # measured 0.21 (blue)
-    assert np.abs(integrated(mine) - rgb).max() <= 1e-2        # measured 3.1e-3
-    assert np.abs(integrated(mine) - integrated(ref)).max() <= 6e-3   # measured 1.4e-3
+    assert np.abs(mine - ref).max() <= 4e-3                    # measured 4.3e-4 (yellow)
+    assert np.abs(integrated(mine) - rgb).max() <= 1e-2        # measured 1.8e-3
 
 
 @pytest.mark.parametrize("g", [0.0, 0.01, 0.2, 0.5, 0.77, 0.99, 1.0])
@@ -98,7 +165,7 @@ def test_emission_matches_mitsubas_d65_colour(mi_spectral, rgb):
     mine = np.array([np.asarray(v, np.float64) for v in e.eval(wl)]).T
     ref = mitsubas(mi, {"type": "d65", "color": list(rgb)}, wl)
     big = ref > 1e-3 * ref.max()
-    assert np.abs(mine[big] / ref[big] - 1).max() <= 2e-2      # measured 3.6e-3
+    assert np.abs(mine[big] / ref[big] - 1).max() <= 1e-3      # measured 2.5e-5
     assert e.scale == float(np.float32(2) * np.float32(max(rgb)))   # float32, as Mitsuba
 
 

@@ -25,6 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
+from gptrace.core import cache
+
 #: The most bytes the cache folder keeps.
 MAX_BYTES = 2 << 30
 #: The arrays of an entry (see ``bvh_layout``) and its scalars.
@@ -40,11 +42,7 @@ def enabled() -> bool:
 
 def folder() -> Path:
     """The cache folder (not created)."""
-    root = os.environ.get("GPTRACE_CACHE_DIR")
-    if not root:
-        base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-        root = Path(base) / "gptrace"
-    return Path(root) / "bvh"
+    return cache.folder("bvh")
 
 
 def _code() -> str:

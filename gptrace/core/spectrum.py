@@ -135,6 +135,11 @@ def _table_lerp(table: np.ndarray, w: np.ndarray) -> np.ndarray:
     return np.where(active, w0 * v0 + w1 * v1, 0.0)
 
 
+def d65_table() -> np.ndarray:
+    """(95,) float32 D65 relative spectral power at 360, 365, ..., 830 nm (unnormalised)."""
+    return _D65_TABLE
+
+
 def cie1931_xyz(wavelengths) -> np.ndarray:
     """CIE 1931 x̄, ȳ, z̄ at the given wavelengths (nm), shape (3, N), as Mitsuba evaluates
     them."""
