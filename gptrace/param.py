@@ -33,7 +33,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from .backend import Array2f, Array3f, Array4f, Bool, Float, Int32, UInt32, device_array, dr
+from .core import spectral_value, variant
 
 
 class Param:
@@ -83,12 +84,20 @@ class GatheredTexture:
     """A texture parameter of a group, per lane: constants gathered from one buffer,
     varying textures evaluated on the lanes of their own instance."""
 
-    def __init__(self, values: Float, slot: UInt32, varying: list):
+    def __init__(self, values: Float, slot: UInt32, varying: list, spectral=None):
         self.values, self.slot, self.varying = values, slot, varying
+        #: The spectral variant's (records, illuminant flags, D65), else None.
+        self.spectral = spectral
 
-    def eval(self, si, active=True) -> Array3f:
+    def eval(self, si, active=True):
         active = Bool(active)
-        value = dr.gather(Array3f, self.values, self.slot, active)
+        if self.spectral is not None:
+            records, illuminant, d65 = self.spectral
+            value = spectral_value.eval_record(
+                dr.gather(Array4f, records, self.slot, active),
+                dr.gather(Float, illuminant, self.slot, active), d65, si.wavelengths, active)
+        else:
+            value = dr.gather(Array3f, self.values, self.slot, active)
         for k, texture in self.varying:
             here = active & (self.slot == k)
             value = dr.select(here, texture.eval(si, here), value)
@@ -127,10 +136,17 @@ class _Texture(Param):
     def pack(self, values):
         rgb = [np.zeros(3) if t.constant is None else t.constant for t in values]
         varying = [(k, t) for k, t in enumerate(values) if t.constant is None]
-        return device_array(Float, np.ravel(rgb)), varying
+        spectral = None
+        if variant.is_spectral():
+            records = np.array([np.zeros(5) if getattr(t, "spectral", None) is None
+                                else t.spectral for t in values])
+            d65 = spectral_value.d65_distribution() if records[:, 4].any() else None
+            spectral = (device_array(Float, records[:, :4]), device_array(Float, records[:, 4]),
+                        d65)
+        return device_array(Float, np.ravel(rgb)), varying, spectral
 
     def lane(self, packed, slot, active):
-        return GatheredTexture(packed[0], slot, packed[1])
+        return GatheredTexture(packed[0], slot, packed[1], packed[2])
 
 
 class _Gathered(Param):

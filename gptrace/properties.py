@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import registry
+from .core import spectral_value as sv
+from .core import variant
 from .core.transform import Transform
 from .errors import SceneError
 from .core.spectrum import (NOT_IN_RGB, constant_spectrum_to_rgb, d65_to_rgb, read_spd,
@@ -100,6 +102,35 @@ class SceneContext:
         if a.size == 3:
             return a
         raise ValueError(f"expected a float, an rgb or a spectrum (got {v!r})")
+
+    def spectral(self, v, kind: str):
+        """What the value ``v`` is in the spectral variant (``kind`` as in :meth:`color`):
+        a record (5,) of :mod:`gptrace.core.spectral_value`, or the (wavelengths, values)
+        of a sampled spectrum, by Mitsuba's rules listed there."""
+        emitter, unbounded = kind == "emission", kind != "reflectance"
+        if isinstance(v, dict):
+            t = v.get("type")
+            if t == "rgb":
+                rgb = self.color(v, kind)
+                return sv.d65_record(1.0, rgb) if emitter else sv.srgb_record(rgb, unbounded)
+            if t == "spectrum":
+                pairs = sv.sampled(v)
+                return sv.uniform_record(float(v["value"])) if pairs is None else pairs
+            if t == "uniform":
+                return sv.uniform_record(v["value"])
+            if t == "srgb":
+                return sv.srgb_record(self.color(v["color"], "reflectance"),
+                                      bool(v.get("unbounded", False)))
+            if t == "d65":
+                color = v.get("color")
+                return sv.d65_record(float(v.get("scale", 1.0)),
+                                     None if color is None else self.color(color, "reflectance"))
+            raise SceneError(f"{where(v, self.source)}: spectrum type {t!r} is not supported "
+                             "in the spectral variant")
+        a = np.asarray(v, dtype=np.float64).reshape(-1)
+        if a.size == 1:
+            return sv.d65_record(1.0, np.repeat(a, 3)) if emitter else sv.uniform_record(a[0])
+        return sv.d65_record(1.0, a) if emitter else sv.srgb_record(a, unbounded)
 
     #: Kinds whose instances every reference shares, as Mitsuba shares objects by id.
     SHARED_KINDS = ("bsdf", "texture")
@@ -253,7 +284,19 @@ class Properties:
             if v.get("type") not in VALUE_TYPES:
                 self.read.add(name)
                 return self.ctx.build(v, "texture", name)
-        return ConstantTexture(self.color(name, default, kind))
+        texture = ConstantTexture(self.color(name, default, kind))
+        if variant.is_spectral():
+            try:
+                value = self.ctx.spectral(v, kind)
+            except SceneError:
+                raise
+            except (TypeError, ValueError, OSError) as e:
+                raise self.error(f"parameter '{name}': {e}") from None
+            if isinstance(value, tuple):
+                from gptrace.textures.sampled_spectrum import SampledSpectrum
+                return SampledSpectrum(*value, rgb=texture.constant)
+            texture.spectral = value
+        return texture
 
     def children(self):
         """(key, dict) of the nested plugin dicts, references resolved."""

@@ -13,7 +13,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from gptrace.backend import Array2f, Array3f, Float
+from gptrace.backend import Array2f, Array3f, Array4f, Float
+from gptrace.core import spectral_value, variant
 from gptrace.plugin import Plugin
 
 
@@ -70,8 +71,17 @@ class ConstantTexture(Texture):
 
     def __init__(self, value):
         self.constant = np.broadcast_to(np.asarray(value, np.float64), (3,)).copy()
+        #: In the spectral variant, its record (:mod:`gptrace.core.spectral_value`);
+        #: None otherwise.
+        self.spectral: np.ndarray | None = None
 
-    def eval(self, si, active=True) -> Array3f:
+    def eval(self, si, active=True):
+        """Linear RGB at ``si``; in the spectral variant, the spectrum at its wavelengths."""
+        if self.spectral is not None and variant.is_spectral():
+            r = [float(np.float32(c)) for c in self.spectral]
+            d65 = spectral_value.d65_distribution() if r[4] else None
+            return spectral_value.eval_record(Array4f(*r[:4]), r[4], d65, si.wavelengths,
+                                              active)
         return Array3f(*[float(np.float32(c)) for c in self.constant])
 
     def eval_1(self, si, active=True) -> Float:
