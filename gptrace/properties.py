@@ -255,12 +255,7 @@ class Properties:
         v = self.raw(name, default)
         if isinstance(v, dict):
             v = self.ctx.resolve(v)
-        try:
-            rgb = self.ctx.color(v, kind)
-        except SceneError:
-            raise
-        except (TypeError, ValueError, OSError) as e:
-            raise self.error(f"parameter '{name}': {e}") from None
+        rgb = self._converted(name, self.ctx.color, v, kind)
         if not np.all(np.isfinite(rgb)):
             raise self.error(f"parameter '{name}' is not finite (got {v!r})")
         # Mitsuba bounds an rgb reflectance; a plain number or a constant spectrum becomes
@@ -274,6 +269,15 @@ class Properties:
                              f"(got {np.round(rgb, 6).tolist()})")
         return rgb
 
+    def _converted(self, name: str, convert, v, kind: str):
+        """``convert(v, kind)``, an error in the value named after the parameter."""
+        try:
+            return convert(v, kind)
+        except SceneError:
+            raise
+        except (TypeError, ValueError, OSError) as e:
+            raise self.error(f"parameter '{name}': {e}") from None
+
     def texture(self, name: str, default, kind: str = "reflectance"):
         """The texture plugin given for ``name``, or a constant texture of the value
         (a float, an rgb, a spectrum; ``kind`` as in :meth:`color`)."""
@@ -286,12 +290,7 @@ class Properties:
                 return self.ctx.build(v, "texture", name)
         texture = ConstantTexture(self.color(name, default, kind))
         if variant.is_spectral():
-            try:
-                value = self.ctx.spectral(v, kind)
-            except SceneError:
-                raise
-            except (TypeError, ValueError, OSError) as e:
-                raise self.error(f"parameter '{name}': {e}") from None
+            value = self._converted(name, self.ctx.spectral, v, kind)
             if isinstance(value, tuple):
                 from gptrace.textures.sampled_spectrum import SampledSpectrum
                 return SampledSpectrum(*value, rgb=texture.constant)
