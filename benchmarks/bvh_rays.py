@@ -9,7 +9,18 @@ hit's distance times a uniform factor in [0.5, 1.5], so about half of the hittin
 are occluded. Compile time is excluded (one warm-up call per query); each time is the
 best of ``--repeat`` interleaved runs. Build times: ``bvh_build.py``.
 
-    python benchmarks/bvh_rays.py [--rays 1048576] [--big] [--repeat 5]
+``--sorted [O:D ...]`` also traces the incoherent rays reordered (``accel.ray_order``:
+octant, then a Morton code of ``O`` bits per axis of the origin in the mesh's box and
+``D`` of ``|d|``; default 9:0), closest hit and shadow rays, and reports the reorder's
+own time (keys, permutation, the rays moved), the traversal of the sorted rays, the
+scatter of the hits back to the rays' order, their total against the unsorted
+traversal and Embree's rate (unsorted and sorted rays, in the same interleaved runs),
+and the SIMD efficiency of both orders: node visits (primitive tests) per ray over
+their maximum in each packet of the vector width's consecutive lanes. The hits,
+un-permuted, must equal the unsorted ones.
+
+    python benchmarks/bvh_rays.py [--rays 1048576] [--big] [--repeat 5] [--sorted [O:D ...]]
+        [--threads N] [--cpu-time]
 """
 from __future__ import annotations
 
@@ -20,8 +31,11 @@ import time
 import numpy as np
 
 import gptrace  # noqa: F401  (sets up the LLVM backend before mitsuba loads)
-from gptrace.backend import Array3f, Float, dr
+from gptrace.backend import Array3f, Bool, Float, UInt32, dr, llvm_target
 from gptrace.accel import BVH
+from gptrace.accel.bvh_traversal import traverse_triangles
+from gptrace.accel.ray_order import key_bits, move, ray_keys, sort_rank
+from gptrace.accel.ray_order import reorder as reorder_rays
 
 # Builds are measured: the BVH cache (gptrace.accel.bvh_cache) would skip them.
 os.environ["GPTRACE_BVH_CACHE"] = "0"
@@ -74,20 +88,107 @@ def random_rays(n_rays: int, lo, hi, seed: int = 7) -> tuple[np.ndarray, np.ndar
     return o.astype(np.float32), d.astype(np.float32)
 
 
+#: The clock of ``best_times``: wall time, or the process's CPU time (``--cpu-time``).
+CLOCK = {"clock": time.perf_counter}
+
+
 def best_times(fns, repeat: int) -> list[float]:
-    """Best wall time of each function; runs are interleaved so load changes hit all."""
+    """Best time of each function (``CLOCK``); runs are interleaved so load changes hit
+    all."""
+    clock = CLOCK["clock"]
     for fn in fns:
         fn()  # warm-up: compiles (or loads from the kernel cache)
     times = [[] for _ in fns]
     for _ in range(repeat):
         for fn, ts in zip(fns, times):
-            t0 = time.perf_counter()
+            t0 = clock()
             fn()
-            ts.append(time.perf_counter() - t0)
+            ts.append(clock() - t0)
     return [min(ts) for ts in times]
 
 
-def run(n_grid: int, n_rays: int, repeat: int, mi) -> None:
+def simd_efficiency(bvh, o, d, tmax, any_hit: bool) -> tuple[float, float]:
+    """(node visits, primitive tests) per ray over their packet maxima, summed over the
+    packets of the vector width's consecutive lanes."""
+    n, width = dr.width(tmax), llvm_target()[2]
+    counters = []
+    res = traverse_triangles(bvh.nodes, bvh.tris, o, d, tmax, Bool(True), any_hit, counters)
+    dr.eval(res, counters)
+    eff = []
+    for c in counters:
+        c = np.asarray(c)[: n - n % width].reshape(-1, width)
+        eff.append(c.sum() / (width * c.max(axis=1).sum()))
+    return eff[0], eff[1]
+
+
+def sorted_rays(bvh, o, d, queries, lo, hi, spec: str, repeat: int, mi, ray) -> None:
+    """The ``--sorted`` report of one key ``spec`` ("O:D") for the closest-hit and
+    shadow ``queries``: (name, tmax, trace, Embree query, its rays' maxt, unsorted
+    results)."""
+    ob, db = (int(x) for x in spec.split(":"))
+    bits, n = key_bits(ob, db), dr.width(o)
+    print(f"  incoherent, sorted by octant + Morton code ({ob} bits per axis of the origin, "
+          f"{db} of |d|: {bits}-bit keys)")
+    for name, tmax, trace, embree, maxt, ref in queries:
+        st = {}
+
+        def reorder():
+            rank = sort_rank(ray_keys(o, d, lo, hi, ob, db), bits)
+            st["rays"] = reorder_rays(o, d, tmax, rank)
+            dr.eval(st["rays"])
+            dr.sync_thread()
+
+        def traced():
+            st["hits"] = trace(*st["rays"][:3])
+            dr.eval(st["hits"])
+            dr.sync_thread()
+
+        def unpermute():
+            st["back"] = move(st["rays"][3], st["hits"])
+            dr.eval(st["back"])
+            dr.sync_thread()
+
+        def total():
+            reorder()
+            traced()
+            unpermute()
+
+        def unsorted():
+            dr.eval(trace(o, d, tmax))
+            dr.sync_thread()
+
+        def theirs():
+            dr.eval(embree(ray))
+            dr.sync_thread()
+
+        total()
+        index = np.asarray(st["rays"][3])  # sorted ray j is ray index[j]
+        s_ray = mi.Ray3f(mi.Point3f(*(mi.Float(np.asarray(c)) for c in st["rays"][0])),
+                         mi.Vector3f(*(mi.Float(np.asarray(c)) for c in st["rays"][1])))
+        s_ray.maxt = mi.Float(maxt[index])
+        dr.eval(s_ray)
+
+        def theirs_sorted():
+            dr.eval(embree(s_ray))
+            dr.sync_thread()
+
+        t_u, t_tot, t_re, t_tr, t_un, t_m, t_ms = best_times(
+            [unsorted, total, reorder, traced, unpermute, theirs, theirs_sorted], repeat)
+        for a, b in zip(st["back"], ref):
+            assert np.array_equal(np.asarray(a), np.asarray(b)), "sorted hits differ"
+        eu = simd_efficiency(bvh, o, d, tmax, name == "shadow")
+        es = simd_efficiency(bvh, *st["rays"][:3], name == "shadow")
+        r = n / 1e6
+        print(f"    {name:7s} unsorted {t_u * 1e3:6.1f} ms | sorted: reorder {t_re * 1e3:5.1f} ms, "
+              f"trace {t_tr * 1e3:6.1f} ms, unpermute {t_un * 1e3:5.1f} ms, total "
+              f"{t_tot * 1e3:6.1f} ms ({t_u / t_tot:.2f}x unsorted; trace alone "
+              f"{t_u / t_tr:.2f}x) | total {r / t_tot:5.2f} Mrays/s, Embree {r / t_m:5.2f} "
+              f"({t_m / t_tot:.2f}x), Embree on sorted rays {r / t_ms:5.2f} "
+              f"({t_ms / t_tot:.2f}x) | SIMD efficiency visits/tests {eu[0]:.2f}/{eu[1]:.2f} "
+              f"unsorted, {es[0]:.2f}/{es[1]:.2f} sorted | hits equal")
+
+
+def run(n_grid: int, n_rays: int, repeat: int, mi, sort_specs=None) -> None:
     pos, faces = bumpy_sphere(n_grid)
     t0 = time.perf_counter()
     bvh = BVH.from_mesh(pos, faces)
@@ -171,6 +272,19 @@ def run(n_grid: int, n_rays: int, repeat: int, mi) -> None:
               f"occluded agree {(occ_g == occ_m).mean():.5%}")
         assert (occ_g == occ_m).mean() > 0.999, "gptrace and Mitsuba disagree on occlusion"
 
+        if sort_specs and name == "incoherent":
+            def closest(o_, d_, t_):
+                return bvh.intersect(o_, d_, t_)[:3]
+
+            def shadow(o_, d_, t_):
+                return (bvh.occluded(o_, d_, t_),)
+
+            queries = (("closest", gt, closest, scene.ray_intersect,
+                        np.full(n, np.inf, np.float32), out["g"][:3]),
+                       ("shadow", gs, shadow, scene.ray_test, s_max, (out["gs"],)))
+            for spec in sort_specs:
+                sorted_rays(bvh, go, gd, queries, pos.min(0), pos.max(0), spec, repeat, mi, ray)
+
 
 def parse_and_set_up(ap: argparse.ArgumentParser):
     """Adds ``--repeat`` and ``--threads``, parses, sets Dr.Jit's thread count and
@@ -193,10 +307,17 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rays", type=int, default=1 << 20)
     ap.add_argument("--big", action="store_true", help="also run the ~1M-triangle mesh")
+    ap.add_argument("--sorted", nargs="*", metavar="O:D",
+                    help="also trace the incoherent rays sorted (keys: see above)")
+    ap.add_argument("--cpu-time", action="store_true",
+                    help="time by the process's CPU time, not wall time (a loaded machine)")
     args, mi = parse_and_set_up(ap)
-    run(91, args.rays, args.repeat, mi)
+    if args.cpu_time:
+        CLOCK["clock"] = time.process_time
+    specs = None if args.sorted is None else (args.sorted or ["9:0"])
+    run(91, args.rays, args.repeat, mi, specs)
     if args.big:
-        run(289, args.rays, args.repeat, mi)
+        run(289, args.rays, args.repeat, mi, specs)
 
 
 if __name__ == "__main__":

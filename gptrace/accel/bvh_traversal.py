@@ -103,7 +103,7 @@ def _push(stack, stack_t, keys, refs, sp):
 
 @dr.syntax
 def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
-             any_hit: bool, leaf_test, payload: tuple):
+             any_hit: bool, leaf_test, payload: tuple, counters=None):
     """Near-first stack traversal; returns (found, t, payload).
 
     ``leaf_test(j, t_max, active) -> (hit, t, values)`` tests primitive ``j`` (BVH
@@ -116,6 +116,10 @@ def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
     next, the others are pushed (farthest first) with their entry distance. Pops
     skip entries that start beyond the closest hit found since they were pushed;
     ``any_hit`` stops a ray at its first hit.
+
+    ``counters``, for benchmarks: None, or a list to which the node visits and the
+    primitive tests of each ray (UInt32) are appended; without it the kernel has no
+    counts.
     """
     n = _width(o, d, tmax, active)
     inv_d = _safe_rcp(d)
@@ -132,7 +136,9 @@ def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
     payload = tuple(dr.zeros(type(v), n) + v for v in payload)
     found = dr.zeros(Bool, n)
     alive = (dr.zeros(Bool, n) | active) & (t_best > 0.0)
+    visits, tests = _counts(counters, n), _counts(counters, n)
     while alive:
+        visits = _inc(visits)
         # A node as four 8-float packet gathers: half the loads and transposes of
         # eight 4-float ones.
         k = cur * 4
@@ -159,6 +165,7 @@ def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
         while ((j < end) | (pending != 0)) & ~(found & stop_on_hit):
             j, end, pending = _next_leaf(j, end, pending, refs)
             h, tt, values = leaf_test(j, t_best, j < end)
+            tests = _inc(tests, j < end)
             t_best = dr.select(h, tt, t_best)
             payload = _keep(h, values, payload)
             found |= h
@@ -178,6 +185,8 @@ def traverse(nodes: Float, o: Array3f, d: Array3f, tmax: Float, active: Bool,
         cur = dr.select(descend, refs[0], cur)
         pop = alive & ~descend
         sp, cur, alive = _pop(stack, stack_t, sp, cur, alive, pop, t_best)
+    if counters is not None:
+        counters.extend((visits, tests))
     return found, t_best, payload
 
 
@@ -207,6 +216,16 @@ def _pop_closest(stack, stack_t, sp, cur, alive, pop, t_best):
     return sp, cur, alive
 
 
+def _counts(counters, n: int):
+    """A lane's count, zero, where ``counters`` are kept; else None (no loop state)."""
+    return None if counters is None else dr.zeros(UInt32, n)
+
+
+def _inc(count, mask: Bool = True):
+    """``count + 1`` where ``mask`` (None stays None)."""
+    return None if count is None else count + dr.select(mask, 1, 0)
+
+
 def _keep(hit, values, payload) -> tuple:
     """``values`` where ``hit``, else ``payload`` (a plain function: a generator inside
     the ``@dr.syntax`` loop would be rewritten as loop code)."""
@@ -214,7 +233,7 @@ def _keep(hit, values, payload) -> tuple:
 
 
 def traverse_triangles(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: Float,
-                       active: Bool, any_hit: bool):
+                       active: Bool, any_hit: bool, counters=None):
     """:func:`traverse` over the stored triangles; returns (found, t, BVH triangle
     index, u, v)."""
     def leaf_test(j, t_max, here):
@@ -222,5 +241,5 @@ def traverse_triangles(nodes: Float, tris: Float, o: Array3f, d: Array3f, tmax: 
         return h, t, (j, u, v)
 
     found, t, (tri, u, v) = traverse(nodes, o, d, tmax, active, any_hit, leaf_test,
-                                     (UInt32(0), Float(0.0), Float(0.0)))
+                                     (UInt32(0), Float(0.0), Float(0.0)), counters)
     return found, t, tri, u, v
