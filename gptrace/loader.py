@@ -11,6 +11,7 @@ from __future__ import annotations
 import os
 
 from . import registry
+from .core import variant as variants
 from .errors import SceneError
 from .limits import MAX_NESTING
 from .properties import VALUE_TYPES, SceneContext, where
@@ -194,8 +195,13 @@ class _Assembly:
                                  "reference it from one by its id")
 
 
-def load_dict(scene: dict, source: str = "<dict>") -> Scene:
-    """A :class:`Scene` from a Mitsuba-style scene dict (what ``mitsuba.load_dict`` takes)."""
+def load_dict(scene: dict, source: str = "<dict>", variant: str | None = None) -> Scene:
+    """A :class:`Scene` from a Mitsuba-style scene dict (what ``mitsuba.load_dict`` takes),
+    in ``variant`` (``rgb``, ``spectral``, ``mono``; None: the current one,
+    :mod:`gptrace.core.variant`), which its renders use."""
+    if variant is not None:
+        with variants.using(variant):
+            return load_dict(scene, source)
     from gptrace.lights.emitter import EmitterTable
     from gptrace.materials.bsdf import BSDFTable
     from gptrace.media.medium import MediumTable
@@ -249,7 +255,7 @@ def load_dict(scene: dict, source: str = "<dict>") -> Scene:
                  bsdfs=BSDFTable(a.bsdfs + a.shape_bsdf, a.shape_bsdf),
                  emitters=emitters, source=source,
                  media=MediumTable(a.media, a.shape_media, sensor_media[0]),
-                 sensors=sensors, sensor_media=sensor_media)
+                 sensors=sensors, sensor_media=sensor_media, variant=variants.variant())
 
 
 def load_plugin(d: dict, kind: str | None = None, source: str = "<dict>"):
@@ -264,23 +270,24 @@ def load_plugin(d: dict, kind: str | None = None, source: str = "<dict>"):
     return SceneContext({}, source).build(d, kind, d.get("type"))
 
 
-def load_file(path, **params) -> Scene:
-    """A :class:`Scene` from a Mitsuba 3 XML file; ``params`` override its ``<default>``s."""
+def load_file(path, variant: str | None = None, **params) -> Scene:
+    """A :class:`Scene` from a Mitsuba 3 XML file, in ``variant`` (as :func:`load_dict`);
+    ``params`` override its ``<default>``s."""
     from .readers.xml import load_xml
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise SceneError(f"{path}: scene file not found")
-    return load_dict(load_xml(path, **params), source=path)
+    return load_dict(load_xml(path, **params), source=path, variant=variant)
 
 
-def load(scene=None, **params) -> Scene:
+def load(scene=None, variant: str | None = None, **params) -> Scene:
     """Load a scene given as a dict, an XML path, a built-in scene name, or None for the
-    built-in Cornell box."""
+    built-in Cornell box, in ``variant`` (as :func:`load_dict`)."""
     from gptrace.scenes import resolve
     try:
         scene = resolve(scene)
     except FileNotFoundError as e:
         raise SceneError(str(e.args[0])) from None
     if isinstance(scene, dict):
-        return load_dict(scene)
-    return load_file(scene, **params)
+        return load_dict(scene, variant=variant)
+    return load_file(scene, variant=variant, **params)

@@ -140,7 +140,7 @@ class _Texture(Param):
         if variant.is_spectral():
             records = np.array([np.zeros(5) if getattr(t, "spectral", None) is None
                                 else t.spectral for t in values])
-            d65 = spectral_value.d65_distribution() if records[:, 4].any() else None
+            d65 = next((t.d65 for t in values if getattr(t, "d65", None) is not None), None)
             spectral = (device_array(Float, records[:, :4]), device_array(Float, records[:, 4]),
                         d65)
         return device_array(Float, np.ravel(rgb)), varying, spectral

@@ -294,7 +294,7 @@ class Properties:
             if isinstance(value, tuple):
                 from gptrace.textures.sampled_spectrum import SampledSpectrum
                 return SampledSpectrum(*value, rgb=texture.constant)
-            texture.spectral = value
+            texture.set_spectral(value)
         return texture
 
     def children(self):

@@ -26,6 +26,7 @@ class Scene:
     media: object = None   # gptrace.media.medium.MediumTable (shapes' and sensor's media)
     sensors: list = field(default_factory=list)       # every sensor, in the scene's order
     sensor_media: list = field(default_factory=list)  # the medium index of each
+    variant: str = "rgb"   # the variant it was loaded in (gptrace.core.variant)
 
     def for_sensor(self, index: int) -> Scene:
         """The scene as rendered by its sensor ``index`` (in the scene's order, a

@@ -26,7 +26,8 @@ Parameters, with Mitsuba's meaning:
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.backend import Bool, Float, UInt32, dr
+from gptrace.core import variant
 from gptrace.core.interaction import Interaction
 from gptrace.registry import register
 
@@ -46,13 +47,14 @@ class PathIntegrator(Integrator):
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
         """Radiance arriving along ``ray``; returns (L, valid)."""
+        Spectrum = variant.spectrum_type()   # RGB, or the path's four wavelengths
         if dr.hint(self.max_depth == 0, mode="scalar"):
-            return Array3f(0.0), Bool(False)
+            return Spectrum(0.0), Bool(False)
         n = dr.width(ray.o)
 
         # --------------------- Configure loop state ----------------------
-        throughput = dr.full(Array3f, 1.0, n)      # β: path weight so far
-        result = dr.zeros(Array3f, n)              # L: accumulated radiance
+        throughput = dr.full(Spectrum, 1.0, n)     # β: path weight so far
+        result = dr.zeros(Spectrum, n)             # L: accumulated radiance
         eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
         depth = dr.zeros(UInt32, n)                # surface vertices reached
         prev_si = dr.zeros(Interaction, n)         # the vertex the ray left
@@ -105,7 +107,7 @@ class PathIntegrator(Integrator):
             throughput *= bsdf_weight
             eta *= bs.eta
             valid_ray |= active & si.valid & ~bs.null  # a null lobe shows what lies behind
-            prev_si = Interaction(si.p, si.n)
+            prev_si = Interaction(si.p, si.n, si.time, si.wavelengths)
             prev_bsdf_pdf = bs.pdf
             prev_bsdf_delta = bs.delta
 

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.core import variant
 from gptrace.plugin import Plugin, PluginTable
 
 
@@ -91,7 +92,7 @@ class BSDF(Plugin):
     def eval_null_transmission(self, si, active=True) -> Array3f:
         """The weight of the light that passes straight through along ``-si.wi`` (the
         null lobe's); 0 for a BSDF without one. ``volpath``'s shadow rays carry it."""
-        return Array3f(0.0)
+        return variant.spectrum_type()(0.0)
 
     def pdf(self, si, wo: Array3f, active=True) -> Float:
         return self.eval_pdf(si, wo, active)[1]
@@ -146,7 +147,7 @@ class BSDFTable:
         wo_side = mirror(wo, sign)
         return self.table.dispatch(index, active,
                                    lambda b, here: b.eval_pdf(si_side, wo_side, here),
-                                   (Array3f(0.0), Float(0.0)))
+                                   (variant.spectrum_type()(0.0), Float(0.0)))
 
     def sample(self, si, u1: Float, u2: Array2f, active=True):
         """(BSDFSample, weight) of the BSDF on the side of the hit shape ``si.wi`` sees."""
@@ -155,7 +156,7 @@ class BSDFTable:
         si_side = replace(si, wi=mirror(si.wi, sign))
         bs, weight = self.table.dispatch(index, active,
                                          lambda b, here: b.sample(si_side, u1, u2, here),
-                                         (dr.zeros(BSDFSample), Array3f(0.0)))
+                                         (dr.zeros(BSDFSample), variant.spectrum_type()(0.0)))
         bs.wo = mirror(bs.wo, sign)
         return bs, weight
 
@@ -166,7 +167,7 @@ class BSDFTable:
         si_side = replace(si, wi=mirror(si.wi, sign))
         return self.table.dispatch(index, active,
                                    lambda b, here: b.eval_null_transmission(si_side, here),
-                                   Array3f(0.0))
+                                   variant.spectrum_type()(0.0))
 
     def has_smooth(self, si, active=True) -> Bool:
         """Whether the BSDF seen at ``si`` has a non-delta lobe (then the integrator

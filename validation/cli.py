@@ -96,9 +96,12 @@ def add_validate_parser(subparsers):
                         "without a shell. Or a renderer's name: mitsuba:VARIANT")
     v.add_argument("--candidate-timeout", type=float, default=None, metavar="SECONDS",
                    help="seconds a candidate pass may take (default: no limit)")
-    v.add_argument("--reference", default="mitsuba", metavar="REF",
+    v.add_argument("--reference", default=None, metavar="REF",
                    help="the reference: mitsuba (llvm_ad_rgb; default), mitsuba:VARIANT, "
                         "gptrace, or stored:DIR")
+    v.add_argument("--variant", default="rgb", choices=("rgb", "spectral", "mono"),
+                   help="gptrace's variant (default rgb); the default reference is then "
+                        "Mitsuba's llvm_ad_VARIANT")
     v.add_argument("--write-reference", default=None, metavar="DIR",
                    help="render the reference's passes (--passes, default "
                         f"{STORED_PASSES}, x --spp) and store them in DIR for "
@@ -116,11 +119,26 @@ def cmd_validate(args) -> int:
     from gptrace.errors import SceneError
 
     from .candidate import CandidateError
+
     try:
+        _variant_sides(args)
         return _cmd_validate(args)
     except (UsageError, CandidateError, SceneError, FileNotFoundError, ValueError) as e:
         print(f"gptrace validate: error: {e}", file=sys.stderr)
         return EXIT_ERROR
+
+
+def _variant_sides(args) -> None:
+    """``--variant``: gptrace in it as the candidate, Mitsuba's ``llvm_ad_VARIANT`` as the
+    default reference."""
+    if args.reference is None:
+        args.reference = ("mitsuba" if args.variant == "rgb"
+                          else f"mitsuba:llvm_ad_{args.variant}")
+    if args.variant != "rgb":
+        if args.candidate is not None:
+            raise UsageError("--variant picks gptrace's variant; it cannot be combined "
+                             "with --candidate")
+        args.candidate = f"gptrace:{args.variant}"
 
 
 def _candidate(text):
@@ -129,6 +147,8 @@ def _candidate(text):
     from .harness import SIDES
     if text is None:
         return None, "gptrace"
+    if text.startswith("gptrace:"):
+        return None, text
     if "{" in text:
         from .candidate import Template
         Template(text)          # refused here, before anything renders

@@ -20,7 +20,8 @@ both sides render the same one (:meth:`gptrace.scene.Scene.resize_film`,
 candidate's image (``candidate``), which must have the scene's aspect ratio.
 
 Renderers are named as ``gptrace validate --reference`` names them (:func:`make_side`):
-``gptrace``, ``mitsuba`` (variant ``llvm_ad_rgb``), ``mitsuba:VARIANT`` (any installed
+``gptrace``, ``gptrace:VARIANT`` (``spectral``, ``mono``), ``mitsuba`` (variant
+``llvm_ad_rgb``), ``mitsuba:VARIANT`` (any installed
 variant; a monochrome one's single channel is repeated in all three, and a spectral
 one's film develops linear sRGB) and ``stored:DIR`` (``stored_reference``: passes
 rendered once and kept, a *fixed* side that renders nothing more).
@@ -102,13 +103,15 @@ class GptraceSide:
     name = "gptrace"
 
     def __init__(self, scene, params: dict | None = None, integrator=None,
-                 res: int | None = None, size=None):
+                 res: int | None = None, size=None, variant: str = "rgb"):
         from gptrace.loader import load_dict, load_file
         src = resolve_scene(scene)
+        if variant != "rgb":
+            self.name = f"gptrace-{variant}"
         if isinstance(src, dict):
-            self.scene = load_dict(copy.deepcopy(src))
+            self.scene = load_dict(copy.deepcopy(src), variant=variant)
         else:
-            self.scene = load_file(src, **(params or {}))
+            self.scene = load_file(src, variant=variant, **(params or {}))
         film = self.scene.film
         # A cropped film renders at its own size: its crop window is in its pixels.
         if film.crop_size == film.size:
@@ -118,7 +121,8 @@ class GptraceSide:
         self.source = src if isinstance(src, str) else "<dict>"
         d = _integrator_dict(integrator)
         if d is not None:
-            self.scene.integrator = load_dict({"type": "scene", "integrator": d}).integrator
+            self.scene.integrator = load_dict({"type": "scene", "integrator": d},
+                                              variant=variant).integrator
         elif integrator is not None:
             self.scene.integrator = integrator
         self.size = tuple(self.scene.film.crop_size)  # (W, H) of the image
@@ -181,11 +185,24 @@ class MitsubaSide:
                 resize_mitsuba_film(mi, self.sensor, *size)
         self.size = tuple(int(s) for s in self.sensor.film().crop_size())
         self.mono = "mono" in variant or "pixel_format = y" in str(self.sensor.film())
+        # Mitsuba 3.9.1's timed_sunsky reduces over its lanes (dr::any) inside the
+        # emitter call, which a symbolic loop or call refuses: it renders wavefront.
+        self.wavefront = any(e.class_().name() == "TimedSunskyEmitter"
+                             for e in self.scene.emitters())
 
     def render(self, spp: int, seed: int) -> np.ndarray:
         mitsuba(self.variant)
-        img = self.mi.render(self.scene, sensor=self.sensor, spp=spp, seed=seed,
-                             integrator=self.integrator)
+        import drjit as dr
+        flags = (dr.JitFlag.SymbolicLoops, dr.JitFlag.SymbolicCalls)
+        saved = [dr.flag(f) for f in flags]
+        try:
+            for f, v in zip(flags, saved):
+                dr.set_flag(f, v and not self.wavefront)
+            img = self.mi.render(self.scene, sensor=self.sensor, spp=spp, seed=seed,
+                                 integrator=self.integrator)
+        finally:
+            for f, v in zip(flags, saved):
+                dr.set_flag(f, v)
         img = np.asarray(img, dtype=np.float64)
         # A luminance film's (or a monochrome variant's) one colour channel, in all
         # three as gptrace records it.
@@ -224,6 +241,9 @@ def make_side(renderer: str, scene, params=None, integrator=None, res=None, size
         return StoredSide(arg)
     if kind == "mitsuba" and sep:
         return MitsubaSide(scene, params=params, integrator=integrator, res=res, size=size,
+                           variant=arg)
+    if kind == "gptrace" and sep:
+        return GptraceSide(scene, params=params, integrator=integrator, res=res, size=size,
                            variant=arg)
     try:
         cls = SIDES[renderer]

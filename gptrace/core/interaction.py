@@ -22,16 +22,22 @@ from .frame import Frame, coordinate_system
 from .ray import Ray, spawn_ray, spawn_ray_to
 
 
+@variant.carries_wavelengths
 @dataclass
 class Interaction:
-    """A point on a surface, as a later path vertex needs it: position and normal."""
+    """A point on a surface, as a later path vertex needs it: position, normal and the
+    path's time (Mitsuba's ``Interaction3f``; a time-dependent emitter lights it as at
+    that time) and wavelengths."""
 
     p: Array3f = field(default_factory=Array3f)
     n: Array3f = field(default_factory=Array3f)
-    DRJIT_STRUCT = {"p": Array3f, "n": Array3f}
+    time: Float = field(default_factory=lambda: Float(0.0))
+    wavelengths: object = field(default_factory=variant.no_wavelengths)
+    DRJIT_STRUCT = {"p": Array3f, "n": Array3f, "time": Float,
+                    "wavelengths": None}   # the variant's Wavelength
 
     def spawn_ray_to(self, target: Array3f) -> Ray:
-        return spawn_ray_to(self.p, self.n, target)
+        return spawn_ray_to(self.p, self.n, target, self.time)
 
 
 @variant.carries_wavelengths

@@ -30,7 +30,7 @@ class AreaLight(ShapeEmitter):
         p, n, uv, pdf = self.shapes.sample_direction(self.shape, ref.p, u, active)
         ds = direction_sample(ref.p, p, pdf, delta=False)
         front = dr.dot(ds.d, n) < 0  # one-sided: the light must face ref
-        Le = self._radiance_at(p, uv, active)
+        Le = self._radiance_at(p, uv, active, ref.wavelengths)
         ok = active & front & (pdf > 0)
         return ds, dr.select(ok, Le / pdf, 0.0)
 

@@ -19,6 +19,7 @@ import numpy as np
 
 from gptrace import param
 from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.core import variant
 from gptrace.core.interaction import Interaction, SurfaceInteraction
 from gptrace.core.ray import RAY_EPSILON, Ray
 from gptrace.plugin import Plugin, PluginTable
@@ -61,6 +62,10 @@ class Emitter(Plugin):
     environment = False
     #: Lives on a shape, which :meth:`attach` gives it.
     on_shape = False
+    #: Its light changes with the path's time (``timed_sunsky``): :meth:`sample_ray`
+    #: takes the time too, as Mitsuba's does (the other methods read it off their
+    #: interactions).
+    timed = False
 
     def attach(self, shape_index: int, shapes) -> None:
         """Place the emitter on scene shape ``shape_index`` (area lights)."""
@@ -99,8 +104,8 @@ class DeltaEmitter(Emitter):
 
     delta = True
 
-    def eval(self, si: SurfaceInteraction, active=True) -> Array3f:
-        return Array3f(0.0)
+    def eval(self, si: SurfaceInteraction, active=True):
+        return variant.spectrum_type()(0.0)
 
     def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
         return Float(0.0)
@@ -108,7 +113,8 @@ class DeltaEmitter(Emitter):
     def sample_position(self, u: Array2f, active=True):
         # A light tracer's camera never sees a delta light (Mitsuba's ptracer skips them).
         width = dr.width(u.x)
-        return dr.zeros(Array3f, width), dr.zeros(Array3f, width), dr.zeros(Array3f, width)
+        return (dr.zeros(Array3f, width), dr.zeros(Array3f, width),
+                dr.zeros(variant.spectrum_type(), width))
 
 
 class ShapeEmitter(Emitter):
@@ -130,11 +136,13 @@ class ShapeEmitter(Emitter):
     def attach(self, shape_index: int, shapes) -> None:
         self.shape, self.shapes = shape_index, shapes
 
-    def _radiance_at(self, p, uv, active):
+    def _radiance_at(self, p, uv, active, wavelengths=None):
         """The radiance (``self.radiance``) of the point ``p`` (``uv``), as a ray hitting
-        it there sees it."""
+        it there sees it, at ``wavelengths`` (the spectral variant's, where given)."""
         si = dr.zeros(SurfaceInteraction, dr.width(p))
         si.p, si.uv, si.valid = p, uv, Bool(True)
+        if wavelengths is not None:
+            si.wavelengths = wavelengths
         return self.radiance.eval(si, active)
 
     def point_by_area(self, u, active=True):
@@ -182,7 +190,7 @@ class EmitterTable:
         # width-1 constant would not do as the state of an integrator's loop.
         return self.table.dispatch(self._index(si, active), active,
                                    lambda e, here: e.eval(si, here),
-                                   dr.zeros(Array3f, dr.width(si.valid)))
+                                   dr.zeros(variant.spectrum_type(), dr.width(si.valid)))
 
     def is_emitter(self, si: SurfaceInteraction) -> Bool:
         """Whether the hit shape carries an area emitter."""
@@ -210,7 +218,7 @@ class EmitterTable:
         0 where the sample is invalid. Visibility is not tested here."""
         width = dr.width(ref.p)
         if self.count == 0:  # no emitters: nothing to sample
-            return dr.zeros(DirectionSample, width), dr.zeros(Array3f, width)
+            return dr.zeros(DirectionSample, width), dr.zeros(variant.spectrum_type(), width)
         active = Bool(active)
         n = self.count
         index = dr.minimum(UInt32(u.x * float(n)), n - 1)
@@ -218,7 +226,7 @@ class EmitterTable:
         ds, weight = self.table.dispatch(index, active,
                                          lambda e, here: e.sample_direction(ref, u, here),
                                          (dr.zeros(DirectionSample, width),
-                                          dr.zeros(Array3f, width)))
+                                          dr.zeros(variant.spectrum_type(), width)))
         ds.pdf = ds.pdf * self.pmf
         ok = active & (ds.pdf > 0)
         return ds, dr.select(ok, weight / self.pmf, 0.0)
@@ -229,18 +237,19 @@ class EmitterTable:
         index = dr.minimum(UInt32(u * float(self.count)), self.count - 1)
         return index, u * float(self.count) - Float(index)
 
-    def sample_visible(self, u_pick: Float, u: Array2f, ref_p, active=True):
+    def sample_visible(self, u_pick: Float, u: Array2f, ref_p, active=True, time=0.0):
         """Pick an emitter uniformly, then a point of it for a light tracer's camera to
         see (Mitsuba's ``ptracer``): on a shape by area (:meth:`Emitter.sample_position`),
         of the environment towards a direction drawn from ``ref_p`` (the sensor's
         position) by ``sample_direction``, its weight ``Le / pdf_ω`` times the squared
         distance (per unit area of the far sphere, whose normal faces ``ref_p``); none of
-        a delta light. (p, n, weight / pmf, whether p lies on a surface.)"""
+        a delta light; all at the path's ``time``. (p, n, weight / pmf, whether p lies
+        on a surface.)"""
         width = dr.width(u.x)
         active = Bool(active)
         index, _ = self._pick(u_pick)
         ref = Interaction(p=dr.zeros(Array3f, width) + Array3f(*map(float, ref_p)),
-                          n=dr.zeros(Array3f, width))
+                          n=dr.zeros(Array3f, width), time=dr.zeros(Float, width) + time)
 
         def one(e, here):
             if e.environment:
@@ -251,15 +260,23 @@ class EmitterTable:
 
         p, n, weight, surface = self.table.dispatch(
             index, active, one, (dr.zeros(Array3f, width), dr.zeros(Array3f, width),
-                                 dr.zeros(Array3f, width), dr.zeros(Bool, width)))
+                                 dr.zeros(variant.spectrum_type(), width),
+                                 dr.zeros(Bool, width)))
         return p, n, weight / self.pmf, surface
 
-    def sample_ray(self, u_pick: Float, u_pos: Array2f, u_dir: Array2f, active=True):
-        """Pick an emitter uniformly, then a ray leaving it: (Ray, its weight / pmf)."""
+    def sample_ray(self, u_pick: Float, u_pos: Array2f, u_dir: Array2f, active=True,
+                   time=0.0):
+        """Pick an emitter uniformly, then a ray leaving it at the path's ``time``:
+        (Ray, its weight / pmf)."""
         width = dr.width(u_pos.x)
         active = Bool(active)
         index, _ = self._pick(u_pick)
-        ray, weight = self.table.dispatch(index, active,
-                                          lambda e, here: e.sample_ray(u_pos, u_dir, here),
-                                          (dr.zeros(Ray, width), dr.zeros(Array3f, width)))
+
+        def one(e, here):
+            if e.timed:
+                return e.sample_ray(u_pos, u_dir, here, time=time)
+            return e.sample_ray(u_pos, u_dir, here)
+        ray, weight = self.table.dispatch(index, active, one,
+                                          (dr.zeros(Ray, width),
+                                           dr.zeros(variant.spectrum_type(), width)))
         return ray, weight / self.pmf

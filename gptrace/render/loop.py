@@ -22,6 +22,7 @@ once, under the first kind it has).
 from __future__ import annotations
 
 import contextlib
+import functools
 import math
 import signal
 import time
@@ -73,12 +74,14 @@ class RenderResult:
         return [(int(xs[k]), int(ys[k]), int(per_pixel[ys[k], xs[k]])) for k in order]
 
 
-def _scrub(L: Array3f):
-    """``L`` with bad samples zeroed, and the NaN, Inf and negative masks."""
-    nan = dr.isnan(L.x) | dr.isnan(L.y) | dr.isnan(L.z)
-    inf = ~nan & (dr.isinf(L.x) | dr.isinf(L.y) | dr.isinf(L.z))
-    neg = ~nan & ~inf & ((L.x < 0) | (L.y < 0) | (L.z < 0))
-    return dr.select(nan | inf | neg, Array3f(0.0), L), (nan, inf, neg)
+def _scrub(L):
+    """``L`` (a spectrum of the variant's) with bad samples zeroed, and the NaN, Inf and
+    negative masks. A spectral sample is checked before it becomes sRGB, which may be
+    negative where the spectrum is not (the sRGB matching functions are)."""
+    nan = dr.any(dr.isnan(L))
+    inf = ~nan & dr.any(dr.isinf(L))
+    neg = ~nan & ~inf & dr.any(L < 0)
+    return dr.select(nan | inf | neg, 0.0, L), (nan, inf, neg)
 
 
 def _trace_splats(scene, seed: UInt32, spp: int, offset: UInt32):
@@ -98,6 +101,16 @@ def _trace_splats(scene, seed: UInt32, spp: int, offset: UInt32):
     counts = dr.zeros(UInt32, W * H * len(BAD_KINDS))
     dr.eval(buffers, counts)
     return buffers, counts
+
+
+def in_scene_variant(fn):
+    """Run ``fn(scene, ...)`` in the variant ``scene`` was loaded in: kernels traced for
+    it carry its spectra."""
+    @functools.wraps(fn)
+    def run(scene, *args, **kwargs):
+        with variant.using(getattr(scene, "variant", "rgb")):
+            return fn(scene, *args, **kwargs)
+    return run
 
 
 def film_rgb(L, wavelengths) -> Array3f:
@@ -141,7 +154,8 @@ def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
         (L, valid), aovs = scene.integrator.sample(scene, sampler, ray), []
     if weight is not None:   # a meter's factor (the radiance, not the AOVs, as Mitsuba)
         L = L * weight
-    L, masks = _scrub(film_rgb(L, ray.wavelengths))
+    L, masks = _scrub(variant.spectrum_type()(L))
+    L = film_rgb(L, ray.wavelengths)
     # Mitsuba's alpha: valid as 1 or 0, filtered like the radiance.
     aovs = list(aovs) + ([dr.select(valid, 1.0, 0.0)] if film.alpha else [])
     aovs = aovs + [Float(0.0)] * (-len(aovs) % 3)
@@ -171,6 +185,7 @@ def _trace(scene, seed: UInt32, spp: int, offset: UInt32):
 _frozen = FrozenPasses(_trace)
 
 
+@in_scene_variant
 def trace_pass(scene, spec: PassSpec, freeze: bool = True) -> PassSums:
     """Trace the pass ``spec``: the film sums of the image, then one buffer for every three
     AOV channels of an integrator that has them (``sample_aovs``), filtered alike.
@@ -253,6 +268,7 @@ def _cancelling(executor):
         executor.cancel()
 
 
+@in_scene_variant
 def render(scene, spp: int | None = None, seed: int = 0, max_lanes: int = DEFAULT_MAX_LANES,
            progress=None, min_passes: int = 4, *, budget: Budget | None = None,
            checkpoint: Checkpoint | None = None, resume: bool = False, executor=None,

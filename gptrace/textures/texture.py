@@ -72,16 +72,22 @@ class ConstantTexture(Texture):
     def __init__(self, value):
         self.constant = np.broadcast_to(np.asarray(value, np.float64), (3,)).copy()
         #: In the spectral variant, its record (:mod:`gptrace.core.spectral_value`);
-        #: None otherwise.
+        #: None otherwise (:meth:`set_spectral`).
         self.spectral: np.ndarray | None = None
+        self.d65 = None   # the illuminant an emission record is scaled by
+
+    def set_spectral(self, record: np.ndarray) -> None:
+        """Give the texture its spectral variant's record (and, for an illuminant's,
+        the D65 table it reads: device arrays live on the instance, made at load time)."""
+        self.spectral = np.asarray(record, np.float64)
+        self.d65 = spectral_value.d65_distribution() if self.spectral[4] else None
 
     def eval(self, si, active=True):
         """Linear RGB at ``si``; in the spectral variant, the spectrum at its wavelengths."""
         if self.spectral is not None and variant.is_spectral():
             r = [float(np.float32(c)) for c in self.spectral]
-            d65 = spectral_value.d65_distribution() if r[4] else None
-            return spectral_value.eval_record(Array4f(*r[:4]), r[4], d65, si.wavelengths,
-                                              active)
+            return spectral_value.eval_record(Array4f(*r[:4]), r[4], self.d65,
+                                              si.wavelengths, active)
         return Array3f(*[float(np.float32(c)) for c in self.constant])
 
     def eval_1(self, si, active=True) -> Float:
