@@ -34,6 +34,11 @@ class Plugin:
 
     kind: str = ""
     name: str = ""
+    #: The variants it renders in (:mod:`gptrace.core.variant`): all for the kinds that
+    #: carry no colour (shapes, samplers, filters, films, sensors, phase functions);
+    #: the colour kinds' base classes narrow it to ``("rgb",)`` and each plugin lists
+    #: the variants it has been made and validated for. The loader refuses the others.
+    variants: tuple = ("rgb", "spectral", "mono")
     #: Where the scene declares it (file:line), for messages; set by the loader.
     where = param.host()
     #: The declared parameters (:mod:`gptrace.param`) by attribute name, the base

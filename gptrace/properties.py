@@ -148,6 +148,10 @@ class SceneContext:
                     if registry.is_mitsuba_only(kind, props.type) else "")
             raise SceneError(f"{props.where}: unsupported {kind} plugin '{props.type}'{hint}; "
                              f"gptrace supports: {', '.join(registry.names(kind))}")
+        if variant.variant() not in cls.variants:
+            raise props.error(f"{kind} '{props.type}' is not available in gptrace's "
+                              f"{variant.variant()} variant yet (it renders in "
+                              f"{', '.join(cls.variants)})")
         if id(d) in self.building:
             raise props.error("circular reference: the plugin contains itself")
         self.building.add(id(d))

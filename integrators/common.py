@@ -16,6 +16,7 @@ class Integrator(Plugin):
     ray and returns ``(L, valid)``."""
 
     kind = "integrator"
+    variants = ("rgb",)   # each plugin lists those it renders in
 
     def sample(self, scene, sampler, ray, active=True):
         raise NotImplementedError

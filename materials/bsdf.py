@@ -75,6 +75,7 @@ class BSDF(Plugin):
     """A BSDF plugin. Subclasses implement :meth:`eval_pdf` and :meth:`sample`."""
 
     kind = "bsdf"
+    variants = ("rgb",)   # each plugin lists those it renders in
     #: Whether the BSDF has a non-delta lobe, where emitter sampling is worthwhile.
     smooth = True
 

@@ -53,3 +53,14 @@ def test_a_grey_furnace_is_grey_in_both_variants():
     expected = 0.5 * (1 - 0.8 ** 6) / (1 - 0.8)
     assert np.allclose(rgb, expected, rtol=3e-3)                   # Russian roulette
     assert np.allclose(spectral, expected, rtol=3e-3)               # measured 4.4e-4
+
+
+def test_plugins_not_made_for_a_variant_are_refused_by_name():
+    import pytest
+    from gptrace.errors import SceneError
+    d = sphere_scene(1.0, depth=2)
+    d["light"]["bsdf"] = {"type": "roughplastic"}
+    with pytest.raises(SceneError, match="bsdf 'roughplastic' is not available in gptrace's "
+                                         "spectral variant yet"):
+        loader.load_dict(d, variant="spectral")
+    loader.load_dict(d)   # the RGB variant has it

@@ -19,6 +19,7 @@ from .emitter import ShapeEmitter, direction_sample
 
 @register("emitter", "area")
 class AreaLight(ShapeEmitter):
+    variants = ("rgb", "spectral")
     radiance = param.texture("radiance", 1.0, "emission")
 
     def eval(self, si, active=True):

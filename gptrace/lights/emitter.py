@@ -56,6 +56,7 @@ class Emitter(Plugin):
     """An emitter plugin."""
 
     kind = "emitter"
+    variants = ("rgb",)   # each plugin lists those it renders in
     #: A delta light (point, spot, directional): reached only by emitter sampling.
     delta = False
     #: An environment: lights rays that escape the scene.

@@ -68,6 +68,7 @@ class Medium(Plugin):
     """A medium plugin: its phase function and flags; subclasses give the coefficients."""
 
     kind = "medium"
+    variants = ("rgb",)   # each plugin lists those it renders in
     #: Whether σt is the same everywhere (then the tentative collision is a real one).
     homogeneous = False
 

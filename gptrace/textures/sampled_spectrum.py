@@ -19,6 +19,7 @@ from .texture import Texture
 
 class SampledSpectrum(Texture):
     name = "irregular"
+    variants = ("spectral",)
 
     def __init__(self, wavelengths, values, rgb=None):
         w = np.asarray(wavelengths, np.float64).ravel()

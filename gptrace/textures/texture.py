@@ -22,6 +22,7 @@ class Texture(Plugin):
     """A spatially varying RGB (or float) value on a surface."""
 
     kind = "texture"
+    variants = ("rgb",)   # each plugin lists those it renders in
     #: The value where it is the same everywhere (linear RGB, (3,)), else None.
     constant: np.ndarray | None = None
 

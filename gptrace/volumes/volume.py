@@ -23,6 +23,7 @@ class Volume(Plugin):
     """A spatially varying RGB value in world space."""
 
     kind = "volume"
+    variants = ("rgb",)   # each plugin lists those it renders in
     #: The value where it is the same everywhere (linear RGB, (3,)), else None.
     constant: np.ndarray | None = None
     #: How many values each point holds (a constant volume: an RGB).
