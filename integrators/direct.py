@@ -87,7 +87,7 @@ class DirectIntegrator(Integrator):
         if dr.hint(not self.hide_emitters, mode="scalar"):
             result = scene.eval_emitter(si, active)
         active &= si.valid
-        x = Interaction(si.p, si.n)               # the shading point, as emitters see it
+        x = Interaction(si.p, si.n, si.time)      # the shading point, as emitters see it
 
         # ---------------------- Emitter sampling ----------------------
         if dr.hint(self.emitter_samples > 0, mode="scalar"):  # no loop of zero iterations

@@ -145,9 +145,10 @@ class ParticleTracerIntegrator(Integrator):
         # Le cos θ We / (p_A d²); of the environment by direction from the camera's
         # position, Le We / p_ω (its p_A = p_ω / d²). Delta lights: none.
         if dr.hint(not self.hide_emitters, mode="scalar"):
-            scene.camera.draw_time(sampler)   # Mitsuba's first draw
+            time = scene.camera.draw_time(sampler)   # Mitsuba's first draw
             p, n_e, Le, surface = scene.emitters.sample_visible(
-                sampler.next_1d(), sampler.next_2d(), self.camera_position(scene.camera))
+                sampler.next_1d(), sampler.next_2d(), self.camera_position(scene.camera),
+                time=time)
             u = self.sensor_sample(scene, sampler)
             ds, pos, sensor_weight = scene.camera.sample_direction(p, u)
             cos_theta = dr.dot(n_e, ds.d)   # one-sided: the emitter must face the camera
@@ -158,7 +159,8 @@ class ParticleTracerIntegrator(Integrator):
         # --------------------- Configure loop state ----------------------
         time = scene.camera.draw_time(sampler)   # Mitsuba's first draw
         ray, throughput = scene.emitters.sample_ray(sampler.next_1d(), sampler.next_2d(),
-                                                    sampler.next_2d())  # α: Le cos / (p_A p_ω)
+                                                    sampler.next_2d(),  # α: Le cos / (p_A p_ω)
+                                                    time=time)
         ray.time = time
         n = dr.width(ray.o)
         eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path

@@ -127,7 +127,7 @@ class VolpathIntegrator(Integrator):
                 throughput = dr.select(act_null & spectral, throughput * mei.sigma_n * (
                     majorant_c / channel_of(mei.sigma_n, channel)), throughput)
                 depth = dr.select(act_scatter, depth + 1, depth)
-                last_scatter = dr.select(act_scatter, Interaction(mei.p, Array3f(0.0)),
+                last_scatter = dr.select(act_scatter, Interaction(mei.p, Array3f(0.0), ray.time),
                                          last_scatter)
                 active &= depth < self.max_depth
                 act_scatter &= active
@@ -142,7 +142,7 @@ class VolpathIntegrator(Integrator):
                 specular_chain &= ~act_scatter
                 specular_chain |= act_scatter & ~sample_emitters
                 active_em = act_scatter & sample_emitters
-                ref = Interaction(mei.p, Array3f(0.0))
+                ref = Interaction(mei.p, Array3f(0.0), ray.time)
                 emitted, ds = self.sample_emitter(scene, sampler, ref, None, medium,
                                                   channel, active_em)
                 phase_val, phase_pdf = media.phase_eval_pdf(medium, mei, ds.d, active_em)
@@ -196,7 +196,7 @@ class VolpathIntegrator(Integrator):
             needs_intersection |= active_surface
             non_null = active_surface & ~bs.null
             depth = dr.select(non_null, depth + 1, depth)
-            last_scatter = dr.select(non_null, Interaction(si.p, si.n), last_scatter)
+            last_scatter = dr.select(non_null, Interaction(si.p, si.n, si.time), last_scatter)
             last_scatter_pdf = dr.select(non_null, bs.pdf, last_scatter_pdf)
             valid_ray |= non_null
             specular_chain |= non_null & bs.delta

@@ -159,7 +159,7 @@ class VolpathMisIntegrator(Integrator):
                 act_scatter = active_medium & ~null_scatter
                 last_event_was_null = act_null
                 depth = dr.select(act_scatter, depth + 1, depth)
-                last_scatter = dr.select(act_scatter, Interaction(mei.p, Array3f(0.0)),
+                last_scatter = dr.select(act_scatter, Interaction(mei.p, Array3f(0.0), ray.time),
                                          last_scatter)
                 active &= depth < self.max_depth
                 act_scatter &= active
@@ -181,7 +181,7 @@ class VolpathMisIntegrator(Integrator):
                 p_over_f = update(p_over_f, mei.sigma_t, mei.sigma_s, act_scatter & not_spectral)
                 valid_ray |= act_scatter
                 active_em = act_scatter & sample_emitters
-                ref = Interaction(mei.p, Array3f(0.0))
+                ref = Interaction(mei.p, Array3f(0.0), ray.time)
                 nee_end, uni_end, emitted, ds = self.sample_emitter(
                     scene, sampler, ref, None, medium, p_over_f, channel, active_em)
                 phase_val, phase_pdf = media.phase_eval_pdf(medium, mei, ds.d, active_em)
@@ -241,7 +241,7 @@ class VolpathMisIntegrator(Integrator):
             specular_chain |= non_null & bs.delta
             specular_chain &= ~(active_surface & ~bs.delta)
             depth = dr.select(non_null, depth + 1, depth)
-            last_scatter = dr.select(non_null, Interaction(si.p, si.n), last_scatter)
+            last_scatter = dr.select(non_null, Interaction(si.p, si.n, si.time), last_scatter)
             # The emitter-sampling densities restart at every non-null vertex.
             p_over_f_nee = select(non_null, p_over_f, p_over_f_nee)
             bsdf_val = bsdf_weight * bs.pdf

@@ -187,7 +187,7 @@ class MitsubaSide:
         self.mono = "mono" in variant or "pixel_format = y" in str(self.sensor.film())
         # Mitsuba 3.9.1's timed_sunsky reduces over its lanes (dr::any) inside the
         # emitter call, which a symbolic loop or call refuses: it renders wavefront.
-        self.wavefront = any(e.class_().name() == "TimedSunskyEmitter"
+        self.wavefront = any(e.class_name() == "TimedSunskyEmitter"
                              for e in self.scene.emitters())
 
     def render(self, spp: int, seed: int) -> np.ndarray:

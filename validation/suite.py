@@ -236,6 +236,10 @@ SUITE: list[Entry] = [
       for name, params in (("sunsky", {}),
                            ("sunsky-complex", {"complex_sun": "true", "sun_aperture": 3,
                                                "turbidity": 7.5}))],
+    # The same sky over ten days of May, each path at its own time of the sensor's
+    # open shutter (timed_sunsky).
+    Entry("timed_sunsky", "timed_sunsky.xml", _CORE + ["timed_sunsky", "roughconductor",
+                                                       "disk", "sphere", "cube", "box"]),
     *[Entry(name, "null.xml", _CORE + ["null", "sphere", "cube", "rectangle", "area",
                                        "constant", "box"], params=params)
       for name, params in (("null", {}), ("null-hide-emitters", {"hide_emitters": "true"}))],

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from typing import NamedTuple
 
 import numpy as np
 
@@ -49,8 +50,29 @@ TIME_PARAMS = ("latitude", "longitude", "timezone", "year", "month", "day", "hou
                "minute", "second")
 
 
-@register("emitter", "sunsky")
-class SunskyEmitter(Emitter):
+class SunState(NamedTuple):
+    """Where the sun is, and what follows from it, for the lanes at hand: plain numbers
+    for ``sunsky``'s fixed sun, Dr.Jit arrays where ``timed_sunsky`` follows it in time.
+    Directions are in the model's frame."""
+
+    dir: Array3f        # the sun's direction
+    phi: object         # its azimuth φs
+    up: object          # whether it is above the horizon (else the emitter is black)
+    sky: tuple          # the sky's (coefficients (3 × 9), mean radiances (3)), per channel
+    sun: Array3f        # the uniform sun's radiance, before scaling
+    sky_w: object       # the probability of sampling the sky rather than the sun
+    mixture: tuple      # the sky's sampling mixture (m₀..m₄)
+
+
+def _erf(x):
+    return math.erf(x) if isinstance(x, float) else dr.erf(x)
+
+
+class SunskyBase(Emitter):
+    """The sky and sun of :mod:`gptrace.lights.sunsky_model` as an environment, whatever
+    sets the sun (Mitsuba's ``BaseSunskyEmitter``): the parameters the two emitters share,
+    the radiance, the sampling and the densities, given :meth:`sun_state`."""
+
     environment = True
     albedo = param.texture("albedo", 0.3, "reflectance")
 
@@ -68,10 +90,10 @@ class SunskyEmitter(Emitter):
         self.complex_sun = props.bool("complex_sun", False)
         if self.albedo.constant is None:
             raise props.error("'albedo' cannot be spatially varying")
-        albedo = self.albedo.constant.astype(F32)
-        if np.any(albedo < 0) or np.any(albedo > 1):
+        self.albedo_rgb = self.albedo.constant.astype(F32)
+        if np.any(self.albedo_rgb < 0) or np.any(self.albedo_rgb > 1):
             raise props.error(f"'albedo' must lie in [0, 1] in every channel "
-                              f"(got {albedo.tolist()})")
+                              f"(got {self.albedo_rgb.tolist()})")
         # Directions map by the linear part of to_world, back by its inverse (a
         # rotation: Mitsuba would scale the sampled directions with anything else).
         self.to_world = props.transform("to_world")[:3, :3].astype(F32)
@@ -79,30 +101,17 @@ class SunskyEmitter(Emitter):
             raise props.error("'to_world' must be a rotation (or a reflection): Mitsuba "
                               "would scale the sampled directions with it")
         self.to_local = np.array(dr.rcp(dr.scalar.Matrix3f(self.to_world.tolist())))
-        self.sun_theta, self.sun_phi = self._sun_angles(props)
-        eta = 0.5 * math.pi - self.sun_theta
-        self.below_horizon = self.sun_theta > 0.5 * math.pi
-        if self.below_horizon:
-            warnings.warn(f"{props.where}: emitter 'sunsky': the sun is below the horizon "
-                          f"(elevation {math.degrees(eta):.4g}°); the sky is black, as in "
-                          "Mitsuba", stacklevel=2)
-        self.sun_dir = model.sun_direction_of(self.sun_theta, self.sun_phi)
-        self.sky_params, self.sky_rad = model.sky_coefficients(self.turbidity, albedo, eta)
         self.sun_coefficients = model.load_table(model.sun_table(self.turbidity))
         # 1 − cos α₀ and 1 − cos α in float32, as Mitsuba computes them (the first is
         # 0.2% off: the radiance keeps that).
         real = F32(1) - F32(math.cos(F32(model.SUN_HALF_APERTURE)))
-        self.sun_uniform = model.sun_irradiance(self.turbidity, eta) / (F32(2 * math.pi) * real)
+        self.sun_solid_angle = F32(2 * math.pi) * real
         one_minus_cos = F32(1) - F32(math.cos(self.half_aperture))
         self.cos_aperture = f32(F32(1) - one_minus_cos)
-        area_ratio = real / one_minus_cos
-        self.sun_factor = f32(F32(self.sun_scale) * area_ratio * F32(model.SPEC_TO_RGB_SUN_CONV))
+        self.area_ratio = f32(real / one_minus_cos)
+        self.sun_factor = f32(F32(self.sun_scale) * F32(self.area_ratio)
+                              * F32(model.SPEC_TO_RGB_SUN_CONV))
         self.sun_pdf = f32(F32(1) / (F32(2 * math.pi) * one_minus_cos))
-        # Mitsuba weighs the sun's luminance by the area ratio too (a wider sun is
-        # sampled less often, though its power is the same).
-        self.sky_w = model.sky_probability(self.turbidity, eta, self.sky_scale,
-                                           f32(F32(self.sun_scale) * area_ratio))
-        self.mixture = model.mixture_weights(self.turbidity, eta).astype(np.float64)
         self.bsphere_center, self.bsphere_radius = np.zeros(3), 1.0  # until set_scene
 
     @staticmethod
@@ -111,6 +120,180 @@ class SunskyEmitter(Emitter):
         if v < 0:
             raise props.error(f"'{name}' must be non-negative (got {v:g})")
         return v
+
+    def sun_state(self, time) -> SunState:
+        """The sun and what follows from it at the lanes' times."""
+        raise NotImplementedError
+
+    def set_scene(self, bbox):
+        self.bsphere_center, self.bsphere_radius = padded_bounding_sphere(bbox)
+
+    @staticmethod
+    def _apply(m: np.ndarray, v: Array3f) -> Array3f:
+        return Array3f(*(dr.dot(vector(row), v) for row in m))
+
+    # --- radiance -----------------------------------------------------------------------
+
+    def _radiance(self, w: Array3f, hit_sun, st: SunState, active) -> Array3f:
+        """The radiance towards the local direction w (unit), the sun included where
+        ``hit_sun``; black where the sun is below the horizon, its direction's
+        cos θ < 0 too (a polar angle of float32's π/2 has cos θ = −4·10⁻⁸, which Mitsuba's
+        eval takes for night though its sampling does not)."""
+        active = Bool(active) & (w.z >= 0) & st.up & (st.dir.z >= 0)
+        if st.up is False:
+            return dr.zeros(Array3f, dr.width(w.x))
+        gamma = dr.unit_angle(st.dir, w)
+        res = dr.zeros(Array3f, dr.width(w.x))
+        if self.sky_scale > 0:
+            res = self.sky_scale * model.eval_sky(w.z, gamma, *st.sky)
+        if self.sun_scale > 0:
+            hit = Bool(hit_sun) & active
+            if self.complex_sun:
+                sun = model.eval_sun_complex(self.sun_coefficients, w.z, gamma,
+                                             math.sin(self.half_aperture), hit)
+            else:
+                sun = dr.select(hit, st.sun, 0.0)
+            res += sun * self.sun_factor
+        return dr.select(active, res * CIE_Y_NORMALIZATION, 0.0)
+
+    def _hit_sun(self, w: Array3f, st: SunState) -> Bool:
+        return dr.dot(st.dir, w) >= self.cos_aperture
+
+    def _local(self, si) -> Array3f:
+        return dr.normalize(self._apply(self.to_local, -si.wi))
+
+    def eval(self, si, active=True):
+        miss = Bool(active) & ~si.valid
+        st = self.sun_state(si.time)
+        w = self._local(si)
+        return dr.select(miss, self._radiance(w, self._hit_sun(w, st), st, miss), 0.0)
+
+    # --- sampling -----------------------------------------------------------------------
+
+    def _sky_pdf(self, w: Array3f, st: SunState, active) -> Float:
+        """The sky mixture's density per solid angle at the local direction w."""
+        m0, m1, m2, m3, m4 = st.mixture
+        cos_theta = dr.cos(model.unit_angle_z(w))
+        active = Bool(active) & (cos_theta >= 0) & (cos_theta <= 1)
+        phi = dr.atan2(w.y, w.x) - st.phi
+        phi = dr.select(phi < -dr.pi, phi + dr.two_pi, phi)
+        phi = dr.select(phi > dr.pi, phi - dr.two_pi, phi)
+        warp = dr.fma(dr.square(cos_theta), 1.0 / (m1 * m1) - 1.0, 1.0)
+        pdf_warp = dr.inv_two_pi * dr.rcp(m1 * dr.power(warp, 1.5))
+        (lo_x, hi_x), (lo_y, hi_y) = self._gaussian_cdf_bounds(st)
+        norm = (hi_x - lo_x) * (hi_y - lo_y) * m3 * m4
+        x, y = (cos_theta - m2) / m3, phi / m4
+        pdf_gauss = dr.inv_two_pi * dr.exp(-0.5 * (x * x + y * y)) / norm
+        return dr.select(active, dr.lerp(pdf_warp, pdf_gauss, m0), 0.0)
+
+    @staticmethod
+    def _gaussian_cdf_bounds(st: SunState):
+        """The truncated Gaussian's CDF at its bounds, ((cos θ = 0, 1), (φ = −π, π))."""
+        m2, m3, m4 = st.mixture[2:]
+
+        def cdf(x, mu, sigma):
+            return 0.5 * (1.0 + _erf((x - mu) / (sigma * math.sqrt(2.0))))
+        return ((cdf(0.0, m2, m3), cdf(1.0, m2, m3)), (cdf(-math.pi, 0.0, m4),
+                                                        cdf(math.pi, 0.0, m4)))
+
+    def _sample_sky(self, u: Array2f, st: SunState) -> Array3f:
+        m0, m1, m2, m3, m4 = st.mixture
+        gauss = u.x < m0
+        ux = dr.select(gauss, u.x / m0, (u.x - m0) / (1.0 - m0))
+        # The warp: cos θ = m₁ u / √(u² (m₁² − 1) + 1), φ uniform about the sun.
+        denom = dr.fma(dr.square(ux), m1 * m1 - 1.0, 1.0)
+        cos_warp = m1 * ux * dr.rsqrt(denom)
+        phi_warp = (u.y - 0.5) * dr.two_pi
+        # The truncated Gaussian, by its inverse CDFs.
+        (lo_x, hi_x), (lo_y, hi_y) = self._gaussian_cdf_bounds(st)
+        eps = float(np.finfo(F32).eps) / 2
+        sx = dr.clip(dr.lerp(lo_x, hi_x, ux), eps, 1.0 - eps)
+        sy = dr.clip(dr.lerp(lo_y, hi_y, u.y), eps, 1.0 - eps)
+        cos_gauss = math.sqrt(2.0) * dr.erfinv(2.0 * sx - 1.0) * m3 + m2
+        phi_gauss = math.sqrt(2.0) * dr.erfinv(2.0 * sy - 1.0) * m4
+        cos_theta = dr.select(gauss, cos_gauss, cos_warp)
+        cos_theta = dr.select(cos_theta < 0, 0.0, cos_theta)
+        phi = dr.select(gauss, phi_gauss, phi_warp) + st.phi
+        sp, cp = dr.sincos(phi)
+        sin_theta = dr.safe_sqrt(1.0 - dr.square(cos_theta))
+        return Array3f(sin_theta * cp, sin_theta * sp, cos_theta)
+
+    def _sample_local(self, u: Array2f, st: SunState, active):
+        """(local direction, sun hit, its density, active): the sky with probability w,
+        else the sun's cone."""
+        active = Bool(active) & st.up
+        w = st.sky_w
+        pick_sky = u.x < w
+        sky = self._sample_sky(Array2f(u.x / w, u.y), st)
+        cone = square_to_uniform_cone(Array2f((u.x - w) / (1.0 - w), u.y), self.cos_aperture)
+        d = dr.select(pick_sky, sky, Frame.from_normal(st.dir).to_world(cone))
+        active &= d.z >= 0
+        hit = ~pick_sky | self._hit_sun(d, st)
+        return d, hit, self._pdf_local(d, hit, st, active), active
+
+    def _pdf_local(self, d: Array3f, hit_sun, st: SunState, active) -> Float:
+        active = Bool(active) & (d.z >= 0) & st.up
+        sky = self._sky_pdf(d, st, active)
+        sun = dr.select(Bool(hit_sun) & active, self.sun_pdf, 0.0)
+        return dr.select(active, dr.lerp(sun, sky, st.sky_w), 0.0)
+
+    def sample_direction(self, ref, u, active=True):
+        st = self.sun_state(ref.time)
+        w, hit, pdf, active = self._sample_local(u, st, active)
+        radius = dr.maximum(self.bsphere_radius, dr.norm(ref.p - vector(self.bsphere_center)))
+        d = self._apply(self.to_world, w)
+        dist = 2.0 * radius
+        ds = DirectionSample(p=dr.fma(d, dist, ref.p), d=d, dist=dist,
+                             pdf=dr.select(active, pdf, 0.0),
+                             delta=dr.zeros(Bool, dr.width(pdf)))
+        weight = self._radiance(w, hit, st, active) / pdf
+        ok = active & dr.all(dr.isfinite(weight))
+        return ds, dr.select(ok, weight, 0.0)
+
+    def pdf_direction(self, ref, si, active=True):
+        miss = Bool(active) & ~si.valid
+        st = self.sun_state(si.time)
+        w = self._local(si)
+        return dr.select(miss, self._pdf_local(w, self._hit_sun(w, st), st, miss), 0.0)
+
+    def sample_ray(self, u_pos, u_dir, active=True, time=0.0):
+        # Mitsuba's sunsky.h: a direction as sample_direction draws it, the ray along
+        # its opposite from a point of the disk of the bounding sphere's radius normal to
+        # it, one radius out; its density the direction's times 1 / (π R²).
+        st = self.sun_state(time)
+        w, hit, pdf, active = self._sample_local(u_dir, st, active)
+        radius = self.bsphere_radius
+        pdf = pdf * f32(F32(1 / math.pi) / (F32(radius) * F32(radius)))
+        active &= pdf > 0
+        d_world = self._apply(self.to_world, -w)
+        offset = square_to_uniform_disk_concentric(u_pos)
+        perp = Frame.from_normal(d_world).to_world(Array3f(offset.x, offset.y, 0.0))
+        o = dr.fma(perp - d_world, radius, vector(self.bsphere_center))
+        weight = self._radiance(w, hit, st, active) / pdf
+        ok = active & dr.all(dr.isfinite(weight))
+        return Ray(o, d_world, Float(LARGEST)), dr.select(ok, weight, 0.0)
+
+
+@register("emitter", "sunsky")
+class SunskyEmitter(SunskyBase):
+    def __init__(self, props):
+        super().__init__(props)
+        self.sun_theta, self.sun_phi = self._sun_angles(props)
+        eta = 0.5 * math.pi - self.sun_theta
+        self.below_horizon = self.sun_theta > 0.5 * math.pi
+        if self.below_horizon:
+            warnings.warn(f"{props.where}: emitter 'sunsky': the sun is below the horizon "
+                          f"(elevation {math.degrees(eta):.4g}°); the sky is black, as in "
+                          "Mitsuba", stacklevel=2)
+        self.sun_dir = model.sun_direction_of(self.sun_theta, self.sun_phi)
+        self.sky_params, self.sky_rad = model.sky_coefficients(self.turbidity,
+                                                               self.albedo_rgb, eta)
+        self.sun_uniform = model.sun_irradiance(self.turbidity, eta) / self.sun_solid_angle
+        # Mitsuba weighs the sun's luminance by the area ratio too (a wider sun is
+        # sampled less often, though its power is the same).
+        self.sky_w = model.sky_probability(self.turbidity, eta, self.sky_scale,
+                                           f32(F32(self.sun_scale) * F32(self.area_ratio)))
+        self.mixture = model.mixture_weights(self.turbidity, eta).astype(np.float64)
 
     def _sun_angles(self, props) -> tuple[float, float]:
         """(θs, φs) of the sun in the model's frame."""
@@ -126,11 +309,9 @@ class SunskyEmitter(Emitter):
         when = [props.int(p, v) for p, v in (("year", 2010), ("month", 7), ("day", 10))]
         when += [props.float(p, v) for p, v in (("hour", 15.0), ("minute", 0.0),
                                                 ("second", 0.0))]
-        where = [props.float(p, v) for p, v in (("latitude", 35.6894),
-                                                ("longitude", 139.6917), ("timezone", 9.0))]
         # A time and place give the sun in the model's frame; Mitsuba takes it to world
         # space and back, which moves it by a float32 ulp or so.
-        local = model.sun_direction_of(*model.sun_coordinates(*when, *where))
+        local = model.sun_direction_of(*model.sun_coordinates(*when, *location(props)))
         return self._local_angles(self._apply(self.to_world, vector(local)))
 
     def _local_angles(self, d: Array3f) -> tuple[float, float]:
@@ -139,144 +320,14 @@ class SunskyEmitter(Emitter):
         d = self._apply(self.to_local, d)
         return float(model.unit_angle_z(d)[0]), float(dr.atan2(d.y, d.x)[0])
 
-    def set_scene(self, bbox):
-        self.bsphere_center, self.bsphere_radius = padded_bounding_sphere(bbox)
+    def sun_state(self, time) -> SunState:
+        return SunState(vector(self.sun_dir), self.sun_phi, not self.below_horizon,
+                        (self.sky_params.tolist(), self.sky_rad.tolist()),
+                        Array3f(*self.sun_uniform.tolist()), self.sky_w,
+                        tuple(self.mixture.tolist()))
 
-    @staticmethod
-    def _apply(m: np.ndarray, v: Array3f) -> Array3f:
-        return Array3f(*(dr.dot(vector(row), v) for row in m))
 
-    # --- radiance -----------------------------------------------------------------------
-
-    def _radiance(self, w: Array3f, hit_sun, active) -> Array3f:
-        """The radiance towards the local direction w (unit), the sun included where
-        ``hit_sun``."""
-        active = Bool(active) & (w.z >= 0)
-        if self.below_horizon:
-            return dr.zeros(Array3f, dr.width(w.x))
-        sun_dir = vector(self.sun_dir)
-        gamma = dr.unit_angle(sun_dir, w)
-        res = dr.zeros(Array3f, dr.width(w.x))
-        if self.sky_scale > 0:
-            res = self.sky_scale * model.eval_sky(w.z, gamma, self.sky_params, self.sky_rad)
-        if self.sun_scale > 0:
-            hit = Bool(hit_sun) & active
-            if self.complex_sun:
-                sun = model.eval_sun_complex(self.sun_coefficients, w.z, gamma,
-                                             math.sin(self.half_aperture), hit)
-            else:
-                sun = dr.select(hit, Array3f(*self.sun_uniform.tolist()), 0.0)
-            res += sun * self.sun_factor
-        return dr.select(active, res * CIE_Y_NORMALIZATION, 0.0)
-
-    def _hit_sun(self, w: Array3f) -> Bool:
-        return dr.dot(vector(self.sun_dir), w) >= self.cos_aperture
-
-    def eval(self, si, active=True):
-        miss = Bool(active) & ~si.valid
-        w = dr.normalize(self._apply(self.to_local, -si.wi))
-        return dr.select(miss, self._radiance(w, self._hit_sun(w), miss), 0.0)
-
-    # --- sampling -----------------------------------------------------------------------
-
-    def _sky_pdf(self, w: Array3f, active) -> Float:
-        """The sky mixture's density per solid angle at the local direction w."""
-        m0, m1, m2, m3, m4 = self.mixture.tolist()
-        cos_theta = dr.cos(model.unit_angle_z(w))
-        active = Bool(active) & (cos_theta >= 0) & (cos_theta <= 1)
-        phi = dr.atan2(w.y, w.x) - self.sun_phi
-        phi = dr.select(phi < -dr.pi, phi + dr.two_pi, phi)
-        phi = dr.select(phi > dr.pi, phi - dr.two_pi, phi)
-        warp = dr.fma(dr.square(cos_theta), 1.0 / (m1 * m1) - 1.0, 1.0)
-        pdf_warp = dr.inv_two_pi * dr.rcp(m1 * dr.power(warp, 1.5))
-        (lo_x, hi_x), (lo_y, hi_y) = self._gaussian_cdf_bounds()
-        norm = (hi_x - lo_x) * (hi_y - lo_y) * m3 * m4
-        x, y = (cos_theta - m2) / m3, phi / m4
-        pdf_gauss = dr.inv_two_pi * dr.exp(-0.5 * (x * x + y * y)) / norm
-        return dr.select(active, dr.lerp(pdf_warp, pdf_gauss, m0), 0.0)
-
-    def _gaussian_cdf_bounds(self):
-        """The truncated Gaussian's CDF at its bounds, ((cos θ = 0, 1), (φ = −π, π))."""
-        m2, m3, m4 = self.mixture[2:].tolist()
-
-        def cdf(x, mu, sigma):
-            return 0.5 * (1.0 + math.erf((x - mu) / (sigma * math.sqrt(2.0))))
-        return ((cdf(0.0, m2, m3), cdf(1.0, m2, m3)), (cdf(-math.pi, 0.0, m4),
-                                                        cdf(math.pi, 0.0, m4)))
-
-    def _sample_sky(self, u: Array2f) -> Array3f:
-        m0, m1, m2, m3, m4 = self.mixture.tolist()
-        gauss = u.x < m0
-        ux = dr.select(gauss, u.x / m0, (u.x - m0) / (1.0 - m0))
-        # The warp: cos θ = m₁ u / √(u² (m₁² − 1) + 1), φ uniform about the sun.
-        denom = dr.fma(dr.square(ux), m1 * m1 - 1.0, 1.0)
-        cos_warp = m1 * ux * dr.rsqrt(denom)
-        phi_warp = (u.y - 0.5) * dr.two_pi
-        # The truncated Gaussian, by its inverse CDFs.
-        (lo_x, hi_x), (lo_y, hi_y) = self._gaussian_cdf_bounds()
-        eps = float(np.finfo(F32).eps) / 2
-        sx = dr.clip(dr.lerp(lo_x, hi_x, ux), eps, 1.0 - eps)
-        sy = dr.clip(dr.lerp(lo_y, hi_y, u.y), eps, 1.0 - eps)
-        cos_gauss = math.sqrt(2.0) * dr.erfinv(2.0 * sx - 1.0) * m3 + m2
-        phi_gauss = math.sqrt(2.0) * dr.erfinv(2.0 * sy - 1.0) * m4
-        cos_theta = dr.select(gauss, cos_gauss, cos_warp)
-        cos_theta = dr.select(cos_theta < 0, 0.0, cos_theta)
-        phi = dr.select(gauss, phi_gauss, phi_warp) + self.sun_phi
-        sp, cp = dr.sincos(phi)
-        sin_theta = dr.safe_sqrt(1.0 - dr.square(cos_theta))
-        return Array3f(sin_theta * cp, sin_theta * sp, cos_theta)
-
-    def _sun_frame(self) -> Frame:
-        return Frame.from_normal(vector(self.sun_dir))
-
-    def _sample_local(self, u: Array2f, active):
-        """(local direction, sun hit, its density, active): the sky with probability w,
-        else the sun's cone."""
-        active = Bool(active) & (not self.below_horizon)
-        w = self.sky_w
-        pick_sky = u.x < w
-        sky = self._sample_sky(Array2f(u.x / w, u.y))
-        cone = square_to_uniform_cone(Array2f((u.x - w) / (1.0 - w), u.y), self.cos_aperture)
-        d = dr.select(pick_sky, sky, self._sun_frame().to_world(cone))
-        active &= d.z >= 0
-        hit = ~pick_sky | self._hit_sun(d)
-        return d, hit, self._pdf_local(d, hit, active), active
-
-    def _pdf_local(self, d: Array3f, hit_sun, active) -> Float:
-        active = Bool(active) & (d.z >= 0) & (not self.below_horizon)
-        sky = self._sky_pdf(d, active)
-        sun = dr.select(Bool(hit_sun) & active, self.sun_pdf, 0.0)
-        return dr.select(active, dr.lerp(sun, sky, self.sky_w), 0.0)
-
-    def sample_direction(self, ref, u, active=True):
-        w, hit, pdf, active = self._sample_local(u, active)
-        radius = dr.maximum(self.bsphere_radius, dr.norm(ref.p - vector(self.bsphere_center)))
-        d = self._apply(self.to_world, w)
-        dist = 2.0 * radius
-        ds = DirectionSample(p=dr.fma(d, dist, ref.p), d=d, dist=dist,
-                             pdf=dr.select(active, pdf, 0.0),
-                             delta=dr.zeros(Bool, dr.width(pdf)))
-        weight = self._radiance(w, hit, active) / pdf
-        ok = active & dr.all(dr.isfinite(weight))
-        return ds, dr.select(ok, weight, 0.0)
-
-    def pdf_direction(self, ref, si, active=True):
-        miss = Bool(active) & ~si.valid
-        w = dr.normalize(self._apply(self.to_local, -si.wi))
-        return dr.select(miss, self._pdf_local(w, self._hit_sun(w), miss), 0.0)
-
-    def sample_ray(self, u_pos, u_dir, active=True):
-        # Mitsuba's sunsky.h: a direction as sample_direction draws it, the ray along
-        # its opposite from a point of the disk of the bounding sphere's radius normal to
-        # it, one radius out; its density the direction's times 1 / (π R²).
-        w, hit, pdf, active = self._sample_local(u_dir, active)
-        radius = self.bsphere_radius
-        pdf = pdf * f32(F32(1 / math.pi) / (F32(radius) * F32(radius)))
-        active &= pdf > 0
-        d_world = self._apply(self.to_world, -w)
-        offset = square_to_uniform_disk_concentric(u_pos)
-        perp = Frame.from_normal(d_world).to_world(Array3f(offset.x, offset.y, 0.0))
-        o = dr.fma(perp - d_world, radius, vector(self.bsphere_center))
-        weight = self._radiance(w, hit, active) / pdf
-        ok = active & dr.all(dr.isfinite(weight))
-        return Ray(o, d_world, Float(LARGEST)), dr.select(ok, weight, 0.0)
+def location(props) -> list[float]:
+    """(latitude, longitude, timezone), Mitsuba's defaults: Tokyo."""
+    return [props.float(p, v) for p, v in (("latitude", 35.6894), ("longitude", 139.6917),
+                                           ("timezone", 9.0))]

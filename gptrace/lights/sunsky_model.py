@@ -49,7 +49,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gptrace.backend import Array3f, Float, UInt32, device_array, dr
+from gptrace.backend import Array3f, Float, Int32, UInt32, device_array, dr
 
 F32 = np.float32
 DATA = Path(__file__).resolve().parent / "data" / "sunsky_rgb.npz"
@@ -87,20 +87,64 @@ def _take(table: np.ndarray, x: float, axis: int = 0) -> np.ndarray:
     return (a * F32(1 - f) + b * F32(f)).astype(F32)
 
 
-def sky_coefficients(turbidity: float, albedo: np.ndarray, eta: float):
-    """(coefficients (3, 9), mean radiance (3,)) of the sky at turbidity T, the ground
-    albedo per channel and the sun's elevation η (radians, ≥ 0)."""
+def sky_control_points(turbidity: float, albedo: np.ndarray):
+    """(coefficients (6, 3, 9), mean radiances (6, 3)): the sky's six Bézier control
+    points at turbidity T and the ground albedo per channel."""
     t = tables()
-    x = F32((max(eta, 0.0) / (math.pi / 2)) ** (1 / 3))
-    bezier = np.array([(1 - x) ** 5, 5 * (1 - x) ** 4 * x, 10 * (1 - x) ** 3 * x ** 2,
-                       10 * (1 - x) ** 2 * x ** 3, 5 * (1 - x) * x ** 4, x ** 5], F32)
     out = []
     for name in ("sky_params", "sky_rad"):
         by_albedo = _take(t[name], turbidity - 1)              # (2, 6, 3, ...)
         a = np.asarray(albedo, F32).reshape((1, 1, 3) + (1,) * (by_albedo.ndim - 3))
-        mixed = by_albedo[0] * (1 - a[0]) + by_albedo[1] * a[0]   # (6, 3, ...)
-        out.append(np.tensordot(bezier, mixed, axes=(0, 0)).astype(F32))
+        out.append((by_albedo[0] * (1 - a[0]) + by_albedo[1] * a[0]).astype(F32))
     return out[0], out[1]
+
+
+def sky_coefficients(turbidity: float, albedo: np.ndarray, eta: float):
+    """(coefficients (3, 9), mean radiance (3,)) of the sky at turbidity T, the ground
+    albedo per channel and the sun's elevation η (radians, ≥ 0)."""
+    x = F32((max(eta, 0.0) / (math.pi / 2)) ** (1 / 3))
+    bezier = np.array([(1 - x) ** 5, 5 * (1 - x) ** 4 * x, 10 * (1 - x) ** 3 * x ** 2,
+                       10 * (1 - x) ** 2 * x ** 3, 5 * (1 - x) * x ** 4, x ** 5], F32)
+    return tuple(np.tensordot(bezier, c, axes=(0, 0)).astype(F32)
+                 for c in sky_control_points(turbidity, albedo))
+
+
+def sky_coefficients_at(params: np.ndarray, rad: np.ndarray, eta: Float):
+    """The sky's (coefficients, mean radiances) per channel, as lists of Floats, at the
+    sun elevation η of each lane, from the control points of :func:`sky_control_points`
+    (as Mitsuba's ``timed_sunsky`` sums the Bézier curve: ``x`` below 1 by an ulp, the
+    powers of 1 − x stepped down by 1 / (1 − x))."""
+    x = dr.minimum(dr.cbrt(2.0 * dr.inv_pi * eta), float(1 - np.finfo(F32).epsneg))
+    x_pow, x_pow_inv, scale = Float(1.0), dr.power(1.0 - x, 5), dr.rcp(1.0 - x)
+    p_out = [[Float(0.0)] * params.shape[2] for _ in range(3)]
+    r_out = [Float(0.0)] * 3
+    for k, coef in enumerate((1, 5, 10, 10, 5, 1)):
+        w = coef * x_pow * x_pow_inv
+        for c in range(3):
+            r_out[c] = r_out[c] + float(rad[k, c]) * w
+            p_out[c] = [acc + float(v) * w for acc, v in zip(p_out[c], params[k, c])]
+        x_pow, x_pow_inv = x_pow * x, x_pow_inv * scale
+    return p_out, r_out
+
+
+def texel_columns(table: np.ndarray) -> list[Float]:
+    """The columns of ``table`` (n, k) as device arrays, for :func:`texel_lookup`."""
+    return [device_array(Float, np.ascontiguousarray(col))
+            for col in np.asarray(table, F32).reshape(len(table), -1).T]
+
+
+def texel_lookup(columns: list[Float], u: Float) -> list[Float]:
+    """A table's columns (:func:`texel_columns`) at u ∈ [0, 1] as a Dr.Jit linear
+    texture reads them, clamped: row i at its texel's centre (i + ½) / n
+    (``timed_sunsky`` looks its tables up so, by elevation)."""
+    n = dr.width(columns[0])
+    pos = dr.fma(u, float(n), -0.5)
+    i = dr.floor(pos)
+    w = pos - i
+    i0 = UInt32(dr.clip(i, 0, n - 1))
+    i1 = UInt32(dr.clip(i + 1.0, 0, n - 1))
+    return [dr.fma(w, dr.gather(Float, c, i1), (1.0 - w) * dr.gather(Float, c, i0))
+            for c in columns]
 
 
 def sun_table(turbidity: float) -> np.ndarray:
@@ -135,25 +179,24 @@ def mixture_weights(turbidity: float, eta: float) -> np.ndarray:
 
 def sun_coordinates(year: int, month: int, day: int, hour: float, minute: float,
                     second: float, latitude: float, longitude: float, timezone: float):
+    """(θs, φs) of the sun seen from (latitude, longitude) at the local date and time, as
+    floats (:func:`solar_angles` of one date)."""
+    theta, phi = solar_angles(year, month, day, _opaque(hour), minute,
+                              second, latitude, longitude, timezone)
+    return float(theta[0]), float(phi[0])
+
+
+def solar_angles(year: int, month: int, day, hour: Float, minute: float, second: float,
+                 latitude: float, longitude: float, timezone: float):
     """(θs, φs): the sun's polar angle and azimuth seen from (latitude, longitude) at the
-    local date and time, by Blanco-Muriel et al., "Computing the solar vector" (Solar
-    Energy 70(5), 2001), in float32 as Mitsuba's ``sun_coordinates`` computes them (its
-    Julian day carries a quarter-day float32 rounding, kept here), with its parallax
-    correction; φs is the paper's azimuth minus π, as Mitsuba returns it."""
-    def c(v):
-        return dr.opaque(Float, float(F32(v)))
-
-    def trunc_div(a: int, b: int) -> int:   # C's integer division (Mitsuba's Int32)
-        q = abs(a) // abs(b)
-        return q if (a >= 0) == (b >= 0) else -q
-
-    dec_hours = c(hour) - c(timezone) + (c(minute) + c(second) / 60.0) / 60.0
-    aux1 = trunc_div(month - 14, 12)
-    aux2 = (trunc_div(1461 * (year + 4800 + aux1), 4)
-            + trunc_div(367 * (month - 2 - 12 * aux1), 12)
-            - trunc_div(3 * trunc_div(year + 4900 + aux1, 100), 4) + day - 32075)
-    julian = dr.opaque(Float, float(F32(aux2))) - 0.5 + dec_hours / 24.0
-    days = julian - 2451545.0
+    local date and time, per lane (``day`` an int or an Int32, ``hour`` a Float), by
+    Blanco-Muriel et al., "Computing the solar vector" (Solar Energy 70(5), 2001), in
+    float32 as Mitsuba's ``sun_coordinates`` computes them (its Julian day carries a
+    quarter-day float32 rounding, kept here), with its parallax correction; φs is the
+    paper's azimuth minus π, as Mitsuba returns it. A day past the month's last runs on
+    into the next month, as the Julian day's formula has it."""
+    days = elapsed_julian_days(year, month, day, hour, minute, second, timezone)
+    dec_hours = hour - _opaque(timezone) + (_opaque(minute) + _opaque(second) / 60.0) / 60.0
 
     omega = 2.1429 - 0.0010394594 * days
     mean_longitude = 4.8950630 + 0.017202791698 * days
@@ -169,8 +212,8 @@ def sun_coordinates(year: int, month: int, day: int, hour: float, minute: float,
     declination = dr.asin(dr.sin(ecl_obliquity) * sin_ecl)
 
     gmst = 6.6974243242 + 0.0657098283 * days + dec_hours
-    lmst = (gmst * 15 + c(longitude)) * (math.pi / 180)
-    lat = c(latitude) * (math.pi / 180)
+    lmst = (gmst * 15 + _opaque(longitude)) * (math.pi / 180)
+    lat = _opaque(latitude) * (math.pi / 180)
     cos_lat, sin_lat = dr.cos(lat), dr.sin(lat)
     hour_angle = lmst - right_ascension
     cos_ha = dr.cos(hour_angle)
@@ -178,15 +221,43 @@ def sun_coordinates(year: int, month: int, day: int, hour: float, minute: float,
     azimuth = dr.atan2(-dr.sin(hour_angle), dr.tan(declination) * cos_lat - sin_lat * cos_ha)
     azimuth += dr.select(azimuth < 0, dr.two_pi, 0.0)
     zenith += float(F32(EARTH_MEAN_RADIUS / ASTRONOMICAL_UNIT)) * dr.sin(zenith)
-    return float((zenith)[0]), float((azimuth - dr.pi)[0])
+    return zenith, azimuth - dr.pi
+
+
+def _opaque(v) -> Float:
+    return dr.opaque(Float, float(F32(v)))
+
+
+def elapsed_julian_days(year: int, month: int, day, hour: Float, minute: float,
+                        second: float, timezone: float) -> Float:
+    """Days from J2000.0 (noon, 1 January 2000, UT) to the local date and time, per lane
+    (``day`` an int or an Int32), in float32 as Mitsuba's ``to_elapsed_julian_date``:
+    the Julian day near 2.45·10⁶ keeps a quarter day's float32 rounding."""
+    def trunc_div(a: int, b: int) -> int:   # C's integer division (Mitsuba's Int32)
+        q = abs(a) // abs(b)
+        return q if (a >= 0) == (b >= 0) else -q
+
+    dec_hours = hour - _opaque(timezone) + (_opaque(minute) + _opaque(second) / 60.0) / 60.0
+    aux1 = trunc_div(month - 14, 12)
+    aux2 = (trunc_div(1461 * (year + 4800 + aux1), 4)
+            + trunc_div(367 * (month - 2 - 12 * aux1), 12)
+            - trunc_div(3 * trunc_div(year + 4900 + aux1, 100), 4) - 32075)
+    jd = _opaque(day + aux2) if isinstance(day, int) else Float(Int32(day) + aux2)
+    return jd - 0.5 + dec_hours / 24.0 - 2451545.0
 
 
 def sun_direction_of(theta: float, phi: float) -> np.ndarray:
+    """The unit vector at polar angle θ and azimuth φ (:func:`sph_dir`) as numbers."""
+    d = sph_dir(Float(theta), Float(phi))
+    return np.array([d.x[0], d.y[0], d.z[0]], np.float64)
+
+
+def sph_dir(theta: Float, phi: Float) -> Array3f:
     """The unit vector at polar angle θ and azimuth φ, in float32 as Mitsuba's
     ``sph_to_dir`` (Dr.Jit's ``sphdir``) computes it."""
-    st, ct = dr.sincos(Float(theta))
-    sp, cp = dr.sincos(Float(phi))
-    return np.array([cp[0] * st[0], sp[0] * st[0], ct[0]], np.float64)
+    st, ct = dr.sincos(theta)
+    sp, cp = dr.sincos(phi)
+    return Array3f(cp * st, sp * st, ct)
 
 
 def unit_angle_z(v: Array3f) -> Float:
@@ -196,12 +267,13 @@ def unit_angle_z(v: Array3f) -> Float:
     return dr.select(v.z >= 0, temp, dr.pi - temp)
 
 
-def eval_sky(cos_theta: Float, gamma: Float, params: np.ndarray, rad: np.ndarray) -> Array3f:
-    """The sky's radiance per channel (Hošek and Wilkie 2012, eq. 9)."""
+def eval_sky(cos_theta: Float, gamma: Float, params, rad) -> Array3f:
+    """The sky's radiance per channel (Hošek and Wilkie 2012, eq. 9), from the nine
+    coefficients and the mean radiance of each channel (numbers, or Floats per lane)."""
     cos_gamma = dr.cos(gamma)
     cos_gamma2 = dr.square(cos_gamma)
     out = []
-    for p, r in zip(params.tolist(), rad.tolist()):
+    for p, r in zip(params, rad):
         c1 = 1.0 + p[0] * dr.exp(p[1] / (cos_theta + 0.01))
         chi = (1.0 + cos_gamma2) / dr.power(1.0 + p[8] * p[8] - 2.0 * p[8] * cos_gamma, 1.5)
         c2 = (p[2] + p[3] * dr.exp(p[4] * gamma) + p[5] * cos_gamma2 + p[6] * chi
