@@ -15,3 +15,8 @@ class SceneError(ValueError):
         if element:
             where += f"{element}: "
         super().__init__(where + message)
+
+
+class VariantError(SceneError):
+    """A scene that names a plugin gptrace does not render in the scene's variant (yet):
+    the plugin's ``variants`` (:class:`gptrace.plugin.Plugin`) leave it out."""

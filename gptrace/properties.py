@@ -14,7 +14,7 @@ from . import registry
 from .core import spectral_value as sv
 from .core import variant
 from .core.transform import Transform
-from .errors import SceneError
+from .errors import SceneError, VariantError
 from .core.spectrum import (NOT_IN_RGB, constant_spectrum_to_rgb, d65_to_rgb, read_spd,
                             spectrum_to_rgb, srgb_to_rgb, uniform_to_rgb, unsupported_spectrum)
 
@@ -151,7 +151,7 @@ class SceneContext:
         if variant.variant() not in cls.variants:
             raise props.error(f"{kind} '{props.type}' is not available in gptrace's "
                               f"{variant.variant()} variant yet (it renders in "
-                              f"{', '.join(cls.variants)})")
+                              f"{', '.join(cls.variants)})", VariantError)
         if id(d) in self.building:
             raise props.error("circular reference: the plugin contains itself")
         self.building.add(id(d))
@@ -186,8 +186,8 @@ class Properties:
         self.where = where(d, f"{ctx.source}: '{key}'")
         self.read = {"type", "id"}
 
-    def error(self, msg: str) -> SceneError:
-        return SceneError(f"{self.where}: {self.kind} '{self.type}': {msg}")
+    def error(self, msg: str, cls=SceneError) -> SceneError:
+        return cls(f"{self.where}: {self.kind} '{self.type}': {msg}")
 
     def has(self, name: str) -> bool:
         return name in self.d

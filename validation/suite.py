@@ -558,22 +558,31 @@ def run_suite(mode: str = "quick", names=None, outdir=None, alpha: float = DEFAU
     """Validate every selected entry; returns their records (skipped entries included,
     with a ``skipped`` reason). With ``outdir``, writes each scene's report and the
     suite's ``summary.json`` / ``index.html``."""
-    from gptrace.errors import SceneError
+    from gptrace.errors import SceneError, VariantError
 
     from . import report
     records = []
     t0 = time.perf_counter()
+
+    def skip(e, why):
+        records.append({"name": e.name, "skipped": why})
+        if log:
+            log(f"{e.name:24s} skipped ({why})")
+
     for e in selected(names, mode):
         why = (f"scene file not found: {e.scene}" if not e.available else
                not_for_candidates(e) if overrides.get("candidate") is not None else None)
         if why:
-            rec = {"name": e.name, "skipped": why}
-            records.append(rec)
-            if log:
-                log(f"{e.name:24s} skipped ({rec['skipped']})")
+            skip(e, why)
             continue
         try:
             v = run_entry(e, mode, alpha, seed, **overrides)
+        except VariantError as x:
+            # A plugin gptrace does not render in the variant under test yet (its
+            # ``variants``): not a disagreement, so the entry is skipped, by the
+            # loader's words.
+            skip(e, f"not in the variant: {x}")
+            continue
         except (RuntimeError, SceneError, ValueError) as x:
             # A candidate or another renderer that cannot render one scene (a plugin
             # it lacks) fails that scene only; gptrace's errors still end the run.
