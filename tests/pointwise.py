@@ -381,7 +381,7 @@ def emitter_rows(mi, tmp) -> list[Row]:
     from tests.adapters import load_both, random_directions
     from tests.lights import (test_area, test_constant, test_directional,
                               test_directionalarea, test_envmap, test_point, test_projector,
-                              test_spot, test_sunsky)
+                              test_spot, test_sunsky, test_timed_sunsky)
     rows = []
     r = Row("point", "emitter")
     for placement in ({"position": test_point.POSITION.tolist()},
@@ -448,6 +448,18 @@ def emitter_rows(mi, tmp) -> list[Row]:
                                       "ball": test_envmap.BALL})
         rng = np.random.default_rng(10 + k)
         emitter_case(mi, r, ours, theirs, rng.uniform(-1.5, 1.5, (20_000, 3)))
+    rows.append(r)
+    r = Row("timed_sunsky", "emitter", note="each case at one time: the shutter moved so "
+            "that time 0, the interactions', falls 10%, 40% and 70% into the period; eval "
+            "includes the sun's rim, as sunsky's")
+    for k, case in enumerate(test_timed_sunsky.CASES):
+        span = case.get("shutter_close", 1.0) - case.get("shutter_open", 0.0)
+        for s in (0.1, 0.4, 0.7):
+            shutter = {"shutter_open": -s * span, "shutter_close": (1 - s) * span}
+            ours, theirs = load_both(mi, {"env": test_timed_sunsky.timed(**{**case, **shutter}),
+                                          "ball": test_envmap.BALL})
+            rng = np.random.default_rng(20 + k)
+            emitter_case(mi, r, ours, theirs, rng.uniform(-1.5, 1.5, (20_000, 3)))
     rows.append(r)
     return rows
 

@@ -85,6 +85,9 @@ AUDIT = [
     ("emitter", "sunsky", "albedo", "uniform", {}),
     *[("emitter", "sunsky", q, "float", {})
       for q in ("sun_scale", "sky_scale", "sun_aperture")],  # turbidity: 0.5 is out of range
+    ("emitter", "timed_sunsky", "albedo", "uniform", {}),
+    *[("emitter", "timed_sunsky", q, "float", {})
+      for q in ("sun_scale", "sky_scale", "sun_aperture")],
     ("phase", "hg", "g", "float", {}),
     ("medium", "homogeneous", "sigma_t", "constant volume", {}),
     ("medium", "homogeneous", "albedo", "volume", {}),
