@@ -33,7 +33,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .backend import Array2f, Array3f, Array4f, Bool, Float, Int32, UInt32, device_array, dr
+from .backend import (Array1f, Array2f, Array3f, Array4f, Bool, Float, Int32, UInt32,
+                      device_array, dr)
 from .core import spectral_value, variant
 
 
@@ -84,14 +85,26 @@ class GatheredTexture:
     """A texture parameter of a group, per lane: constants gathered from one buffer,
     varying textures evaluated on the lanes of their own instance."""
 
-    def __init__(self, values: Float, slot: UInt32, varying: list, spectral=None):
+    def __init__(self, values: Float, slot: UInt32, varying: list, spectral=None,
+                 mono=None):
         self.values, self.slot, self.varying = values, slot, varying
         #: The spectral variant's (records, illuminant flags, D65), else None.
         self.spectral = spectral
+        #: The mono variant's values (a Float per slot), else None.
+        self.mono = mono
+
+    def _constant_1(self, active) -> Float:
+        """The lanes' constants as one value: the mono variant's, else the average."""
+        if self.mono is not None:
+            return dr.gather(Float, self.mono, self.slot, active)
+        value = dr.gather(Array3f, self.values, self.slot, active)
+        return (value.x + value.y + value.z) * (1.0 / 3.0)
 
     def eval(self, si, active=True):
         active = Bool(active)
-        if self.spectral is not None:
+        if self.mono is not None:
+            value = Array1f(dr.gather(Float, self.mono, self.slot, active))
+        elif self.spectral is not None:
             records, illuminant, d65 = self.spectral
             value = spectral_value.eval_record(
                 dr.gather(Array4f, records, self.slot, active),
@@ -105,8 +118,7 @@ class GatheredTexture:
 
     def eval_1(self, si, active=True) -> Float:
         active = Bool(active)
-        value = dr.gather(Array3f, self.values, self.slot, active)
-        value = (value.x + value.y + value.z) * (1.0 / 3.0)
+        value = self._constant_1(active)
         for k, texture in self.varying:
             here = active & (self.slot == k)
             value = dr.select(here, texture.eval_1(si, here), value)
@@ -115,8 +127,7 @@ class GatheredTexture:
     def eval_1_grad(self, si, active=True):
         """(``eval_1``, its uv gradient): 0 where the lane's texture is a constant."""
         active = Bool(active)
-        value = dr.gather(Array3f, self.values, self.slot, active)
-        value = (value.x + value.y + value.z) * (1.0 / 3.0)
+        value = self._constant_1(active)
         grad = dr.zeros(Array2f, dr.width(value))
         for k, texture in self.varying:
             here = active & (self.slot == k)
@@ -143,10 +154,13 @@ class _Texture(Param):
             d65 = next((t.d65 for t in values if getattr(t, "d65", None) is not None), None)
             spectral = (device_array(Float, records[:, :4]), device_array(Float, records[:, 4]),
                         d65)
-        return device_array(Float, np.ravel(rgb)), varying, spectral
+        mono = None
+        if variant.is_mono():
+            mono = device_array(Float, [variant.mono_value(c) for c in rgb])
+        return device_array(Float, np.ravel(rgb)), varying, spectral, mono
 
     def lane(self, packed, slot, active):
-        return GatheredTexture(packed[0], slot, packed[1], packed[2])
+        return GatheredTexture(packed[0], slot, packed[1], packed[2], packed[3])
 
 
 class _Gathered(Param):

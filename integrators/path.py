@@ -37,7 +37,7 @@ from .common import (HEURISTICS, Integrator, path_options, russian_roulette,
 
 @register("integrator", "path")
 class PathIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
         mis = props.string("mis", "power")

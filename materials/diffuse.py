@@ -15,7 +15,7 @@ from .bsdf import BSDF, BSDFSample
 
 @register("bsdf", "diffuse")
 class Diffuse(BSDF):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     reflectance = param.texture("reflectance", 0.5, "reflectance")
 
     def eval_pdf(self, si, wo, active=True):

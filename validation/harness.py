@@ -126,7 +126,8 @@ class GptraceSide:
         elif integrator is not None:
             self.scene.integrator = integrator
         self.size = tuple(self.scene.film.crop_size)  # (W, H) of the image
-        self.mono = getattr(self.scene.film, "pixel_format", "rgb") in ("y", "luminance")
+        self.mono = getattr(self.scene.film, "pixel_format", "rgb") in ("y", "luminance",
+                                                                         "luminance_alpha")
 
     def render(self, spp: int, seed: int) -> np.ndarray:
         """One independent pass (H, W, 3), float64."""

@@ -27,7 +27,10 @@ their ``DRJIT_STRUCT`` declares for the field in step with the variant.
 """
 from __future__ import annotations
 
+import numpy as np
+
 from gptrace.backend import Array0f, Array1f, Array3f, Array4f
+from gptrace.core.color import luminance
 
 #: The variants, in Mitsuba's names (``llvm_ad_rgb``, ``llvm_ad_spectral``, ``llvm_ad_mono``).
 VARIANTS = ("rgb", "spectral", "mono")
@@ -81,6 +84,14 @@ def channels() -> int:
 def no_wavelengths():
     """An empty ``wavelengths`` value of the current variant (a structure's default)."""
     return wavelength_type()()
+
+
+def mono_value(rgb) -> float:
+    """A constant's value in the mono variant: the luminance of its RGB, in float32
+    (Mitsuba's ``Properties::get_texture_impl`` makes every value a ``uniform`` of the
+    luminance of the colour the RGB variant has; a sampled spectrum's is its reduction to
+    RGB's)."""
+    return float(np.float32(luminance(np.asarray(rgb, np.float64))))
 
 
 def carries_wavelengths(cls: type) -> type:

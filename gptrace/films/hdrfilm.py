@@ -27,11 +27,13 @@ the output channels (the conversion is linear: the same image as converting afte
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 
 from gptrace.backend import Array2f, Array3f, Array4f, Bool, Float, Float64, Int32, Int64, UInt32, dr
 from gptrace import limits
+from gptrace.core import variant
 from gptrace.core.color import SRGB_TO_XYZ, luminance
 from gptrace.filters.box import BoxFilter
 from gptrace.plugin import Plugin
@@ -65,6 +67,12 @@ class Film(Plugin):
         if fmt not in PIXEL_FORMATS:
             raise props.error(f"pixel_format '{fmt}' is not one of "
                               f"{', '.join(PIXEL_FORMATS)}")
+        if variant.is_mono() and PIXEL_FORMATS[fmt][0] != "luminance":
+            # Mitsuba's mono variant records luminance whatever the format asked for.
+            mono = "luminance_alpha" if PIXEL_FORMATS[fmt][1] else "luminance"
+            warnings.warn(f"{props.where}: film 'hdrfilm': the mono variant records "
+                          f"pixel_format '{mono}' (was '{fmt}'), as Mitsuba's", stacklevel=2)
+            fmt = mono
         self.pixel_format = fmt
         self.color, self.alpha = PIXEL_FORMATS[fmt]
         comp = props.string("component_format", "float16").lower()

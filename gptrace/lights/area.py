@@ -19,7 +19,7 @@ from .emitter import ShapeEmitter, direction_sample
 
 @register("emitter", "area")
 class AreaLight(ShapeEmitter):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     radiance = param.texture("radiance", 1.0, "emission")
 
     def eval(self, si, active=True):

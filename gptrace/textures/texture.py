@@ -13,7 +13,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from gptrace.backend import Array2f, Array3f, Array4f, Float
+from gptrace.backend import Array1f, Array2f, Array3f, Array4f, Float
 from gptrace.core import spectral_value, variant
 from gptrace.plugin import Plugin
 
@@ -84,14 +84,19 @@ class ConstantTexture(Texture):
         self.d65 = spectral_value.d65_distribution() if self.spectral[4] else None
 
     def eval(self, si, active=True):
-        """Linear RGB at ``si``; in the spectral variant, the spectrum at its wavelengths."""
+        """Linear RGB at ``si``; in the spectral variant, the spectrum at its wavelengths;
+        in the mono variant, its luminance."""
         if self.spectral is not None and variant.is_spectral():
             r = [float(np.float32(c)) for c in self.spectral]
             return spectral_value.eval_record(Array4f(*r[:4]), r[4], self.d65,
                                               si.wavelengths, active)
+        if variant.is_mono():
+            return Array1f(variant.mono_value(self.constant))
         return Array3f(*[float(np.float32(c)) for c in self.constant])
 
     def eval_1(self, si, active=True) -> Float:
+        if variant.is_mono():
+            return Float(variant.mono_value(self.constant))
         return Float(float(np.float32(self.constant.mean())))
 
     def mean(self) -> np.ndarray:
