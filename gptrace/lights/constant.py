@@ -22,17 +22,19 @@ from gptrace.core.warp import (square_to_cosine_hemisphere, square_to_uniform_sp
 from gptrace.plugin import vector
 from gptrace.registry import register
 
-from .emitter import Emitter, direction_sample, padded_bounding_sphere
+from .emitter import (Emitter, direction_sample, is_uniform, lookup_at,
+                      padded_bounding_sphere)
 
 
 @register("emitter", "constant")
 class ConstantLight(Emitter):
     environment = True
+    variants = ("rgb", "spectral")
     radiance = param.texture("radiance", 1.0, "emission")
 
     def __init__(self, props):
         super().__init__(props)
-        if self.radiance.constant is None:
+        if not is_uniform(self.radiance):
             raise props.error("'radiance' must be uniform (a spectrum, an rgb or a number); "
                               "for a textured environment use 'envmap'")
         self.bsphere_radius = 1.0
@@ -56,7 +58,7 @@ class ConstantLight(Emitter):
         pdf = square_to_uniform_sphere_pdf(d)
         radius = dr.maximum(self.bsphere_radius, dr.norm(ref.p - vector(self.bsphere_center)))
         ds = direction_sample(ref.p, dr.fma(d, 2.0 * radius, ref.p), pdf, False)
-        Le = self.radiance.eval(None, active)
+        Le = self.radiance.eval(lookup_at(ref.wavelengths, dr.width(ref.p)), active)
         return ds, dr.select(Bool(active), Le / pdf, 0.0)
 
     def pdf_direction(self, ref, si, active=True):

@@ -29,11 +29,13 @@ from gptrace.core.warp import square_to_uniform_disk_concentric
 from gptrace.plugin import vector
 from gptrace.registry import register
 
-from .emitter import DeltaEmitter, DirectionSample, padded_bounding_sphere
+from .emitter import (DeltaEmitter, DirectionSample, is_uniform, lookup_at,
+                      padded_bounding_sphere)
 
 
 @register("emitter", "directional")
 class DirectionalLight(DeltaEmitter):
+    variants = ("rgb", "spectral")
     irradiance = param.texture("irradiance", 1.0, "emission")
     direction = param.vector()
     #: The disk that light paths start from spans these (the frame's x and y axes).
@@ -66,7 +68,7 @@ class DirectionalLight(DeltaEmitter):
                 raise props.error("'to_world' must not scale the light's direction (it "
                                   f"maps +z to a vector of length {length:.6g})")
         self.direction = d / length
-        if self.irradiance.constant is None:
+        if not is_uniform(self.irradiance):
             raise props.error("'irradiance' cannot be spatially varying")
         # Until set_scene: the unit sphere, as in Mitsuba.
         self.bsphere_center, self.bsphere_radius = np.zeros(3), 1.0
@@ -85,7 +87,7 @@ class DirectionalLight(DeltaEmitter):
         ds = DirectionSample(p=dr.fma(d, -dist, ref.p), d=dr.zeros(Array3f, width) - d,
                              dist=dist, pdf=dr.full(Float, 1.0, width),
                              delta=dr.full(Bool, True, width))
-        E = self.irradiance.eval(None, active)
+        E = self.irradiance.eval(lookup_at(ref.wavelengths, width), active)
         return ds, dr.select(Bool(active), E, 0.0)
 
     def sample_ray(self, u_pos, u_dir, active=True):

@@ -21,7 +21,8 @@ and must be attached to one.
 from __future__ import annotations
 
 from gptrace import param
-from gptrace.backend import Array3f, dr
+from gptrace.backend import dr
+from gptrace.core import variant
 from gptrace.core.ray import spawn_ray
 from gptrace.registry import register
 
@@ -34,11 +35,12 @@ class DirectionalAreaLight(ShapeEmitter, DeltaEmitter):
     density are zero (DeltaEmitter), and so is every sample of it."""
 
     #: The radiance of the light paths it starts (sample_ray).
+    variants = ("rgb", "spectral")
     radiance = param.texture("radiance", 1.0, "emission")
 
     def sample_direction(self, ref, u, active=True):
         width = dr.width(ref.p)
-        return dr.zeros(DirectionSample, width), dr.zeros(Array3f, width)
+        return dr.zeros(DirectionSample, width), dr.zeros(variant.spectrum_type(), width)
 
     def sample_ray(self, u_pos, u_dir, active=True):
         p, n, weight = self.point_by_area(u_pos, active)

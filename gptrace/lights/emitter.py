@@ -46,6 +46,25 @@ def padded_bounding_sphere(bbox: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndar
     return center, max(RAY_EPSILON, float(np.linalg.norm(hi - center)) * (1.0 + RAY_EPSILON))
 
 
+def is_uniform(texture) -> bool:
+    """Whether ``texture`` is the same at every point: a constant, or a spectrum of the
+    spectral variant (a texture saying ``spatially_varying = False``)."""
+    return texture.constant is not None or not getattr(texture, "spatially_varying", True)
+
+
+def lookup_at(wavelengths, width: int, p=None, uv=None) -> SurfaceInteraction:
+    """An interaction at which an emitter evaluates its own texture (Mitsuba's
+    ``dr::zeros<SurfaceInteraction3f>()`` with ``p``, ``uv`` and the reference's
+    ``wavelengths`` set)."""
+    si = dr.zeros(SurfaceInteraction, width)
+    if p is not None:
+        si.p = p
+    if uv is not None:
+        si.uv = uv
+    si.wavelengths = wavelengths
+    return si
+
+
 def direction_sample(ref_p: Array3f, p: Array3f, pdf: Float, delta: bool) -> DirectionSample:
     d = p - ref_p
     dist = dr.norm(d)

@@ -13,11 +13,12 @@ from gptrace.core.warp import square_to_uniform_sphere
 from gptrace.plugin import vector
 from gptrace.registry import register
 
-from .emitter import DeltaEmitter, direction_sample
+from .emitter import DeltaEmitter, direction_sample, is_uniform, lookup_at
 
 
 @register("emitter", "point")
 class PointLight(DeltaEmitter):
+    variants = ("rgb", "spectral")
     intensity = param.texture("intensity", 1.0, "emission")
     position = param.vector()
 
@@ -27,14 +28,14 @@ class PointLight(DeltaEmitter):
         super().__init__(props)
         self.position = props.vector("position") if props.has("position") \
             else props.transform("to_world")[:3, 3]
-        if self.intensity.constant is None:
+        if not is_uniform(self.intensity):
             raise props.error("'intensity' must be uniform (a spectrum, an rgb or a number): "
                               "a point light has no surface to map a texture on")
 
     def sample_direction(self, ref, u, active=True):
         p = dr.zeros(Array3f, dr.width(ref.p)) + vector(self.position)
         ds = direction_sample(ref.p, p, Float(1.0), delta=True)
-        I = self.intensity.eval(None, active)
+        I = self.intensity.eval(lookup_at(ref.wavelengths, dr.width(ref.p)), active)
         return ds, dr.select(Bool(active), I / dr.square(ds.dist), 0.0)  # I / d²
 
     def sample_ray(self, u_pos, u_dir, active=True):

@@ -51,11 +51,12 @@ from gptrace.core.ray import LARGEST, Ray
 from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
-from .emitter import DeltaEmitter, direction_sample
+from .emitter import DeltaEmitter, direction_sample, lookup_at
 
 
 @register("emitter", "projector")
 class Projector(DeltaEmitter):
+    variants = ("rgb", "spectral")
     irradiance = param.texture("irradiance", 1.0, "emission")
     position = param.vector()
     #: Rows of the world-to-local linear map: a world vector v is (x·v, y·v, z·v).
@@ -105,9 +106,7 @@ class Projector(DeltaEmitter):
         lit = Bool(active) & (local.z > 0) & dr.all((uv >= 0) & (uv <= 1))
         # Outside the frustum the sample fails: density 0, as Mitsuba returns it.
         ds = direction_sample(ref.p, p, dr.select(lit, 1.0, 0.0), delta=True)
-        si = dr.zeros(SurfaceInteraction, width)
-        si.p, si.uv = p, uv
-        E = self.irradiance.eval(si, lit)
+        E = self.irradiance.eval(lookup_at(ref.wavelengths, width, p, uv), lit)
         # cos θ = -axis · d: the axis (local +z) is the z row of the rotation's inverse.
         cos_theta = -dr.dot(vector(self.local_z), ds.d)
         return ds, dr.select(lit, E * (self.intensity / (dr.square(local.z) * cos_theta)),

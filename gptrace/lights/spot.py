@@ -35,11 +35,12 @@ from gptrace.textures.texture import ConstantTexture
 from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
-from .emitter import DeltaEmitter, direction_sample
+from .emitter import DeltaEmitter, direction_sample, is_uniform, lookup_at
 
 
 @register("emitter", "spot")
 class SpotLight(DeltaEmitter):
+    variants = ("rgb", "spectral")
     intensity = param.texture("intensity", 1.0, "emission")
     texture = param.texture()   # read only where given (see __init__)
     position = param.vector()
@@ -57,13 +58,16 @@ class SpotLight(DeltaEmitter):
         self.local_x, self.local_y, self.local_z = np.linalg.inv(to_world[:3, :3])
         self.world_x, self.world_y, self.world_z = to_world[:3, :3].T
 
-        if self.intensity.constant is None:
+        if not is_uniform(self.intensity):
             raise props.error("'intensity' cannot be spatially varying; project a "
                               "texture with the 'texture' parameter instead")
         self.texture = ConstantTexture(1.0)
-        if props.has("texture"):
+        #: Mitsuba multiplies by the texture only where it varies (its default, D65,
+        #: would otherwise enter the spectral variant twice).
+        self.textured = props.has("texture")
+        if self.textured:
             self.texture = props.texture("texture", 1.0, "emission")
-            if self.texture.constant is not None:
+            if is_uniform(self.texture):
                 raise props.error("'texture' must be spatially varying (a texture plugin); "
                                   "a constant belongs in 'intensity'")
 
@@ -75,6 +79,9 @@ class SpotLight(DeltaEmitter):
         # Equal angles: the ramp is empty and never evaluated, its slope infinite.
         self.inv_transition = f32(1.0 / (cutoff - beam)) if cutoff != beam else math.inf
         self.uv_factor = f32(math.tan(cutoff))
+
+    def static_key(self) -> tuple:
+        return (self.textured,)
 
     def to_local(self, v: Array3f) -> Array3f:
         return Array3f(dr.dot(vector(self.local_x), v), dr.dot(vector(self.local_y), v),
@@ -99,9 +106,10 @@ class SpotLight(DeltaEmitter):
         local = self.to_local(-ds.d)
         falloff = self.falloff(local)
         lit = Bool(active) & (falloff > 0)  # outside the cone uv is meaningless
-        si = dr.zeros(SurfaceInteraction, width)
-        si.p, si.uv = p, self.texture_uv(local)
-        I = self.intensity.eval(si, lit) * self.texture.eval(si, lit)
+        si = lookup_at(ref.wavelengths, width, p, self.texture_uv(local))
+        I = self.intensity.eval(si, lit)
+        if self.textured:
+            I = I * self.texture.eval(si, lit)
         return ds, dr.select(lit, I * falloff / dr.square(ds.dist), 0.0)
 
     def sample_ray(self, u_pos, u_dir, active=True):

@@ -20,6 +20,7 @@ from .texture import Texture
 class SampledSpectrum(Texture):
     name = "irregular"
     variants = ("spectral",)
+    spatially_varying = False   # the same at every point, though not a packed constant
 
     def __init__(self, wavelengths, values, rgb=None):
         w = np.asarray(wavelengths, np.float64).ravel()
