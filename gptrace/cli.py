@@ -98,7 +98,7 @@ def cmd_render(args) -> int:
     try:
         t0 = time.perf_counter()
         source = read_scene(path, **params)
-        scene = load_dict(source.scene, source=str(path))
+        scene = load_dict(source.scene, source=str(path), variant=args.variant)
         load_s = time.perf_counter() - t0
     except SceneError as e:
         return fail(str(e))
@@ -126,6 +126,8 @@ def cmd_render(args) -> int:
     scene_fp = fingerprint(source)
     if args.sensor:   # only then: checkpoints of sensor 0 stay as they were
         scene_fp["sensor"] = args.sensor
+    if args.variant != "rgb":   # likewise: RGB checkpoints stay as they were
+        scene_fp["variant"] = args.variant
     checkpoint = None if args.no_checkpoint else Checkpoint(path_for(out), scene_fp)
     if args.resume and (checkpoint is None or not checkpoint.exists()):
         return fail(f"--resume: there is no checkpoint {path_for(out)} to resume from")
@@ -138,7 +140,8 @@ def cmd_render(args) -> int:
             f"{spp} spp" if spp is not None else "",
             f"{args.time:g} s" if args.time is not None else "",
             f"target error {args.target_error:g}" if args.target_error is not None else "",
-            f"on {args.cluster}" if args.cluster else "") if x)
+            f"on {args.cluster}" if args.cluster else "",
+            f"{args.variant} variant" if args.variant != "rgb" else "") if x)
         print(f"{path}: {W}x{H}, {what}, loaded in {load_s:.2f} s", file=sys.stderr)
     progress = None if args.quiet else Progress(W * H, stream=sys.stderr,
                                                 budget=budget if budgeted else None)
@@ -148,7 +151,8 @@ def cmd_render(args) -> int:
     try:
         if args.cluster:
             with cluster.connect(args.cluster) as (client, threads):
-                pkg = cluster.package(source, shared_fs=args.shared_fs, threads=threads)
+                pkg = cluster.package(source, shared_fs=args.shared_fs, threads=threads,
+                                      variant=args.variant)
                 result = render(scene, executor=cluster.ClusterPasses(client, pkg), **options)
         else:
             result = render(scene, **options)
@@ -173,6 +177,7 @@ def cmd_render(args) -> int:
                              "rel_stderr_median_pixel": result.error_median,
                              "stop_reason": result.stop_reason,
                              "bad_samples": result.bad_count,
+                             **({"variant": args.variant} if args.variant != "rgb" else {}),
                              **({"budget_seconds": args.time} if args.time else {}),
                              **({"target_error": args.target_error}
                                 if args.target_error else {})})
@@ -218,6 +223,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="scene XML file, or the name of a built-in scene "
                         "(default: the built-in Cornell box)")
     add_define_argument(r)
+    r.add_argument("--variant", default="rgb", choices=("rgb", "spectral", "mono"),
+                   help="rgb (default): linear sRGB; spectral: four wavelengths a path, the "
+                        "film the CIE 1931 estimate in linear sRGB; mono: luminance (as "
+                        "Mitsuba's llvm_ad_rgb, llvm_ad_spectral, llvm_ad_mono)")
     r.add_argument("--sensor", type=int, default=0, metavar="N",
                    help="render the scene's sensor N, in the order the scene declares them "
                         "(a shape's sensor where the shape is), as mi.render(scene, "

@@ -60,3 +60,20 @@ def test04_interrupt_stops_after_the_pass_and_keeps_the_result():
     r = render(scene, spp=16, progress=progress)
     assert r.interrupted and r.spp == calls[0] < 16
     assert np.all(np.isfinite(r.image)) and r.image.mean() > 0
+
+
+def test05_variants_render_and_refuse_what_they_lack(tmp_path):
+    out = tmp_path / "mono.exr"
+    r = run_cli("render", "-D", "res=16", "--spp", "4", "--variant", "mono", "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    ch = read_exr(out)
+    assert {"Y", "stderr.Y"} <= set(ch) and "R" not in ch and ch["Y"].mean() > 0.01
+    r = run_cli("render", "-D", "res=16", "--spp", "4", "--variant", "spectral",
+                "-o", str(tmp_path / "spectral.exr"))
+    assert r.returncode == 0, r.stderr
+    assert "spectral variant" in r.stderr
+    scene = tmp_path / "s.xml"
+    scene.write_text('<scene version="3.0.0"><shape type="sphere"><bsdf type="roughplastic"/>'
+                     '</shape></scene>')
+    r = run_cli("render", str(scene), "--variant", "spectral", "-o", str(tmp_path / "x.exr"))
+    assert r.returncode == 2 and "not available in gptrace's spectral variant" in r.stderr

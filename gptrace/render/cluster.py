@@ -53,16 +53,20 @@ class ScenePackage:
     files: dict = field(default_factory=dict)   # client path -> bytes (shipped)
     shared_fs: bool = False
     threads: int | None = None  # Dr.Jit threads per worker process (None: Dr.Jit's default)
+    variant: str = "rgb"        # the variant the scene renders in (gptrace.core.variant)
 
 
-def package(scene_files, shared_fs: bool = False, threads: int | None = None) -> ScenePackage:
-    """The package of the scene read as ``scene_files`` (:func:`gptrace.scene_files.read_scene`)."""
+def package(scene_files, shared_fs: bool = False, threads: int | None = None,
+            variant: str = "rgb") -> ScenePackage:
+    """The package of the scene read as ``scene_files`` (:func:`gptrace.scene_files.read_scene`),
+    rendered in ``variant``."""
     digest = hashlib.sha256(json.dumps(
         [scene_files.path, sorted(scene_files.params.items()), scene_files.digests,
-         shared_fs],
+         shared_fs] + ([variant] if variant != "rgb" else []),
         default=str).encode()).hexdigest()
     pkg = ScenePackage(digest, scene_files.path, dict(scene_files.params),
-                       dict(scene_files.digests), shared_fs=shared_fs, threads=threads)
+                       dict(scene_files.digests), shared_fs=shared_fs, threads=threads,
+                       variant=variant)
     if not shared_fs:
         pkg.scene = scene_files.scene
         for p in scene_files.data:
@@ -102,7 +106,7 @@ def worker_scene(pkg: ScenePackage):
             with open(where[p], "wb") as f:
                 f.write(data)
         scene_dict = relocated(pkg.scene, where)
-    _scenes[pkg.digest] = scene = load_dict(scene_dict, source=pkg.path)
+    _scenes[pkg.digest] = scene = load_dict(scene_dict, source=pkg.path, variant=pkg.variant)
     return scene
 
 
