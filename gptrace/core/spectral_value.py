@@ -93,3 +93,42 @@ def eval_record(coeff_scale: Array4f, illuminant, d65: ContinuousDistribution | 
         return value
     spd = Array4f(*(d65.eval_pdf(wavelengths[i], active) for i in range(4)))
     return value * dr.select(Float(illuminant) > 0.5, spd, 1.0)
+
+
+def texel_coefficients(rgb: np.ndarray) -> np.ndarray:
+    """The sRGB model's coefficients (..., 3) of linear texels ``rgb`` (..., 3), clamped
+    to [0, 1] first as Mitsuba's ``rgb2spec_fetch`` clamps them (a bitmap's texels in
+    the spectral variant, ``BitmapTexture::convert_spectral``)."""
+    rgb = np.asarray(rgb, np.float64)
+    flat = np.clip(rgb.reshape(-1, 3), 0.0, 1.0)
+    return srgb_model_fetch(flat).astype(np.float32).reshape(rgb.shape)
+
+
+def bilinear_spectrum(texture, pos, resolution, wavelengths, active):
+    """The model spectra of the four texels of ``texture`` (its first three channels
+    coefficients) around ``pos``, interpolated bilinearly *as spectra*, and each further
+    channel interpolated alike: (Spectrum, [Float, ...]). Mitsuba interpolates the
+    spectra, not the coefficients (``BitmapTexture::interpolate_spectral``, envmap's
+    ``eval_spectrum``); the weights are those of the texture's own bilinear lookup."""
+    corners = texture.eval_fetch(pos, active)
+    s = [srgb_model_eval(Array3f(c[0], c[1], c[2]), wavelengths) for c in corners]
+    w, h = resolution
+    x, y = dr.fma(pos.x, w, -0.5), dr.fma(pos.y, h, -0.5)
+    w1x, w1y = x - dr.floor(x), y - dr.floor(y)
+    w0x, w0y = 1.0 - w1x, 1.0 - w1y
+
+    def lerp2(v00, v10, v01, v11):
+        return dr.fma(w0y, dr.fma(w0x, v00, w1x * v10), w1y * dr.fma(w0x, v01, w1x * v11))
+
+    extra = [lerp2(*(c[k] for c in corners)) for k in range(3, len(corners[0]))]
+    return lerp2(*s), extra
+
+
+def model_mean(coeff: np.ndarray) -> np.ndarray:
+    """The mean of the model spectra of the coefficients ``coeff`` (N, 3) over 16
+    wavelengths evenly spaced on 360..830 nm (Mitsuba's ``srgb_model_mean``)."""
+    c = np.asarray(coeff, np.float32)
+    lam = np.linspace(CIE_MIN, CIE_MAX, 16, dtype=np.float32)
+    v = (c[:, :1] * lam + c[:, 1:2]) * lam + c[:, 2:3]
+    s = np.maximum(0.0, 0.5 * v / np.sqrt(v * v + 1.0) + 0.5)
+    return np.where(np.isinf(c[:, 2:3]), 0.5 * np.sign(c[:, 2:3]) + 0.5, s).mean(axis=1)

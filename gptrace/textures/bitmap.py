@@ -33,8 +33,10 @@ from pathlib import Path
 
 import numpy as np
 
-from gptrace.backend import NAME, Array2f, Array3f, Bool, Float, dr
+from gptrace.backend import NAME, Array2f, Array3f, Array4f, Bool, Float, dr
+from gptrace.core import spectral_value, variant
 from gptrace.core.color import LUMINANCE, luminance
+from gptrace.core.srgb_model import srgb_model_eval
 from gptrace.readers.image import read_image
 from gptrace.registry import register
 
@@ -73,6 +75,8 @@ def _choice(props, name: str, default: str, options) -> str:
 
 @register("texture", "bitmap")
 class Bitmap(Texture):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         if not props.has("filename"):
             raise props.error("missing required parameter 'filename'")
@@ -94,7 +98,11 @@ class Bitmap(Texture):
         self.resolution = (image.width, image.height)
         modes = {"use_accel": accel, "filter_mode": FILTERS[self.filter],
                  "wrap_mode": WRAPS[self.wrap]}
-        if image.pixels.dtype == np.uint8 and fmt == "auto":
+        #: In the spectral variant, a colour image holds the sRGB model's coefficients.
+        self.spectral = variant.is_spectral() and not self.raw and image.colour().shape[2] == 3
+        if self.spectral:   # its texels' model spectra lie in [0, 1]
+            self._spectral_texels(image, fmt, modes)
+        elif image.pixels.dtype == np.uint8 and fmt == "auto":
             colour = image.colour()
             self.texture = _device.Texture2f8u(
                 _device.TensorXu8(np.ascontiguousarray(colour)),
@@ -115,10 +123,28 @@ class Bitmap(Texture):
             means = values.reshape(-1, self.channels).mean(axis=0, dtype=np.float64)
             single = values[..., 0] if self.channels == 1 else luminance(values)
             outside = bool(single.min() < 0 or single.max() > 1)
-        self._mean = float(means[0] if self.channels == 1 else means @ np.asarray(LUMINANCE))
-        if not self.raw and outside:
+        if not self.spectral:
+            self._mean = float(means[0] if self.channels == 1
+                               else means @ np.asarray(LUMINANCE))
+        if not self.spectral and not self.raw and outside:
             warnings.warn(f"{props.where}: bitmap texture '{Path(self.filename).name}' "
                           "holds values outside [0, 1]", stacklevel=2)
+
+    def _spectral_texels(self, image, fmt: str, modes: dict) -> None:
+        """Each texel's coefficients, fitted at load (Mitsuba's ``convert_spectral``): of
+        the float32 linear colour (``auto`` is ``variant`` in spectral variants), clamped
+        to [0, 1]; ``fp16`` rounds the colour and the coefficients to half floats. The
+        mean is that of the texels' model spectra (``srgb_model_mean``)."""
+        values = image.linear(False)
+        if fmt == "fp16":
+            values = values.astype(np.float16).astype(np.float32)
+        coeff = spectral_value.texel_coefficients(values)
+        if fmt == "fp16":
+            coeff = coeff.astype(np.float16).astype(np.float32)
+        self.texture = _device.Texture2f(_device.TensorXf(np.ascontiguousarray(coeff)),
+                                         **modes)
+        self.channels = 3
+        self._mean = float(spectral_value.model_mean(coeff.reshape(-1, 3)).mean())
 
     def _uv(self, si) -> Array2f:
         """``to_uv (uv)``, its terms summed in the order of Mitsuba's ``transform_affine``
@@ -138,15 +164,38 @@ class Bitmap(Texture):
         return channels[0] * r + channels[1] * g + channels[2] * b
 
     def eval(self, si, active=True) -> Array3f:
+        if variant.is_spectral():
+            return self._eval_spectral(si, active)
         c = self._lookup(si, active)
         return Array3f(c[0], c[0], c[0]) if self.channels == 1 else Array3f(c[0], c[1], c[2])
 
+    def _eval_spectral(self, si, active) -> Array4f:
+        """The spectrum at ``si.wavelengths``: a grey image's value; a colour image's model
+        spectra of the texels, bilinearly interpolated as spectra or the nearest's (Mitsuba's
+        ``interpolate_spectral``); a ``raw`` colour image has none (Mitsuba refuses it)."""
+        if not self.spectral and self.channels == 3:
+            raise ValueError(f"{self.where}: bitmap '{Path(self.filename).name}' is raw "
+                             "and has three channels: it has no spectrum to evaluate "
+                             "in the spectral variant (as in Mitsuba)")
+        if not self.spectral:
+            v = self._lookup(si, active)[0]
+            return Array4f(v, v, v, v)
+        if self.filter == "nearest":
+            c = self._lookup(si, active)
+            return srgb_model_eval(Array3f(c[0], c[1], c[2]), si.wavelengths)
+        value, _ = spectral_value.bilinear_spectrum(self.texture, self._uv(si),
+                                                    self.resolution, si.wavelengths,
+                                                    Bool(active))
+        return value
+
     def eval_1(self, si, active=True) -> Float:
+        self._refuse_single()
         return self._single(self._lookup(si, active))
 
     def eval_1_grad(self, si, active=True):
         """(eval_1, its gradient (d/du, d/dv)): Mitsuba's derivative of the bilinear
         interpolant of the four texels around the point (zero for ``nearest``)."""
+        self._refuse_single()
         value = self.eval_1(si, active)
         if self.filter == "nearest":
             return value, dr.zeros(Array2f, dr.width(value))
@@ -164,6 +213,12 @@ class Bitmap(Texture):
         m = self.to_uv
         return value, Array2f(w * (m[0][0] * dfx + m[1][0] * dfy),
                               h * (m[0][1] * dfx + m[1][1] * dfy))
+
+    def _refuse_single(self) -> None:
+        if self.spectral and variant.is_spectral():
+            raise ValueError(f"{self.where}: bitmap '{Path(self.filename).name}' holds "
+                             "colours, which have no single value in the spectral "
+                             "variant (Mitsuba's eval_1 refuses it: give raw=true)")
 
     def mean(self) -> np.ndarray:
         return np.full(3, self._mean)

@@ -12,6 +12,20 @@ from gptrace.loader import load_dict
 from ..adapters import array3, interaction_at, mi_dict, mi_interaction, numpy3, uniform
 
 N = 2000
+#: Four colours in a 4x4 image (the sRGB model fits a few chains for them).
+PALETTE = np.array([[230, 40, 30], [20, 180, 60], [40, 60, 220], [250, 250, 250]], np.uint8)
+INDEX = np.array([[0, 1, 2, 3], [3, 0, 1, 2], [2, 3, 0, 1], [1, 2, 3, 0]])
+
+
+def palette_image() -> np.ndarray:
+    """The 4x4 image of the four colours (uint8 sRGB)."""
+    return PALETTE[INDEX]
+
+
+def write_palette_png(path) -> str:
+    from PIL import Image
+    Image.fromarray(palette_image()).save(path)
+    return str(path)
 WL = np.random.default_rng(5).uniform(360, 830, (N, 4)).astype(np.float32)
 
 

@@ -11,7 +11,7 @@ import pytest
 from tests.spectral_mitsuba import mi_spectral  # noqa: F401  (fixture)
 
 from .spectral_emitters import (escaped_both, load_both, reference_points, relative,
-                                samples_both)
+                                samples_both, write_palette_png)
 
 RGB = {"type": "rgb", "value": [3.0, 1.5, 0.5]}
 SPECTRUM = {"type": "spectrum", "value": [[400, 1.0], [500, 3.0], [600, 2.0], [700, 0.5]]}
@@ -64,3 +64,30 @@ def test_directionalarea_is_dark_in_spectral(mi_spectral):
                                                      reference_points())
     assert w.shape == w_ref.shape == (len(pdf), 4)
     assert not np.any(w) and not np.any(w_ref) and not np.any(pdf) and not np.any(pdf_ref)
+
+
+@pytest.fixture(scope="module")
+def png(tmp_path_factory):
+    return write_palette_png(tmp_path_factory.mktemp("spectral-emitters") / "rgb.png")
+
+
+TEXTURED = {   # name: emitter dict, its bitmap's parameter
+    "spot-texture": ({"type": "spot", "to_world": TO_WORLD, "intensity": RGB,
+                      "cutoff_angle": 50.0}, "texture"),
+    "projector-bitmap": ({"type": "projector", "to_world": TO_WORLD, "fov": 70.0},
+                         "irradiance"),
+}
+
+
+@pytest.mark.parametrize("name", TEXTURED)
+def test_textured_samples_match_mitsuba(mi_spectral, png, name):
+    """A bitmap on an emitter is the bitmap's spectrum, without D65 (Mitsuba's
+    get_texture_impl returns a texture object as it is)."""
+    emitter, key = TEXTURED[name]
+    emitter = {**emitter, key: {"type": "bitmap", "filename": png}}
+    ours, theirs = load_both(mi_spectral, emitter)
+    (pdf, w, _), (pdf_ref, w_ref, _) = samples_both(mi_spectral, ours, theirs,
+                                                     reference_points())
+    assert np.allclose(pdf, pdf_ref, rtol=1e-5, atol=0) and np.any(w_ref > 0)
+    assert relative(w, w_ref) < 3e-4
+
