@@ -25,10 +25,19 @@ white Lambertian screen there show the radiance scale · irradiance(u, v), the i
 itself.
 
 Light paths (``sample_ray``, Mitsuba's) leave through a point (u, v) of the image drawn
-with the direction sample, with weight ``π · scale · irradiance(u, v) · A / pdf(u, v)``,
-A = 1 / (u_factor v_factor) the image plane's area at z = 1. gptrace draws (u, v)
-uniformly (pdf 1), as Mitsuba does for an untextured irradiance; for a bitmap Mitsuba
-draws it in proportion to the image (the same expectation, other samples).
+with the direction sample by the texture's ``sample_position``, with weight
+``π · scale · irradiance(u, v) · A / pdf``, A = 1 / (u_factor v_factor) the image
+plane's area at z = 1. For a ``bitmap`` (Mitsuba's ``BitmapTexture::sample_position``) a
+texel is drawn in proportion to its value (its luminance, for three channels) by
+inverting the marginal CDF of the rows and then the row's (Mitsuba's
+``DiscreteDistribution2D``, its CDFs summed in double precision and stored in float32),
+and the point within it uniformly (``nearest``) or by a tent about the texel's centre
+(``bilinear``: the neighbours' tents overlap, and sum to 1; a tent past the image's edge
+is wrapped, ``repeat``, or reflected back into it). ``pdf`` is the density of the point
+drawn: the texel's probability times W H (``nearest``), or the tents' sum there, the
+texels' probabilities interpolated bilinearly times W H (``bilinear``, Mitsuba's
+``pdf_position``, which its ``sample_position`` returns). Any other irradiance is drawn
+uniformly (pdf 1).
 
 A delta light (position): only emitter sampling reaches it, with density 1 inside the
 frustum (0 outside, where the sample fails, as in Mitsuba). ``scale`` and the
@@ -44,7 +53,7 @@ import math
 import numpy as np
 
 from gptrace import param
-from gptrace.backend import Array2f, Array3f, Bool, Float, dr
+from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
 from gptrace.core.fov import parse_fov
 from gptrace.core.interaction import SurfaceInteraction
 from gptrace.core.ray import LARGEST, Ray
@@ -91,6 +100,12 @@ class Projector(DeltaEmitter):
         self.v_factor = f32(half_cot * width / height)
         self.intensity = f32(math.pi * f32(scale))
         self.image_area = f32(1.0 / (f32(half_cot) * f32(half_cot * width / height)))
+        self.texels = TexelDistribution(self.irradiance) \
+            if getattr(self.irradiance, "name", None) == "bitmap" else None
+
+    def static_key(self) -> tuple:
+        # A bitmap's own distribution compiles into its sampler: a kernel of its own.
+        return () if self.texels is None else (id(self),)
 
     def to_local(self, v: Array3f) -> Array3f:
         return Array3f(dr.dot(vector(self.local_x), v), dr.dot(vector(self.local_y), v),
@@ -113,8 +128,11 @@ class Projector(DeltaEmitter):
                              0.0)
 
     def sample_ray(self, u_pos, u_dir, active=True):
-        # Mitsuba's projector.cpp: through the image point uv, uniform here (pdf 1).
-        uv = Array2f(u_dir)
+        # Mitsuba's projector.cpp: through the image point uv the texture samples.
+        if self.texels is None:
+            uv, pdf = Array2f(u_dir), Float(1.0)
+        else:
+            uv, pdf = self.texels.sample(u_dir)
         width = dr.width(uv.x)
         local = dr.normalize(Array3f((0.5 - uv.x) / self.u_factor,
                                      (0.5 - uv.y) / self.v_factor, 1.0))
@@ -124,4 +142,103 @@ class Projector(DeltaEmitter):
         d = (vector(self.world_x) * local.x + vector(self.world_y) * local.y
              + vector(self.world_z) * local.z)
         return Ray(si.p, d, Float(LARGEST)), dr.select(
-            Bool(active), E * (self.intensity * self.image_area), 0.0)
+            Bool(active), E * (self.intensity * self.image_area) / pdf, 0.0)
+
+
+class TexelDistribution:
+    """A bitmap's texels drawn in proportion to their values, and a point of the image
+    about the texel drawn (Mitsuba's ``BitmapTexture::sample_position`` on its
+    ``DiscreteDistribution2D``; see the module's docstring)."""
+
+    def __init__(self, bitmap):
+        w, h = bitmap.resolution
+        centres = np.stack(np.meshgrid((np.arange(w) + 0.5) / w, (np.arange(h) + 0.5) / h),
+                           axis=-1).reshape(-1, 2).astype(np.float32)
+        # The texels as the texture holds them (a lookup at a texel's centre is the
+        # texel), reduced to one value as Mitsuba's rebuild_internals does.
+        values = bitmap._single(bitmap.texture.eval(Array2f(*centres.T)))
+        values = np.asarray(values, np.float64).reshape(h, w)
+        rows = np.cumsum(values, axis=1)
+        self.cond = device_array(Float, rows.astype(np.float32).ravel())
+        self.marg = device_array(Float, np.cumsum(rows[:, -1]).astype(np.float32))
+        total = float(np.sum(rows[:, -1]))
+        self.total, self.norm = f32(total), f32(1.0 / total)
+        self.size = (w, h)
+        self.nearest = bitmap.filter == "nearest"
+        self.repeat = bitmap.wrap == "repeat"
+
+    @staticmethod
+    def _search(cdf: Float, offset, n: int, x: Float) -> UInt32:
+        """The first index i in [0, n − 1] with cdf[offset + i] ≥ x (Dr.Jit's
+        ``binary_search`` over ``cdf < x``)."""
+        start, end = dr.zeros(UInt32, dr.width(x)), dr.full(UInt32, n - 1, dr.width(x))
+        for _ in range(int(n - 1).bit_length() if n > 1 else 0):
+            middle = (start + end) >> 1
+            below = dr.gather(Float, cdf, offset + middle) < x
+            start = dr.select(below, dr.minimum(middle + 1, end), start)
+            end = dr.select(below, end, middle)
+        return start
+
+    def sample(self, u: Array2f):
+        """(uv, its density)."""
+        w, h = self.size
+        u = dr.clip(u, float(np.finfo(np.float32).tiny), float(1 - np.finfo(np.float32).epsneg))
+        y = u.y * self.total
+        row = self._search(self.marg, UInt32(0), h, y)
+        offset = row * w
+        x = u.x * dr.gather(Float, self.cond, offset + w - 1)
+        col = self._search(self.cond, offset, w, x)
+        col_0 = dr.gather(Float, self.cond, offset + col - 1, col > 0)
+        col_1 = dr.gather(Float, self.cond, offset + col)
+        row_0 = dr.gather(Float, self.marg, row - 1, row > 0)
+        row_1 = dr.gather(Float, self.marg, row)
+        x, y = x - col_0, y - row_0
+        x = dr.select(col_1 != col_0, x / (col_1 - col_0), x)
+        y = dr.select(row_1 != row_0, y / (row_1 - row_0), y)
+        pos = Array2f(Float(col), Float(row))
+        if self.nearest:
+            pdf = (col_1 - col_0) * self.norm * float(w * h)
+            return (pos + Array2f(x, y)) * Array2f(1.0 / w, 1.0 / h), pdf
+        uv = (pos + 0.5 + Array2f(tent(x), tent(y))) * Array2f(1.0 / w, 1.0 / h)
+        if self.repeat:
+            uv = dr.select(uv < 0, uv + 1.0, uv)
+            uv = dr.select(uv > 1, uv - 1.0, uv)
+        else:   # clamp and mirror alike: the tent reflected at the edge
+            uv = dr.select(uv < 0, -uv, uv)
+            uv = dr.select(uv > 1, 2.0 - uv, uv)
+        return uv, self.density(uv)
+
+    def _texel_pdf(self, i: Int32, j: Int32) -> Float:
+        """The probability of texel (i, j), its indices wrapped as the texture wraps
+        them (one texel past an edge: to the other edge, or back to this one)."""
+        w, h = self.size
+        if self.repeat:
+            i, j = dr.select(i < 0, i + w, i), dr.select(j < 0, j + h, j)
+            i, j = dr.select(i >= w, i - w, i), dr.select(j >= h, j - h, j)
+        else:
+            i, j = dr.clip(i, 0, w - 1), dr.clip(j, 0, h - 1)
+        index = UInt32(j * w + i)
+        return (dr.gather(Float, self.cond, index)
+                - dr.gather(Float, self.cond, index - 1, i > 0)) * self.norm
+
+    def density(self, uv: Array2f) -> Float:
+        """The density of the sampler's uv (Mitsuba's ``pdf_position``): the probability
+        of the texel holding it (``nearest``) or the texels' probabilities interpolated
+        bilinearly, times W H. Mitsuba 3.9.1's ``sample_position`` returns the latter for
+        a bilinear bitmap."""
+        w, h = self.size
+        if self.nearest:
+            return self._texel_pdf(Int32(dr.floor(uv.x * w)),
+                                   Int32(dr.floor(uv.y * h))) * float(w * h)
+        p = dr.fma(uv, Array2f(w, h), -0.5)
+        i, j = Int32(dr.floor(p.x)), Int32(dr.floor(p.y))
+        fx, fy = p.x - Float(i), p.y - Float(j)
+        v0 = dr.fma(1.0 - fx, self._texel_pdf(i, j), fx * self._texel_pdf(i + 1, j))
+        v1 = dr.fma(1.0 - fx, self._texel_pdf(i, j + 1), fx * self._texel_pdf(i + 1, j + 1))
+        return dr.fma(1.0 - fy, v0, fy * v1) * float(w * h)
+
+
+def tent(u: Float) -> Float:
+    """The tent density on [−1, 1] from u ∈ [0, 1] (Mitsuba's ``interval_to_tent``)."""
+    u = u - 0.5
+    return dr.copysign(1.0 - dr.safe_sqrt(dr.fma(dr.abs(u), -2.0, 1.0)), u)

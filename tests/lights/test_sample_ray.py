@@ -4,12 +4,13 @@ envmap, projector, directionalarea and area lights on each analytic shape; the �
 of each new sampling routine to its density (the spot's cone, the constant's cosine
 about the inward normal, the envmap's directions, the disks the parallel rays of the
 directional light and the envmap leave from, the projector's image points)."""
+import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from gptrace.backend import Array3f, Bool, dr
+from gptrace.backend import Array2f, Array3f, Bool, dr
 from gptrace.core.interaction import SurfaceInteraction
 from gptrace.core.transform import rotate, scale, translate
 from gptrace.core.warp import square_to_uniform_cone_pdf
@@ -129,6 +130,42 @@ def test05_projector(mi):
     assert_rays_match(ours, theirs)
 
 
+#: A 12 x 8 image of random colours, one texel 20 times brighter and one row 100 times
+#: darker than the rest: the projector's bitmap sampling has much to follow.
+SLIDE = np.random.default_rng(3).uniform(0.0, 1.0, (8, 12, 3)).astype(np.float32)
+SLIDE[2, 3] *= 20
+SLIDE[5, :] *= 0.01
+
+
+@pytest.fixture(scope="module")
+def slide(tmp_path_factory) -> str:
+    path = tmp_path_factory.mktemp("slide") / "slide.exr"
+    write_exr(path, {c: SLIDE[..., k] for k, c in enumerate("RGB")})
+    return str(path)
+
+
+BITMAPS = {"bilinear": {}, "nearest": {"filter_type": "nearest"},
+           "clamp": {"wrap_mode": "clamp"}, "mirror": {"wrap_mode": "mirror"}}
+
+
+@pytest.mark.parametrize("bitmap", [*BITMAPS, "png", "png-raw"])
+def test05b_projector_bitmap(mi, slide, bitmap):
+    """Through an image point drawn in proportion to a bitmap's luminance (Mitsuba's
+    ``BitmapTexture::sample_position``: a texel by its row's and column's CDFs, a tent
+    about its centre unless ``nearest``), weight π scale E A / pdf: Mitsuba's
+    directions (to 2e-6; measured 1e-7) and weights (2e-5; measured 0: the same float32
+    steps), for an EXR under each filter and wrap mode and an 8-bit PNG, decoded and
+    raw."""
+    irradiance = ({"type": "bitmap", "filename": slide, **BITMAPS[bitmap]} if bitmap in BITMAPS
+                  else {"type": "bitmap", "filename": str(TILES), "raw": bitmap == "png-raw"})
+    light = {"type": "projector", "to_world": SPOT_FRAME, "fov": 40, "scale": 2.0,
+             "irradiance": irradiance}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")   # texels above 1
+        ours, theirs = both_rays(mi, {"light": light, "ball": BALL})
+    assert_rays_match(ours, theirs)
+
+
 @pytest.mark.parametrize("shape", [
     {"type": "sphere", "center": [0.2, 1.0, -0.3], "radius": 0.3},
     {"type": "disk", "to_world": translate([0.1, 0.5, 0.2]) @ rotate([1, 0, 0], 40)},
@@ -222,6 +259,42 @@ def test11_chi2_projector_image_points():
     hx, hy = 0.5 / e.u_factor, 0.5 / e.v_factor
     H, _, _ = np.histogram2d(x, y, bins=(12, 12), range=((-hx, hx), (-hy, hy)))
     assert H.sum() == len(d) and chi2_test(H.ravel(), np.full(144, len(d) / 144))[2] > ALPHA
+
+
+@pytest.mark.parametrize("bitmap", list(BITMAPS) + ["repeat-uniform"])
+def test11b_chi2_projector_bitmap_image_points(slide, bitmap):
+    """The projector's image points through a bitmap follow the density its sampler
+    reports (χ², 2·10^5 points on half-texel cells, whose edges hold the bilinear
+    density's kinks: its integral over a cell is the mean of the cell's corners, the
+    centre's value for ``nearest``); the uniform density of an untextured projector does
+    not fit them."""
+    mode = BITMAPS.get(bitmap, {})
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")   # texels above 1
+        e, _, d, _ = directions_of({"type": "projector", "fov": 50, "irradiance": {
+            "type": "bitmap", "filename": slide, **mode}})
+    uv = np.stack([0.5 - e.u_factor * d[:, 0] / d[:, 2], 0.5 - e.v_factor * d[:, 1] / d[:, 2]],
+                  axis=1)
+    res = (24, 16)
+    H, _, _ = np.histogram2d(uv[:, 0], uv[:, 1], bins=res, range=((0, 1), (0, 1)))
+    assert H.sum() == len(uv)
+
+    def density(u, v):
+        u, v = np.broadcast_arrays(u, v)
+        if bitmap == "repeat-uniform":
+            return np.ones(u.shape)
+        return np.asarray(e.texels.density(Array2f(*np.float32([u.ravel(), v.ravel()])))
+                          ).reshape(u.shape)
+    edges = [np.linspace(0, 1, r + 1) for r in res]
+    if bitmap == "nearest":
+        mid = [(x[:-1] + x[1:]) / 2 for x in edges]
+        mean = density(mid[0][:, None], mid[1][None, :])
+    else:
+        corners = density(edges[0][:, None], edges[1][None, :])
+        mean = (corners[:-1, :-1] + corners[1:, :-1] + corners[:-1, 1:] + corners[1:, 1:]) / 4
+    E = mean * len(uv) / (res[0] * res[1])
+    p = chi2_test(H.ravel(), E.ravel())[2]
+    assert p < 1e-6 if bitmap == "repeat-uniform" else p > ALPHA
 
 
 def test12_chi2_mesh_area_light_rays():

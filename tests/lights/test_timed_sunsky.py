@@ -12,8 +12,8 @@ from gptrace.errors import SceneError
 from gptrace.lights.timed_sunsky import TimedSunskyEmitter
 from gptrace.loader import load_dict, load_file, load_plugin
 
-from ..adapters import (ALPHA, EmitterAdapter, array3, chi2_p_value, columns, interaction_at, load_both,
-                        mi_interaction, numpy3, random_directions, uniform)
+from ..adapters import (ALPHA, EmitterAdapter, array3, chi2_p_value, columns, interaction_at,
+                        load_both, mi_interaction, numpy3, random_directions, uniform)
 
 ROTATION = (rotate([0, 1, 0], 30) @ rotate([1, 0, 0], -20)).matrix
 CASES = [
