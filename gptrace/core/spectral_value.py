@@ -126,9 +126,21 @@ def bilinear_spectrum(texture, pos, resolution, wavelengths, active):
 
 def model_mean(coeff: np.ndarray) -> np.ndarray:
     """The mean of the model spectra of the coefficients ``coeff`` (N, 3) over 16
-    wavelengths evenly spaced on 360..830 nm (Mitsuba's ``srgb_model_mean``)."""
-    c = np.asarray(coeff, np.float32)
-    lam = np.linspace(CIE_MIN, CIE_MAX, 16, dtype=np.float32)
-    v = (c[:, :1] * lam + c[:, 1:2]) * lam + c[:, 2:3]
-    s = np.maximum(0.0, 0.5 * v / np.sqrt(v * v + 1.0) + 0.5)
-    return np.where(np.isinf(c[:, 2:3]), 0.5 * np.sign(c[:, 2:3]) + 0.5, s).mean(axis=1)
+    wavelengths evenly spaced on 360..830 nm (Mitsuba's ``srgb_model_mean``), in float32
+    with its fused multiply-adds (each one a float64 result rounded once)."""
+    f32, f64 = np.float32, np.float64
+    c = np.asarray(coeff, f32).astype(f64)
+
+    def fma(a, b, d):
+        return (np.asarray(a, f64) * b + d).astype(f32).astype(f64)
+
+    step = f32((CIE_MAX - CIE_MIN) / 15)
+    lam = fma(np.arange(16, dtype=f32), step, CIE_MIN)
+    v = fma(fma(c[:, :1], lam, c[:, 1:2]), lam, c[:, 2:3])
+    root = np.sqrt(fma(v, v, 1.0)).astype(f32).astype(f64)
+    smooth = np.maximum(0.0, fma(0.5 * v, (1.0 / root).astype(f32), 0.5))
+    smooth = np.where(np.isinf(c[:, 2:3]), 0.5 * np.sign(c[:, 2:3]) + 0.5, smooth).astype(f32)
+    total = np.zeros(len(c), f32)
+    for k in range(16):
+        total = total + smooth[:, k]
+    return total * f32(1 / 16)

@@ -37,6 +37,7 @@ import math
 import numpy as np
 
 from gptrace.backend import NAME, Array2f, Array3f, Array4f, Bool, Float, UInt32, device_array, dr
+from gptrace.core import spectral_value, variant
 from gptrace.core.frame import Frame
 from gptrace.core.ray import LARGEST, Ray
 from gptrace.core.warp import square_to_uniform_disk_concentric
@@ -175,6 +176,7 @@ class Hierarchical2D:
 @register("emitter", "envmap")
 class EnvironmentMap(Emitter):
     environment = True
+    variants = ("rgb", "spectral")
 
     def __init__(self, props):
         if not props.has("filename"):
@@ -192,6 +194,14 @@ class EnvironmentMap(Emitter):
         # is periodic in u with the texture clamped (Mitsuba 3.9.1's layout).
         padded = np.concatenate([rgb[:, -1:], rgb, rgb[:, :1]], axis=1)
         self.res = (w, h)
+        if variant.is_spectral():
+            padded = self._spectral_texels(padded)
+            self.d65 = spectral_value.d65_distribution()
+            coeff = padded[:, 1:].reshape(-1, 4)
+            lum = (spectral_value.model_mean(coeff[:, :3]).astype(F32)
+                   * coeff[:, 3]).reshape(h, w + 1)
+        else:
+            lum = self._luminance(padded[:, 1:])
         self.texture = _device.Texture2f(_device.TensorXf(np.ascontiguousarray(padded)),
                                          filter_mode=dr.FilterMode.Linear,
                                          wrap_mode=dr.WrapMode.Clamp)
@@ -203,19 +213,36 @@ class EnvironmentMap(Emitter):
             raise props.error("'to_world' must be a rotation (or a reflection): Mitsuba "
                               "would scale the sampled directions with it")
         self.to_local = np.array(dr.rcp(dr.scalar.Matrix3f(self.to_world.tolist())))
-        self.warp = Hierarchical2D(self._sampling_grid(padded[:, 1:],
-                                                       props.bool("mis_compensation")))
+        self.warp = Hierarchical2D(self._sampling_grid(lum, props.bool("mis_compensation")))
         self.half_texel = float(F32(0.5) / F32(w))
         self.bsphere_center, self.bsphere_radius = np.zeros(3), 1.0  # until set_scene
 
     @staticmethod
-    def _sampling_grid(rgb: np.ndarray, mis_compensation: bool) -> np.ndarray:
-        """luminance · sin θ of the (H, W + 1) texels, computed as Mitsuba computes it
-        (on the device: the same float32 rounding, hence the same samples)."""
+    def _spectral_texels(rgb: np.ndarray) -> np.ndarray:
+        """(H, W', 4) of the texels (H, W', 3) in the spectral variant, as Mitsuba's
+        envmap stores them: the model's coefficients of the colour scaled so that its
+        largest component is ½ (``f = 2 max(rgb)``, the colour divided by max(1e-8, f)),
+        and ``f``; the model's spectra of a reflectance are smooth there."""
+        rgb = np.asarray(rgb, F32)
+        f = rgb.max(axis=2, keepdims=True) * F32(2)
+        coeff = spectral_value.texel_coefficients(rgb / np.maximum(F32(1e-8), f))
+        return np.concatenate([coeff, f], axis=2).astype(F32)
+
+    @staticmethod
+    def _luminance(rgb: np.ndarray) -> np.ndarray:
+        """The luminance of the (H, W') texels, computed as Mitsuba computes it (on the
+        device: the same float32 rounding, hence the same samples)."""
         h, w = rgb.shape[:2]
         r, g, b = (Float(np.ascontiguousarray(rgb[..., k]).ravel()) for k in range(3))
         kr, kg, kb = LUMINANCE
-        lum = np.array(dr.fma(b, kb, dr.fma(r, kr, g * kg))).reshape(h, w)
+        return np.array(dr.fma(b, kb, dr.fma(r, kr, g * kg))).reshape(h, w)
+
+    @staticmethod
+    def _sampling_grid(lum: np.ndarray, mis_compensation: bool) -> np.ndarray:
+        """``lum · sin θ`` of the (H, W + 1) texels' values ``lum``: their luminance, in
+        the spectral variant the mean of their spectra (``srgb_model_mean · f``, Mitsuba's
+        ``rebuild_distribution``), less the MIS compensation's offset."""
+        h = lum.shape[0]
         offset = F32(0)
         if mis_compensation:
             inner = lum[:, :-1]  # without the repeated column
@@ -233,12 +260,19 @@ class EnvironmentMap(Emitter):
     def _apply(m: np.ndarray, v: Array3f) -> Array3f:
         return Array3f(*(dr.dot(vector(row), v) for row in m))
 
-    def _radiance(self, uv: Array2f, active) -> Array3f:
+    def _radiance(self, uv: Array2f, active, wavelengths=None):
         """``scale`` times the bilinear interpolant at ``uv``: columns centred at
-        ``(i + ½) / W``, rows at ``j / (H − 1)``."""
+        ``(i + ½) / W``, rows at ``j / (H − 1)``. In the spectral variant, at
+        ``wavelengths``: the texels' model spectra and their factors ``f`` interpolated
+        alike, times D65 (Mitsuba's ``eval_spectrum``)."""
         w, h = self.res
         u = uv.x - dr.floor(uv.x)
         pos = Array2f((u * w + 1) / (w + 2), (uv.y * (h - 1) + 0.5) / h)
+        if variant.is_spectral():
+            s, (f,) = spectral_value.bilinear_spectrum(self.texture, pos, (w + 2, h),
+                                                       wavelengths, active)
+            d65 = Array4f(*(self.d65.eval_pdf(wavelengths[i], active) for i in range(4)))
+            return s * (f * float(F32(self.scale))) * d65
         c = self.texture.eval(pos, active)
         return Array3f(c[0], c[1], c[2]) * float(F32(self.scale))
 
@@ -249,7 +283,7 @@ class EnvironmentMap(Emitter):
     def eval(self, si, active=True):
         miss = Bool(active) & ~si.valid
         d = self._apply(self.to_local, -si.wi)  # si.wi = −ray direction, in world space
-        return dr.select(miss, self._radiance(self._uv(d), miss), 0.0)
+        return dr.select(miss, self._radiance(self._uv(d), miss, si.wavelengths), 0.0)
 
     def _sample_uv(self, u, active):
         """(uv, the world direction towards it, its density per solid angle, active)."""
@@ -271,7 +305,7 @@ class EnvironmentMap(Emitter):
         dist = 2.0 * radius
         ds = DirectionSample(p=dr.fma(d, dist, ref.p), d=d, dist=dist, pdf=pdf,
                              delta=dr.zeros(Bool, dr.width(pdf)))
-        return ds, dr.select(active, self._radiance(uv, active) / pdf, 0.0)
+        return ds, dr.select(active, self._radiance(uv, active, ref.wavelengths) / pdf, 0.0)
 
     def sample_ray(self, u_pos, u_dir, active=True):
         # Mitsuba's envmap.cpp: a direction as sample_direction draws it, the ray along

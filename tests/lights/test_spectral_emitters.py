@@ -91,3 +91,41 @@ def test_textured_samples_match_mitsuba(mi_spectral, png, name):
     assert np.allclose(pdf, pdf_ref, rtol=1e-5, atol=0) and np.any(w_ref > 0)
     assert relative(w, w_ref) < 3e-4
 
+
+
+@pytest.fixture(scope="module")
+def exr(tmp_path_factory):
+    """A 12x7 map of the four colours at brightnesses from 0.05 to 40 (a sun), and a
+    black texel: colours of one hue share their coefficients."""
+    from gptrace.image_io import write_exr
+    from .spectral_emitters import PALETTE
+    rng = np.random.default_rng(4)
+    colours = PALETTE[rng.integers(0, 4, (7, 12))] / 255.0
+    hdr = colours * rng.uniform(0.05, 2.0, (7, 12, 1))
+    hdr[2, 3] *= 20.0
+    hdr[5, 9] = 0.0
+    path = tmp_path_factory.mktemp("spectral-envmap") / "map.exr"
+    write_exr(path, {c: hdr[..., k].astype(np.float32) for k, c in enumerate("RGB")})
+    return str(path)
+
+
+ROTATION = [[0.8, 0, 0.6, 0], [0, 1, 0, 0], [-0.6, 0, 0.8, 0], [0, 0, 0, 1]]
+
+
+@pytest.mark.parametrize("extra", [{}, {"to_world": ROTATION, "scale": 0.7},
+                                   {"mis_compensation": True}])
+def test_envmap_matches_mitsuba(mi_spectral, exr, extra):
+    """Radiance of escaped rays, and samples: Mitsuba's map of coefficients of the colour
+    scaled to a largest component of ½ and that factor, spectra interpolated and times D65,
+    sampled by the mean of the texels' spectra (srgb_model_mean · factor)."""
+    ours, theirs = load_both(mi_spectral, {"type": "envmap", "filename": exr, **extra})
+    d = reference_points(7)
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    mine, ref = escaped_both(mi_spectral, ours, theirs, d)
+    assert ref.max() > 0 and relative(mine, ref) < 3e-4
+    (pdf, w, dirs), (pdf_ref, w_ref, d_ref) = samples_both(mi_spectral, ours, theirs,
+                                                            reference_points())
+    # The texels' means differ by the sRGB fits' 5e-6; less the MIS offset, by up to 2e-4.
+    assert np.allclose(pdf, pdf_ref, rtol=5e-4, atol=0)
+    assert np.allclose(dirs, d_ref, rtol=0, atol=1e-4)
+    assert relative(w, w_ref) < 5e-4
