@@ -7,18 +7,24 @@ behind (``cos θi <= 0``). As Mitsuba's ``src/bsdfs/conductor.cpp``.
 
 The complex index is ``eta`` and ``k`` (unbounded textures; defaults 0 and 1) or a named
 ``material`` (:data:`~.ior.CONDUCTORS`), never both; ``material="none"`` (the default) is
-the ideal mirror, ``F = 1``. :func:`read_complex_ior` reads them for ``roughconductor`` too.
+the ideal mirror, ``F = 1``. A named material is its RGB index in the RGB variant and its
+measured spectra in the spectral one (:func:`~.ior.conductor_spectra`). An ``rgb`` eta or
+k is, in the spectral variant, an sRGB spectrum of the colour clamped to [0, 1], as
+Mitsuba 3.9.1's (:mod:`gptrace.core.spectral_value`): an index above 1 given as rgb
+does not survive there. :func:`read_complex_ior` reads them for ``roughconductor`` too.
 """
 from __future__ import annotations
 
 from gptrace import param
-from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.backend import Bool, Float, dr
+from gptrace.core import variant
 from gptrace.registry import register
+from gptrace.textures.sampled_spectrum import SampledSpectrum
 from gptrace.textures.texture import ConstantTexture
 
 from .bsdf import BSDF, BSDFSample
 from .fresnel import fresnel_conductor, reflect
-from .ior import conductor_ior
+from .ior import conductor_ior, conductor_spectra
 
 
 def read_complex_ior(props):
@@ -35,16 +41,21 @@ def read_complex_ior(props):
         eta, k = conductor_ior(material)
     except KeyError as e:
         raise props.error(e.args[0]) from None
+    if variant.is_spectral():
+        # The measured spectra, interpolated linearly (Mitsuba's irregular spectra).
+        return tuple(SampledSpectrum(*s, rgb=rgb)
+                     for s, rgb in zip(conductor_spectra(material), (eta, k)))
     return ConstantTexture(eta), ConstantTexture(k)
 
 
-def conductor_fresnel(bsdf, si, cos_theta, active) -> Array3f:
+def conductor_fresnel(bsdf, si, cos_theta, active):
     """``F(cos_theta, η + i k)`` per channel, with the BSDF's ``eta`` and ``k`` at ``si``."""
     return fresnel_conductor(Float(cos_theta), bsdf.eta.eval(si, active), bsdf.k.eval(si, active))
 
 
 @register("bsdf", "conductor")
 class Conductor(BSDF):
+    variants = ("rgb", "spectral")
     eta = param.texture()
     k = param.texture()
     specular_reflectance = param.texture("specular_reflectance", 1.0, "reflectance")
@@ -56,7 +67,7 @@ class Conductor(BSDF):
 
     def eval_pdf(self, si, wo, active=True):
         n = dr.width(wo)
-        return dr.zeros(Array3f, n), dr.zeros(Float, n)
+        return dr.zeros(variant.spectrum_type(), n), dr.zeros(Float, n)
 
     def sample(self, si, u1, u2, active=True):
         ok = Bool(active) & (si.wi.z > 0)

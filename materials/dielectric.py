@@ -22,7 +22,8 @@ from __future__ import annotations
 import numpy as np
 
 from gptrace import param
-from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.backend import Bool, Float, dr
+from gptrace.core import variant
 from gptrace.registry import register
 
 from .bsdf import BSDF, BSDFSample, radiance_scale
@@ -57,11 +58,12 @@ class SmoothInterface(GlassInterface):
     def eval_pdf(self, si, wo, active=True):
         """(0, 0) on every lane: no direction is hit by chance."""
         n = dr.width(si.wi)
-        return dr.zeros(Array3f, n), dr.zeros(Float, n)
+        return dr.zeros(variant.spectrum_type(), n), dr.zeros(Float, n)
 
 
 @register("bsdf", "dielectric")
 class Dielectric(SmoothInterface):
+    variants = ("rgb", "spectral")
     def sample(self, si, u1, u2, active=True):
         active = Bool(active)
         r, cos_t, eta_it, eta_ti = fresnel(si.wi.z, self.eta)

@@ -1,16 +1,25 @@
-"""Indices of refraction by name: Mitsuba's tables, as its RGB variants use them.
+"""Indices of refraction by name: Mitsuba's tables.
 
 Dielectrics (``int_ior``, ``ext_ior``): the values of Mitsuba's
-``include/mitsuba/render/ior.h``. Conductors (``material``): the complex index
-``eta + i k`` per RGB channel that Mitsuba 3.9.1 makes from its measured spectra
-(``data/ior/<name>.{eta,k}.spd``, reduced by ``spectrum_list_to_srgb`` without D65
-weighting, out-of-gamut values clamped to 0), read from Mitsuba with ``mi.traverse``;
+``include/mitsuba/render/ior.h``. Conductors (``material``): in the RGB variant the
+complex index ``eta + i k`` per RGB channel that Mitsuba 3.9.1 makes from its measured
+spectra (``data/ior/<name>.{eta,k}.spd``, reduced by ``spectrum_list_to_srgb`` without
+D65 weighting, out-of-gamut values clamped to 0), read from Mitsuba with ``mi.traverse``;
 ``tests/materials/test_ior.py`` checks every entry and regenerates the table when run
-as a script. ``none`` is Mitsuba's ideal mirror (eta 0, k 1: Fresnel reflectance 1).
+as a script. In the spectral variant the measured spectra themselves
+(:func:`conductor_spectra`, ``data/conductor_ior.npz``, written by
+``scenes/validation/make_conductor_data.py``), as Mitsuba's ``ior_from_file`` keeps
+them. ``none`` is Mitsuba's ideal mirror (eta 0, k 1: Fresnel reflectance 1).
 """
 from __future__ import annotations
 
+from functools import lru_cache
+from pathlib import Path
+
 import numpy as np
+
+#: The measured spectra of the named conductors (module docstring).
+SPECTRA = Path(__file__).resolve().parent / "data" / "conductor_ior.npz"
 
 DIELECTRICS = {
     "vacuum": 1.0, "helium": 1.000036, "hydrogen": 1.000132, "air": 1.000277,
@@ -120,3 +129,16 @@ def conductor_ior(name: str) -> tuple[np.ndarray, np.ndarray]:
                        f"{', '.join(sorted(CONDUCTORS))})")
     eta, k = CONDUCTORS[name]
     return np.array(eta), np.array(k)
+
+
+@lru_cache(maxsize=None)
+def _spectra() -> dict[str, np.ndarray]:
+    with np.load(SPECTRA) as data:
+        return {key: data[key] for key in data.files}
+
+
+def conductor_spectra(name: str) -> tuple[np.ndarray, np.ndarray]:
+    """(eta, k) of the named conductor as measured: two (2, n) arrays of wavelengths (nm)
+    and values; KeyError names the known materials (``none`` has no spectra)."""
+    conductor_ior(name)
+    return _spectra()[f"{name}.eta"], _spectra()[f"{name}.k"]

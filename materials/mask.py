@@ -14,7 +14,8 @@ Mitsuba versions did not).
 from __future__ import annotations
 
 from gptrace import param
-from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.backend import Bool, Float, dr
+from gptrace.core import variant
 from gptrace.registry import register
 
 from .bsdf import BSDFSample
@@ -23,6 +24,7 @@ from .composite import Composite, fraction, read_nested
 
 @register("bsdf", "mask")
 class Mask(Composite):
+    variants = ("rgb", "spectral")
     opacity = param.texture("opacity", 0.5, "unbounded")  # clamped where used
     nested = param.plugin()
 
@@ -37,7 +39,7 @@ class Mask(Composite):
         return value * a, pdf * a
 
     def eval_null_transmission(self, si, active=True):
-        return Array3f(1.0 - fraction(self.opacity, si, active))
+        return variant.spectrum_type()(1.0 - fraction(self.opacity, si, active))
 
     def sample(self, si, u1, u2, active=True):
         active = Bool(active)
@@ -48,4 +50,4 @@ class Mask(Composite):
                         eta=Float(1.0), null=Bool(True))
         bs_n.pdf = bs_n.pdf * a
         return (dr.select(opaque, bs_n, bs),
-                dr.select(opaque, weight_n, dr.select(active, Array3f(1.0), 0.0)))
+                dr.select(opaque, weight_n, dr.select(active, variant.spectrum_type()(1.0), 0.0)))

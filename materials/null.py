@@ -9,7 +9,8 @@ are blocked by it, as in Mitsuba's ``path``. It is the boundary of a medium in
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.backend import Bool, Float, dr
+from gptrace.core import variant
 from gptrace.registry import register
 
 from .bsdf import BSDF, BSDFSample
@@ -17,19 +18,20 @@ from .bsdf import BSDF, BSDFSample
 
 @register("bsdf", "null")
 class Null(BSDF):
+    variants = ("rgb", "spectral")
     smooth = False  # a delta lobe only: no emitter sampling at it
 
     def __init__(self, props):
         pass
 
     def eval_pdf(self, si, wo, active=True):
-        return Array3f(0.0), Float(0.0)
+        return variant.spectrum_type()(0.0), Float(0.0)
 
     def eval_null_transmission(self, si, active=True):
-        return dr.select(Bool(active), Array3f(1.0), 0.0)
+        return dr.select(Bool(active), variant.spectrum_type()(1.0), 0.0)
 
     def sample(self, si, u1, u2, active=True):
         active = Bool(active)
         bs = BSDFSample(wo=-si.wi, pdf=dr.select(active, 1.0, 0.0), delta=Bool(True),
                         eta=Float(1.0), null=Bool(True))
-        return bs, dr.select(active, Array3f(1.0), 0.0)
+        return bs, dr.select(active, variant.spectrum_type()(1.0), 0.0)

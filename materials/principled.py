@@ -33,6 +33,7 @@ import numpy as np
 
 from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.core import variant
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.registry import register
 
@@ -46,6 +47,7 @@ from .principled_lobes import (GTR1, DisneyBSDF, burley_diffuse, clearcoat_g, co
 
 @register("bsdf", "principled")
 class Principled(DisneyBSDF):
+    variants = ("rgb", "spectral")
     #: Texture parameters and their defaults (Mitsuba's).
     TEXTURES = {"base_color": 0.5, "roughness": 0.5, "anisotropic": 0.0, "metallic": 0.0,
                 "spec_trans": 0.0, "spec_tint": 0.0, "sheen": 0.0, "sheen_tint": 0.0,
@@ -136,12 +138,12 @@ class Principled(DisneyBSDF):
 
         distr = self._distribution(si, active)
         D, G = distr.eval(h), distr.G(wi, wo, h)
-        value = Array3f(0.0)
+        value = variant.spectrum_type()(0.0)
 
         # Main specular reflection.
         spec_on = active & reflected & reflect_ok & (f > 0.0)
         spec_tint = self._value("spec_tint", si, active)
-        lum = luminance(base_color) if self.has["spec_tint"] else Float(1.0)
+        lum = luminance(base_color, si.wavelengths) if self.has["spec_tint"] else Float(1.0)
         f_p = principled_fresnel(f, metallic, spec_tint, base_color, lum, wi_h, front, bsdf,
                                  eta, self.has["metallic"], self.has["spec_tint"])
         value += dr.select(spec_on, f_p * D * G / (4.0 * dr.abs(cos_i)), 0.0)
@@ -178,7 +180,7 @@ class Principled(DisneyBSDF):
             sheen = self.sheen.eval_1(si, active)
             sheen_on = active & (sheen > 0.0) & reflected & (1.0 - metallic > 0.0) & front
             s = sheen * (1.0 - metallic) * schlick_weight(dr.abs(cos_d)) * dr.abs(cos_o)
-            c_sheen = sheen_color(base_color, self._optional("sheen_tint", si, active))
+            c_sheen = sheen_color(base_color, si.wavelengths, self._optional("sheen_tint", si, active))
             value += dr.select(sheen_on, s * c_sheen, 0.0)
 
         # The density of sample(), the lobes' mixture. As Mitsuba's, it does not repeat

@@ -18,9 +18,12 @@ Disney BRDF to a BSDF with Integrated Subsurface Scattering", 2015):
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 from gptrace import param
-from gptrace.backend import Array3f, Bool, Float, dr
-from gptrace.core.color import luminance
+from gptrace.backend import Array3f, Bool, Float, UInt32, device_array, dr
+from gptrace.core import color, variant
+from gptrace.core.spectrum import CIE_MAX, CIE_MIN, CIE_SAMPLES, cie1931_table
 
 from .bsdf import BSDF
 
@@ -99,7 +102,36 @@ class DisneyBSDF(BSDF):
         return getattr(self, name).eval_1(si, active) if self.has[name] else None
 
 
-def tint(base_color: Array3f, lum: Float) -> Array3f:
+@lru_cache(maxsize=None)
+def _cie_y() -> Float:
+    """CIE 1931 ȳ at 360, 365, ..., 830 nm, a device array (float32)."""
+    return device_array(Float, cie1931_table()[1])
+
+
+def luminance(value, wavelengths) -> Float:
+    """The luminance of a colour as Mitsuba's ``luminance(value, wavelengths)`` gives it
+    (``core/spectrum.h``): Rec. 709's in rgb, the value in mono, and in spectral the mean
+    of ``ȳ(λ) value(λ)`` over the path's wavelengths, ȳ interpolated linearly between
+    its 5 nm entries (Mitsuba's ``cie1931_y``) and not normalised: a white spectrum has
+    the luminance ȳ at its wavelengths, not 1, which Mitsuba's tints divide by."""
+    if variant.is_mono():
+        return value[0]
+    if not variant.is_spectral():
+        return color.luminance(value)
+    total = Float(0.0)
+    for k in range(len(value)):
+        lam = wavelengths[k]
+        t = (lam - CIE_MIN) * ((CIE_SAMPLES - 1) / (CIE_MAX - CIE_MIN))
+        inside = (lam >= CIE_MIN) & (lam <= CIE_MAX)
+        i0 = dr.clip(UInt32(dr.select(inside, t, 0.0)), 0, CIE_SAMPLES - 2)
+        w1 = t - Float(i0)
+        y = dr.fma(1.0 - w1, dr.gather(Float, _cie_y(), i0, inside),
+                   w1 * dr.gather(Float, _cie_y(), i0 + 1, inside))
+        total += dr.select(inside, y, 0.0) * value[k]
+    return total * (1.0 / len(value))
+
+
+def tint(base_color, lum: Float):
     """The base colour normalised to luminance 1 (white where it is black)."""
     return dr.select(lum > 0.0, base_color / lum, 1.0)
 
@@ -135,10 +167,11 @@ def thin_fresnel(f_dielectric, spec_tint, base_color, lum, cos_theta_i, eta,
                  has_spec_tint: bool):
     """The thin sheet's reflection Fresnel term: the dielectric reflectance blended by
     ``spec_tint`` towards Schlick's of the tinted R0 (towards 0 without a tint)."""
-    f_schlick = Array3f(0.0)
+    spectrum = variant.spectrum_type()
+    f_schlick = spectrum(0.0)
     if has_spec_tint:
         f_schlick = schlick(tint(base_color, lum) * schlick_r0(eta), cos_theta_i, eta)
-    return dr.lerp(Array3f(f_dielectric), f_schlick, spec_tint)
+    return dr.lerp(spectrum(f_dielectric), f_schlick, spec_tint)
 
 
 def principled_fresnel(f_dielectric, metallic, spec_tint, base_color, lum, cos_theta_i,
@@ -149,14 +182,15 @@ def principled_fresnel(f_dielectric, metallic, spec_tint, base_color, lum, cos_t
     the dielectric's, weighted by the transmission lobe's ``bsdf`` weight."""
     eta = Float(eta)
     eta_it = dr.select(cos_theta_i >= 0.0, eta, dr.rcp(eta))
-    f_schlick = Array3f(0.0)
+    spectrum = variant.spectrum_type()
+    f_schlick = spectrum(0.0)
     if has_metallic:
         f_schlick += metallic * schlick(base_color, cos_theta_i, eta)
     if has_spec_tint:
         r0 = tint(base_color, lum) * schlick_r0(eta_it)
         f_schlick += (1.0 - metallic) * spec_tint * schlick(r0, cos_theta_i, eta)
     f_front = (1.0 - metallic) * (1.0 - spec_tint) * f_dielectric + f_schlick
-    return dr.select(front, f_front, Array3f(bsdf * f_dielectric))
+    return dr.select(front, f_front, spectrum(bsdf * f_dielectric))
 
 
 def burley_diffuse(fi: Float, fo: Float, cos_d: Float, roughness, flatness=None,
@@ -176,11 +210,11 @@ def burley_diffuse(fi: Float, fo: Float, cos_d: Float, roughness, flatness=None,
     return dr.lerp(lobe, f_ss, flatness)
 
 
-def sheen_color(base_color: Array3f, sheen_tint=None):
+def sheen_color(base_color, wavelengths, sheen_tint=None):
     """The sheen's colour: white, tinted by ``sheen_tint`` towards the base colour's hue."""
     if sheen_tint is None:
         return Float(1.0)
-    return dr.lerp(1.0, tint(base_color, luminance(base_color)), sheen_tint)
+    return dr.lerp(1.0, tint(base_color, luminance(base_color, wavelengths)), sheen_tint)
 
 
 def roughness_to_alpha(anisotropic, roughness, has_anisotropic: bool):

@@ -32,6 +32,7 @@ kernel, as Mitsuba decides at load time: that choice is the ``static_key``.
 from __future__ import annotations
 
 from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.core import variant
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.registry import register
 
@@ -44,6 +45,7 @@ from .principled_lobes import (DisneyBSDF, burley_diffuse, compatible, luminance
 
 @register("bsdf", "principledthin")
 class PrincipledThin(DisneyBSDF):
+    variants = ("rgb", "spectral")
     #: Texture parameters and their defaults (Mitsuba's).
     TEXTURES = {"base_color": 0.5, "roughness": 0.5, "anisotropic": 0.0, "spec_trans": 0.0,
                 "spec_tint": 0.0, "sheen": 0.0, "sheen_tint": 0.0, "flatness": 0.0,
@@ -110,13 +112,13 @@ class PrincipledThin(DisneyBSDF):
         reflect_ok = compatible(h, wi, wo_t, wi.z, True)
         transmit_ok = compatible(h, wi, wo_t, wi.z, False)
         p_sr, p_st, p_dr, p_dt = self._probabilities(spec_trans, diff_trans)
-        value, pdf = Array3f(0.0), Float(0.0)
+        value, pdf = variant.spectrum_type()(0.0), Float(0.0)
 
         if self.has["spec_trans"]:
             f = fresnel(dr.dot(wi, h), eta)[0]
             distr, distr_t = self._distributions(si, active, roughness, eta)
             spec_tint = self._value("spec_tint", si, active)
-            lum = luminance(base_color) if self.has["spec_tint"] else Float(1.0)
+            lum = luminance(base_color, si.wavelengths) if self.has["spec_tint"] else Float(1.0)
             f_thin = thin_fresnel(f, spec_tint, base_color, lum, dr.dot(wi, h), eta,
                                   self.has["spec_tint"])
             sr_on = active & (spec_trans > 0.0) & reflected & reflect_ok
@@ -139,7 +141,7 @@ class PrincipledThin(DisneyBSDF):
         weight = (1.0 - spec_trans) * (1.0 - diff_trans)
         diffuse = cos_o * base_color * (1.0 / dr.pi) * lobe
         if self.has["sheen"]:
-            c_sheen = sheen_color(base_color, self._optional("sheen_tint", si, active))
+            c_sheen = sheen_color(base_color, si.wavelengths, self._optional("sheen_tint", si, active))
             diffuse += self.sheen.eval_1(si, active) * schlick_weight(dr.abs(cos_d)) * \
                 c_sheen * dr.abs(cos_o)
         value += dr.select(diffuse_on, weight * diffuse, 0.0)

@@ -20,6 +20,7 @@ from .bsdf import BSDF, mirror
 
 @register("bsdf", "twosided")
 class TwoSided(BSDF):
+    variants = ("rgb", "spectral")
     front = param.plugin()
     back = param.plugin()
 

@@ -61,8 +61,8 @@ def test_a_grey_furnace_is_grey_in_both_variants():
 def test_plugins_not_made_for_a_variant_are_refused_by_name():
     from gptrace.errors import SceneError
     d = sphere_scene(1.0, depth=2)
-    d["light"]["bsdf"] = {"type": "roughplastic"}
-    with pytest.raises(SceneError, match="bsdf 'roughplastic' is not available in gptrace's "
+    d["light"]["bsdf"] = {"type": "hair"}
+    with pytest.raises(SceneError, match="bsdf 'hair' is not available in gptrace's "
                                          "spectral variant yet"):
         loader.load_dict(d, variant="spectral")
     loader.load_dict(d)   # the RGB variant has it

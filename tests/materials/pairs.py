@@ -17,7 +17,7 @@ import contextlib
 
 import numpy as np
 
-from gptrace.backend import Array2f, UInt32, dr
+from gptrace.backend import Array2f, Array4f, UInt32, dr
 from gptrace.core.frame import Frame
 from gptrace.materials.bsdf import BSDFTable, importance_transport
 from gptrace.materials.microfacet import mitsuba_visible_density
@@ -148,21 +148,26 @@ def sample_both(mi, ours, theirs, both, seed: int = 5):
 
 # --- At a local frame only (wi, uv): what the conductors' tests compare ------------
 
-def local_at(wi, uv=None):
-    """gptrace's local interaction with incident directions ``wi`` (and ``uv``)."""
+def local_at(wi, uv=None, wavelengths=None):
+    """gptrace's local interaction with incident directions ``wi`` (and ``uv``, and in
+    the spectral variant ``wavelengths`` (N, 4))."""
     si = local_interaction(wi)
     if uv is not None:
         si.uv = Array2f(*np.float32(uv).T)
+    if wavelengths is not None:
+        si.wavelengths = Array4f(*np.ascontiguousarray(np.float32(wavelengths).T))
     return si
 
 
-def mi_interaction(mi, wi, uv=None):
+def mi_interaction(mi, wi, uv=None, wavelengths=None):
     """Mitsuba's surface interaction with local frame (s, t, n) = (x, y, z)."""
     si = dr.zeros(mi.SurfaceInteraction3f, len(wi))
     si.wi = mi.Vector3f(*np.float32(wi).T)
     si.sh_frame = mi.Frame3f(mi.Normal3f(0.0, 0.0, 1.0))
     if uv is not None:
         si.uv = mi.Point2f(*np.float32(uv).T)
+    if wavelengths is not None:
+        si.wavelengths = mi.Spectrum(*np.ascontiguousarray(np.float32(wavelengths).T))
     return si
 
 
@@ -182,28 +187,30 @@ def transport(mi, importance: bool):
     return _mitsubas(False), mi.BSDFContext()
 
 
-def eval_pdf_local(mi, ours, theirs, wi, wo, uv=None, importance: bool = False):
+def eval_pdf_local(mi, ours, theirs, wi, wo, uv=None, importance: bool = False,
+                   wavelengths=None):
     """(value, pdf) of gptrace's and Mitsuba's BSDF at (wi, wo): four (N, k) arrays (for
-    importance where ``importance``)."""
+    importance where ``importance``; at ``wavelengths`` in the spectral variants)."""
     mode, ctx = transport(mi, importance)
     with mode:
-        value, pdf = ours.eval_pdf(local_at(wi, uv), array3(wo))
-    ref_value, ref_pdf = theirs.eval_pdf(ctx, mi_interaction(mi, wi, uv),
+        value, pdf = ours.eval_pdf(local_at(wi, uv, wavelengths), array3(wo))
+    ref_value, ref_pdf = theirs.eval_pdf(ctx, mi_interaction(mi, wi, uv, wavelengths),
                                          mi.Vector3f(*np.float32(wo).T))
     dr.eval(value, pdf, ref_value, ref_pdf)
     n = len(wi)
     return lanes(value, n), lanes(pdf, n), lanes(ref_value, n), lanes(ref_pdf, n)
 
 
-def sample_local(mi, ours, theirs, wi, uv=None, seed: int = 5, importance: bool = False):
+def sample_local(mi, ours, theirs, wi, uv=None, seed: int = 5, importance: bool = False,
+                 wavelengths=None):
     """Samples of both BSDFs from ``wi`` with the same uniform numbers, as dicts of (N, k)
     arrays: wo, weight, pdf, delta, eta, and ``ok`` (a sample that carries light)."""
     n = len(wi)
     u1, u2 = uniform(n, seed)
     mode, ctx = transport(mi, importance)
     with mode:
-        bs, weight = ours.sample(local_at(wi, uv), u1, u2)
-    ref_bs, ref_weight = theirs.sample(ctx, mi_interaction(mi, wi, uv),
+        bs, weight = ours.sample(local_at(wi, uv, wavelengths), u1, u2)
+    ref_bs, ref_weight = theirs.sample(ctx, mi_interaction(mi, wi, uv, wavelengths),
                                        mi.Float(np.asarray(u1)),
                                        mi.Point2f(np.asarray(u2.x), np.asarray(u2.y)))
     dr.eval(bs, weight, ref_bs, ref_weight)
