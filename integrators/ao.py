@@ -18,12 +18,15 @@ Parameters:
 - ``max_distance`` (default unbounded): surfaces farther than this along ω do not
   occlude; > 0.
 
-Each channel of the result is AO(x); a camera ray that hits nothing returns 0 and is not
-valid.
+Each channel of the result is AO(x) (in the spectral variant AO(x) times D65, whose
+linear sRGB is the grey AO(x), as the environment's radiance 1 is there); a camera ray
+that hits nothing returns 0 and is not valid.
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.backend import Array4f, Bool, Float, UInt32, dr
+from gptrace.core import spectral_value as sv
+from gptrace.core import variant
 from gptrace.core.ray import LARGEST, Ray
 from gptrace.registry import register
 
@@ -32,6 +35,8 @@ from .common import Integrator, cosine_hemisphere_facing
 
 @register("integrator", "ao")
 class AOIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         self.shading_samples = props.int("shading_samples", 1)
         if self.shading_samples < 1:
@@ -40,6 +45,8 @@ class AOIntegrator(Integrator):
             else LARGEST
         if self.max_distance <= 0:
             raise props.error(f"max_distance must be > 0 (got {self.max_distance})")
+        # The spectral variant's illuminant of AO (sample): D65.
+        self.d65 = sv.d65_distribution() if variant.is_spectral() else None
 
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
@@ -61,4 +68,11 @@ class AOIntegrator(Integrator):
             unoccluded = dr.select(active & ~blocked, unoccluded + 1.0, unoccluded)
             i += 1
 
-        return Array3f(unoccluded / self.shading_samples), active
+        ao = unoccluded / self.shading_samples
+        if dr.hint(self.d65 is not None, mode="scalar"):
+            # The radiance of the white surface under an environment of radiance 1,
+            # which Mitsuba's spectral variant makes D65 (the grey (1, 1, 1) in sRGB).
+            w = ray.wavelengths
+            return Array4f(*(ao * self.d65.eval_pdf(w[k], active) for k in range(4))), \
+                active
+        return variant.spectrum_type()(ao), active

@@ -24,14 +24,16 @@ supported (gptrace's BSDFs have no diffuse-reflectance query, and its rays no
 differentials).
 
 :meth:`AOVIntegrator.sample_aovs` returns the channels, named by :meth:`aov_names`;
-:meth:`sample` gives the render loop the RGB image.
+:meth:`sample` gives the render loop the image (the nested integrator's spectrum); the
+layers hold its linear sRGB (:func:`integrators.common.layer_rgb`).
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.backend import Bool, Float, UInt32, dr
+from gptrace.core import variant
 from gptrace.registry import register
 
-from .common import Integrator, sample_with_aovs
+from .common import Integrator, layer_rgb, sample_with_aovs
 
 #: Type -> channel suffixes, in Mitsuba's order.
 AOV_TYPES = {"depth": "T", "position": "XYZ", "uv": "UV", "geo_normal": "XYZ",
@@ -45,6 +47,8 @@ UNSUPPORTED = {"albedo": "gptrace's BSDFs have no diffuse-reflectance query",
 
 @register("integrator", "aov")
 class AOVIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         if not props.has("aovs"):
             raise props.error("missing required parameter 'aovs'")
@@ -88,10 +92,11 @@ class AOVIntegrator(Integrator):
         """(L, valid, channels): the channels as Floats, in :meth:`aov_names` order."""
         n = dr.width(ray.o)
         channels = []
-        L, valid = dr.zeros(Array3f, n), dr.zeros(Bool, n)
+        L, valid = dr.zeros(variant.spectrum_type(), n), dr.zeros(Bool, n)
         for k, (_, integrator) in enumerate(self.integrators):
             L_k, valid_k, nested = sample_with_aovs(integrator, scene, sampler, ray, active)
-            channels += nested + [L_k.x, L_k.y, L_k.z, dr.select(valid_k, 1.0, 0.0)]
+            rgb = layer_rgb(L_k, ray.wavelengths)
+            channels += nested + [rgb.x, rgb.y, rgb.z, dr.select(valid_k, 1.0, 0.0)]
             if k == 0:
                 L, valid = L_k, valid_k
         si = scene.ray_intersect(ray, active)

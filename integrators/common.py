@@ -1,10 +1,12 @@
 """The integrator interface and the pieces the integrators share: MIS heuristics,
 Russian roulette, the continuation of camera rays through emitters, the cosine-weighted
-direction of the walks, and Mitsuba's depth parameters. The loops stay in the
-integrators, so that each reads as its estimator."""
+direction of the walks, the colour channel a volumetric path samples on, a nested
+integrator's sample as an AOV layer's colour, and Mitsuba's depth parameters. The loops
+stay in the integrators, so that each reads as its estimator."""
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, Float, dr
+from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.core import variant
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.plugin import Plugin
 
@@ -30,6 +32,29 @@ def sample_with_aovs(integrator, scene, sampler, ray, active=True):
         return integrator.sample_aovs(scene, sampler, ray, active)
     L, valid = integrator.sample(scene, sampler, ray, active)
     return L, valid, []
+
+
+def layer_rgb(L, wavelengths) -> Array3f:
+    """A nested integrator's sample ``L`` as the linear sRGB of an AOV layer (``aov``,
+    ``moment``): a spectral one weighted by its wavelengths' 1/pdf and through
+    ``spectrum_to_srgb``, as Mitsuba's aov and moment do it themselves (the render loop
+    weighs only the image's sample), a mono one as the grey ``(L, L, L)``."""
+    if variant.is_spectral():
+        from gptrace.core.wavelengths import pdf_rgb_spectrum, spectrum_to_srgb
+        pdf = pdf_rgb_spectrum(wavelengths)
+        return spectrum_to_srgb(L * dr.select(pdf != 0, dr.rcp(pdf), 0.0), wavelengths)
+    if variant.is_mono():
+        return Array3f(L.x, L.x, L.x)
+    return Array3f(L)
+
+
+def sample_channel(sampler) -> UInt32:
+    """The channel a volumetric path samples its distances and collisions on (Mitsuba's
+    volpath and volpathmis): one of RGB's three, uniformly; in the spectral and mono
+    variants the first, drawing nothing (its wavelength is already a random one)."""
+    if variant.variant() != "rgb":
+        return UInt32(0)
+    return UInt32(dr.minimum(sampler.next_1d() * 3.0, 2.0))
 
 
 def mis_weight(pdf_a: Float, pdf_b: Float) -> Float:

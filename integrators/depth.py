@@ -10,7 +10,8 @@ in Mitsuba. No parameters.
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, dr
+from gptrace.backend import dr
+from gptrace.core import variant
 from gptrace.registry import register
 
 from .common import Integrator
@@ -18,10 +19,13 @@ from .common import Integrator
 
 @register("integrator", "depth")
 class DepthIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         pass
 
     def sample(self, scene, sampler, ray, active=True):
-        """(t, t, t) of the first hit of ``ray`` (0 for a miss); returns (L, valid)."""
+        """t in every channel (or wavelength) at the first hit of ``ray`` (0 for a miss);
+        returns (L, valid)."""
         si = scene.ray_intersect(ray, active)
-        return Array3f(dr.select(si.valid, si.t, 0.0)), si.valid
+        return variant.spectrum_type()(dr.select(si.valid, si.t, 0.0)), si.valid

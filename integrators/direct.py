@@ -38,7 +38,8 @@ only where it hit a surface, as in Mitsuba.
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, UInt32, dr
+from gptrace.backend import Bool, UInt32, dr
+from gptrace.core import variant
 from gptrace.core.interaction import Interaction
 from gptrace.registry import register
 
@@ -47,6 +48,8 @@ from .common import Integrator, mis_weight, skip_area_emitters
 
 @register("integrator", "direct")
 class DirectIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         if props.has("shading_samples") and (props.has("emitter_samples")
                                              or props.has("bsdf_samples")):
@@ -75,6 +78,7 @@ class DirectIntegrator(Integrator):
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
         """Radiance arriving along ``ray``; returns (L, valid)."""
+        Spectrum = variant.spectrum_type()   # RGB, or the path's four wavelengths
         n = dr.width(ray.o)
         active = dr.full(Bool, True, n) & Bool(active)
         si = scene.ray_intersect(ray, active)
@@ -83,11 +87,12 @@ class DirectIntegrator(Integrator):
         valid = active & si.valid
 
         # ---------------------- Visible emitters ----------------------
-        result = dr.zeros(Array3f, n)             # L: accumulated radiance
+        result = dr.zeros(Spectrum, n)            # L: accumulated radiance
         if dr.hint(not self.hide_emitters, mode="scalar"):
             result = scene.eval_emitter(si, active)
         active &= si.valid
-        x = Interaction(si.p, si.n, si.time)      # the shading point, as emitters see it
+        # The shading point, as emitters see it.
+        x = Interaction(si.p, si.n, si.time, si.wavelengths)
 
         # ---------------------- Emitter sampling ----------------------
         if dr.hint(self.emitter_samples > 0, mode="scalar"):  # no loop of zero iterations

@@ -10,7 +10,8 @@ the first surface point x a camera ray finds:
 
     L ≈ Le(x)  +  f(x, y) Le(y) V(x, y) · W,      W = (1 / p̂(y)) · (1/M) Σ_i w_i
 
-with the target p̂(y) = luminance(f(x, y) |cos θ| Le(y)), the unshadowed contribution
+with the target p̂(y) = luminance(f(x, y) |cos θ| Le(y)) (in the spectral variant the
+mean over the path's four wavelengths), the unshadowed contribution
 (the geometry term is already in p, a density per solid angle, so it does not appear).
 W is the unbiased contribution weight: E[f V W] is the direct illumination whenever
 p̂ > 0 wherever f Le > 0, which holds since luminance is positive for every non-zero RGB
@@ -34,7 +35,8 @@ only where it hit a surface, as in ``direct``.
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.backend import Bool, Float, UInt32, dr
+from gptrace.core import variant
 from gptrace.lights.emitter import DirectionSample
 from gptrace.core.color import luminance
 from gptrace.registry import register
@@ -44,11 +46,21 @@ from .common import Integrator, skip_area_emitters
 
 @register("integrator", "direct_ris")
 class DirectRISIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         self.M = props.int("M", 8)
         if self.M < 1:
             raise props.error(f"M must be >= 1 (got {self.M})")
         self.hide_emitters = props.bool("hide_emitters", False)
+
+    @staticmethod
+    def target(f):
+        """p̂ of a contribution ``f``: its luminance, or in the spectral variant the mean
+        over its wavelengths (positive for every non-zero spectrum too)."""
+        if not variant.is_spectral():
+            return luminance(f)
+        return (f.x + f.y + f.z + f.w) * 0.25
 
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
@@ -61,7 +73,8 @@ class DirectRISIntegrator(Integrator):
         valid = active & si.valid
 
         # ---------------------- Visible emitters ----------------------
-        result = dr.zeros(Array3f, n)             # L: accumulated radiance
+        Spectrum = variant.spectrum_type()
+        result = dr.zeros(Spectrum, n)            # L: accumulated radiance
         if dr.hint(not self.hide_emitters, mode="scalar"):
             result = scene.eval_emitter(si, active)
         active &= si.valid
@@ -70,7 +83,7 @@ class DirectRISIntegrator(Integrator):
         active_em = active & scene.bsdfs.has_smooth(si, active)
         w_sum = dr.zeros(Float, n)                # Σ w_i over the candidates so far
         chosen = dr.zeros(DirectionSample, n)     # y: the candidate kept
-        chosen_f = dr.zeros(Array3f, n)           # its f |cos θ| Le
+        chosen_f = dr.zeros(Spectrum, n)          # its f |cos θ| Le
         chosen_target = dr.zeros(Float, n)        # its p̂
         i = dr.zeros(UInt32, n)
         while dr.hint(i < self.M, label="direct_ris_candidates"):
@@ -79,7 +92,7 @@ class DirectRISIntegrator(Integrator):
             here = active_em & (ds.pdf != 0)
             bsdf_val, _ = scene.bsdfs.eval_pdf(si, si.to_local(ds.d), here)
             f = bsdf_val * em_weight * ds.pdf      # em_weight = Le / p
-            target = luminance(f)                  # p̂(y_i)
+            target = self.target(f)                # p̂(y_i)
             w = dr.select(here, target / ds.pdf, 0.0)
             w_sum += w
             # Keep candidate i with probability w_i / Σ_{j<=i} w_j: after all M, each

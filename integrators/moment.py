@@ -4,7 +4,8 @@ Mitsuba's ``moment`` integrator (``src/integrators/moment.cpp``), which its rend
 wrap around the integrator under test to get per-pixel variances. Each nested
 integrator (any key, at least one) estimates the radiance L of the camera ray; its
 sample is recorded in CIE XYZ (Mitsuba's ``srgb_to_xyz``,
-:data:`gptrace.core.color.SRGB_TO_XYZ`) and squared, per channel, so that the film's
+:data:`gptrace.core.color.SRGB_TO_XYZ`, of its linear sRGB: a spectral sample's
+through :func:`integrators.common.layer_rgb`) and squared, per channel, so that the film's
 filtered means of the layers
 
     ``key.X/Y/Z``      m₁ ≈ E[XYZ(L)]      (the first moment)
@@ -24,15 +25,18 @@ gptrace refuses it.
 from __future__ import annotations
 
 from gptrace import registry
-from gptrace.backend import Array3f, dr
+from gptrace.backend import dr
+from gptrace.core import variant
 from gptrace.core.color import SRGB_TO_XYZ
 from gptrace.registry import register
 
-from .common import Integrator, sample_with_aovs
+from .common import Integrator, layer_rgb, sample_with_aovs
 
 
 @register("integrator", "moment")
 class MomentIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         self.integrators = []          # (key, integrator)
         for key, child in props.children():
@@ -64,10 +68,15 @@ class MomentIntegrator(Integrator):
         m1 = []                        # the sample of each first-moment layer
         for k, (_, integrator) in enumerate(self.integrators):
             L_k, valid_k, nested = sample_with_aovs(integrator, scene, sampler, ray, active)
-            L_k = Array3f(L_k)
-            # The render loop's bad samples (gptrace/render/loop.py) count as 0.
+            L_k = variant.spectrum_type()(L_k)
+            # The render loop's bad samples (gptrace/render/loop.py) count as 0: judged
+            # on the spectrum, as the loop judges them.
             good = dr.all(dr.isfinite(L_k) & (L_k >= 0))
-            xyz = [L_k.x * r[0] + L_k.y * r[1] + L_k.z * r[2] for r in SRGB_TO_XYZ]
+            if variant.is_mono():      # Mitsuba's moment: the one value in X, Y and Z
+                xyz = [L_k.x] * 3
+            else:
+                rgb = layer_rgb(L_k, ray.wavelengths)
+                xyz = [rgb.x * r[0] + rgb.y * r[1] + rgb.z * r[2] for r in SRGB_TO_XYZ]
             m1 += nested + [dr.select(good, v, 0.0) for v in xyz]
             if k == 0:
                 L, valid = L_k, valid_k

@@ -21,7 +21,8 @@ Parameters, with Mitsuba's meaning (those of ``path``):
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.backend import Bool, Float, UInt32, dr
+from gptrace.core import variant
 from gptrace.registry import register
 
 from .common import Integrator, path_options, russian_roulette, skip_area_emitters
@@ -29,19 +30,22 @@ from .common import Integrator, path_options, russian_roulette, skip_area_emitte
 
 @register("integrator", "path_bsdf")
 class PathBSDFIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
 
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
         """Radiance arriving along ``ray``; returns (L, valid)."""
+        Spectrum = variant.spectrum_type()   # RGB, or the path's four wavelengths
         if dr.hint(self.max_depth == 0, mode="scalar"):
-            return Array3f(0.0), Bool(False)
+            return Spectrum(0.0), Bool(False)
         n = dr.width(ray.o)
 
         # --------------------- Configure loop state ----------------------
-        throughput = dr.full(Array3f, 1.0, n)      # β: path weight so far
-        result = dr.zeros(Array3f, n)              # L: accumulated radiance
+        throughput = dr.full(Spectrum, 1.0, n)     # β: path weight so far
+        result = dr.zeros(Spectrum, n)             # L: accumulated radiance
         eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
         depth = dr.zeros(UInt32, n)                # surface vertices reached
         # Mitsuba's start: a ray that meets nothing counts only if an environment lights it.

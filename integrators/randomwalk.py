@@ -35,8 +35,9 @@ Parameters, with Mitsuba's meaning where ``path`` has them:
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, UInt32, dr
+from gptrace.backend import Bool, UInt32, dr
 from gptrace.core.warp import square_to_uniform_sphere, square_to_uniform_sphere_pdf
+from gptrace.core import variant
 from gptrace.registry import register
 
 from .common import (Integrator, cosine_hemisphere_facing, path_options, russian_roulette,
@@ -47,6 +48,8 @@ SAMPLING = ("uniform", "cosine")
 
 @register("integrator", "randomwalk")
 class RandomWalkIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
         self.sampling = props.string("sampling", "uniform")
@@ -64,13 +67,14 @@ class RandomWalkIntegrator(Integrator):
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
         """Radiance arriving along ``ray``; returns (L, valid)."""
+        Spectrum = variant.spectrum_type()   # RGB, or the path's four wavelengths
         if dr.hint(self.max_depth == 0, mode="scalar"):
-            return Array3f(0.0), Bool(False)
+            return Spectrum(0.0), Bool(False)
         n = dr.width(ray.o)
 
         # --------------------- Configure loop state ----------------------
-        throughput = dr.full(Array3f, 1.0, n)      # β: path weight so far
-        result = dr.zeros(Array3f, n)              # L: accumulated radiance
+        throughput = dr.full(Spectrum, 1.0, n)     # β: path weight so far
+        result = dr.zeros(Spectrum, n)             # L: accumulated radiance
         depth = dr.zeros(UInt32, n)                # surface vertices reached
         # Mitsuba's start: a ray that meets nothing counts only if an environment lights it.
         valid_ray = dr.full(Bool, not self.hide_emitters and scene.emitters.env >= 0, n)

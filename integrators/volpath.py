@@ -7,7 +7,8 @@ It estimates the volume rendering equation: along a ray in a medium with extinct
     T̄(t) = exp(-σ̄ t),     L_s(x, ω) = ∫ p(ω, ω') L(x, ω') dω',
 
 whose every term the loop samples. One colour channel ``c`` is chosen per path (RGB
-media may differ per channel); a tentative collision is drawn at ``t ~ σ̄[c] T̄[c](t)``:
+media may differ per channel; in the spectral variant ``c`` is the path's first
+wavelength, as in Mitsuba); a tentative collision is drawn at ``t ~ σ̄[c] T̄[c](t)``:
 
 - before the surface at ``d``, it is *real* with probability ``σt[c]/σ̄[c]`` (then a
   path vertex: the phase function scatters the path) or *null* (the ray goes on from
@@ -50,34 +51,38 @@ black with alpha 0.
 from __future__ import annotations
 
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.core import variant
 from gptrace.core.interaction import Interaction, SurfaceInteraction
 from gptrace.core.ray import LARGEST, Ray
 from gptrace.media.medium import NO_MEDIUM, channel_of, transmittance_eval_pdf
 from gptrace.registry import register
 
 from .common import (Integrator, mis_weight, path_options, russian_roulette,
-                     skip_area_emitters)
+                     sample_channel, skip_area_emitters)
 
 
 @register("integrator", "volpath")
 class VolpathIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
 
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
         """Radiance arriving along ``ray``; returns (L, valid)."""
+        Spectrum = variant.spectrum_type()   # RGB, or the path's four wavelengths
         if dr.hint(self.max_depth == 0, mode="scalar"):
-            return Array3f(0.0), Bool(False)
+            return Spectrum(0.0), Bool(False)
         n = dr.width(ray.o)
         media = scene.media
         has_media = media.count > 0
 
         # --------------------- Configure loop state ----------------------
         # The colour channel that distances are sampled on, one per path.
-        channel = UInt32(dr.minimum(sampler.next_1d() * 3.0, 2.0))
-        throughput = dr.full(Array3f, 1.0, n)      # β
-        result = dr.zeros(Array3f, n)              # L
+        channel = sample_channel(sampler)
+        throughput = dr.full(Spectrum, 1.0, n)     # β
+        result = dr.zeros(Spectrum, n)             # L
         eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
         depth = dr.zeros(UInt32, n)                # real collisions + non-null surface vertices
         medium = dr.full(UInt32, media.camera, n)  # the medium the ray travels in
@@ -127,8 +132,8 @@ class VolpathIntegrator(Integrator):
                 throughput = dr.select(act_null & spectral, throughput * mei.sigma_n * (
                     majorant_c / channel_of(mei.sigma_n, channel)), throughput)
                 depth = dr.select(act_scatter, depth + 1, depth)
-                last_scatter = dr.select(act_scatter, Interaction(mei.p, Array3f(0.0), ray.time),
-                                         last_scatter)
+                vertex = Interaction(mei.p, Array3f(0.0), ray.time, ray.wavelengths)
+                last_scatter = dr.select(act_scatter, vertex, last_scatter)
                 active &= depth < self.max_depth
                 act_scatter &= active
                 ray.o = dr.select(act_null, mei.p, ray.o)
@@ -142,8 +147,7 @@ class VolpathIntegrator(Integrator):
                 specular_chain &= ~act_scatter
                 specular_chain |= act_scatter & ~sample_emitters
                 active_em = act_scatter & sample_emitters
-                ref = Interaction(mei.p, Array3f(0.0), ray.time)
-                emitted, ds = self.sample_emitter(scene, sampler, ref, None, medium,
+                emitted, ds = self.sample_emitter(scene, sampler, vertex, None, medium,
                                                   channel, active_em)
                 phase_val, phase_pdf = media.phase_eval_pdf(medium, mei, ds.d, active_em)
                 mis_em = mis_weight(ds.pdf, dr.select(ds.delta, 0.0, phase_pdf))
@@ -196,7 +200,8 @@ class VolpathIntegrator(Integrator):
             needs_intersection |= active_surface
             non_null = active_surface & ~bs.null
             depth = dr.select(non_null, depth + 1, depth)
-            last_scatter = dr.select(non_null, Interaction(si.p, si.n, si.time), last_scatter)
+            last_scatter = dr.select(non_null, Interaction(si.p, si.n, si.time,
+                                                           si.wavelengths), last_scatter)
             last_scatter_pdf = dr.select(non_null, bs.pdf, last_scatter_pdf)
             valid_ray |= non_null
             specular_chain |= non_null & bs.delta
@@ -228,7 +233,7 @@ class VolpathIntegrator(Integrator):
         total_dist = dr.zeros(Float, n)
         si = dr.zeros(SurfaceInteraction, n)
         needs_intersection = dr.full(Bool, True, n)
-        transmittance = dr.full(Array3f, 1.0, n)
+        transmittance = dr.full(variant.spectrum_type(), 1.0, n)
         active = dr.full(Bool, True, n) & active
 
         while dr.hint(active, label="volpath_transmittance"):

@@ -7,8 +7,9 @@ the same random walk: one colour channel ``c`` is chosen per path and samples th
 flights and the real/null decisions, with the majorant ``σ̄[c]``. What differs is the
 estimator. ``volpath`` divides by the density of channel ``c`` alone, so a channel whose
 extinction differs much from ``c``'s gets large, rare weights. Here the path is weighed
-as one sample of the *mixture* of the n = 3 channels' samplers (the one-sample balance
-heuristic over channels, Veach 1997, section 9.2.4):
+as one sample of the *mixture* of the n channels' samplers (the one-sample balance
+heuristic over channels, Veach 1997, section 9.2.4; n = 3 in RGB, and in the spectral
+variant the path's 4 wavelengths, of which the first samples, as Mitsuba's):
 
     ⟨L⟩_i = f_i(x̄) / ((1/n) Σ_j p_j(x̄)),
 
@@ -46,27 +47,28 @@ uses ``max(mis(P)) η²`` and skips the vertex after a null collision), ``hide_e
 from __future__ import annotations
 
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
+from gptrace.core import variant
 from gptrace.core.interaction import Interaction, SurfaceInteraction
 from gptrace.core.ray import LARGEST, Ray
 from gptrace.media.medium import NO_MEDIUM, channel_of, transmittance_eval_pdf
 from gptrace.registry import register
 
-from .common import Integrator, path_options
-
-N_CHANNELS = 3
-
+from .common import Integrator, path_options, sample_channel
 
 def ones(n: int) -> tuple:
-    """The matrix P of a path that has sampled nothing yet."""
-    return tuple(dr.full(Array3f, 1.0, n) for _ in range(N_CHANNELS))
+    """The matrix P of a path that has sampled nothing yet: n × n of the variant's
+    channels (3 in RGB, the 4 wavelengths in the spectral variant)."""
+    Spectrum = variant.spectrum_type()
+    return tuple(dr.full(Spectrum, 1.0, n) for _ in range(variant.channels()))
 
 
 def update(P: tuple, p, f, active) -> tuple:
     """``P[i][j] * p[j] / f[i]`` where ``active`` (``update_weights``); a ratio that is not
     finite (a zero value, a zero density) counts 0."""
-    p, f = Array3f(p), Array3f(f)
+    Spectrum = variant.spectrum_type()
+    p, f = Spectrum(p), Spectrum(f)
     rows = []
-    for i in range(N_CHANNELS):
+    for i in range(len(P)):
         ratio = p / f[i]
         ratio = dr.select(dr.isfinite(ratio), ratio, 0.0) * P[i]
         rows.append(dr.select(Bool(active), dr.select(dr.isnan(ratio), 0.0, ratio), P[i]))
@@ -77,35 +79,39 @@ def select(mask, P: tuple, Q: tuple) -> tuple:
     return tuple(dr.select(mask, a, b) for a, b in zip(P, Q))
 
 
-def mis(P: tuple, Q: tuple | None = None) -> Array3f:
+def mis(P: tuple, Q: tuple | None = None):
     """Per channel i: ``n / Σ_j P[i][j]``, or ``n / Σ_j (P + Q)[i][j]``; 0 where the sum is."""
     weight = []
-    for i in range(N_CHANNELS):
+    n = len(P)
+    for i in range(n):
         s = dr.sum(P[i] if Q is None else P[i] + Q[i])
-        weight.append(dr.select(s == 0, 0.0, N_CHANNELS / s))
-    return Array3f(*weight)
+        weight.append(dr.select(s == 0, 0.0, n / s))
+    return variant.spectrum_type()(*weight)
 
 
 @register("integrator", "volpathmis")
 class VolpathMisIntegrator(Integrator):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)
 
     @dr.syntax
     def sample(self, scene, sampler, ray, active=True):
         """Radiance arriving along ``ray``; returns (L, valid)."""
+        Spectrum = variant.spectrum_type()   # RGB, or the path's four wavelengths
         if dr.hint(self.max_depth == 0, mode="scalar"):
-            return Array3f(0.0), Bool(False)
+            return Spectrum(0.0), Bool(False)
         n = dr.width(ray.o)
         media = scene.media
         has_media = media.count > 0
 
         # --------------------- Configure loop state ----------------------
         # The channel that samples distances and collisions, one per path.
-        channel = UInt32(dr.minimum(sampler.next_1d() * 3.0, 2.0))
+        channel = sample_channel(sampler)
         p_over_f = ones(n)                         # P: densities over contributions
         p_over_f_nee = ones(n)                     # P_nee: the same, for emitter sampling
-        result = dr.zeros(Array3f, n)              # L
+        result = dr.zeros(Spectrum, n)             # L
         eta = dr.full(Float, 1.0, n)               # η: relative IOR along the path
         depth = dr.zeros(UInt32, n)                # real collisions + non-null surface vertices
         medium = dr.full(UInt32, media.camera, n)  # the medium the ray travels in
@@ -159,8 +165,8 @@ class VolpathMisIntegrator(Integrator):
                 act_scatter = active_medium & ~null_scatter
                 last_event_was_null = act_null
                 depth = dr.select(act_scatter, depth + 1, depth)
-                last_scatter = dr.select(act_scatter, Interaction(mei.p, Array3f(0.0), ray.time),
-                                         last_scatter)
+                vertex = Interaction(mei.p, Array3f(0.0), ray.time, ray.wavelengths)
+                last_scatter = dr.select(act_scatter, vertex, last_scatter)
                 active &= depth < self.max_depth
                 act_scatter &= active
                 specular_chain &= ~act_scatter
@@ -181,9 +187,8 @@ class VolpathMisIntegrator(Integrator):
                 p_over_f = update(p_over_f, mei.sigma_t, mei.sigma_s, act_scatter & not_spectral)
                 valid_ray |= act_scatter
                 active_em = act_scatter & sample_emitters
-                ref = Interaction(mei.p, Array3f(0.0), ray.time)
                 nee_end, uni_end, emitted, ds = self.sample_emitter(
-                    scene, sampler, ref, None, medium, p_over_f, channel, active_em)
+                    scene, sampler, vertex, None, medium, p_over_f, channel, active_em)
                 phase_val, phase_pdf = media.phase_eval_pdf(medium, mei, ds.d, active_em)
                 nee_end = update(nee_end, 1.0, phase_val, active_em)
                 uni_end = update(uni_end, dr.select(ds.delta, 0.0, phase_pdf), phase_val,
@@ -241,7 +246,8 @@ class VolpathMisIntegrator(Integrator):
             specular_chain |= non_null & bs.delta
             specular_chain &= ~(active_surface & ~bs.delta)
             depth = dr.select(non_null, depth + 1, depth)
-            last_scatter = dr.select(non_null, Interaction(si.p, si.n, si.time), last_scatter)
+            last_scatter = dr.select(non_null, Interaction(si.p, si.n, si.time,
+                                                           si.wavelengths), last_scatter)
             # The emitter-sampling densities restart at every non-null vertex.
             p_over_f_nee = select(non_null, p_over_f, p_over_f_nee)
             bsdf_val = bsdf_weight * bs.pdf
@@ -267,7 +273,7 @@ class VolpathMisIntegrator(Integrator):
         emitted = dr.select(ds.pdf == 0, 0.0, emitter_weight * ds.pdf)
         active = Bool(active) & (ds.pdf != 0)
         p_over_f_nee = update(p_over_f, ds.pdf, 1.0, active)
-        p_over_f_uni = tuple(Array3f(row) for row in p_over_f)
+        p_over_f_uni = tuple(variant.spectrum_type()(row) for row in p_over_f)
         ray = ref.spawn_ray_to(ds.p)
         max_dist = Float(ray.maxt)
         medium = UInt32(medium)

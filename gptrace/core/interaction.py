@@ -37,7 +37,7 @@ class Interaction:
                     "wavelengths": None}   # the variant's Wavelength
 
     def spawn_ray_to(self, target: Array3f) -> Ray:
-        return spawn_ray_to(self.p, self.n, target, self.time)
+        return spawn_ray_to(self.p, self.n, target, self.time, self.wavelengths)
 
 
 @variant.carries_wavelengths

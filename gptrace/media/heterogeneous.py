@@ -13,7 +13,8 @@ Mitsuba, and the majorant is not: a projected area above 1 is refused.
 """
 from __future__ import annotations
 
-from gptrace.backend import Array3f, Bool, dr
+from gptrace.backend import Bool, dr
+from gptrace.core import variant
 from gptrace.plugin import f32
 from gptrace.registry import register
 from gptrace.volumes.volume import read_volume
@@ -23,6 +24,8 @@ from .medium import Medium
 
 @register("medium", "heterogeneous")
 class Heterogeneous(Medium):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         super().__init__(props)
         self.albedo = read_volume(props, "albedo", 0.75)
@@ -54,10 +57,12 @@ class Heterogeneous(Medium):
         return Bool(maxt >= mint), mint, maxt
 
     def majorant(self, mei, active):
-        return dr.select(active, Array3f(self.max_density), Array3f(0.0))
+        Spectrum = variant.spectrum_type()
+        return dr.select(active, Spectrum(self.max_density), Spectrum(0.0))
 
     def coefficients(self, mei, active):
         sigma_t = self.microflake_extinction(
-            self.sigma_t.eval(mei.p, active) * f32(self.scale), mei, active)
-        sigma_s = sigma_t * self.albedo.eval(mei.p, active)
-        return sigma_s, Array3f(self.max_density) - sigma_t, sigma_t
+            self.sigma_t.eval(mei.p, active, mei.wavelengths) * f32(self.scale), mei,
+            active)
+        sigma_s = sigma_t * self.albedo.eval(mei.p, active, mei.wavelengths)
+        return sigma_s, variant.spectrum_type()(self.max_density) - sigma_t, sigma_t

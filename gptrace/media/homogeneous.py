@@ -1,7 +1,8 @@
 """``homogeneous``: a medium of constant extinction (Mitsuba's ``src/media/homogeneous.cpp``).
 
 Parameters: ``sigma_t`` (a float or RGB, default 1; an RGB in [0, 1], use ``scale`` for
-larger values, as Mitsuba's RGB variants require), ``albedo`` (a float, RGB or volume,
+larger values, as Mitsuba's RGB variants require; in the spectral variant Mitsuba's
+spectrum of the value, as a texture's), ``albedo`` (a float, RGB or volume,
 default 0.75, in [0, 1]), ``scale`` (default 1, multiplies ``sigma_t``),
 ``sample_emitters`` (default true: next-event estimation from inside the medium) and
 a nested phase function (default ``isotropic``). ``σt = scale sigma_t`` is also the
@@ -13,8 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import Array3f, dr
-from gptrace.plugin import vector
+from gptrace.backend import dr
+from gptrace.core import variant
+from gptrace.plugin import f32, vector
 from gptrace.registry import register
 from gptrace.volumes.volume import read_volume
 
@@ -23,6 +25,7 @@ from .medium import Medium
 
 @register("medium", "homogeneous")
 class Homogeneous(Medium):
+    variants = ("rgb", "spectral")
     homogeneous = True
 
     def __init__(self, props):
@@ -35,11 +38,18 @@ class Homogeneous(Medium):
         self.check(props, "sigma_t", sigma_t, None)
         self.check(props, "albedo", self.albedo, 1.0)
         self.sigma_t = np.float32(sigma_t.constant) * np.float32(self.scale)
+        self.sigma_t_volume = sigma_t   # its spectrum, in the spectral variant
 
     def majorant(self, mei, active):
-        sigma_t = self.microflake_extinction(vector(self.sigma_t), mei, active)
-        return dr.select(active, sigma_t, Array3f(0.0))
+        if variant.is_spectral():
+            sigma_t = self.sigma_t_volume.eval(mei.p, active, mei.wavelengths)
+            sigma_t = sigma_t * f32(self.scale)
+        else:
+            sigma_t = vector(self.sigma_t)
+        sigma_t = self.microflake_extinction(sigma_t, mei, active)
+        return dr.select(active, sigma_t, 0.0)
 
     def coefficients(self, mei, active):
         sigma_t = self.majorant(mei, active)
-        return sigma_t * self.albedo.eval(mei.p, active), Array3f(0.0), sigma_t
+        albedo = self.albedo.eval(mei.p, active, mei.wavelengths)
+        return sigma_t * albedo, dr.zeros(variant.spectrum_type(), dr.width(mei.t)), sigma_t

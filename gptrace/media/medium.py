@@ -2,13 +2,15 @@ r"""The medium interface, the medium interaction, and the per-lane table of a sc
 
 Conventions (Mitsuba's ``include/mitsuba/render/medium.h``, ``src/render/medium.cpp``):
 
-- coefficients are per unit of scene length and linear RGB: extinction ``σt``,
-  scattering ``σs = albedo σt``, and the *null* coefficient ``σn = σ̄ - σt`` that tops
-  the extinction up to the majorant ``σ̄`` (``combined_extinction``). A homogeneous
+- coefficients are per unit of scene length and the variant's spectra (linear RGB, or
+  the values at the path's four wavelengths, which the interaction carries): extinction
+  ``σt``, scattering ``σs = albedo σt``, and the *null* coefficient ``σn = σ̄ - σt``
+  that tops the extinction up to the majorant ``σ̄`` (``combined_extinction``). A homogeneous
   medium has ``σ̄ = σt`` and ``σn = 0``; a heterogeneous one a constant ``σ̄ ≥ σt``
   everywhere (delta tracking, Woodcock et al. 1965).
 - :meth:`Medium.sample_interaction` draws a tentative collision distance along a ray on
-  one colour channel, the channel the path chose: ``t = mint - ln(1 - u) / σ̄[ch]``
+  one colour channel, the channel the path chose (in the spectral variant the first
+  wavelength, integrators.common.sample_channel): ``t = mint - ln(1 - u) / σ̄[ch]``
   within the medium's box ``[mint, maxt]`` (clipped to the ray), or none (``t = ∞``).
   As in Mitsuba, the majorant is asked at an interaction whose ``wi`` is ``-ray.d`` and
   whose ``p`` is the origin ``(0, 0, 0)``, the coefficients at the collision point.
@@ -32,36 +34,56 @@ import numpy as np
 
 from gptrace import registry
 from gptrace.backend import Array3f, Bool, Float, UInt32, device_array, dr
+from gptrace.core import variant
 from gptrace.plugin import Plugin, PluginTable
 from gptrace.properties import VALUE_TYPES
 
 NO_MEDIUM = 2 ** 32 - 1
 
 
+@variant.carries_wavelengths
 @dataclass
 class MediumInteraction:
-    """A tentative collision inside a medium, and the coefficients there."""
+    """A tentative collision inside a medium, the coefficients there (the variant's
+    spectra: :func:`zeros_interaction` makes one) and the ray's wavelengths."""
 
     t: Float = field(default_factory=Float)          # distance along the ray (∞: none)
     p: Array3f = field(default_factory=Array3f)      # the point ray(t)
     wi: Array3f = field(default_factory=Array3f)     # -ray.d (world space)
     mint: Float = field(default_factory=Float)       # where the sampling began
-    sigma_s: Array3f = field(default_factory=Array3f)
-    sigma_n: Array3f = field(default_factory=Array3f)
-    sigma_t: Array3f = field(default_factory=Array3f)
-    combined_extinction: Array3f = field(default_factory=Array3f)   # the majorant σ̄
+    sigma_s: object = None
+    sigma_n: object = None
+    sigma_t: object = None
+    combined_extinction: object = None               # the majorant σ̄
+    wavelengths: object = field(default_factory=variant.no_wavelengths)
     DRJIT_STRUCT = {"t": Float, "p": Array3f, "wi": Array3f, "mint": Float,
                     "sigma_s": Array3f, "sigma_n": Array3f, "sigma_t": Array3f,
-                    "combined_extinction": Array3f}
+                    "combined_extinction": Array3f, "wavelengths": None}
 
     @property
     def valid(self) -> Bool:
         return self.t != dr.inf
 
 
-def channel_of(v: Array3f, channel: UInt32) -> Float:
-    """``v[channel]`` per lane (Mitsuba's ``index_spectrum``)."""
-    return dr.select(channel == 0, v.x, dr.select(channel == 1, v.y, v.z))
+#: The fields of a MediumInteraction that hold spectra.
+SPECTRA = ("sigma_s", "sigma_n", "sigma_t", "combined_extinction")
+
+
+def zeros_interaction(n: int) -> MediumInteraction:
+    """``dr.zeros(MediumInteraction, n)`` with its coefficients of the current variant's
+    Spectrum (the variant is read when a kernel is traced, so the structure's field
+    types follow it here)."""
+    MediumInteraction.DRJIT_STRUCT.update(dict.fromkeys(SPECTRA, variant.spectrum_type()))
+    return dr.zeros(MediumInteraction, n)
+
+
+def channel_of(v, channel: UInt32) -> Float:
+    """``v[channel]`` per lane (Mitsuba's ``index_spectrum``), of a spectrum of any
+    number of channels."""
+    out = v[len(v) - 1]
+    for k in reversed(range(len(v) - 1)):
+        out = dr.select(channel == k, v[k], out)
+    return out
 
 
 class Medium(Plugin):
@@ -131,8 +153,8 @@ class Medium(Plugin):
         active &= hit & (dr.isfinite(mint) | dr.isfinite(maxt))
         mint = dr.maximum(0.0, dr.select(active, mint, 0.0))
         maxt = dr.minimum(ray.maxt, dr.select(active, maxt, dr.inf))
-        mei = dr.zeros(MediumInteraction, dr.width(ray.o))
-        mei.wi = -ray.d
+        mei = zeros_interaction(dr.width(ray.o))
+        mei.wi, mei.wavelengths = -ray.d, ray.wavelengths
         mei.combined_extinction = self.majorant(mei, active)
         t = mint - dr.log(1.0 - u) / channel_of(mei.combined_extinction, channel)
         valid = active & (t <= maxt)
@@ -201,7 +223,7 @@ class MediumTable:
     def sample_interaction(self, medium: UInt32, ray, u: Float, channel: UInt32,
                            active) -> MediumInteraction:
         n = dr.width(medium)
-        none = dr.zeros(MediumInteraction, n)
+        none = zeros_interaction(n)
         none.t = dr.full(Float, dr.inf, n)
         return self._call(medium, active,
                           lambda m, here: m.sample_interaction(ray, u, channel, here), none)

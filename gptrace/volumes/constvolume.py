@@ -1,12 +1,15 @@
 """``constvolume``: the same value everywhere (Mitsuba's ``src/volumes/const.cpp``);
 ``value`` is a float, an ``rgb`` or a ``spectrum`` (default 1, as Mitsuba 3.9.1 gives it;
-its documentation says 0.75). Its ``to_world`` only
+its documentation says 0.75); in the spectral variant its spectrum is Mitsuba's of the
+value (a constant texture's, ``Properties::get_texture_impl``). Its ``to_world`` only
 places its bounding box (the region a heterogeneous medium of it fills)."""
 from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import Array3f, dr
+from gptrace.backend import Array3f, Float, dr
+from gptrace.core import variant
+from gptrace.core.interaction import Interaction
 from gptrace.core.transform import Transform
 from gptrace.plugin import vector
 from gptrace.registry import register
@@ -16,8 +19,13 @@ from .volume import Volume
 
 @register("volume", "constvolume")
 class ConstVolume(Volume):
+    variants = ("rgb", "spectral")
+    #: In the spectral variant, the constant texture of the value (Mitsuba's
+    #: ``props.texture("value")``), which gives its spectrum; None in RGB.
+    texture = None
+
     def __init__(self, props):
-        self.constant = props.color("value", 1.0, "reflectance")
+        self._read(props, "value", 1.0)
         self.to_world = Transform(props.transform("to_world"))
 
     @classmethod
@@ -26,7 +34,24 @@ class ConstVolume(Volume):
         v.constant = np.asarray(rgb, np.float64).reshape(3)
         return v
 
-    def eval(self, p, active=True):
+    @classmethod
+    def of_property(cls, props, name: str, default) -> "ConstVolume":
+        """The constant volume of parameter ``name``'s value (a float, rgb, spectrum)."""
+        v = cls.__new__(cls)
+        v._read(props, name, default)
+        return v
+
+    def _read(self, props, name: str, default) -> None:
+        if variant.is_spectral():
+            self.texture = props.texture(name, default, "reflectance")
+            self.constant = np.asarray(self.texture.mean(), np.float64).reshape(3)
+        else:
+            self.constant = props.color(name, default, "reflectance")
+
+    def eval(self, p, active=True, wavelengths=None):
+        if self.texture is not None and variant.is_spectral():
+            at = Interaction(p, Array3f(0.0), Float(0.0), wavelengths)
+            return dr.select(active, self.texture.eval(at, active), 0.0)
         return dr.select(active, vector(self.constant), Array3f(0.0))
 
     def max(self):

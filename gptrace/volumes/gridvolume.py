@@ -8,8 +8,10 @@ local space instead. Cells are *centred* (as Dr.Jit's textures): the value of ce
 interpolates between the eight cell centres around ``x = p res - 0.5`` and ``nearest``
 takes the cell ``floor(p res)``. ``wrap_mode`` (``clamp``, the default; ``repeat``;
 ``mirror``) says which cell an index outside the grid reads. One channel gives a grey
-value, three an RGB (``raw`` is accepted and, in RGB rendering, changes nothing), six
-the six values of :meth:`eval_6` (which only ``sggx`` reads). One value
+value (in the spectral variant the same at every wavelength), three an RGB (``raw`` is
+accepted and, in RGB rendering, changes nothing; the spectral variant does not take a
+three-channel grid yet), six the six values of :meth:`eval_6` (which only ``sggx``
+reads). One value
 (:meth:`eval_1`) is a one-channel grid's value or the luminance of a three-channel one
 (:func:`gptrace.core.color.luminance`), as Mitsuba's ``eval_1``.
 """
@@ -18,8 +20,10 @@ from __future__ import annotations
 import numpy as np
 
 from gptrace.backend import Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.core import variant
 from gptrace.core.color import luminance
 from gptrace.core.transform import Transform, scale, translate
+from gptrace.errors import VariantError
 from gptrace.readers.vol import read_vol
 from gptrace.plugin import apply_rows, literal_rows
 from gptrace.registry import register
@@ -32,11 +36,13 @@ WRAPS = ("clamp", "repeat", "mirror")
 
 @register("volume", "gridvolume")
 class GridVolume(Volume):
+    variants = ("rgb", "spectral")
+
     def __init__(self, props):
         filename = props.string("filename")
         self.filter = props.string("filter_type", "trilinear")
         self.wrap = props.string("wrap_mode", "clamp")
-        props.bool("raw", False)
+        raw = props.bool("raw", False)
         props.bool("accel", True)  # Mitsuba's choice of texture lookup; same values
         if self.filter not in FILTERS:
             raise props.error(f"filter_type '{self.filter}' is not one of {', '.join(FILTERS)}")
@@ -55,6 +61,12 @@ class GridVolume(Volume):
         if props.bool("use_grid_bbox", False):
             to_world = to_world @ translate(lo) @ scale(hi - lo)
         self.to_world = to_world
+        if variant.is_spectral() and data.shape[3] == 3 and not raw:
+            # Mitsuba upsamples each texel to the sRGB model's coefficients and a scale
+            # (src/volumes/grid.cpp), not implemented yet.
+            raise props.error(f"{filename}: a three-channel gridvolume is not available "
+                              "in gptrace's spectral variant yet (it renders in rgb)",
+                              VariantError)
         self.res = tuple(int(r) for r in data.shape[2::-1])   # (x, y, z)
         self.channels = data.shape[3]
         self.data = data
@@ -108,9 +120,11 @@ class GridVolume(Volume):
                     value = [v + c * w for v, c in zip(value, cell)]
         return value
 
-    def eval(self, p, active=True):
+    def eval(self, p, active=True, wavelengths=None):
         value = self._lookup(p, active)
-        return Array3f(*value) if self.channels == 3 else Array3f(value[0])
+        if self.channels == 3:
+            return Array3f(*value)
+        return variant.spectrum_type()(value[0])   # a grey value: at every wavelength
 
     def eval_1(self, p, active=True):
         value = self._lookup(p, active)

@@ -1,7 +1,8 @@
 """The volume interface, and how a medium reads a volume-valued parameter.
 
 A volume is a field of values over world space (Mitsuba's
-``include/mitsuba/render/volume.h``), evaluated at points: linear RGB (``eval(p)``), one
+``include/mitsuba/render/volume.h``), evaluated at points: the variant's spectrum
+(``eval(p, active, wavelengths)``: linear RGB, or the values at the wavelengths), one
 value (``eval_1(p)``) or, for a six-channel grid, six (``eval_6(p)``, the SGGX
 parameters of :mod:`gptrace.phase.sggx`). It knows its world-space bounding box and its
 largest value, which a heterogeneous medium takes as its majorant. Media parameters that
@@ -29,8 +30,9 @@ class Volume(Plugin):
     #: How many values each point holds (a constant volume: an RGB).
     channels = 3
 
-    def eval(self, p: Array3f, active=True) -> Array3f:
-        """Linear RGB at the world-space points ``p``."""
+    def eval(self, p: Array3f, active=True, wavelengths=None):
+        """The spectrum at the world-space points ``p``: linear RGB, or in the spectral
+        variant the values at ``wavelengths`` (Mitsuba's ``eval`` of an interaction)."""
         raise NotImplementedError
 
     def eval_1(self, p: Array3f, active=True) -> Float:
@@ -78,7 +80,8 @@ def read_volume(props, name: str, default: float | None, channels=(1, 3)) -> Vol
     """The volume given for parameter ``name`` of a medium: a nested or referenced
     ``<volume>`` of ``channels`` channels, or a constant volume of a float, ``rgb`` or
     ``spectrum`` value (RGB values bounded to [0, 1], as Mitsuba's RGB variants bound
-    them); ``default`` None: the parameter is required."""
+    them; in the spectral variant the spectrum Mitsuba makes of the value, a texture's);
+    ``default`` None: the parameter is required."""
     from .constvolume import ConstVolume
     v = props.d.get(name)
     if isinstance(v, dict):
@@ -89,4 +92,4 @@ def read_volume(props, name: str, default: float | None, channels=(1, 3)) -> Vol
     if v is None and default is None:
         raise props.error(f"missing required parameter '{name}' (a float, an rgb or a "
                           "volume)")
-    return ConstVolume.of(props.color(name, default, "reflectance"))
+    return ConstVolume.of_property(props, name, default)
