@@ -191,8 +191,8 @@ def solar_angles(year: int, month: int, day, hour: Float, minute: float, second:
     """(θs, φs): the sun's polar angle and azimuth seen from (latitude, longitude) at the
     local date and time, per lane (``day`` an int or an Int32, ``hour`` a Float), by
     Blanco-Muriel et al., "Computing the solar vector" (Solar Energy 70(5), 2001), in
-    float32 as Mitsuba's ``sun_coordinates`` computes them (its Julian day carries a
-    quarter-day float32 rounding, kept here), with its parallax correction; φs is the
+    float32 as Mitsuba's ``sun_coordinates`` computes them (the days from J2000.0 by
+    :func:`elapsed_julian_days`), with its parallax correction; φs is the
     paper's azimuth minus π, as Mitsuba returns it. A day past the month's last runs on
     into the next month, as the Julian day's formula has it."""
     days = elapsed_julian_days(year, month, day, hour, minute, second, timezone)

@@ -21,8 +21,9 @@ the horizon is black there (no warning: other times are lit).
 
 Per lane, as Mitsuba interpolates them: the sky's coefficients on their Bézier curve at
 the sun's elevation; the uniform sun's irradiance, the probability of sampling the sky
-(``s_sky Y_sky / (s_sky Y_sky + s_sun Y_sun)`` at each of the 30 tabulated elevations;
-where it is 0, 1) and the sky's sampling mixture as a Dr.Jit linear texture reads the
+(``s_sky Y_sky / (s_sky Y_sky + s_sun Y_sun)`` at each of the 30 tabulated elevations,
+the sun's luminance not weighed by the aperture's area ratio as ``sunsky``'s is; where
+it is 0, 1) and the sky's sampling mixture as a Dr.Jit linear texture reads the
 tables by elevation, clamped: the first two at ``u = ((ηs° − 2) / 3) / 30``, the mixture
 at ``u = (ηs° − 2) / 86``, the table's rows at their texels' centres (half a row off
 ``sunsky``'s lookups, which Mitsuba's fixed sun does not take through a texture).

@@ -225,3 +225,24 @@ def test07_errors_name_file_element_and_value(mi, tmp_path, case):
     with pytest.raises(SceneError, match=message) as info:
         load_file(path)
     assert "sky.xml" in str(info.value) and "timed_sunsky" in str(info.value)
+
+
+def test08_the_light_tracer_sees_the_sky_at_its_time():
+    """The emitter table's points for a light tracer's camera (``sample_visible``) at
+    random times are the emitter's own samples at those times, weighted by the squared
+    distance: the time reaches the emitter, and the night's lanes are black."""
+    scene = load_dict({"type": "scene", "env": timed()})
+    em = scene.emitters.emitters[0]
+    n = 4000
+    t = times({}, n, 7)
+    _, u = uniform(n, 8)
+    p, _, weight, surface = scene.emitters.sample_visible(Float(np.zeros(n, np.float32)), u,
+                                                          [0.0, 0.0, 0.0], time=Float(t))
+    it = interaction_at(np.zeros((n, 3)))
+    it.time = Float(t)
+    ds, weight_ref = em.sample_direction(it, u)
+    w = numpy3(weight)
+    expected = numpy3(weight_ref) * np.asarray(ds.dist)[:, None] ** 2
+    assert not np.any(np.asarray(surface)) and np.allclose(w, expected, rtol=1e-6)
+    assert np.allclose(numpy3(p), numpy3(ds.p))
+    assert 0.05 < np.mean(np.all(w == 0, axis=1)) < 0.5   # mornings and evenings of winter
