@@ -86,8 +86,11 @@ class GatheredTexture:
     varying textures evaluated on the lanes of their own instance."""
 
     def __init__(self, values: Float, slot: UInt32, varying: list, spectral=None,
-                 mono=None):
+                 mono=None, tables=()):
         self.values, self.slot, self.varying = values, slot, varying
+        #: Varying textures of one class evaluated together (a texture class's
+        #: ``table``: the spectral variant's sampled spectra).
+        self.tables = tables
         #: The spectral variant's (records, illuminant flags, D65), else None.
         self.spectral = spectral
         #: The mono variant's values (a Float per slot), else None.
@@ -111,6 +114,9 @@ class GatheredTexture:
                 dr.gather(Float, illuminant, self.slot, active), d65, si.wavelengths, active)
         else:
             value = dr.gather(Array3f, self.values, self.slot, active)
+        for table in self.tables:
+            here = table.holds(self.slot, active)
+            value = dr.select(here, table.eval(self.slot, si.wavelengths, here), value)
         for k, texture in self.varying:
             here = active & (self.slot == k)
             value = dr.select(here, texture.eval(si, here), value)
@@ -119,6 +125,10 @@ class GatheredTexture:
     def eval_1(self, si, active=True) -> Float:
         active = Bool(active)
         value = self._constant_1(active)
+        for table in self.tables:
+            here = table.holds(self.slot, active)
+            v = table.eval(self.slot, si.wavelengths, here)
+            value = dr.select(here, (v[0] + v[1] + v[2] + v[3]) * 0.25, value)
         for k, texture in self.varying:
             here = active & (self.slot == k)
             value = dr.select(here, texture.eval_1(si, here), value)
@@ -127,7 +137,7 @@ class GatheredTexture:
     def eval_1_grad(self, si, active=True):
         """(``eval_1``, its uv gradient): 0 where the lane's texture is a constant."""
         active = Bool(active)
-        value = self._constant_1(active)
+        value = self.eval_1(si, active) if self.tables else self._constant_1(active)
         grad = dr.zeros(Array2f, dr.width(value))
         for k, texture in self.varying:
             here = active & (self.slot == k)
@@ -149,18 +159,28 @@ class _Texture(Param):
         varying = [(k, t) for k, t in enumerate(values) if t.constant is None]
         spectral = None
         if variant.is_spectral():
-            records = np.array([np.zeros(5) if getattr(t, "spectral", None) is None
-                                else t.spectral for t in values])
+            # A constant's 5-number record; a varying texture's lanes never read theirs.
+            records = np.array([t.spectral if t.constant is not None
+                                and getattr(t, "spectral", None) is not None
+                                else np.zeros(5) for t in values])
             d65 = next((t.d65 for t in values if getattr(t, "d65", None) is not None), None)
             spectral = (device_array(Float, records[:, :4]), device_array(Float, records[:, 4]),
                         d65)
         mono = None
         if variant.is_mono():
             mono = device_array(Float, [variant.mono_value(c) for c in rgb])
-        return device_array(Float, np.ravel(rgb)), varying, spectral, mono
+        # Varying textures whose class evaluates its instances together.
+        by_class = {}
+        for k, t in varying:
+            if getattr(type(t), "table", None) is not None:
+                by_class.setdefault(type(t), {})[k] = t
+        tables = tuple(cls.table(by_slot, len(values)) for cls, by_slot in by_class.items())
+        tabled = {k for by_slot in by_class.values() for k in by_slot}
+        varying = [(k, t) for k, t in varying if k not in tabled]
+        return device_array(Float, np.ravel(rgb)), varying, spectral, mono, tables
 
     def lane(self, packed, slot, active):
-        return GatheredTexture(packed[0], slot, packed[1], packed[2], packed[3])
+        return GatheredTexture(packed[0], slot, packed[1], packed[2], packed[3], packed[4])
 
 
 class _Gathered(Param):

@@ -292,6 +292,10 @@ class Properties:
             if v.get("type") not in VALUE_TYPES:
                 self.read.add(name)
                 return self.ctx.build(v, "texture", name)
+            if variant.is_spectral() and v.get("type") in NOT_IN_RGB:
+                from gptrace.textures.spectrum_plugins import spectrum_plugin
+                self.read.add(name)
+                return self._converted(name, spectrum_plugin, v, kind)
         texture = ConstantTexture(self.color(name, default, kind))
         if variant.is_spectral():
             value = self._converted(name, self.ctx.spectral, v, kind)

@@ -136,9 +136,10 @@ def model_mean(coeff: np.ndarray) -> np.ndarray:
 
     step = f32((CIE_MAX - CIE_MIN) / 15)
     lam = fma(np.arange(16, dtype=f32), step, CIE_MIN)
-    v = fma(fma(c[:, :1], lam, c[:, 1:2]), lam, c[:, 2:3])
-    root = np.sqrt(fma(v, v, 1.0)).astype(f32).astype(f64)
-    smooth = np.maximum(0.0, fma(0.5 * v, (1.0 / root).astype(f32), 0.5))
+    with np.errstate(invalid="ignore"):   # black and white: c2 = ∓∞, replaced below
+        v = fma(fma(c[:, :1], lam, c[:, 1:2]), lam, c[:, 2:3])
+        root = np.sqrt(fma(v, v, 1.0)).astype(f32).astype(f64)
+        smooth = np.maximum(0.0, fma(0.5 * v, (1.0 / root).astype(f32), 0.5))
     smooth = np.where(np.isinf(c[:, 2:3]), 0.5 * np.sign(c[:, 2:3]) + 0.5, smooth).astype(f32)
     total = np.zeros(len(c), f32)
     for k in range(16):

@@ -1,26 +1,80 @@
-"""A sampled spectrum as a texture of the spectral variant: Mitsuba's ``irregular``
-spectrum (``src/spectra/irregular.cpp``), what a ``spectrum`` of wavelength:value pairs
-becomes there (``regular`` ones are the same on their grid).
+"""A sampled spectrum as a texture of the spectral variant: what a ``spectrum`` of
+wavelength:value pairs becomes there, Mitsuba's ``regular`` spectrum
+(``src/spectra/regular.cpp``) where the samples are evenly spaced (their spacings differ
+by less than 1e-3 of the smallest, as Mitsuba's XML parser decides) and its ``irregular``
+one (``src/spectra/irregular.cpp``) otherwise.
 
 The value at λ interpolates linearly between the two samples around it, and is 0 outside
-the first and last wavelength (``IrregularContinuousDistribution::eval_pdf``). The
-wavelengths must increase strictly (Mitsuba refuses them otherwise). In the RGB variant
-the same value is the colour it integrates to, which the loader computes: this texture
-exists in the spectral variant only.
+the first and last wavelength (``ContinuousDistribution::eval_pdf``: the interval by
+``(λ - λ_min) / Δλ``; ``IrregularContinuousDistribution::eval_pdf``: by binary search).
+The wavelengths must increase strictly (Mitsuba refuses them otherwise). In the RGB
+variant the same value is the colour it integrates to, which the loader computes: this
+texture exists in the spectral variant only.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import Array4f, Bool, Float, UInt32, device_array, dr
+from gptrace.backend import Array4f, Bool, Float, Int32, UInt32, device_array, dr
 
 from .texture import Texture
 
 
-class SampledSpectrum(Texture):
-    name = "irregular"
+class SpectrumTexture(Texture):
+    """A spectrum of the spectral variant as a texture: the same at every point, though
+    not a packed constant; its single value the mean of its four wavelengths' values."""
+
     variants = ("spectral",)
-    spatially_varying = False   # the same at every point, though not a packed constant
+    spatially_varying = False
+
+    def eval_1(self, si, active=True) -> Float:
+        v = self.eval(si, active)
+        return (v[0] + v[1] + v[2] + v[3]) * 0.25
+
+
+def _interpolate(wavelengths: Float, values: Float, lam: Float, first, count, lo, hi,
+                 inv_step, regular, steps: int, active) -> Float:
+    """The sampled spectra's values at ``lam``, per lane: samples ``first`` ..
+    ``first + count - 1`` of ``wavelengths`` and ``values`` (scalars or per lane), within
+    [``lo``, ``hi``] and 0 outside; a ``regular`` lane (Mitsuba's regular spectrum) finds
+    its interval as ``(λ - lo) inv_step``, the others by a search of ``steps`` steps."""
+    inside = Bool(active) & (lam >= lo) & (lam <= hi)
+    x = (lam - lo) * inv_step
+    i_regular = UInt32(dr.clip(Int32(x), 0, Int32(count) - 2))
+    i = i_regular
+    if steps:
+        # The first sample above λ among first + 1 .. first + count - 2 (else the last),
+        # as dr.binary_search(1, n - 1) finds it: a partition point, unrolled.
+        searched = ~Bool(regular) & inside
+        lower, size = UInt32(first) + 1, dr.select(searched, UInt32(count) - 2, 0)
+        for _ in range(steps):
+            half = size >> 1
+            middle = lower + half
+            below = (size > 0) & (dr.gather(Float, wavelengths, middle,
+                                            searched & (size > 0)) <= lam)
+            lower = dr.select(below, middle + 1, lower)
+            size = dr.select(below, size - half - 1, half)
+        i = dr.select(Bool(regular), i_regular + UInt32(first), lower - 1)
+    else:
+        i = i_regular + UInt32(first)
+    v0 = dr.gather(Float, values, i, inside)
+    v1 = dr.gather(Float, values, i + 1, inside)
+    if steps:
+        w0 = dr.gather(Float, wavelengths, i, inside)
+        w1 = dr.gather(Float, wavelengths, i + 1, inside)
+        t = dr.select(Bool(regular), x - Float(i_regular), (lam - w0) / (w1 - w0))
+    else:
+        t = x - Float(i_regular)
+    return dr.select(inside, dr.fma(t, v1 - v0, v0), 0.0)
+
+
+def _search_steps(count: int) -> int:
+    """Steps of the search over ``count`` samples' ``count - 2`` inner candidates."""
+    return int(np.ceil(np.log2(max(count - 1, 1)))) + 1
+
+
+class SampledSpectrum(SpectrumTexture):
+    name = "irregular"
 
     def __init__(self, wavelengths, values, rgb=None):
         w = np.asarray(wavelengths, np.float64).ravel()
@@ -35,30 +89,85 @@ class SampledSpectrum(Texture):
         if not (np.all(np.isfinite(v)) and np.all(np.isfinite(w))):
             raise ValueError("a sampled spectrum's values must be finite")
         self.rgb = None if rgb is None else np.asarray(rgb, np.float64)
+        self.samples = (w, v)   # host copies, for a group's SpectrumTable
         self.n = w.size
         self.lo, self.hi = float(np.float32(w[0])), float(np.float32(w[-1]))
+        spacing = np.diff(w.astype(np.float32))
+        self.regular = bool(spacing.max() - spacing.min() < 1e-3 * spacing.min())
+        if self.regular:
+            self.name = "regular"
+            # ContinuousDistribution's interval size and its inverse, in float32.
+            step = np.float32(np.float32(self.hi - self.lo) / np.float32(self.n - 1))
+            self.inv_step = float(np.float32(1) / step)
+        else:
+            self.inv_step = 0.0
         self.wavelengths = device_array(Float, w)
         self.values = device_array(Float, v)
 
     def _at(self, lam: Float, active) -> Float:
-        inside = Bool(active) & (lam >= self.lo) & (lam <= self.hi)
-        # The interval holding λ: the first sample above it, less one.
-        i = UInt32(dr.binary_search(1, self.n - 1, lambda k: dr.gather(
-            Float, self.wavelengths, k, inside) <= lam)) - 1
-        w0 = dr.gather(Float, self.wavelengths, i, inside)
-        w1 = dr.gather(Float, self.wavelengths, i + 1, inside)
-        v0 = dr.gather(Float, self.values, i, inside)
-        v1 = dr.gather(Float, self.values, i + 1, inside)
-        t = (lam - w0) / (w1 - w0)
-        return dr.select(inside, dr.fma(t, v1 - v0, v0), 0.0)
+        return _interpolate(self.wavelengths, self.values, lam, 0, self.n, self.lo, self.hi,
+                            self.inv_step, self.regular,
+                            0 if self.regular else _search_steps(self.n), active)
 
     def eval(self, si, active=True) -> Array4f:
         lam = si.wavelengths
         return Array4f(*(self._at(lam[k], active) for k in range(4)))
 
-    def eval_1(self, si, active=True) -> Float:
-        v = self.eval(si, active)
-        return (v[0] + v[1] + v[2] + v[3]) * 0.25
-
     def mean(self) -> np.ndarray:
         return self.rgb
+
+    @classmethod
+    def table(cls, by_slot: dict, slots: int) -> "SpectrumTable":
+        """The spectra of a group's instances (``{slot: spectrum}``), evaluated together."""
+        return SpectrumTable(by_slot, slots)
+
+
+class SpectrumTable:
+    """The sampled spectra of one texture parameter of a group, end to end, evaluated
+    per lane in the lane's own spectrum. Evaluating each instance's spectrum on its own
+    lanes, as other varying textures are, would run every spectrum's lookup on every lane
+    (masked lanes still execute), five times the work for the five spectra of a Cornell
+    box's walls."""
+
+    def __init__(self, by_slot: dict, slots: int):
+        offset = np.zeros(slots, np.uint32)
+        count = np.full(slots, 2, np.uint32)
+        lo, hi = np.full(slots, np.inf), np.full(slots, -np.inf)   # no slot: never inside
+        inv_step, regular = np.zeros(slots), np.zeros(slots, bool)
+        w_all, v_all = [], []
+        start = 0
+        for k, spectrum in sorted(by_slot.items()):
+            w, v = spectrum.samples
+            offset[k], count[k], lo[k], hi[k] = start, w.size, spectrum.lo, spectrum.hi
+            inv_step[k], regular[k] = spectrum.inv_step, spectrum.regular
+            w_all.append(w)
+            v_all.append(v)
+            start += w.size
+        irregular = [s.n for s in by_slot.values() if not s.regular]
+        # Static: a table of regular spectra only finds every interval directly.
+        self.steps = _search_steps(max(irregular)) if irregular else 0
+        self.offset, self.count = device_array(UInt32, offset), device_array(UInt32, count)
+        self.lo, self.hi = device_array(Float, lo), device_array(Float, hi)
+        self.inv_step = device_array(Float, inv_step)
+        self.regular = device_array(UInt32, regular) if irregular else None
+        self.holder = device_array(UInt32, np.isin(np.arange(slots), list(by_slot)))
+        self.wavelengths = device_array(Float, np.concatenate(w_all))
+        self.values = device_array(Float, np.concatenate(v_all))
+
+    def holds(self, slot: UInt32, active) -> Bool:
+        """Whether the lanes' slots are spectra of this table."""
+        return Bool(active) & (dr.gather(UInt32, self.holder, slot, active) != 0)
+
+    def eval(self, slot: UInt32, wavelengths, active) -> Array4f:
+        """The lanes' spectra at their four wavelengths (as :meth:`SampledSpectrum._at`)."""
+        active = Bool(active)
+        first = dr.gather(UInt32, self.offset, slot, active)
+        count = dr.gather(UInt32, self.count, slot, active)
+        lo = dr.gather(Float, self.lo, slot, active)
+        hi = dr.gather(Float, self.hi, slot, active)
+        inv_step = dr.gather(Float, self.inv_step, slot, active)
+        regular = True if self.regular is None else \
+            dr.gather(UInt32, self.regular, slot, active) != 0
+        return Array4f(*(_interpolate(self.wavelengths, self.values, wavelengths[k], first,
+                                      count, lo, hi, inv_step, regular, self.steps, active)
+                         for k in range(4)))
