@@ -15,6 +15,11 @@ checks, ``flip_invalid_normals`` and ``use_shadowing_function`` are those of
 the world-space ``dp_du`` orthogonal to the normal expressed in the shading frame,
 ``s = normalize(dp_du - n' (n'·dp_du))``, mixing the two frames; gptrace does the same,
 so that anisotropic nested BSDFs are oriented alike (isotropic ones do not see ``s``).
+
+The spectral and mono variants take the same gradient (the texture's, as Mitsuba's
+``llvm_ad_spectral`` and ``llvm_ad_mono`` do): a bitmap's luminance, or a grey one's
+value; in spectral a colour image must be ``raw`` (Mitsuba's ``eval_1_grad`` refuses the
+sRGB model's texels, and so does :class:`~gptrace.textures.bitmap.Bitmap`).
 """
 from __future__ import annotations
 
@@ -27,6 +32,7 @@ from .composite import PerturbedBSDF, read_nested
 
 @register("bsdf", "bumpmap")
 class BumpMap(PerturbedBSDF):
+    variants = ("rgb", "spectral", "mono")
     height = param.texture()
     scale = param.float("scale", 1.0)
 
