@@ -10,14 +10,24 @@ a one-channel grid's value, the luminance of a three-channel grid, the channel a
 of a constant volume.
 Mitsuba's volume texture has no ``mean`` (its plastic refuses one); here it is the
 average of the grid's values, or the constant.
+
+In the spectral and mono variants the value is the volume's at the interaction's
+wavelengths (a one-channel grid's value at every wavelength; a constant volume's
+spectrum; in mono a three-channel grid's luminance); Mitsuba's constant volume gives as
+its single value its spectrum's mean in spectral (``srgb_model_mean`` of an ``rgb``:
+``(0.1, 0.2, 0.3)`` is 0.1649, not 0.2) and its luminance in mono, and so does the
+texture here. A constant volume is then evaluated as a varying texture (its spectrum is
+its volume's, not a record of the texture's own).
 """
 from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import Bool
+from gptrace.backend import Bool, Float, dr
+from gptrace.core import variant
 from gptrace.properties import VALUE_TYPES
 from gptrace.registry import register
+from gptrace.volumes.constvolume import ConstVolume
 from gptrace.volumes.volume import check_channels
 
 from .texture import Texture
@@ -25,6 +35,8 @@ from .texture import Texture
 
 @register("texture", "volume")
 class VolumeTexture(Texture):
+    variants = ("rgb", "spectral", "mono")
+
     def __init__(self, props):
         super().__init__(props)
         v = props.raw("volume")
@@ -34,16 +46,33 @@ class VolumeTexture(Texture):
             raise props.error(f"parameter 'volume' must be a volume plugin (gridvolume, "
                               f"constvolume; got {v!r})")
         self.volume = check_channels(props, "volume", props.ctx.build(v, "volume", "volume"))
-        self.constant = self.volume.constant
+        #: A constant volume's single value in spectral and mono (Mitsuba's), else None.
+        self.single = None
+        if variant.variant() == "rgb":
+            self.constant = self.volume.constant
+        elif isinstance(self.volume, ConstVolume):
+            self.single = self._constant_single(self.volume)
+
+    @staticmethod
+    def _constant_single(volume: ConstVolume) -> float:
+        """Mitsuba's ``eval_1`` of a constant volume in spectral (its value's mean) or mono
+        (the luminance)."""
+        if variant.is_mono():
+            return variant.mono_value(volume.constant)
+        # The mean Mitsuba's spectral textures give (a gptrace texture's mean is RGB's).
+        from gptrace.materials.plastic import texture_mean
+        return float(np.float32(texture_mean(volume.texture)))
 
     def eval(self, si, active=True):
-        return self.volume.eval(si.p, Bool(active))
+        return self.volume.eval(si.p, Bool(active), si.wavelengths)
 
     def eval_1(self, si, active=True):
+        if self.single is not None:
+            return dr.select(Bool(active), Float(self.single), 0.0)
         return self.volume.eval_1(si.p, Bool(active))
 
     def mean(self) -> np.ndarray:
-        if self.constant is not None:
-            return self.constant
+        if self.volume.constant is not None:
+            return self.volume.constant
         data = self.volume.data.reshape(-1, self.volume.channels).mean(axis=0)
         return np.broadcast_to(data, (3,)).copy()

@@ -17,6 +17,7 @@ from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 from gptrace.materials.bsdf import BSDFTable
 
+from tests.variant_mitsuba import mi_variant  # noqa: F401  (fixture)
 from ..adapters import array3, unit, uniform
 from ..agreement import DISCRETE, assert_agree, assert_same
 from .pairs import (DIFFUSE, ROUGH, assert_samples_match, directions, eval_pdf_both,
@@ -27,17 +28,6 @@ from .spectral_pairs import wavelengths
 N = 4_000
 #: Luminance 0.77 (mono: a normal 54 degrees from n); spectral: its sRGB coefficients.
 TILT = rgb([0.6, 0.8, 0.9])
-
-
-@pytest.fixture(scope="module", params=["spectral", "mono"])
-def mi_variant(request):
-    """(Mitsuba in llvm_ad_VARIANT, the variant's name), restored after the module."""
-    mitsuba = pytest.importorskip("mitsuba")
-    previous = mitsuba.variant()
-    mitsuba.set_variant(f"llvm_ad_{request.param}")
-    yield mitsuba, request.param
-    if previous is not None:
-        mitsuba.set_variant(previous)
 
 
 @pytest.fixture(scope="module")
