@@ -97,9 +97,12 @@ class GatheredTexture:
         self.mono = mono
 
     def _constant_1(self, active) -> Float:
-        """The lanes' constants as one value: the mono variant's, else the average."""
+        """The lanes' constants as one value (:meth:`ConstantTexture.eval_1`): the mono
+        variant's, the spectral variant's spectrum means, else the RGB average."""
         if self.mono is not None:
             return dr.gather(Float, self.mono, self.slot, active)
+        if self.spectral is not None:
+            return dr.gather(Float, self.spectral[3], self.slot, active)
         value = dr.gather(Array3f, self.values, self.slot, active)
         return (value.x + value.y + value.z) * (1.0 / 3.0)
 
@@ -108,7 +111,7 @@ class GatheredTexture:
         if self.mono is not None:
             value = Array1f(dr.gather(Float, self.mono, self.slot, active))
         elif self.spectral is not None:
-            records, illuminant, d65 = self.spectral
+            records, illuminant, d65, _ = self.spectral
             value = spectral_value.eval_record(
                 dr.gather(Array4f, records, self.slot, active),
                 dr.gather(Float, illuminant, self.slot, active), d65, si.wavelengths, active)
@@ -165,7 +168,7 @@ class _Texture(Param):
                                 else np.zeros(5) for t in values])
             d65 = next((t.d65 for t in values if getattr(t, "d65", None) is not None), None)
             spectral = (device_array(Float, records[:, :4]), device_array(Float, records[:, 4]),
-                        d65)
+                        d65, device_array(Float, spectral_value.record_mean(records)))
         mono = None
         if variant.is_mono():
             mono = device_array(Float, [variant.mono_value(c) for c in rgb])

@@ -35,7 +35,7 @@ from .common import Integrator, cosine_hemisphere_facing
 
 @register("integrator", "ao")
 class AOIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         self.shading_samples = props.int("shading_samples", 1)

@@ -47,7 +47,7 @@ UNSUPPORTED = {"albedo": "gptrace's BSDFs have no diffuse-reflectance query",
 
 @register("integrator", "aov")
 class AOVIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         if not props.has("aovs"):

@@ -19,7 +19,7 @@ from .common import Integrator
 
 @register("integrator", "depth")
 class DepthIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         pass

@@ -48,7 +48,7 @@ from .common import Integrator, mis_weight, skip_area_emitters
 
 @register("integrator", "direct")
 class DirectIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         if props.has("shading_samples") and (props.has("emitter_samples")

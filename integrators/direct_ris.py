@@ -46,7 +46,7 @@ from .common import Integrator, skip_area_emitters
 
 @register("integrator", "direct_ris")
 class DirectRISIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         self.M = props.int("M", 8)
@@ -56,8 +56,11 @@ class DirectRISIntegrator(Integrator):
 
     @staticmethod
     def target(f):
-        """p̂ of a contribution ``f``: its luminance, or in the spectral variant the mean
-        over its wavelengths (positive for every non-zero spectrum too)."""
+        """p̂ of a contribution ``f``: its luminance (in the mono variant, ``f`` itself), or
+        in the spectral variant the mean over its wavelengths (positive for every non-zero
+        spectrum too)."""
+        if variant.is_mono():
+            return f.x
         if not variant.is_spectral():
             return luminance(f)
         return (f.x + f.y + f.z + f.w) * 0.25

@@ -35,7 +35,7 @@ from .common import Integrator, layer_rgb, sample_with_aovs
 
 @register("integrator", "moment")
 class MomentIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         self.integrators = []          # (key, integrator)

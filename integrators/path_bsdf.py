@@ -30,7 +30,7 @@ from .common import Integrator, path_options, russian_roulette, skip_area_emitte
 
 @register("integrator", "path_bsdf")
 class PathBSDFIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)

@@ -34,7 +34,7 @@ from .common import Integrator, path_options, russian_roulette, skip_area_emitte
 
 @register("integrator", "path_nee")
 class PathNEEIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)

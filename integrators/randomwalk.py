@@ -48,7 +48,7 @@ SAMPLING = ("uniform", "cosine")
 
 @register("integrator", "randomwalk")
 class RandomWalkIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)

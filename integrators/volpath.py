@@ -63,7 +63,7 @@ from .common import (Integrator, mis_weight, path_options, russian_roulette,
 
 @register("integrator", "volpath")
 class VolpathIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)

@@ -91,7 +91,7 @@ def mis(P: tuple, Q: tuple | None = None):
 
 @register("integrator", "volpathmis")
 class VolpathMisIntegrator(Integrator):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         self.max_depth, self.rr_depth, self.hide_emitters = path_options(props)

@@ -31,7 +31,7 @@ from .composite import Composite, fraction, read_nested
 
 @register("bsdf", "blendbsdf")
 class BlendBSDF(Composite):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     weight = param.texture()
     bsdf_0 = param.plugin()
     bsdf_1 = param.plugin()

@@ -55,7 +55,7 @@ def conductor_fresnel(bsdf, si, cos_theta, active):
 
 @register("bsdf", "conductor")
 class Conductor(BSDF):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     eta = param.texture()
     k = param.texture()
     specular_reflectance = param.texture("specular_reflectance", 1.0, "reflectance")

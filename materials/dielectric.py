@@ -63,7 +63,7 @@ class SmoothInterface(GlassInterface):
 
 @register("bsdf", "dielectric")
 class Dielectric(SmoothInterface):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     def sample(self, si, u1, u2, active=True):
         active = Bool(active)
         r, cos_t, eta_it, eta_ti = fresnel(si.wi.z, self.eta)

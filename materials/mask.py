@@ -24,7 +24,7 @@ from .composite import Composite, fraction, read_nested
 
 @register("bsdf", "mask")
 class Mask(Composite):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     opacity = param.texture("opacity", 0.5, "unbounded")  # clamped where used
     nested = param.plugin()
 

@@ -18,7 +18,7 @@ from .bsdf import BSDF, BSDFSample
 
 @register("bsdf", "null")
 class Null(BSDF):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     smooth = False  # a delta lobe only: no emitter sampling at it
 
     def __init__(self, props):

@@ -16,7 +16,7 @@ fresnel(cos, η)``:
 w``, ``pd = (1 − F(cos θi)) (1 − w)``, where the steering weight ``w = s / (d + s)``
 comes from the textures' means ``d`` (``diffuse_reflectance``) and ``s``
 (``specular_reflectance``, 1 when absent), as Mitsuba defines a mean in each variant
-(:func:`texture_mean`: in spectral, of the spectrum, not of the RGB colour). A specular sample has ``pdf`` equal to that
+(:func:`gptrace.textures.mean.texture_mean`: in spectral, of the spectrum, not of the RGB colour). A specular sample has ``pdf`` equal to that
 probability and ``delta`` set; ``eval_pdf`` holds the diffuse lobe only, its density the
 cosine one times ``pd / (ps + pd)``.
 
@@ -29,34 +29,14 @@ import numpy as np
 
 from gptrace import param
 from gptrace.backend import Bool, Float, dr
-from gptrace.core import variant
-from gptrace.core.spectral_value import model_mean
 from gptrace.core.warp import square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf
 from gptrace.plugin import f32
 from gptrace.registry import register
-from gptrace.textures.sampled_spectrum import SampledSpectrum
-from gptrace.textures.texture import ConstantTexture
+from gptrace.textures.mean import texture_mean
 
 from .bsdf import BSDF, BSDFSample
 from .fresnel import fresnel, fresnel_diffuse_reflectance, reflect
 from .ior import dielectric_ior
-
-
-def texture_mean(texture) -> float:
-    """A texture's mean as Mitsuba's ``Texture::mean`` gives it in the current variant: the
-    average of its RGB channels' means in rgb; in spectral, its spectrum's mean: a
-    constant's at 16 wavelengths spread evenly over 360..830 nm (``srgb_model_mean``; a
-    uniform spectrum's is its value), a sampled spectrum's integral over the width of its
-    range (``irregular``); a texture's own ``mean`` otherwise (a bitmap's is already its
-    spectra's)."""
-    if variant.is_spectral():
-        if isinstance(texture, ConstantTexture) and texture.spectral is not None:
-            record = texture.spectral
-            return float(model_mean(record[None, :3])[0] * np.float32(record[3]))
-        if isinstance(texture, SampledSpectrum):
-            w, v = np.asarray(texture.wavelengths), np.asarray(texture.values)
-            return float(np.trapezoid(v, w) / (w[-1] - w[0]))
-    return float(np.mean(texture.mean()))
 
 
 class Coating(BSDF):
@@ -105,7 +85,7 @@ class Coating(BSDF):
 
 @register("bsdf", "plastic")
 class Plastic(Coating):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     fdr_int = param.float()
 
     def __init__(self, props):

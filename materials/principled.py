@@ -47,7 +47,7 @@ from .principled_lobes import (GTR1, DisneyBSDF, burley_diffuse, clearcoat_g, co
 
 @register("bsdf", "principled")
 class Principled(DisneyBSDF):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     #: Texture parameters and their defaults (Mitsuba's).
     TEXTURES = {"base_color": 0.5, "roughness": 0.5, "anisotropic": 0.0, "metallic": 0.0,
                 "spec_trans": 0.0, "spec_tint": 0.0, "sheen": 0.0, "sheen_tint": 0.0,

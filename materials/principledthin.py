@@ -45,7 +45,7 @@ from .principled_lobes import (DisneyBSDF, burley_diffuse, compatible, luminance
 
 @register("bsdf", "principledthin")
 class PrincipledThin(DisneyBSDF):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     #: Texture parameters and their defaults (Mitsuba's).
     TEXTURES = {"base_color": 0.5, "roughness": 0.5, "anisotropic": 0.0, "spec_trans": 0.0,
                 "spec_tint": 0.0, "sheen": 0.0, "sheen_tint": 0.0, "flatness": 0.0,

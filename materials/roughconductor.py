@@ -29,7 +29,7 @@ from .microfacet import MicrofacetDistribution, read_distribution
 
 @register("bsdf", "roughconductor")
 class RoughConductor(BSDF):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     alpha_u = param.texture()
     alpha_v = param.texture()
     eta = param.texture()

@@ -43,7 +43,7 @@ from .microfacet import MicrofacetDistribution, read_distribution
 
 @register("bsdf", "roughdielectric")
 class RoughDielectric(GlassInterface):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     alpha_u = param.texture()
     alpha_v = param.texture()
     smooth = True

@@ -45,7 +45,7 @@ from .plastic import Coating
 
 @register("bsdf", "roughplastic")
 class RoughPlastic(Coating):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     alpha = param.float()
     internal_reflectance = param.float()
     #: ``t(μ)`` at the 64 cosines of ``microfacet_albedo.table_cosines``.

@@ -28,7 +28,7 @@ from .fresnel import fresnel, reflect
 
 @register("bsdf", "thindielectric")
 class ThinDielectric(SmoothInterface):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     def _reflectance(self, si) -> Float:
         r = fresnel(dr.abs(si.wi.z), self.eta)[0]
         return r * (2.0 / (1.0 + r))  # all inter-reflections, in Mitsuba's order of rounding

@@ -20,7 +20,7 @@ from .bsdf import BSDF, mirror
 
 @register("bsdf", "twosided")
 class TwoSided(BSDF):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     front = param.plugin()
     back = param.plugin()
 

@@ -58,13 +58,17 @@ def test_a_grey_furnace_is_grey_in_both_variants():
     assert np.allclose(spectral, expected, rtol=3e-3)               # measured 4.4e-4
 
 
-def test_plugins_not_made_for_a_variant_are_refused_by_name():
+def test_plugins_not_made_for_a_variant_are_refused_by_name(monkeypatch):
+    """A plugin class renders in the variants it lists (here ``diffuse``, made RGB-only
+    for the test, so that the check outlives every plugin's conversion)."""
     from gptrace.errors import SceneError
-    d = sphere_scene(1.0, depth=2)
-    d["light"]["bsdf"] = {"type": "hair"}
-    with pytest.raises(SceneError, match="bsdf 'hair' is not available in gptrace's "
-                                         "spectral variant yet"):
-        loader.load_dict(d, variant="spectral")
+    from gptrace.registry import plugin_class
+    monkeypatch.setattr(plugin_class("bsdf", "diffuse"), "variants", ("rgb",))
+    d = sphere_scene(1.0, albedo=0.5, depth=2)
+    for name in ("spectral", "mono"):
+        with pytest.raises(SceneError, match=f"bsdf 'diffuse' is not available in "
+                                             f"gptrace's {name} variant yet"):
+            loader.load_dict(d, variant=name)
     loader.load_dict(d)   # the RGB variant has it
 
 
@@ -119,3 +123,36 @@ def test_mono_renders_luminance():
     image = np.asarray(render(scene, spp=16).image, np.float64)
     expected = 0.212671 * 0.8 + 0.715160 * 0.5 + 0.072169 * 0.2
     assert np.allclose(image, expected, rtol=1e-5)
+
+
+SINGLE_VALUES = [{"type": "rgb", "value": [0.9, 0.5, 0.1]}, 0.35,
+                 {"type": "spectrum", "value": 0.6}]
+
+
+@pytest.mark.parametrize("name", ["rgb", "spectral", "mono"])
+@pytest.mark.parametrize("value", SINGLE_VALUES, ids=["rgb", "float", "uniform"])
+def test_single_values_are_mitsubas(name, value):
+    """A value's ``eval_1`` (a texture's, and a ``constvolume``'s, which a ``blendphase``
+    weight reads) as Mitsuba's in each variant: the RGB average, the spectrum's mean
+    (``srgb_model_mean``) in spectral, the luminance in mono."""
+    import copy
+
+    from gptrace.loader import load_plugin
+    mi = pytest.importorskip("mitsuba")
+    previous = mi.variant()
+    mi.set_variant(f"llvm_ad_{name}")
+    try:
+        vol = mi.load_dict({"type": "constvolume", "value": copy.deepcopy(value)})
+        it = mi.Interaction3f()
+        it.p = mi.Point3f(0.5, 0.5, 0.5)
+        theirs = float(np.asarray(vol.eval_1(it)).ravel()[0])
+    finally:
+        if previous is not None:
+            mi.set_variant(previous)
+    from gptrace.backend import Array3f
+    with variant.using(name):
+        volume = load_plugin({"type": "constvolume", "value": copy.deepcopy(value)})
+        ours = float(np.asarray(volume.eval_1(Array3f(0.5, 0.5, 0.5))).ravel()[0])
+        texture = load_plugin({"type": "diffuse", "reflectance": copy.deepcopy(value)})
+        ours_texture = float(np.asarray(texture.reflectance.eval_1(None)).ravel()[0])
+    assert abs(ours - theirs) <= 2e-6 and abs(ours_texture - theirs) <= 2e-6

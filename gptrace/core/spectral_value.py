@@ -145,3 +145,11 @@ def model_mean(coeff: np.ndarray) -> np.ndarray:
     for k in range(16):
         total = total + smooth[:, k]
     return total * f32(1 / 16)
+
+
+def record_mean(records: np.ndarray) -> np.ndarray:
+    """The single values (Mitsuba's ``eval_1`` and ``mean`` in the spectral variant) of
+    records (N, 5): the model spectrum's mean times the scale (a ``uniform`` record's is
+    its value; an illuminant's D65 factor is left out)."""
+    r = np.atleast_2d(np.asarray(records, np.float64))
+    return (model_mean(r[:, :3]) * r[:, 3].astype(np.float32)).astype(np.float32)

@@ -29,7 +29,7 @@ from .emitter import (Emitter, direction_sample, is_uniform, lookup_at,
 @register("emitter", "constant")
 class ConstantLight(Emitter):
     environment = True
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     radiance = param.texture("radiance", 1.0, "emission")
 
     def __init__(self, props):

@@ -35,7 +35,7 @@ from .emitter import (DeltaEmitter, DirectionSample, is_uniform, lookup_at,
 
 @register("emitter", "directional")
 class DirectionalLight(DeltaEmitter):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     irradiance = param.texture("irradiance", 1.0, "emission")
     direction = param.vector()
     #: The disk that light paths start from spans these (the frame's x and y axes).

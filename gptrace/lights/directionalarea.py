@@ -35,7 +35,7 @@ class DirectionalAreaLight(ShapeEmitter, DeltaEmitter):
     density are zero (DeltaEmitter), and so is every sample of it."""
 
     #: The radiance of the light paths it starts (sample_ray).
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     radiance = param.texture("radiance", 1.0, "emission")
 
     def sample_direction(self, ref, u, active=True):

@@ -36,13 +36,14 @@ import math
 
 import numpy as np
 
-from gptrace.backend import NAME, Array2f, Array3f, Array4f, Bool, Float, UInt32, device_array, dr
+from gptrace.backend import (NAME, Array1f, Array2f, Array3f, Array4f, Bool, Float, UInt32,
+                             device_array, dr)
 from gptrace.core import spectral_value, variant
 from gptrace.core.frame import Frame
 from gptrace.core.ray import LARGEST, Ray
 from gptrace.core.warp import square_to_uniform_disk_concentric
 from gptrace.plugin import vector
-from gptrace.core.color import LUMINANCE
+from gptrace.core.color import LUMINANCE, luminance
 from gptrace.readers.image import read_image
 from gptrace.registry import register
 
@@ -176,7 +177,7 @@ class Hierarchical2D:
 @register("emitter", "envmap")
 class EnvironmentMap(Emitter):
     environment = True
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         if not props.has("filename"):
@@ -273,8 +274,10 @@ class EnvironmentMap(Emitter):
                                                        wavelengths, active)
             d65 = Array4f(*(self.d65.eval_pdf(wavelengths[i], active) for i in range(4)))
             return s * (f * float(F32(self.scale))) * d65
-        c = self.texture.eval(pos, active)
-        return Array3f(c[0], c[1], c[2]) * float(F32(self.scale))
+        c = Array3f(*self.texture.eval(pos, active)[:3])
+        if variant.is_mono():   # Mitsuba's mono envmap: the luminance of the colour
+            return Array1f(luminance(c)) * float(F32(self.scale))
+        return c * float(F32(self.scale))
 
     @staticmethod
     def _uv(d: Array3f) -> Array2f:

@@ -18,7 +18,7 @@ from .emitter import DeltaEmitter, direction_sample, is_uniform, lookup_at
 
 @register("emitter", "point")
 class PointLight(DeltaEmitter):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     intensity = param.texture("intensity", 1.0, "emission")
     position = param.vector()
 

@@ -65,7 +65,7 @@ from .emitter import DeltaEmitter, direction_sample, lookup_at
 
 @register("emitter", "projector")
 class Projector(DeltaEmitter):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     irradiance = param.texture("irradiance", 1.0, "emission")
     position = param.vector()
     #: Rows of the world-to-local linear map: a world vector v is (x·v, y·v, z·v).

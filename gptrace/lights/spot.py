@@ -40,7 +40,7 @@ from .emitter import DeltaEmitter, direction_sample, is_uniform, lookup_at
 
 @register("emitter", "spot")
 class SpotLight(DeltaEmitter):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     intensity = param.texture("intensity", 1.0, "emission")
     texture = param.texture()   # read only where given (see __init__)
     position = param.vector()

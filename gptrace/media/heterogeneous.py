@@ -24,7 +24,7 @@ from .medium import Medium
 
 @register("medium", "heterogeneous")
 class Heterogeneous(Medium):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         super().__init__(props)

@@ -25,7 +25,7 @@ from .medium import Medium
 
 @register("medium", "homogeneous")
 class Homogeneous(Medium):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     homogeneous = True
 
     def __init__(self, props):
@@ -41,7 +41,7 @@ class Homogeneous(Medium):
         self.sigma_t_volume = sigma_t   # its spectrum, in the spectral variant
 
     def majorant(self, mei, active):
-        if variant.is_spectral():
+        if variant.variant() != "rgb":   # the value's spectrum, or its luminance
             sigma_t = self.sigma_t_volume.eval(mei.p, active, mei.wavelengths)
             sigma_t = sigma_t * f32(self.scale)
         else:

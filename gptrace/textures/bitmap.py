@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gptrace.backend import NAME, Array2f, Array3f, Array4f, Bool, Float, dr
+from gptrace.backend import NAME, Array1f, Array2f, Array3f, Array4f, Bool, Float, dr
 from gptrace.core import spectral_value, variant
 from gptrace.core.color import LUMINANCE, luminance
 from gptrace.core.srgb_model import srgb_model_eval
@@ -75,7 +75,7 @@ def _choice(props, name: str, default: str, options) -> str:
 
 @register("texture", "bitmap")
 class Bitmap(Texture):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         if not props.has("filename"):
@@ -167,6 +167,8 @@ class Bitmap(Texture):
         if variant.is_spectral():
             return self._eval_spectral(si, active)
         c = self._lookup(si, active)
+        if variant.is_mono():   # Mitsuba converts the texels to luminance (Y) at load
+            return Array1f(c[0] if self.channels == 1 else luminance(Array3f(c[0], c[1], c[2])))
         return Array3f(c[0], c[0], c[0]) if self.channels == 1 else Array3f(c[0], c[1], c[2])
 
     def _eval_spectral(self, si, active) -> Array4f:

@@ -22,6 +22,7 @@ from .texture import Texture
 
 @register("texture", "checkerboard")
 class Checkerboard(Texture):
+    variants = ("rgb", "spectral", "mono")
     color0 = param.texture("color0", 0.4, "reflectance")
     color1 = param.texture("color1", 0.2, "reflectance")
 

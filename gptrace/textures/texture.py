@@ -95,8 +95,12 @@ class ConstantTexture(Texture):
         return Array3f(*[float(np.float32(c)) for c in self.constant])
 
     def eval_1(self, si, active=True) -> Float:
+        """Its single value, as Mitsuba's: the RGB average; in the spectral variant the
+        mean of its spectrum (``srgb_model_mean``); in mono, its luminance."""
         if variant.is_mono():
             return Float(variant.mono_value(self.constant))
+        if self.spectral is not None and variant.is_spectral():
+            return Float(float(spectral_value.record_mean(self.spectral)[0]))
         return Float(float(np.float32(self.constant.mean())))
 
     def mean(self) -> np.ndarray:

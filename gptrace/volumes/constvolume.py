@@ -13,13 +13,14 @@ from gptrace.core.interaction import Interaction
 from gptrace.core.transform import Transform
 from gptrace.plugin import vector
 from gptrace.registry import register
+from gptrace.textures.mean import texture_mean
 
 from .volume import Volume
 
 
 @register("volume", "constvolume")
 class ConstVolume(Volume):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
     #: In the spectral variant, the constant texture of the value (Mitsuba's
     #: ``props.texture("value")``), which gives its spectrum; None in RGB.
     texture = None
@@ -42,17 +43,24 @@ class ConstVolume(Volume):
         return v
 
     def _read(self, props, name: str, default) -> None:
-        if variant.is_spectral():
+        if variant.variant() != "rgb":
             self.texture = props.texture(name, default, "reflectance")
             self.constant = np.asarray(self.texture.mean(), np.float64).reshape(3)
         else:
             self.constant = props.color(name, default, "reflectance")
 
     def eval(self, p, active=True, wavelengths=None):
-        if self.texture is not None and variant.is_spectral():
+        if self.texture is not None and variant.variant() != "rgb":
             at = Interaction(p, Array3f(0.0), Float(0.0), wavelengths)
             return dr.select(active, self.texture.eval(at, active), 0.0)
         return dr.select(active, vector(self.constant), Array3f(0.0))
+
+    def eval_1(self, p, active=True):
+        """Its single value, as Mitsuba's ``m_value->eval_1``: the RGB average; in the
+        spectral variant the spectrum's mean, in mono the luminance."""
+        if self.texture is not None and variant.variant() != "rgb":
+            return dr.select(active, Float(texture_mean(self.texture)), 0.0)
+        return super().eval_1(p, active)
 
     def max(self):
         return float(np.max(np.float32(self.constant)))

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.backend import Array1f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
 from gptrace.core import variant
 from gptrace.core.color import luminance
 from gptrace.core.transform import Transform, scale, translate
@@ -36,7 +36,7 @@ WRAPS = ("clamp", "repeat", "mirror")
 
 @register("volume", "gridvolume")
 class GridVolume(Volume):
-    variants = ("rgb", "spectral")
+    variants = ("rgb", "spectral", "mono")
 
     def __init__(self, props):
         filename = props.string("filename")
@@ -123,6 +123,8 @@ class GridVolume(Volume):
     def eval(self, p, active=True, wavelengths=None):
         value = self._lookup(p, active)
         if self.channels == 3:
+            if variant.is_mono():   # Mitsuba's grid in mono: the colour's luminance
+                return Array1f(luminance(Array3f(*value)))
             return Array3f(*value)
         return variant.spectrum_type()(value[0])   # a grey value: at every wavelength
 

@@ -16,7 +16,7 @@ from gptrace.core import variant
 from gptrace.loader import load_plugin
 from gptrace.materials.conductor import Conductor
 from gptrace.materials.ior import CONDUCTORS, conductor_spectra
-from gptrace.materials.plastic import texture_mean
+from gptrace.textures.mean import texture_mean
 from gptrace.textures.sampled_spectrum import SampledSpectrum
 from tests.spectral_mitsuba import mi_spectral, spectral_si  # noqa: F401  (fixture)
 
