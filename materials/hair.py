@@ -44,22 +44,37 @@ with a pigment) times ``scale`` (1), in inverse fibre radii; ``int_ior`` (amber)
 ``azimuthal_roughness`` (0.3 each, in [0, 1]; at 0 the lobes are deltas, and the value,
 density and samples are 0, as in Mitsuba); ``scale_tilt`` (2, degrees). Negative
 absorption, concentrations or scale, which Mitsuba accepts, are refused.
+
+In the spectral variant, as Mitsuba 3.9.1's: the pigments absorb
+``eumelanin R_eu(λ) + pheomelanin R_pheo(λ)``, R the sRGB model's spectra of the two
+pigments' colours above (clamped to [0, 1] by its fetch, so eumelanin's blue 1.37 counts
+as 1); ``sigma_a`` is a spectrum of any value (an ``rgb`` the model's spectrum of the
+colour clamped to [0, 1], not an emitter's; a sampled spectrum itself); the lobes' shares weigh the attenuations by
+Mitsuba's spectral luminance, the mean of ȳ(λ) A(λ) at the path's wavelengths. In mono
+``sigma_a`` is its luminance (a sampled spectrum's of its RGB as a reflectance's,
+unclipped), each share the attenuation itself; the pigments are
+refused there, as Mitsuba fails on them ("srgb_model_eval(): invoked for a non-spectral
+color type").
 """
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
 from gptrace import param
 from gptrace.backend import Array3f, Bool, Float, UInt32, dr
-from gptrace.core.color import luminance
+from gptrace.core import spectral_value, variant
+from gptrace.core.srgb_model import srgb_model_eval
+from gptrace.errors import VariantError
 from gptrace.registry import register
 from gptrace.textures.texture import ConstantTexture
 
 from .bsdf import BSDF, BSDFSample
 from .fresnel import fresnel
 from .ior import dielectric_ior
+from .principled_lobes import luminance
 
 #: σa per unit concentration of each pigment, relative to the fibre radius (d'Eon et al.
 #: 2011, as Mitsuba's constants).
@@ -134,10 +149,27 @@ def _sample_trimmed_logistic(u, s):
     return dr.clip(x, -math.pi, math.pi)
 
 
+@lru_cache(maxsize=1)
+def _pigment_rows() -> tuple:
+    c = spectral_value.texel_coefficients(np.array([EUMELANIN_SIGMA_A, PHEOMELANIN_SIGMA_A],
+                                                   np.float32))
+    return tuple(tuple(float(x) for x in row) for row in c)
+
+
+def _pigment_coefficients():
+    """The sRGB model's coefficients of the two pigments' σa colours, clamped to [0, 1]
+    (Mitsuba's ``EUMELANIN_SRGB_COEFFS``, ``PHEOMELANIN_SRGB_COEFFS``), as literals."""
+    return [Array3f(*row) for row in _pigment_rows()]
+
+
 @register("bsdf", "hair")
 class Hair(BSDF):
+    variants = ("rgb", "spectral", "mono")
     sigma_a = param.texture()    # absorption per fibre radius (before ``scale``)
     scale = param.float()
+    # The spectral variant's pigment concentrations (0 where sigma_a is given, which is
+    # then 0 where they are: one kernel for both).
+    eumelanin, pheomelanin = param.float(), param.float()
     eta = param.float()          # int_ior / ext_ior
     s = param.float()            # the azimuthal logistic's scale (eq. 8)
     v = param.float()            # the R lobe's longitudinal variance (eq. 7)
@@ -181,9 +213,19 @@ class Hair(BSDF):
         if props.has("sigma_a") and pigments:
             raise props.error("give either 'sigma_a' or the pigments 'eumelanin'/"
                               "'pheomelanin', not both")
+        self.eumelanin = self.pheomelanin = 0.0
         if props.has("sigma_a"):
-            # Not a reflectance: unbounded, and refused below 0 as an emission is.
-            self.sigma_a = props.texture("sigma_a", None, "emission")
+            # Not a reflectance: unbounded, and refused below 0 as an emission is. In
+            # spectral and mono as Mitsuba reads it there (a BSDF's texture: an rgb is an
+            # srgb spectrum, not an emitter's D65 one; a sampled spectrum's mono value is
+            # the luminance of its unbounded reflectance RGB).
+            if variant.variant() != "rgb":
+                self.sigma_a = props.texture("sigma_a", None, "unbounded")
+                if self.sigma_a.constant is not None and np.any(self.sigma_a.constant < 0):
+                    raise props.error("parameter 'sigma_a' must be non-negative (got "
+                                      f"{np.round(self.sigma_a.constant, 6).tolist()})")
+            else:
+                self.sigma_a = props.texture("sigma_a", None, "emission")
             self.scale = props.float("scale", 1.0)
             if not self.scale >= 0:
                 raise props.error(f"'scale' must be non-negative (got {self.scale:g})")
@@ -194,9 +236,25 @@ class Hair(BSDF):
                 raise props.error(f"'{name}' must be a non-negative concentration (got {c:g})")
         if props.has("scale"):
             raise props.error("'scale' scales 'sigma_a', which is not given")
+        if variant.is_mono():
+            raise props.error("the pigments 'eumelanin'/'pheomelanin' have no absorption in "
+                              "the mono variant (Mitsuba's hair fails on them there: give "
+                              "'sigma_a')", VariantError)
         self.sigma_a = ConstantTexture(
             f32(eu) * f32(EUMELANIN_SIGMA_A) + f32(pheo) * f32(PHEOMELANIN_SIGMA_A))
         self.scale = 1.0
+        if variant.is_spectral():
+            self.sigma_a.set_spectral(spectral_value.uniform_record(0.0))
+            self.eumelanin, self.pheomelanin = float(f32(eu)), float(f32(pheo))
+
+    def _absorption(self, si, active):
+        """σa at ``si``: the texture times ``scale``; in spectral plus the pigments'."""
+        sigma_a = self.sigma_a.eval(si, active) * self.scale
+        if variant.is_spectral():
+            eu, pheo = _pigment_coefficients()
+            sigma_a = sigma_a + (srgb_model_eval(eu, si.wavelengths) * self.eumelanin
+                                 + srgb_model_eval(pheo, si.wavelengths) * self.pheomelanin)
+        return sigma_a
 
     # --- The model's terms --------------------------------------------------------------
 
@@ -233,19 +291,20 @@ class Hair(BSDF):
         eta_p = dr.safe_sqrt(eta * eta - dr.square(sin_theta_i)) / cos_theta_i  # eq. 2
         sin_gamma_t = h / eta_p
         gamma_t = dr.safe_asin(sin_gamma_t)
-        sigma_a = self.sigma_a.eval(si, active) * self.scale
+        sigma_a = self._absorption(si, active)
         T = dr.exp(-sigma_a * (2.0 * _circ(sin_gamma_t) / cos_theta_t))
         F = fresnel(cos_theta_i * _circ(h), eta)[0]
-        a = [Array3f(F)]
+        a = [variant.spectrum_type()(F)]
         a.append(dr.square(1.0 - F) * T)
         a.append(a[1] * T * F)
         a.append(a[2] * F * T / (1.0 - T * F))
         return gamma_i, sin_theta_i, cos_theta_i, phi_i, gamma_t, a
 
     @staticmethod
-    def _lobe_pdf(a):
-        """Each lobe's share of the attenuations' luminance (Chiang §4.4)."""
-        lum = [luminance(x) for x in a]
+    def _lobe_pdf(a, wavelengths=None):
+        """Each lobe's share of the attenuations' luminance (Chiang §4.4; Mitsuba's
+        luminance in each variant; the wavelengths only the spectral variant's reads)."""
+        lum = [luminance(x, wavelengths) for x in a]
         total = lum[0] + lum[1] + lum[2] + lum[3]
         return [x / total for x in lum]
 
@@ -266,7 +325,7 @@ class Hair(BSDF):
         inc = self._incident(si, active)
         delta_phi = dr.atan2(wo.z, wo.x) - inc[3]
         value = self._sum(inc, wo.y, delta_phi, inc[5])
-        pdf = self._sum(inc, wo.y, delta_phi, self._lobe_pdf(inc[5]))
+        pdf = self._sum(inc, wo.y, delta_phi, self._lobe_pdf(inc[5], si.wavelengths))
         # 0 where the sums are not finite (a grazing wi, a roughness of 0), as Mitsuba.
         value = dr.select(dr.isfinite(value) & active, value, 0.0)
         return value, dr.select(dr.isfinite(pdf) & active, pdf, 0.0)
@@ -275,7 +334,7 @@ class Hair(BSDF):
         active = Bool(active)
         inc = self._incident(si, active)
         gamma_i, sin_theta_i, cos_theta_i, phi_i, gamma_t, a = inc
-        lobe_pdf = self._lobe_pdf(a)
+        lobe_pdf = self._lobe_pdf(a, si.wavelengths)
 
         # Choose the lobe p with u1, and rescale u1 to the chosen lobe's interval.
         p, u, u_phi = UInt32(0), Float(u1), u1 / lobe_pdf[0]
