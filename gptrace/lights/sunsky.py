@@ -24,6 +24,11 @@ the sampled point lies beyond everything, at twice the radius of the scene's bou
 sphere (grown to hold the reference point). Light paths (``sample_ray``, Mitsuba's)
 take such a direction and start on the disk of the bounding sphere's radius R normal to
 it, one radius out, with weight ``Le / (pdf_ω / (π R²))``.
+
+Variants: RGB and spectral, as Mitsuba's (its mono variant refuses the plugin, and so
+does gptrace). In the spectral variant the radiance is the spectral model's at the
+path's wavelengths, sampling is the RGB variant's, and a light path's wavelengths are
+drawn by the sun's and the sky's irradiance (:mod:`gptrace.lights.sunsky_model`).
 """
 from __future__ import annotations
 
@@ -34,11 +39,14 @@ from typing import NamedTuple
 import numpy as np
 
 from gptrace import param
-from gptrace.backend import Array2f, Array3f, Bool, Float, dr
+from gptrace.backend import Array2f, Array3f, Array4f, Bool, Float, dr
+from gptrace.core import variant
+from gptrace.core.distribution import ContinuousDistribution
 from gptrace.core.frame import Frame
 from gptrace.core.ray import LARGEST, Ray
 from gptrace.core.spectrum import CIE_Y_NORMALIZATION
 from gptrace.core.warp import square_to_uniform_cone, square_to_uniform_disk_concentric
+from gptrace.core.wavelengths import sample_shifted
 from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
@@ -62,6 +70,12 @@ class SunState(NamedTuple):
     sun: Array3f        # the uniform sun's radiance, before scaling
     sky_w: object       # the probability of sampling the sky rather than the sun
     mixture: tuple      # the sky's sampling mixture (m₀..m₄)
+    # The spectral variant's, per tabulated channel (an index per lane, and the lanes
+    # to read, 0 elsewhere): the sky's (nine coefficients, mean radiance) and the
+    # uniform sun's radiance before scaling, where ``sky`` and ``sun`` are None; the
+    # sun's is given too the lanes that hit it with any wavelength in the table.
+    sky_at: object = None
+    sun_at: object = None
 
 
 def _erf(x):
@@ -74,6 +88,9 @@ class SunskyBase(Emitter):
     the radiance, the sampling and the densities, given :meth:`sun_state`."""
 
     environment = True
+    #: Mitsuba 3.9.1's ``BaseSunskyEmitter`` refuses its mono variant ("can only render
+    #: in Spectral or RGB modes"); so does gptrace's loader.
+    variants = ("rgb", "spectral")
     albedo = param.texture("albedo", 0.3, "reflectance")
 
     def __init__(self, props):
@@ -90,10 +107,14 @@ class SunskyBase(Emitter):
         self.complex_sun = props.bool("complex_sun", False)
         if self.albedo.constant is None:
             raise props.error("'albedo' cannot be spatially varying")
-        self.albedo_rgb = self.albedo.constant.astype(F32)
-        if np.any(self.albedo_rgb < 0) or np.any(self.albedo_rgb > 1):
+        # The albedo per channel of the model's tables: its RGB, or in the spectral
+        # variant its spectrum at their 11 wavelengths (Mitsuba's extract_albedo).
+        self.spectral = variant.is_spectral()
+        self.albedo_channels = (model.albedo_spectrum(self.albedo.spectral) if self.spectral
+                                else self.albedo.constant.astype(F32))
+        if np.any(self.albedo_channels < 0) or np.any(self.albedo_channels > 1):
             raise props.error(f"'albedo' must lie in [0, 1] in every channel "
-                              f"(got {self.albedo_rgb.tolist()})")
+                              f"(got {self.albedo_channels.tolist()})")
         # Directions map by the linear part of to_world, back by its inverse (a
         # rotation: Mitsuba would scale the sampled directions with anything else).
         self.to_world = props.transform("to_world")[:3, :3].astype(F32)
@@ -101,7 +122,11 @@ class SunskyBase(Emitter):
             raise props.error("'to_world' must be a rotation (or a reflection): Mitsuba "
                               "would scale the sampled directions with it")
         self.to_local = np.array(dr.rcp(dr.scalar.Matrix3f(self.to_world.tolist())))
-        self.sun_coefficients = model.load_table(model.sun_table(self.turbidity))
+        if self.spectral:
+            self.sun_coefficients = model.load_table(model.sun_table(self.turbidity, True))
+            self.sun_ld = model.load_table(model.spectral_tables()["sun_ld"].ravel())
+        else:
+            self.sun_coefficients = model.load_table(model.sun_table(self.turbidity))
         # 1 − cos α₀ and 1 − cos α in float32, as Mitsuba computes them (the first is
         # 0.2% off: the radiance keeps that).
         real = F32(1) - F32(math.cos(F32(model.SUN_HALF_APERTURE)))
@@ -134,12 +159,17 @@ class SunskyBase(Emitter):
 
     # --- radiance -----------------------------------------------------------------------
 
-    def _radiance(self, w: Array3f, hit_sun, st: SunState, active) -> Array3f:
+    def _radiance(self, w: Array3f, hit_sun, st: SunState, active, wavelengths=None):
         """The radiance towards the local direction w (unit), the sun included where
         ``hit_sun``; black where the sun is below the horizon, its direction's
         cos θ < 0 too (a polar angle of float32's π/2 has cos θ = −4·10⁻⁸, which Mitsuba's
-        eval takes for night though its sampling does not)."""
+        eval takes for night though its sampling does not). In the spectral variant, at
+        the path's ``wavelengths``."""
         active = Bool(active) & (w.z >= 0) & st.up & (st.dir.z >= 0)
+        if self.spectral:
+            if st.up is False:
+                return dr.zeros(Array4f, dr.width(w.x))
+            return self._radiance_spectral(w, hit_sun, st, active, wavelengths)
         if st.up is False:
             return dr.zeros(Array3f, dr.width(w.x))
         gamma = dr.unit_angle(st.dir, w)
@@ -156,6 +186,41 @@ class SunskyBase(Emitter):
             res += sun * self.sun_factor
         return dr.select(active, res * CIE_Y_NORMALIZATION, 0.0)
 
+    def _radiance_spectral(self, w: Array3f, hit_sun, st: SunState, active,
+                           wavelengths: Array4f) -> Array4f:
+        """:meth:`_radiance` at four wavelengths (the model module's spectral variant):
+        each wavelength's two tabulated channels, interpolated."""
+        gamma = dr.unit_angle(st.dir, w)
+        cos_gamma = dr.cos(gamma)
+        hit = Bool(hit_sun) & active
+        sin_alpha = math.sin(self.half_aperture)
+        channels = [model.spectral_channels(wavelengths[i]) for i in range(4)]
+        # Whether any of the lane's wavelengths lies in the table (timed_sunsky's
+        # uniform sun reads its irradiance for all four then).
+        any_valid = channels[0][3] | channels[1][3] | channels[2][3] | channels[3][3]
+        out = []
+        for lo, hi, f, valid in channels:
+            on = [active & valid & model.in_table(ch) for ch in (lo, hi)]
+            res = Float(0.0)
+            if self.sky_scale > 0:
+                sky = [model.eval_sky_channel(w.z, gamma, cos_gamma, *st.sky_at(ch, m))
+                       for ch, m in zip((lo, hi), on)]
+                res = self.sky_scale * dr.lerp(sky[0], sky[1], f)
+            if self.sun_scale > 0:
+                if self.complex_sun:
+                    sun = [model.eval_sun_spectral(self.sun_coefficients, ch, w.z, hit & m)
+                           for ch, m in zip((lo, hi), on)]
+                else:
+                    sun = [st.sun_at(ch, hit & m, hit & any_valid)
+                           for ch, m in zip((lo, hi), on)]
+                sun = self.sun_scale * dr.lerp(sun[0], sun[1], f)
+                if self.complex_sun:
+                    sun = sun * model.limb_darkening(self.sun_ld, lo, hi, f, gamma,
+                                                     sin_alpha, hit & valid)
+                res = res + sun * self.area_ratio
+            out.append(res)
+        return dr.select(active, Array4f(*out), 0.0)
+
     def _hit_sun(self, w: Array3f, st: SunState) -> Bool:
         return dr.dot(st.dir, w) >= self.cos_aperture
 
@@ -166,7 +231,8 @@ class SunskyBase(Emitter):
         miss = Bool(active) & ~si.valid
         st = self.sun_state(si.time)
         w = self._local(si)
-        return dr.select(miss, self._radiance(w, self._hit_sun(w, st), st, miss), 0.0)
+        return dr.select(miss, self._radiance(w, self._hit_sun(w, st), st, miss,
+                                              si.wavelengths), 0.0)
 
     # --- sampling -----------------------------------------------------------------------
 
@@ -246,7 +312,7 @@ class SunskyBase(Emitter):
         ds = DirectionSample(p=dr.fma(d, dist, ref.p), d=d, dist=dist,
                              pdf=dr.select(active, pdf, 0.0),
                              delta=dr.zeros(Bool, dr.width(pdf)))
-        weight = self._radiance(w, hit, st, active) / pdf
+        weight = self._radiance(w, hit, st, active, ref.wavelengths) / pdf
         ok = active & dr.all(dr.isfinite(weight))
         return ds, dr.select(ok, weight, 0.0)
 
@@ -256,10 +322,29 @@ class SunskyBase(Emitter):
         w = self._local(si)
         return dr.select(miss, self._pdf_local(w, self._hit_sun(w, st), st, miss), 0.0)
 
-    def sample_ray(self, u_pos, u_dir, active=True, time=0.0):
+    def wavelength_sample(self, u: Array4f, active) -> tuple[Array4f, Array4f]:
+        """(wavelengths, 1 / their density) of four shifted uniform numbers, as
+        Mitsuba's ``sample_wlgth`` (the spectral variant only)."""
+        raise NotImplementedError
+
+    def sample_wavelengths(self, si, wavelength_u, active=True):
+        # Mitsuba's sunsky.h: the wavelengths of sample_wlgth, weighed by the radiance
+        # towards -si.wi at the lane's time; in RGB no wavelengths and the radiance.
+        st = self.sun_state(si.time)
+        w = self._local(si)
+        if not self.spectral:
+            return variant.no_wavelengths(), self._radiance(w, self._hit_sun(w, st), st,
+                                                            active)
+        lam, inv_pdf = self.wavelength_sample(sample_shifted(wavelength_u), active)
+        Le = self._radiance(w, self._hit_sun(w, st), st, active, lam)
+        return lam, inv_pdf * Le
+
+    def sample_ray(self, u_pos, u_dir, active=True, time=0.0, wavelength_u=None):
         # Mitsuba's sunsky.h: a direction as sample_direction draws it, the ray along
         # its opposite from a point of the disk of the bounding sphere's radius normal to
-        # it, one radius out; its density the direction's times 1 / (π R²).
+        # it, one radius out; its density the direction's times 1 / (π R²). In the
+        # spectral variant the ray's wavelengths are sample_wlgth's, the weight times
+        # their 1 / density.
         st = self.sun_state(time)
         w, hit, pdf, active = self._sample_local(u_dir, st, active)
         radius = self.bsphere_radius
@@ -269,9 +354,15 @@ class SunskyBase(Emitter):
         offset = square_to_uniform_disk_concentric(u_pos)
         perp = Frame.from_normal(d_world).to_world(Array3f(offset.x, offset.y, 0.0))
         o = dr.fma(perp - d_world, radius, vector(self.bsphere_center))
-        weight = self._radiance(w, hit, st, active) / pdf
+        ray = Ray(o, d_world, Float(LARGEST))
+        if self.spectral:
+            ray.wavelengths, inv_pdf = self.wavelength_sample(sample_shifted(wavelength_u),
+                                                              active)
+            weight = inv_pdf * self._radiance(w, hit, st, active, ray.wavelengths) / pdf
+        else:
+            weight = self._radiance(w, hit, st, active) / pdf
         ok = active & dr.all(dr.isfinite(weight))
-        return Ray(o, d_world, Float(LARGEST)), dr.select(ok, weight, 0.0)
+        return ray, dr.select(ok, weight, 0.0)
 
 
 @register("emitter", "sunsky")
@@ -286,14 +377,27 @@ class SunskyEmitter(SunskyBase):
                           f"(elevation {math.degrees(eta):.4g}°); the sky is black, as in "
                           "Mitsuba", stacklevel=2)
         self.sun_dir = model.sun_direction_of(self.sun_theta, self.sun_phi)
-        self.sky_params, self.sky_rad = model.sky_coefficients(self.turbidity,
-                                                               self.albedo_rgb, eta)
-        self.sun_uniform = model.sun_irradiance(self.turbidity, eta) / self.sun_solid_angle
+        self.sky_params, self.sky_rad = model.sky_coefficients(
+            self.turbidity, self.albedo_channels, eta, self.spectral)
+        self.sun_uniform = (model.sun_irradiance(self.turbidity, eta, self.spectral)
+                            / self.sun_solid_angle)
+        if self.spectral:
+            self.sky_rows = model.sky_table(self.sky_params, self.sky_rad)
+            self.sun_rows = model.load_table(self.sun_uniform)
+            self.wavelength_pdf = ContinuousDistribution(
+                model.WAVELENGTH_FIRST, model.WAVELENGTH_LAST,
+                model.wavelength_density(self.turbidity, eta))
         # Mitsuba weighs the sun's luminance by the area ratio too (a wider sun is
         # sampled less often, though its power is the same).
         self.sky_w = model.sky_probability(self.turbidity, eta, self.sky_scale,
                                            f32(F32(self.sun_scale) * F32(self.area_ratio)))
         self.mixture = model.mixture_weights(self.turbidity, eta).astype(np.float64)
+
+    def wavelength_sample(self, u, active):
+        pdf = self.wavelength_pdf
+        lam = [pdf.sample(u[i], active) for i in range(4)]
+        return Array4f(*lam), Array4f(*(dr.rcp(pdf.eval_pdf_normalized(x, active))
+                                        for x in lam))
 
     def _sun_angles(self, props) -> tuple[float, float]:
         """(θs, φs) of the sun in the model's frame."""
@@ -321,8 +425,12 @@ class SunskyEmitter(SunskyBase):
         return float(model.unit_angle_z(d)[0]), float(dr.atan2(d.y, d.x)[0])
 
     def sun_state(self, time) -> SunState:
-        return SunState(vector(self.sun_dir), self.sun_phi, not self.below_horizon,
-                        (self.sky_params.tolist(), self.sky_rad.tolist()),
+        common = (vector(self.sun_dir), self.sun_phi, not self.below_horizon)
+        if self.spectral:
+            return SunState(*common, None, None, self.sky_w, tuple(self.mixture.tolist()),
+                            lambda ch, on: model.sky_row(self.sky_rows, ch, on),
+                            lambda ch, on, _: dr.gather(Float, self.sun_rows, ch, on))
+        return SunState(*common, (self.sky_params.tolist(), self.sky_rad.tolist()),
                         Array3f(*self.sun_uniform.tolist()), self.sky_w,
                         tuple(self.mixture.tolist()))
 

@@ -30,6 +30,23 @@ which keeps the sun's power for any ``sun_aperture``, and by Mitsuba's constant
 ``SPEC_TO_RGB_SUN_CONV``. The sum ``sky_scale · L_sky + sun_scale · L_sun`` is
 multiplied by ``MI_CIE_Y_NORMALIZATION``, as Mitsuba's RGB mode does.
 
+Spectral variant (Mitsuba's ``BaseSunskyEmitter::eval`` there): the same sky from the
+spectral datasets, whose 11 channels are the wavelengths λᵢ = 320, 360, ..., 720 nm,
+the albedo being the albedo's spectrum at λᵢ. A path's wavelength λ reads channels
+``i = ⌊(λ − 320) / 40⌋`` and ``i + 1``: the sky is evaluated with each channel's
+coefficients and the two radiances are interpolated linearly in λ; outside
+[320, 720] nm the emitter is black. The sun is the two channels' radiance interpolated
+likewise (the uniform disk: the spectral irradiance ``E`` over the disk's solid angle;
+the complex sun: ``Σ_{k<4} c_{s,i,k} x^k`` of the spectral table, whose limb darkening
+is apart), times, for the complex sun, the limb darkening ``Σ_{j<6} d_j cos^j ψ`` with
+``d`` the two channels' coefficients interpolated in λ; then ``sun_scale`` and the area
+ratio, without ``SPEC_TO_RGB_SUN_CONV`` or the CIE normalisation. Sampling, its
+probability of the sky and its densities are the RGB mode's (Mitsuba samples alike in
+both variants). A light path's wavelengths (Mitsuba's ``sample_wlgth``): ``sunsky``'s
+from the piecewise-linear density on [320, 720] nm of the sun's and the sky's
+irradiance at λᵢ summed (tabulated as ``E``, interpolated likewise), ``timed_sunsky``'s
+uniform on [360, 720] nm; four of them from one number shifted by quarters.
+
 Sampling (Mitsuba 3.9.1's ``sample_direction``): the sky with probability
 ``w = s_sky Y_sky / (s_sky Y_sky + s_sun Y_sun)`` (the tabulated luminances of the sky's
 and the sun's irradiance, interpolated as ``E``), else the sun's cone uniformly
@@ -49,10 +66,11 @@ from pathlib import Path
 
 import numpy as np
 
-from gptrace.backend import Array3f, Float, Int32, UInt32, device_array, dr
+from gptrace.backend import Array3f, Bool, Float, Int32, UInt32, device_array, dr
 
 F32 = np.float32
 DATA = Path(__file__).resolve().parent / "data" / "sunsky_rgb.npz"
+SPECTRAL_DATA = DATA.with_name("sunsky_spectral.npz")
 
 #: The real sun's half-aperture (radians; Mitsuba's ``SUN_HALF_APERTURE``).
 SUN_HALF_APERTURE = math.pi * (0.5 * 0.5358) / 180
@@ -60,6 +78,9 @@ SUN_HALF_APERTURE = math.pi * (0.5 * 0.5358) / 180
 SPEC_TO_RGB_SUN_CONV = 467.069280386
 #: The sun table's elevation segments, polynomial degrees and limb-darkening degrees.
 SUN_SEGMENTS, SUN_CTRL_PTS, SUN_LD_PARAMS = 45, 4, 6
+#: The spectral tables' wavelengths (nm): 11 from 320 nm in steps of 40 nm.
+WAVELENGTH_FIRST, WAVELENGTH_STEP, WAVELENGTH_COUNT = 320.0, 40.0, 11
+WAVELENGTH_LAST = WAVELENGTH_FIRST + (WAVELENGTH_COUNT - 1) * WAVELENGTH_STEP
 EARTH_MEAN_RADIUS = 6371.01       # km
 ASTRONOMICAL_UNIT = 149597890.0   # km
 
@@ -69,6 +90,14 @@ def tables() -> dict[str, np.ndarray]:
     """The float32 tables of ``data/sunsky_rgb.npz`` (``scenes/validation/
     make_sunsky_data.py`` writes them from Mitsuba's)."""
     with np.load(DATA) as z:
+        return {k: z[k] for k in z.files}
+
+
+@lru_cache(maxsize=None)
+def spectral_tables() -> dict[str, np.ndarray]:
+    """The float32 spectral tables of ``data/sunsky_spectral.npz`` (written with the RGB
+    ones by ``scenes/validation/make_sunsky_data.py``)."""
+    with np.load(SPECTRAL_DATA) as z:
         return {k: z[k] for k in z.files}
 
 
@@ -87,26 +116,28 @@ def _take(table: np.ndarray, x: float, axis: int = 0) -> np.ndarray:
     return (a * F32(1 - f) + b * F32(f)).astype(F32)
 
 
-def sky_control_points(turbidity: float, albedo: np.ndarray):
-    """(coefficients (6, 3, 9), mean radiances (6, 3)): the sky's six Bézier control
-    points at turbidity T and the ground albedo per channel."""
-    t = tables()
+def sky_control_points(turbidity: float, albedo: np.ndarray, spectral: bool = False):
+    """(coefficients (6, C, 9), mean radiances (6, C)): the sky's six Bézier control
+    points at turbidity T and the ground albedo per channel, of the RGB tables (C = 3)
+    or the spectral ones (C = 11)."""
+    t = spectral_tables() if spectral else tables()
     out = []
     for name in ("sky_params", "sky_rad"):
-        by_albedo = _take(t[name], turbidity - 1)              # (2, 6, 3, ...)
-        a = np.asarray(albedo, F32).reshape((1, 1, 3) + (1,) * (by_albedo.ndim - 3))
+        by_albedo = _take(t[name], turbidity - 1)              # (2, 6, C, ...)
+        a = np.asarray(albedo, F32).reshape((1, 1, -1) + (1,) * (by_albedo.ndim - 3))
         out.append((by_albedo[0] * (1 - a[0]) + by_albedo[1] * a[0]).astype(F32))
     return out[0], out[1]
 
 
-def sky_coefficients(turbidity: float, albedo: np.ndarray, eta: float):
-    """(coefficients (3, 9), mean radiance (3,)) of the sky at turbidity T, the ground
+def sky_coefficients(turbidity: float, albedo: np.ndarray, eta: float,
+                     spectral: bool = False):
+    """(coefficients (C, 9), mean radiance (C,)) of the sky at turbidity T, the ground
     albedo per channel and the sun's elevation η (radians, ≥ 0)."""
     x = F32((max(eta, 0.0) / (math.pi / 2)) ** (1 / 3))
     bezier = np.array([(1 - x) ** 5, 5 * (1 - x) ** 4 * x, 10 * (1 - x) ** 3 * x ** 2,
                        10 * (1 - x) ** 2 * x ** 3, 5 * (1 - x) * x ** 4, x ** 5], F32)
     return tuple(np.tensordot(bezier, c, axes=(0, 0)).astype(F32)
-                 for c in sky_control_points(turbidity, albedo))
+                 for c in sky_control_points(turbidity, albedo, spectral))
 
 
 def sky_coefficients_at(params: np.ndarray, rad: np.ndarray, eta: Float):
@@ -147,21 +178,37 @@ def texel_lookup(columns: list[Float], u: Float) -> list[Float]:
             for c in columns]
 
 
-def sun_table(turbidity: float) -> np.ndarray:
-    """The complex sun's coefficients at turbidity T, (45 · 3 · 4 · 6,) float32."""
-    return _take(tables()["sun_rad"], turbidity - 1).ravel()
+def sun_table(turbidity: float, spectral: bool = False) -> np.ndarray:
+    """The complex sun's coefficients at turbidity T, float32: (45 · 3 · 4 · 6,) in RGB,
+    (45 · 11 · 4,) spectral (without the limb darkening)."""
+    return _take((spectral_tables() if spectral else tables())["sun_rad"],
+                 turbidity - 1).ravel()
 
 
-def _elevation_lookup(name: str, turbidity: float, eta: float, lo: float, hi: float):
+def _elevation_lookup(name: str, turbidity: float, eta: float, lo: float, hi: float,
+                      spectral: bool = False):
     """A table (turbidity 10, elevation 30, ...) at T and η, its 30 elevations spread
     evenly over [lo, hi] degrees, clamped."""
-    by_eta = _take(tables()[name], turbidity - 1)
+    by_eta = _take((spectral_tables() if spectral else tables())[name], turbidity - 1)
     return _take(by_eta, (math.degrees(eta) - lo) / (hi - lo) * 29)
 
 
-def sun_irradiance(turbidity: float, eta: float) -> np.ndarray:
-    """The sun's RGB irradiance at T and the sun's elevation η (elevations 2°..89°)."""
+def sun_irradiance(turbidity: float, eta: float, spectral: bool = False) -> np.ndarray:
+    """The sun's irradiance at T and the sun's elevation η (elevations 2°..89°): RGB, or
+    at the 11 tabulated wavelengths."""
+    if spectral:
+        return _elevation_lookup("sun_irradiance", turbidity, eta, 2.0, 89.0, True)
     return _elevation_lookup("sun_irradiance_rgb", turbidity, eta, 2.0, 89.0)
+
+
+def wavelength_density(turbidity: float, eta: float) -> np.ndarray:
+    """The unnormalised density of ``sunsky``'s light-path wavelengths at λᵢ: the sun's
+    and the sky's irradiance at T and η summed (1 everywhere where both are 0)."""
+    t = spectral_tables()
+    by_eta = [_take(_take(t[k], turbidity - 1), (math.degrees(eta) - 2.0) / 3.0)
+              for k in ("sun_irradiance", "sky_irradiance")]
+    total = (by_eta[0] + by_eta[1]).astype(F32)
+    return total if np.any(total != 0) else total + F32(1)
 
 
 def sky_probability(turbidity: float, eta: float, sky_scale: float, sun_scale: float):
@@ -271,29 +318,44 @@ def eval_sky(cos_theta: Float, gamma: Float, params, rad) -> Array3f:
     """The sky's radiance per channel (Hošek and Wilkie 2012, eq. 9), from the nine
     coefficients and the mean radiance of each channel (numbers, or Floats per lane)."""
     cos_gamma = dr.cos(gamma)
+    return Array3f(*(eval_sky_channel(cos_theta, gamma, cos_gamma, p, r)
+                     for p, r in zip(params, rad)))
+
+
+def eval_sky_channel(cos_theta: Float, gamma: Float, cos_gamma: Float, p, r) -> Float:
+    """One channel of :func:`eval_sky`: its nine coefficients ``p`` and mean radiance
+    ``r``, given cos γ too."""
     cos_gamma2 = dr.square(cos_gamma)
-    out = []
-    for p, r in zip(params, rad):
-        c1 = 1.0 + p[0] * dr.exp(p[1] / (cos_theta + 0.01))
-        chi = (1.0 + cos_gamma2) / dr.power(1.0 + p[8] * p[8] - 2.0 * p[8] * cos_gamma, 1.5)
-        c2 = (p[2] + p[3] * dr.exp(p[4] * gamma) + p[5] * cos_gamma2 + p[6] * chi
-              + p[7] * dr.safe_sqrt(cos_theta))
-        out.append(c1 * c2 * r)
-    return Array3f(*out)
+    c1 = 1.0 + p[0] * dr.exp(p[1] / (cos_theta + 0.01))
+    chi = (1.0 + cos_gamma2) / dr.power(1.0 + p[8] * p[8] - 2.0 * p[8] * cos_gamma, 1.5)
+    c2 = (p[2] + p[3] * dr.exp(p[4] * gamma) + p[5] * cos_gamma2 + p[6] * chi
+          + p[7] * dr.safe_sqrt(cos_theta))
+    return c1 * c2 * r
+
+
+def _sun_segment(cos_theta: Float):
+    """(segment s, x): the complex sun's elevation segment of the view direction and
+    the elevation's offset into it, as Mitsuba's ``eval_sun`` finds them."""
+    elevation = 0.5 * dr.pi - dr.acos(cos_theta)
+    pos = dr.minimum(UInt32(dr.floor(dr.cbrt(2.0 * elevation * dr.inv_pi) * SUN_SEGMENTS)),
+                     SUN_SEGMENTS - 1)
+    segment = Float(pos) / SUN_SEGMENTS
+    return pos, elevation - 0.5 * dr.pi * segment * segment * segment
+
+
+def _cos_psi(gamma: Float, sin_half_aperture: float) -> Float:
+    """cos ψ = √(1 − sin²γ / sin²α), Mitsuba's ``sun_cos_psi``."""
+    ar2 = float(1.0 / (sin_half_aperture * sin_half_aperture))
+    sin_gamma = dr.sin(gamma)
+    return dr.safe_sqrt(1.0 - ar2 * sin_gamma * sin_gamma)
 
 
 def eval_sun_complex(table: Float, cos_theta: Float, gamma: Float, sin_half_aperture: float,
                      active) -> Array3f:
     """The complex sun's RGB radiance (before scaling), the polynomial in the view
     elevation and in cos ψ of Hošek and Wilkie 2013, as Mitsuba sums it."""
-    elevation = 0.5 * dr.pi - dr.acos(cos_theta)
-    pos = dr.minimum(UInt32(dr.floor(dr.cbrt(2.0 * elevation * dr.inv_pi) * SUN_SEGMENTS)),
-                     SUN_SEGMENTS - 1)
-    segment = Float(pos) / SUN_SEGMENTS
-    x = elevation - 0.5 * dr.pi * segment * segment * segment
-    ar2 = float(1.0 / (sin_half_aperture * sin_half_aperture))
-    sin_gamma = dr.sin(gamma)
-    cos_psi = dr.safe_sqrt(1.0 - ar2 * sin_gamma * sin_gamma)
+    pos, x = _sun_segment(cos_theta)
+    cos_psi = _cos_psi(gamma, sin_half_aperture)
     base = pos * (3 * SUN_CTRL_PTS * SUN_LD_PARAMS)
     x_pow = [Float(1.0), x, x * x, x * x * x]
     psi_pow = [Float(1.0), cos_psi]
@@ -308,6 +370,101 @@ def eval_sun_complex(table: Float, cos_theta: Float, gamma: Float, sin_half_aper
                 acc += x_pow[k] * psi_pow[j] * dr.gather(Float, table, base + idx, active)
         out.append(acc)
     return dr.select(active, Array3f(*out), 0.0)
+
+
+# --- the spectral variant ---------------------------------------------------------------
+
+def albedo_spectrum(record: np.ndarray) -> np.ndarray:
+    """The albedo at the 11 tabulated wavelengths, float32, from its spectral record
+    (:mod:`gptrace.core.spectral_value`: ``scale · S(c₀ λ² + c₁ λ + c₂)``), as Mitsuba's
+    ``extract_albedo`` evaluates the texture there."""
+    from gptrace.core.srgb_model import srgb_model_eval
+    r = [float(F32(c)) for c in record[:4]]
+    lam = Float(WAVELENGTH_FIRST + WAVELENGTH_STEP * np.arange(WAVELENGTH_COUNT, dtype=F32))
+    return np.asarray(srgb_model_eval(Array3f(*r[:3]), lam) * r[3], F32)
+
+
+def spectral_channels(lam: Float):
+    """(i, i + 1, f, valid) of a wavelength λ (nm): the two tabulated channels about it
+    (i + 1 = 11 past the table at 720 nm and beyond) and the interpolation factor, as
+    Mitsuba's spectral ``eval`` finds them; ``valid``: λ within [320, 720] nm."""
+    x = (lam - WAVELENGTH_FIRST) / WAVELENGTH_STEP
+    valid = (x >= 0.0) & (x <= WAVELENGTH_COUNT - 1.0)
+    lo = UInt32(dr.maximum(dr.floor(x), 0.0))
+    return lo, lo + 1, x - Float(lo), valid
+
+
+def in_table(channel: UInt32):
+    """Whether ``channel`` is one of the 11 tabulated (a read of another is 0)."""
+    return channel < WAVELENGTH_COUNT
+
+
+def eval_sun_spectral(table: Float, channel: UInt32, cos_theta: Float, active) -> Float:
+    """The complex sun's spectral radiance in ``channel`` without its limb darkening,
+    ``Σ_{k<4} c_{s,channel,k} x^k`` (the table ``sun_rad`` at the turbidity, flat)."""
+    pos, x = _sun_segment(cos_theta)
+    base = (pos * WAVELENGTH_COUNT + channel) * SUN_CTRL_PTS
+    acc, x_pow = Float(0.0), Float(1.0)
+    for k in range(SUN_CTRL_PTS):
+        acc += x_pow * dr.gather(Float, table, base + k, active)
+        x_pow = x_pow * x
+    return dr.select(active, acc, 0.0)
+
+
+def limb_darkening(table: Float, lo: UInt32, hi: UInt32, f: Float, gamma: Float,
+                   sin_half_aperture: float, active) -> Float:
+    """The sun's spectral limb darkening ``Σ_{j<6} d_j cos^j ψ``, ``d`` the two channels'
+    coefficients (``sun_ld``, flat) interpolated by ``f`` (Mitsuba's ``compute_sun_ld``)."""
+    cos_psi = _cos_psi(gamma, sin_half_aperture)
+    acc, psi_pow = Float(0.0), Float(1.0)
+    on = [Bool(active) & in_table(ch) for ch in (lo, hi)]
+    for j in range(SUN_LD_PARAMS):
+        d = dr.lerp(dr.gather(Float, table, lo * SUN_LD_PARAMS + j, on[0]),
+                    dr.gather(Float, table, hi * SUN_LD_PARAMS + j, on[1]), f)
+        acc += psi_pow * d
+        psi_pow = psi_pow * cos_psi
+    return dr.select(active, acc, 0.0)
+
+
+def sky_table(params: np.ndarray, rad: np.ndarray) -> Float:
+    """The sky's coefficients (..., C, 9) and mean radiances (..., C) as one flat table
+    of rows of 10 (nine coefficients, then the radiance), for :func:`sky_row`."""
+    rows = np.concatenate([params, rad[..., None]], axis=-1).astype(F32)
+    return device_array(Float, rows.ravel())
+
+
+def sky_row(table: Float, row: UInt32, active) -> tuple[list[Float], Float]:
+    """(nine coefficients, mean radiance) of row ``row`` of a :func:`sky_table`."""
+    v = [dr.gather(Float, table, row * 10 + j, active) for j in range(10)]
+    return v[:9], v[9]
+
+
+def bezier_row(table: Float, channel: UInt32, eta: Float, active):
+    """(nine coefficients, mean radiance) of ``channel`` at the sun elevation η of each
+    lane, from the control points' :func:`sky_table` (6 · C rows), summed as
+    :func:`sky_coefficients_at` sums them."""
+    x = dr.minimum(dr.cbrt(2.0 * dr.inv_pi * eta), float(1 - np.finfo(F32).epsneg))
+    x_pow, x_pow_inv, scale = Float(1.0), dr.power(1.0 - x, 5), dr.rcp(1.0 - x)
+    out = [Float(0.0)] * 10
+    for k, coef in enumerate((1, 5, 10, 10, 5, 1)):
+        w = coef * x_pow * x_pow_inv
+        row = sky_row(table, channel + k * WAVELENGTH_COUNT, active)
+        out = [acc + v * w for acc, v in zip(out, row[0] + [row[1]])]
+        x_pow, x_pow_inv = x_pow * x, x_pow_inv * scale
+    return out[:9], out[9]
+
+
+def texel_lookup_at(table: Float, width: int, u: Float, column: UInt32, active) -> Float:
+    """Column ``column`` (per lane) of a flat table of rows of ``width`` at u ∈ [0, 1],
+    read as :func:`texel_lookup` reads its columns."""
+    n = dr.width(table) // width
+    pos = dr.fma(u, float(n), -0.5)
+    i = dr.floor(pos)
+    w = pos - i
+    i0 = UInt32(dr.clip(i, 0, n - 1))
+    i1 = UInt32(dr.clip(i + 1.0, 0, n - 1))
+    return dr.fma(w, dr.gather(Float, table, i1 * width + column, active),
+                  (1.0 - w) * dr.gather(Float, table, i0 * width + column, active))
 
 
 def load_table(values: np.ndarray) -> Float:

@@ -29,6 +29,13 @@ at ``u = (ηs° − 2) / 86``, the table's rows at their texels' centres (half a
 ``sunsky``'s lookups, which Mitsuba's fixed sun does not take through a texture).
 Sampling is ``sunsky``'s with these: the sky's mixture with that probability, else the
 sun's cone.
+
+Spectral variant: ``sunsky``'s spectral model with these lookups of the spectral tables,
+and two departures of Mitsuba's plugin kept: a light path's wavelengths are uniform on
+[360, 720] nm (1 / density 360 nm); and the uniform sun (not the complex one, nor the
+sky) is not black past 720 nm on a lane with any of its four wavelengths in the table:
+Mitsuba reads the irradiance there of all 11 channels and 0 for a 12th, so that between
+720 and 760 nm the sun is the 720 nm channel's times (760 − λ) / 40.
 """
 from __future__ import annotations
 
@@ -36,7 +43,8 @@ import math
 
 import numpy as np
 
-from gptrace.backend import Array3f, Float, Int32, dr
+from gptrace.backend import Array3f, Array4f, Float, Int32, dr
+from gptrace.core.spectrum import CIE_MAX, CIE_MIN
 from gptrace.plugin import f32
 from gptrace.registry import register
 
@@ -86,7 +94,10 @@ class TimedSunskyEmitter(SunskyBase):
             raise props.error(f"the start date {'-'.join(map(str, start))} is after the "
                               f"end date {'-'.join(map(str, end))}")
         self.days = max(math.floor(F32(jd[1]) - F32(jd[0])), 1)
-        self.sky_points = model.sky_control_points(self.turbidity, self.albedo_rgb)
+        self.sky_points = model.sky_control_points(self.turbidity, self.albedo_channels,
+                                                   self.spectral)
+        if self.spectral:
+            self.sky_rows = model.sky_table(*self.sky_points)
         t = model.tables()
         luminance = [model._take(t[k], self.turbidity - 1).astype(np.float64)
                      for k in ("sky_luminance", "sun_luminance")]
@@ -94,10 +105,20 @@ class TimedSunskyEmitter(SunskyBase):
         with np.errstate(invalid="ignore", divide="ignore"):
             weight = (sky / (sky + sun)).astype(F32)
         self.sky_w_table = model.texel_columns(np.where(np.isfinite(weight), weight, 0))
-        self.irradiance_table = model.texel_columns(
-            model._take(t["sun_irradiance_rgb"], self.turbidity - 1))
+        if self.spectral:
+            self.irradiance_rows = model.load_table(
+                model._take(model.spectral_tables()["sun_irradiance"], self.turbidity - 1))
+        else:
+            self.irradiance_table = model.texel_columns(
+                model._take(t["sun_irradiance_rgb"], self.turbidity - 1))
         self.mixture_table = model.texel_columns(
             model._take(np.moveaxis(t["sampling_weights"], 1, 0), self.turbidity - 1))
+
+    def wavelength_sample(self, u, active):
+        # Mitsuba's timed_sunsky: uniform over the tables' range within the CIE's,
+        # [360, 720] nm.
+        lo, hi = max(CIE_MIN, model.WAVELENGTH_FIRST), min(CIE_MAX, model.WAVELENGTH_LAST)
+        return lo + (hi - lo) * u, dr.zeros(Array4f, dr.width(u[0])) + (hi - lo)
 
     def sun_angles(self, time) -> tuple[Float, Float]:
         """(θs, φs) per lane at the paths' times."""
@@ -115,9 +136,24 @@ class TimedSunskyEmitter(SunskyBase):
         degrees = eta * (180 / math.pi)
         u = ((degrees - 2.0) / 3.0) / 30.0
         sky_w = model.texel_lookup(self.sky_w_table, u)[0]
-        irradiance = model.texel_lookup(self.irradiance_table, u)
         mixture = model.texel_lookup(self.mixture_table, (degrees - 2.0) / 86.0)
         up = theta <= 0.5 * dr.pi
+        if self.spectral:
+            solid_angle = float(self.sun_solid_angle)
+
+            def sun_at(ch, _, lane_lit):
+                # Mitsuba's timed_sunsky reads the irradiance of every channel where any
+                # of the lane's wavelengths is in the table, and it is 0 in no other
+                # channel than the 12th: past 720 nm (to 760 nm) the uniform sun is the
+                # last channel's fading linearly to 0 (its complex sun and sky are 0).
+                lit = lane_lit & model.in_table(ch)
+                return model.texel_lookup_at(self.irradiance_rows, model.WAVELENGTH_COUNT,
+                                             u, ch, lit) / solid_angle
+            return SunState(model.sph_dir(theta, phi), phi, up, None, None,
+                            dr.select(sky_w == 0, 1.0, sky_w), tuple(mixture),
+                            lambda ch, on: model.bezier_row(self.sky_rows, ch, eta, on),
+                            sun_at)
+        irradiance = model.texel_lookup(self.irradiance_table, u)
         return SunState(model.sph_dir(theta, phi), phi, up,
                         model.sky_coefficients_at(*self.sky_points, eta),
                         Array3f(*irradiance) / float(self.sun_solid_angle),

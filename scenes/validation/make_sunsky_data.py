@@ -1,12 +1,15 @@
-"""Write the Hošek–Wilkie sky and sun tables that ``sunsky`` reads into
-``gptrace/lights/data/sunsky_rgb.npz`` (run from anywhere, with Mitsuba 3.9.1 installed).
+"""Write the Hošek–Wilkie sky and sun tables that ``sunsky`` and ``timed_sunsky`` read
+into ``gptrace/lights/data/sunsky_rgb.npz`` (the RGB variant's) and
+``sunsky_spectral.npz`` (the spectral variant's; run from anywhere, with Mitsuba 3.9.1
+installed).
 
 The source is the pair of tensor files that Mitsuba 3.9.1 ships in its package folder
 ``data/sunsky/`` (:mod:`gptrace.readers.tensor_file` reads them; the package is found,
 not imported): ``sunsky_datasets.bin``, the fitted coefficients of Hošek and Wilkie 2012
 (sky) and 2013 (sun), and ``sampling_data.bin``, the sampling tables Mitsuba fitted to
-them. Only what Mitsuba's RGB variants use is kept, as float32, the precision Mitsuba
-loads every table in (``load_field`` converts to its ``TensorXf``):
+them. Only what Mitsuba's RGB and spectral variants use is kept, as float32, the
+precision Mitsuba loads every table in (``load_field`` converts to its ``TensorXf``).
+RGB:
 
 - ``sky_params`` (turbidity 10, albedo 2, Bézier control point 6, channel 3, 9) and
   ``sky_rad`` (10, 2, 6, 3): ``sky_params_rgb`` and ``sky_rad_rgb``;
@@ -21,6 +24,16 @@ loads every table in (``load_field`` converts to its ``TensorXf``):
   Mitsuba's non-``complex_sun`` radiance to 1e-7);
 - ``sky_luminance``, ``sun_luminance`` (10, 30): ``Σ ȳ(λᵢ) E(λᵢ)`` of ``sky_irradiance``
   and ``sun_irradiance``, whose ratio sets the probability of sampling the sky.
+
+Spectral, at the 11 wavelengths 320, 360, ..., 720 nm (the sampling tables are the RGB
+file's; Mitsuba samples alike in both variants):
+
+- ``sky_params`` (10, 2, 6, 11, 9) and ``sky_rad`` (10, 2, 6, 11): ``sky_params_spec``
+  and ``sky_rad_spec``;
+- ``sun_rad`` (10, 45, 11, 4): ``sun_rad_spec``, the sun's polynomial without its limb
+  darkening, and ``sun_ld`` (11, 6): ``sun_ld_spec``, the darkening's polynomial in cos ψ;
+- ``sun_irradiance``, ``sky_irradiance`` (10, 30, 11): the sun's and the sky's
+  irradiance, unconverted (``sunsky`` draws a light path's wavelengths by their sum).
 
 The data are © 2012–2013 Lukáš Hošek and Alexander Wilkie under the 3-clause BSD
 licence, whose notice is written next to them (``LICENSE-hosek-wilkie``).
@@ -65,10 +78,25 @@ def tables(src: Path) -> dict[str, np.ndarray]:
     }
 
 
+#: The spectral file's tables: (its name, the source file's, the field there).
+SPECTRAL = [("sky_params", "sunsky_datasets.bin", "sky_params_spec"),
+            ("sky_rad", "sunsky_datasets.bin", "sky_rad_spec"),
+            ("sun_rad", "sunsky_datasets.bin", "sun_rad_spec"),
+            ("sun_ld", "sunsky_datasets.bin", "sun_ld_spec"),
+            ("sun_irradiance", "sampling_data.bin", "sun_irradiance"),
+            ("sky_irradiance", "sampling_data.bin", "sky_irradiance")]
+
+
+def spectral_tables(src: Path) -> dict[str, np.ndarray]:
+    files = {f: read_tensor_file(src / f) for f in {f for _, f, _ in SPECTRAL}}
+    return {name: files[f][field].astype(np.float32) for name, f, field in SPECTRAL}
+
+
 def main() -> None:
     src = mitsuba_data()
     OUT.mkdir(exist_ok=True)
     np.savez_compressed(OUT / "sunsky_rgb.npz", **tables(src))
+    np.savez_compressed(OUT / "sunsky_spectral.npz", **spectral_tables(src))
     shutil.copyfile(src / "LICENSE", OUT / "LICENSE-hosek-wilkie")
 
 
