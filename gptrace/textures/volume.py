@@ -30,6 +30,7 @@ from gptrace.registry import register
 from gptrace.volumes.constvolume import ConstVolume
 from gptrace.volumes.volume import check_channels
 
+from .mean import texture_mean
 from .texture import Texture
 
 
@@ -57,10 +58,6 @@ class VolumeTexture(Texture):
     def _constant_single(volume: ConstVolume) -> float:
         """Mitsuba's ``eval_1`` of a constant volume in spectral (its value's mean) or mono
         (the luminance)."""
-        if variant.is_mono():
-            return variant.mono_value(volume.constant)
-        # The mean Mitsuba's spectral textures give (a gptrace texture's mean is RGB's).
-        from gptrace.materials.plastic import texture_mean
         return float(np.float32(texture_mean(volume.texture)))
 
     def eval(self, si, active=True):
