@@ -51,7 +51,8 @@ from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
 from . import sunsky_model as model
-from .emitter import DirectionSample, Emitter, padded_bounding_sphere
+from .emitter import (DirectionSample, Emitter, is_uniform, lookup_at,
+                      padded_bounding_sphere)
 
 F32 = np.float32
 TIME_PARAMS = ("latitude", "longitude", "timezone", "year", "month", "day", "hour",
@@ -105,13 +106,18 @@ class SunskyBase(Emitter):
         if not 0.0 < self.half_aperture < 0.5 * math.pi:
             raise props.error(f"'sun_aperture' must lie in ]0, 180[ degrees (got {aperture:g})")
         self.complex_sun = props.bool("complex_sun", False)
-        if self.albedo.constant is None:
+        if not is_uniform(self.albedo):
             raise props.error("'albedo' cannot be spatially varying")
         # The albedo per channel of the model's tables: its RGB, or in the spectral
         # variant its spectrum at their 11 wavelengths (Mitsuba's extract_albedo).
         self.spectral = variant.is_spectral()
-        self.albedo_channels = (model.albedo_spectrum(self.albedo.spectral) if self.spectral
-                                else self.albedo.constant.astype(F32))
+        if self.spectral:
+            lam = Float(model.WAVELENGTH_FIRST + model.WAVELENGTH_STEP
+                        * np.arange(model.WAVELENGTH_COUNT, dtype=F32))
+            at = lookup_at(Array4f(lam, lam, lam, lam), model.WAVELENGTH_COUNT)
+            self.albedo_channels = np.asarray(self.albedo.eval(at)[0], F32)
+        else:
+            self.albedo_channels = self.albedo.constant.astype(F32)
         if np.any(self.albedo_channels < 0) or np.any(self.albedo_channels > 1):
             raise props.error(f"'albedo' must lie in [0, 1] in every channel "
                               f"(got {self.albedo_channels.tolist()})")

@@ -32,7 +32,7 @@ multiplied by ``MI_CIE_Y_NORMALIZATION``, as Mitsuba's RGB mode does.
 
 Spectral variant (Mitsuba's ``BaseSunskyEmitter::eval`` there): the same sky from the
 spectral datasets, whose 11 channels are the wavelengths λᵢ = 320, 360, ..., 720 nm,
-the albedo being the albedo's spectrum at λᵢ. A path's wavelength λ reads channels
+the albedo being the albedo's spectrum at λᵢ (a sampled one is 0 outside its range). A path's wavelength λ reads channels
 ``i = ⌊(λ − 320) / 40⌋`` and ``i + 1``: the sky is evaluated with each channel's
 coefficients and the two radiances are interpolated linearly in λ; outside
 [320, 720] nm the emitter is black. The sun is the two channels' radiance interpolated
@@ -373,16 +373,6 @@ def eval_sun_complex(table: Float, cos_theta: Float, gamma: Float, sin_half_aper
 
 
 # --- the spectral variant ---------------------------------------------------------------
-
-def albedo_spectrum(record: np.ndarray) -> np.ndarray:
-    """The albedo at the 11 tabulated wavelengths, float32, from its spectral record
-    (:mod:`gptrace.core.spectral_value`: ``scale · S(c₀ λ² + c₁ λ + c₂)``), as Mitsuba's
-    ``extract_albedo`` evaluates the texture there."""
-    from gptrace.core.srgb_model import srgb_model_eval
-    r = [float(F32(c)) for c in record[:4]]
-    lam = Float(WAVELENGTH_FIRST + WAVELENGTH_STEP * np.arange(WAVELENGTH_COUNT, dtype=F32))
-    return np.asarray(srgb_model_eval(Array3f(*r[:3]), lam) * r[3], F32)
-
 
 def spectral_channels(lam: Float):
     """(i, i + 1, f, valid) of a wavelength λ (nm): the two tabulated channels about it

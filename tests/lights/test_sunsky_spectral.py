@@ -25,14 +25,16 @@ from ..spectral_mitsuba import mi_spectral  # noqa: F401  (fixture)
 N = 3000
 ROTATION = (rotate([0, 1, 0], 30) @ rotate([1, 0, 0], -20)).matrix
 RGB = {"type": "rgb", "value": [0.2, 0.5, 0.8]}
-SUN = [0.3, 0.5, 0.6]
+#: A sampled albedo, 0 outside 350..700 nm (at the tables' 320 and 720 nm).
+SAMPLED = {"type": "spectrum", "value": [(350.0, 0.1), (500.0, 0.6), (700.0, 0.3)]}
 SUNSKY = [
-    {"sun_direction": SUN, "turbidity": 3.7, "albedo": RGB},
+    {"sun_direction": [0.3, 0.5, 0.6], "turbidity": 3.7, "albedo": RGB},
     {"sun_direction": [0.3, 0.5, 0.1], "turbidity": 7.2, "complex_sun": True},
     {"sun_direction": [-0.2, 0.1, 0.9], "turbidity": 1.0, "albedo": 0.0, "sun_aperture": 3.0,
      "complex_sun": True, "to_world": ROTATION, "sky_scale": 0.5},
     {"year": 2023, "month": 3, "day": 21, "hour": 17.25, "latitude": 48.85,
-     "longitude": 2.35, "timezone": 1, "turbidity": 5.5, "sun_scale": 2.0},
+     "longitude": 2.35, "timezone": 1, "turbidity": 5.5, "sun_scale": 2.0,
+     "albedo": SAMPLED},
 ]
 TIMED = [
     {"turbidity": 6.5, "complex_sun": True, "sun_aperture": 3.0, "to_world": ROTATION},
