@@ -30,6 +30,15 @@ emitters, 2 adds direct light), ``rr_depth`` (default 5: Russian roulette once t
 has more vertices than that; survival ``min(max(α) η², 0.95)``), ``hide_emitters``
 (default false), ``samples_per_pass`` (accepted; gptrace's passes are its own).
 
+Variants, as Mitsuba's ``ptracer`` in each: in the spectral variant every light path
+draws its four wavelengths from its emitter's emission (``sample_ray``: the emitter
+table's pick number reused, shifted to four, through the emission's
+``sample_spectrum``, :func:`gptrace.lights.emitter.sample_emission`; an envmap's from
+its D65 illuminant) and carries ``Le / p(λ)`` for ``Le``; a visible emitter's point
+draws them after the camera's sample, from the emission there
+(``Emitter.sample_wavelengths``). The splats become linear sRGB at the path's
+wavelengths (``SplatBlock.put``). The mono variant is the RGB one on luminance values.
+
 Scope, as Mitsuba's: every emitter with a ``sample_ray`` (point, spot, directional,
 area, constant, envmap, projector, directionalarea; one without is refused), every BSDF,
 and every sensor with a ``sample_direction`` (perspective, thinlens, and a batch of
@@ -54,8 +63,9 @@ the two differ in expectation: its normal-mapped panel shows stripes against Mit
 from __future__ import annotations
 
 from gptrace.backend import Bool, Float, UInt32, dr
+from gptrace.core import variant
 from gptrace.core.ray import spawn_ray_to
-from gptrace.lights.emitter import Emitter
+from gptrace.lights.emitter import Emitter, is_uniform
 from gptrace.materials.bsdf import importance_transport
 from gptrace.registry import register
 from gptrace.textures.bitmap import Bitmap
@@ -65,6 +75,7 @@ from .common import Integrator, path_options, russian_roulette
 
 @register("integrator", "ptracer")
 class ParticleTracerIntegrator(Integrator):
+    variants = ("rgb", "spectral", "mono")
     #: Its passes splat to the film (gptrace/render/loop.py's ``_trace_splats``).
     splats = True
 
@@ -94,7 +105,7 @@ class ParticleTracerIntegrator(Integrator):
                                  "(no sample_ray)")
             for name, p in e.PARAMS.items():
                 t = getattr(e, name, None) if p.declared_as() == "texture" else None
-                if t is not None and t.constant is None and not isinstance(t, Bitmap):
+                if t is not None and not is_uniform(t) and not isinstance(t, Bitmap):
                     raise ValueError(
                         f"ptracer: emitter '{e.name}': its '{name}' is a {t.name} "
                         "texture, which Mitsuba's ptracer cannot sample light from "
@@ -127,7 +138,7 @@ class ParticleTracerIntegrator(Integrator):
         wi_dot_n, wo_dot_n = dr.dot(si.n, si.to_world(si.wi)), dr.dot(si.n, ds.d)
         active &= (wi_dot_n * si.wi.z > 0) & (wo_dot_n * wo.z > 0)
         correction = dr.abs(si.wi.z * wo_dot_n / (wo.z * wi_dot_n))
-        block.put(pos, weight * f * correction * sensor_weight, active)
+        block.put(pos, weight * f * correction * sensor_weight, active, si.wavelengths)
 
     def sample_splats(self, scene, sampler, block):
         """Trace one light path per lane, splatting every connection to ``block``; BSDFs
@@ -146,15 +157,20 @@ class ParticleTracerIntegrator(Integrator):
         # position, Le We / p_ω (its p_A = p_ω / d²). Delta lights: none.
         if dr.hint(not self.hide_emitters, mode="scalar"):
             time = scene.camera.draw_time(sampler)   # Mitsuba's first draw
-            p, n_e, Le, surface = scene.emitters.sample_visible(
-                sampler.next_1d(), sampler.next_2d(), self.camera_position(scene.camera),
-                time=time)
+            u_pick, u_point = sampler.next_1d(), sampler.next_2d()
             u = self.sensor_sample(scene, sampler)
+            # The spectral variant's wavelengths: drawn from the emitter's emission at
+            # the point, after the sensor's sample (Mitsuba's sample_wavelengths).
+            wavelength_u = sampler.next_1d() if variant.is_spectral() else None
+            p, n_e, Le, surface, *lam = scene.emitters.sample_visible(
+                u_pick, u_point, self.camera_position(scene.camera), time=time,
+                wavelength_u=wavelength_u)
             ds, pos, sensor_weight = scene.camera.sample_direction(p, u)
             cos_theta = dr.dot(n_e, ds.d)   # one-sided: the emitter must face the camera
             seen = (ds.pdf > 0) & (cos_theta > 0) & dr.any(Le != 0)
             seen &= ~scene.ray_test(spawn_ray_to(p, n_e, ds.p), seen)
-            block.put(pos, Le * dr.select(surface, cos_theta, 1.0) * sensor_weight, seen)
+            block.put(pos, Le * dr.select(surface, cos_theta, 1.0) * sensor_weight, seen,
+                      lam[0] if lam else None)
 
         # --------------------- Configure loop state ----------------------
         time = scene.camera.draw_time(sampler)   # Mitsuba's first draw

@@ -118,6 +118,36 @@ def sample_shifted(u) -> Array4f:
     return Array4f(*out)
 
 
+def sample_uniform_spectrum(u):
+    """``(λ, 1 / p(λ))`` for uniform ``u`` in [0, 1], elementwise: λ uniform on
+    [360, 830] nm, the strategy of Mitsuba's ``uniform`` spectrum, ``d65`` with a colour
+    and ``bitmap`` (``MI_CIE_MIN + (MI_CIE_MAX - MI_CIE_MIN) u``, weight 470 nm)."""
+    u = _samples(u)
+    return CIE_MIN + (CIE_MAX - CIE_MIN) * u, CIE_MAX - CIE_MIN
+
+
+def sample_record(coeff_scale: Array4f, illuminant, d65, u: Array4f, active=True):
+    """``(wavelengths, weight)`` drawn from the emission of a constant's record
+    (:mod:`gptrace.core.spectral_value`, ``coeff_scale`` its first four numbers, per
+    lane) at the four numbers ``u``: ``weight`` is the spectrum at λ over λ's density,
+    as Mitsuba's ``Texture::sample_spectrum`` returns it. A ``d65`` without a colour
+    (``c₂ = +∞`` and the illuminant flag: Mitsuba's ``regular`` spectrum of the D65
+    table) is sampled by the D65 distribution ``d65`` (weight ``scale`` times its
+    integral); every other record uniformly (``src/spectra/d65.cpp`` with a colour,
+    ``uniform.cpp``: weight its value times 470 nm)."""
+    # Imported here: spectral_value imports this module (through srgb_model).
+    from gptrace.core.spectral_value import eval_record
+    lam, width = sample_uniform_spectrum(u)
+    weight = eval_record(coeff_scale, illuminant, d65, lam, active) * width
+    if d65 is None:
+        return lam, weight
+    plain = (Float(illuminant) > 0.5) & dr.isinf(coeff_scale[2]) & (coeff_scale[2] > 0)
+    lam_d65 = Array4f(*(d65.sample(u[i], active & plain)
+                        for i in range(WAVELENGTH_SAMPLES)))
+    return (dr.select(plain, lam_d65, lam),
+            dr.select(plain, coeff_scale[3] * float(d65.integral), weight))
+
+
 def sample_wavelengths(u):
     """A path's ``(wavelengths, weights)``, two ``Array4f``, from one uniform ``u`` per
     lane: Mitsuba's ``sample_wavelength`` (the sensor's ``sample_wavelengths``)."""

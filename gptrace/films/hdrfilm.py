@@ -35,6 +35,7 @@ from gptrace.backend import Array2f, Array3f, Array4f, Bool, Float, Float64, Int
 from gptrace import limits
 from gptrace.core import variant
 from gptrace.core.color import SRGB_TO_XYZ, luminance
+from gptrace.core.wavelengths import spectrum_to_srgb
 from gptrace.filters.box import BoxFilter
 from gptrace.plugin import Plugin
 from gptrace.registry import register
@@ -276,11 +277,17 @@ class SplatBlock:
         W, H = film.crop_size
         self.sums = dr.zeros(Int64, W * H * 3)
 
-    def put(self, pos: Array2f, value: Array3f, active=True) -> None:
+    def put(self, pos: Array2f, value, active=True, wavelengths=None) -> None:
         """Splat ``value`` (radiance, recorded as the film's pixel format says) at image
-        position ``pos``."""
+        position ``pos``: linear sRGB, or a spectrum of the variant's, which becomes
+        linear sRGB as Mitsuba's ``ImageBlock::put`` turns it (a spectral one at its
+        ``wavelengths`` by ``spectrum_to_srgb``, a mono one the grey ``(L, L, L)``)."""
         film, f = self.film, self.film.rfilter
         W, H = film.crop_size
+        if variant.is_spectral():
+            value = spectrum_to_srgb(value, wavelengths)
+        elif variant.is_mono():
+            value = Array3f(value.x, value.x, value.x)
         v = film.record(Array3f(value))
         q = [Int64(dr.round(dr.clip(c, -SPLAT_MAX, SPLAT_MAX) * SPLAT_SCALE))
              for c in (v.x, v.y, v.z)]

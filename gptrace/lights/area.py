@@ -35,16 +35,17 @@ class AreaLight(ShapeEmitter):
         ok = active & front & (pdf > 0)
         return ds, dr.select(ok, Le / pdf, 0.0)
 
-    def sample_position(self, u, active=True):
+    def sample_position(self, u, active=True, wavelength_u=None):
         # Mitsuba's area.cpp: the shape's point by area, weight 1 / pdf_A (times Le).
-        return self.point_by_area(u, active)
+        return self.point_by_area(u, active, wavelength_u)
 
-    def sample_ray(self, u_pos, u_dir, active=True):
+    def sample_ray(self, u_pos, u_dir, active=True, wavelength_u=None):
         # Mitsuba's area.cpp: a point by area, then a cosine-weighted direction about its
-        # normal (pdf_ω = cos θ / π), so the weight Le cos θ / (pdf_A pdf_ω) = π Le / pdf_A.
-        p, n, weight = self.sample_position(u_pos, active)
+        # normal (pdf_ω = cos θ / π), so the weight Le cos θ / (pdf_A pdf_ω) = π Le / pdf_A;
+        # in the spectral variant Le / p(λ) at wavelengths drawn from the radiance there.
+        p, n, weight, *lam = self.sample_position(u_pos, active, wavelength_u)
         d = Frame.from_normal(n).to_world(square_to_cosine_hemisphere(u_dir))
-        return spawn_ray(p, n, d), weight * dr.pi
+        return spawn_ray(p, n, d, wavelengths=lam[0] if lam else None), weight * dr.pi
 
     def pdf_direction(self, ref, si, active=True):
         # As sample_direction, one-sided: 0 where ref sees the back of the light.

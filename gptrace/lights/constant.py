@@ -23,7 +23,8 @@ from gptrace.plugin import vector
 from gptrace.registry import register
 
 from .emitter import (Emitter, direction_sample, is_uniform, lookup_at,
-                      padded_bounding_sphere)
+                      padded_bounding_sphere, path_emission,
+                      sample_emission)
 
 
 @register("emitter", "constant")
@@ -64,14 +65,19 @@ class ConstantLight(Emitter):
     def pdf_direction(self, ref, si, active=True):
         return dr.select(Bool(active) & ~si.valid, square_to_uniform_sphere_pdf(si.wi), 0.0)
 
-    def sample_ray(self, u_pos, u_dir, active=True):
+    def sample_wavelengths(self, si, wavelength_u, active=True):
+        return sample_emission(self.radiance, si, wavelength_u, active)
+
+    def sample_ray(self, u_pos, u_dir, active=True, wavelength_u=None):
         # Mitsuba's constant.cpp: a uniform point of the sphere, a cosine-weighted
-        # direction about its inward normal.
+        # direction about its inward normal; in the spectral variant Le / p(λ), the
+        # wavelengths drawn from the radiance.
         center, radius = self.ray_sphere
         v0 = square_to_uniform_sphere(u_pos)
         o = dr.fma(v0, radius, vector(center))
         d = Frame.from_normal(-v0).to_world(square_to_cosine_hemisphere(u_dir))
         r = np.float32(radius)
-        Le = self.radiance.eval(None, active)
+        ray = Ray(o, d, Float(LARGEST))
+        Le = path_emission(self.radiance, ray, active, wavelength_u)
         weight = Le * float(np.float32(4.0 * np.pi * r * r) * np.float32(np.pi))
-        return Ray(o, d, Float(LARGEST)), dr.select(Bool(active), weight, 0.0)
+        return ray, dr.select(Bool(active), weight, 0.0)

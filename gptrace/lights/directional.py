@@ -30,7 +30,7 @@ from gptrace.plugin import vector
 from gptrace.registry import register
 
 from .emitter import (DeltaEmitter, DirectionSample, is_uniform, lookup_at,
-                      padded_bounding_sphere)
+                      padded_bounding_sphere, path_emission)
 
 
 @register("emitter", "directional")
@@ -90,14 +90,16 @@ class DirectionalLight(DeltaEmitter):
         E = self.irradiance.eval(lookup_at(ref.wavelengths, width), active)
         return ds, dr.select(Bool(active), E, 0.0)
 
-    def sample_ray(self, u_pos, u_dir, active=True):
+    def sample_ray(self, u_pos, u_dir, active=True, wavelength_u=None):
         # Mitsuba's directional.cpp: from a point of the disk of the bounding sphere's
         # radius through its centre, normal to the beam, moved back by the radius; weight
-        # E π R² (the disk's area).
+        # E π R² (the disk's area); in the spectral variant E / p(λ) π R², the
+        # wavelengths drawn from the irradiance.
         offset = square_to_uniform_disk_concentric(u_pos)
         d = dr.zeros(Array3f, dr.width(offset.x)) + vector(self.direction)
         perp = vector(self.axis_x) * offset.x + vector(self.axis_y) * offset.y
         o = dr.fma(perp - d, self.bsphere_radius, vector(self.bsphere_center))
-        E = self.irradiance.eval(None, active)
+        ray = Ray(o, d, Float(LARGEST))
+        E = path_emission(self.irradiance, ray, active, wavelength_u)
         weight = E * float(np.float32(math.pi * np.float32(self.bsphere_radius) ** 2))
-        return Ray(o, d, Float(LARGEST)), dr.select(Bool(active), weight, 0.0)
+        return ray, dr.select(Bool(active), weight, 0.0)

@@ -42,6 +42,6 @@ class DirectionalAreaLight(ShapeEmitter, DeltaEmitter):
         width = dr.width(ref.p)
         return dr.zeros(DirectionSample, width), dr.zeros(variant.spectrum_type(), width)
 
-    def sample_ray(self, u_pos, u_dir, active=True):
-        p, n, weight = self.point_by_area(u_pos, active)
-        return spawn_ray(p, n, n), weight
+    def sample_ray(self, u_pos, u_dir, active=True, wavelength_u=None):
+        p, n, weight, *lam = self.point_by_area(u_pos, active, wavelength_u)
+        return spawn_ray(p, n, n, wavelengths=lam[0] if lam else None), weight

@@ -18,10 +18,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from gptrace import param
-from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.backend import (Array2f, Array3f, Array4f, Bool, Float, Int32, UInt32,
+                             device_array, dr)
 from gptrace.core import variant
 from gptrace.core.interaction import Interaction, SurfaceInteraction
 from gptrace.core.ray import RAY_EPSILON, Ray
+from gptrace.core.wavelengths import sample_record, sample_shifted
+from gptrace.param import GatheredTexture
 from gptrace.plugin import Plugin, PluginTable
 
 
@@ -61,8 +64,44 @@ def lookup_at(wavelengths, width: int, p=None, uv=None) -> SurfaceInteraction:
         si.p = p
     if uv is not None:
         si.uv = uv
-    si.wavelengths = wavelengths
+    if wavelengths is not None:
+        si.wavelengths = wavelengths
     return si
+
+
+def sample_emission(texture, si, wavelength_u, active=True):
+    """``(wavelengths, Le / p(λ))``: a light path's wavelengths drawn from the emission
+    ``texture`` at ``si`` with one uniform number per lane, shifted to four
+    (``math::sample_shifted``) as Mitsuba's emitters pass it to
+    ``Texture::sample_spectrum``; a group's texture (a ``GatheredTexture``) samples
+    each lane's own constant, sampled spectrum or texture."""
+    u = sample_shifted(wavelength_u)
+    if not isinstance(texture, GatheredTexture):
+        return texture.sample_spectrum(si, u, active)
+    active, slot = Bool(active), texture.slot
+    records, illuminant, d65 = texture.spectral[:3]
+    lam, weight = sample_record(dr.gather(Array4f, records, slot, active),
+                                dr.gather(Float, illuminant, slot, active), d65, u, active)
+    for table in texture.tables:
+        here = table.holds(slot, active)
+        lam_k, weight_k = table.sample_spectrum(slot, u, here)
+        lam, weight = dr.select(here, lam_k, lam), dr.select(here, weight_k, weight)
+    for k, t in texture.varying:
+        here = active & (slot == k)
+        lam_k, weight_k = t.sample_spectrum(si, u, here)
+        lam, weight = dr.select(here, lam_k, lam), dr.select(here, weight_k, weight)
+    return lam, weight
+
+
+def path_emission(texture, ray: Ray, active=True, wavelength_u=None):
+    """What a light path's ``ray`` starts with from the emission ``texture``, the same
+    everywhere: its value, or with ``wavelength_u`` (the spectral variant) ``Le / p(λ)``
+    at wavelengths drawn from it (:func:`sample_emission`), which the ray then carries."""
+    if wavelength_u is None:
+        return texture.eval(None, active)
+    si = lookup_at(None, dr.width(ray.o.x), ray.o)
+    ray.wavelengths, value = sample_emission(texture, si, wavelength_u, active)
+    return value
 
 
 def direction_sample(ref_p: Array3f, p: Array3f, pdf: Float, delta: bool) -> DirectionSample:
@@ -104,15 +143,27 @@ class Emitter(Plugin):
     def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
         raise NotImplementedError
 
-    def sample_position(self, u: Array2f, active=True):
+    def sample_position(self, u: Array2f, active=True, wavelength_u=None):
         """(p, n, Le / pdf_A): a point on the emitter by area, for a light tracer's
-        emitters seen by the camera (Mitsuba's ``sample_position`` times its radiance)."""
+        emitters seen by the camera (Mitsuba's ``sample_position`` times its radiance).
+        With ``wavelength_u`` (the spectral variant), (p, n, Le / (pdf_A p(λ)),
+        wavelengths): the wavelengths drawn from the emission there
+        (:meth:`sample_wavelengths`)."""
         raise NotImplementedError(f"emitter '{self.name}' cannot start light paths "
                                   "(sample_position) in gptrace")
 
-    def sample_ray(self, u_pos: Array2f, u_dir: Array2f, active=True):
+    def sample_wavelengths(self, si: SurfaceInteraction, wavelength_u: Float, active=True):
+        """``(wavelengths, Le / p(λ))`` of the light leaving the emitter point ``si``
+        (for an environment, towards ``-si.wi``), drawn from its emission spectrum
+        (Mitsuba's ``Emitter::sample_wavelengths``)."""
+        raise NotImplementedError(f"emitter '{self.name}' cannot draw wavelengths in "
+                                  "gptrace")
+
+    def sample_ray(self, u_pos: Array2f, u_dir: Array2f, active=True, wavelength_u=None):
         """(Ray, Le cos θ / (pdf_A pdf_ω)): a ray leaving the emitter, for a light tracer
-        (Mitsuba's ``sample_ray``, its position sample first)."""
+        (Mitsuba's ``sample_ray``, its position sample first). With ``wavelength_u``
+        (the spectral variant) the ray carries wavelengths drawn from the emission, and
+        the weight is divided by their density."""
         raise NotImplementedError(f"emitter '{self.name}' cannot start light paths "
                                   "(sample_ray) in gptrace")
 
@@ -130,11 +181,12 @@ class DeltaEmitter(Emitter):
     def pdf_direction(self, ref: Interaction, si: SurfaceInteraction, active=True) -> Float:
         return Float(0.0)
 
-    def sample_position(self, u: Array2f, active=True):
+    def sample_position(self, u: Array2f, active=True, wavelength_u=None):
         # A light tracer's camera never sees a delta light (Mitsuba's ptracer skips them).
         width = dr.width(u.x)
-        return (dr.zeros(Array3f, width), dr.zeros(Array3f, width),
-                dr.zeros(variant.spectrum_type(), width))
+        out = (dr.zeros(Array3f, width), dr.zeros(Array3f, width),
+               dr.zeros(variant.spectrum_type(), width))
+        return out if wavelength_u is None else out + (dr.zeros(Array4f, width),)
 
 
 class ShapeEmitter(Emitter):
@@ -165,12 +217,21 @@ class ShapeEmitter(Emitter):
             si.wavelengths = wavelengths
         return self.radiance.eval(si, active)
 
-    def point_by_area(self, u, active=True):
-        """(p, n, Le / pdf_A): a point of the shape as it samples one by area."""
+    def point_by_area(self, u, active=True, wavelength_u=None):
+        """(p, n, Le / pdf_A): a point of the shape as it samples one by area; with
+        ``wavelength_u``, (p, n, Le / (pdf_A p(λ)), wavelengths), the wavelengths drawn
+        from the radiance there (:meth:`sample_wavelengths`)."""
         active = Bool(active)
         p, n, uv, pdf = self.shapes.sample_position(self.shape, u, active)
         ok = active & (pdf > 0)
-        return p, n, dr.select(ok, self._radiance_at(p, uv, ok) / pdf, 0.0)
+        if wavelength_u is None:
+            return p, n, dr.select(ok, self._radiance_at(p, uv, ok) / pdf, 0.0)
+        lam, weight = self.sample_wavelengths(lookup_at(None, dr.width(p), p, uv),
+                                              wavelength_u, ok)
+        return p, n, dr.select(ok, weight / pdf, 0.0), lam
+
+    def sample_wavelengths(self, si, wavelength_u, active=True):
+        return sample_emission(self.radiance, si, wavelength_u, active)
 
 
 class EmitterTable:
@@ -257,32 +318,47 @@ class EmitterTable:
         index = dr.minimum(UInt32(u * float(self.count)), self.count - 1)
         return index, u * float(self.count) - Float(index)
 
-    def sample_visible(self, u_pick: Float, u: Array2f, ref_p, active=True, time=0.0):
+    def sample_visible(self, u_pick: Float, u: Array2f, ref_p, active=True, time=0.0,
+                       wavelength_u=None):
         """Pick an emitter uniformly, then a point of it for a light tracer's camera to
         see (Mitsuba's ``ptracer``): on a shape by area (:meth:`Emitter.sample_position`),
         of the environment towards a direction drawn from ``ref_p`` (the sensor's
         position) by ``sample_direction``, its weight ``Le / pdf_ω`` times the squared
         distance (per unit area of the far sphere, whose normal faces ``ref_p``); none of
         a delta light; all at the path's ``time``. (p, n, weight / pmf, whether p lies
-        on a surface.)"""
+        on a surface.) With ``wavelength_u`` (the spectral variant), the wavelengths
+        drawn from the emission at that point as well, the weight divided by their
+        density in place of the radiance, as Mitsuba's ptracer weighs its
+        ``sample_wavelengths`` (p, n, weight / pmf, surface, wavelengths)."""
         width = dr.width(u.x)
         active = Bool(active)
         index, _ = self._pick(u_pick)
         ref = Interaction(p=dr.zeros(Array3f, width) + Array3f(*map(float, ref_p)),
                           n=dr.zeros(Array3f, width), time=dr.zeros(Float, width) + time)
+        spectral = wavelength_u is not None
+        if spectral:
+            ref.wavelengths = dr.zeros(Array4f, width)   # no radiance is read there
 
         def one(e, here):
             if e.environment:
                 ds, weight = e.sample_direction(ref, u, here)
-                return ds.p, -ds.d, weight * dr.square(ds.dist), dr.zeros(Bool, width)
-            p, n, weight = e.sample_position(u, here)
-            return p, n, weight, dr.full(Bool, True, width)
+                if not spectral:
+                    return ds.p, -ds.d, weight * dr.square(ds.dist), dr.zeros(Bool, width)
+                si = lookup_at(None, width, ds.p)
+                si.wi = -ds.d
+                lam, weight = e.sample_wavelengths(si, wavelength_u, here)
+                weight = dr.select(ds.pdf > 0, weight * dr.square(ds.dist) / ds.pdf, 0.0)
+                return ds.p, -ds.d, weight, dr.zeros(Bool, width), lam
+            out = e.sample_position(u, here, wavelength_u) if spectral else \
+                e.sample_position(u, here)
+            return out[:3] + (dr.full(Bool, True, width),) + out[3:]
 
-        p, n, weight, surface = self.table.dispatch(
-            index, active, one, (dr.zeros(Array3f, width), dr.zeros(Array3f, width),
-                                 dr.zeros(variant.spectrum_type(), width),
-                                 dr.zeros(Bool, width)))
-        return p, n, weight / self.pmf, surface
+        default = (dr.zeros(Array3f, width), dr.zeros(Array3f, width),
+                   dr.zeros(variant.spectrum_type(), width), dr.zeros(Bool, width))
+        if spectral:
+            default += (dr.zeros(Array4f, width),)
+        out = self.table.dispatch(index, active, one, default)
+        return (out[0], out[1], out[2] / self.pmf) + tuple(out[3:])
 
     def sample_ray(self, u_pick: Float, u_pos: Array2f, u_dir: Array2f, active=True,
                    time=0.0):
@@ -290,12 +366,15 @@ class EmitterTable:
         (Ray, its weight / pmf)."""
         width = dr.width(u_pos.x)
         active = Bool(active)
-        index, _ = self._pick(u_pick)
+        index, u_reused = self._pick(u_pick)
+        # The spectral variant's wavelengths: the pick's number reused (Mitsuba's
+        # sample_emitter_ray passes it to the emitter's sample_ray).
+        extra = {"wavelength_u": u_reused} if variant.is_spectral() else {}
 
         def one(e, here):
             if e.timed:
-                return e.sample_ray(u_pos, u_dir, here, time=time)
-            return e.sample_ray(u_pos, u_dir, here)
+                return e.sample_ray(u_pos, u_dir, here, time=time, **extra)
+            return e.sample_ray(u_pos, u_dir, here, **extra)
         ray, weight = self.table.dispatch(index, active, one,
                                           (dr.zeros(Ray, width),
                                            dr.zeros(variant.spectrum_type(), width)))

@@ -41,6 +41,7 @@ from gptrace.backend import (NAME, Array1f, Array2f, Array3f, Array4f, Bool, Flo
 from gptrace.core import spectral_value, variant
 from gptrace.core.frame import Frame
 from gptrace.core.ray import LARGEST, Ray
+from gptrace.core.wavelengths import sample_shifted
 from gptrace.core.warp import square_to_uniform_disk_concentric
 from gptrace.plugin import vector
 from gptrace.core.color import LUMINANCE, luminance
@@ -261,17 +262,19 @@ class EnvironmentMap(Emitter):
     def _apply(m: np.ndarray, v: Array3f) -> Array3f:
         return Array3f(*(dr.dot(vector(row), v) for row in m))
 
-    def _radiance(self, uv: Array2f, active, wavelengths=None):
+    def _radiance(self, uv: Array2f, active, wavelengths=None, illuminant=True):
         """``scale`` times the bilinear interpolant at ``uv``: columns centred at
         ``(i + ½) / W``, rows at ``j / (H − 1)``. In the spectral variant, at
         ``wavelengths``: the texels' model spectra and their factors ``f`` interpolated
-        alike, times D65 (Mitsuba's ``eval_spectrum``)."""
+        alike, times D65 (Mitsuba's ``eval_spectrum``; without it, not ``illuminant``)."""
         w, h = self.res
         u = uv.x - dr.floor(uv.x)
         pos = Array2f((u * w + 1) / (w + 2), (uv.y * (h - 1) + 0.5) / h)
         if variant.is_spectral():
             s, (f,) = spectral_value.bilinear_spectrum(self.texture, pos, (w + 2, h),
                                                        wavelengths, active)
+            if not illuminant:
+                return s * (f * float(F32(self.scale)))
             d65 = Array4f(*(self.d65.eval_pdf(wavelengths[i], active) for i in range(4)))
             return s * (f * float(F32(self.scale))) * d65
         c = Array3f(*self.texture.eval(pos, active)[:3])
@@ -310,18 +313,35 @@ class EnvironmentMap(Emitter):
                              delta=dr.zeros(Bool, dr.width(pdf)))
         return ds, dr.select(active, self._radiance(uv, active, ref.wavelengths) / pdf, 0.0)
 
-    def sample_ray(self, u_pos, u_dir, active=True):
+    def _sample_spectrum(self, uv, wavelength_u, active):
+        """``(wavelengths, Le / p(λ))`` towards ``uv``: the wavelengths drawn from the
+        D65 illuminant (weight its integral), the texels' spectra at them (Mitsuba's
+        envmap ``sample_wavelengths``)."""
+        u = sample_shifted(wavelength_u)
+        lam = Array4f(*(self.d65.sample(u[i], active) for i in range(4)))
+        Le = self._radiance(uv, active, lam, illuminant=False)
+        return lam, Le * float(self.d65.integral)
+
+    def sample_wavelengths(self, si, wavelength_u, active=True):
+        return self._sample_spectrum(self._uv(self._apply(self.to_local, -si.wi)),
+                                     wavelength_u, active)
+
+    def sample_ray(self, u_pos, u_dir, active=True, wavelength_u=None):
         # Mitsuba's envmap.cpp: a direction as sample_direction draws it, the ray along
         # its opposite from a point of the disk of the bounding sphere's radius normal to
-        # it, one radius out; weight π R² Le / pdf_ω.
+        # it, one radius out; weight π R² Le / pdf_ω (Le / p(λ) in the spectral variant).
         uv, d, pdf, active = self._sample_uv(u_dir, active)
         offset = square_to_uniform_disk_concentric(u_pos)
         perp = Frame.from_normal(d).to_world(Array3f(offset.x, offset.y, 0.0))
         radius = self.bsphere_radius
         o = dr.fma(perp + d, radius, vector(self.bsphere_center))
         area = float(F32(math.pi) * F32(radius) * F32(radius))
-        weight = dr.select(active, self._radiance(uv, active) * (area / pdf), 0.0)
-        return Ray(o, -d, Float(LARGEST)), weight
+        ray = Ray(o, -d, Float(LARGEST))
+        if wavelength_u is None:
+            Le = self._radiance(uv, active)
+        else:
+            ray.wavelengths, Le = self._sample_spectrum(uv, wavelength_u, active)
+        return ray, dr.select(active, Le * (area / pdf), 0.0)
 
     def pdf_direction(self, ref, si, active=True):
         miss = Bool(active) & ~si.valid

@@ -13,7 +13,7 @@ from gptrace.core.warp import square_to_uniform_sphere
 from gptrace.plugin import vector
 from gptrace.registry import register
 
-from .emitter import DeltaEmitter, direction_sample, is_uniform, lookup_at
+from .emitter import DeltaEmitter, direction_sample, is_uniform, lookup_at, path_emission
 
 
 @register("emitter", "point")
@@ -38,9 +38,11 @@ class PointLight(DeltaEmitter):
         I = self.intensity.eval(lookup_at(ref.wavelengths, dr.width(ref.p)), active)
         return ds, dr.select(Bool(active), I / dr.square(ds.dist), 0.0)  # I / d²
 
-    def sample_ray(self, u_pos, u_dir, active=True):
-        # Mitsuba's point.cpp: a uniform direction (pdf 1 / 4π), weight 4π I.
+    def sample_ray(self, u_pos, u_dir, active=True, wavelength_u=None):
+        # Mitsuba's point.cpp: a uniform direction (pdf 1 / 4π), weight 4π I; in the
+        # spectral variant 4π I / p(λ), the wavelengths drawn from the intensity.
         d = square_to_uniform_sphere(u_dir)
         o = dr.zeros(Array3f, dr.width(d.x)) + vector(self.position)
-        I = self.intensity.eval(None, active)
-        return Ray(o, d, Float(LARGEST)), dr.select(Bool(active), I * (4.0 * dr.pi), 0.0)
+        ray = Ray(o, d, Float(LARGEST))
+        I = path_emission(self.intensity, ray, active, wavelength_u)
+        return ray, dr.select(Bool(active), I * (4.0 * dr.pi), 0.0)

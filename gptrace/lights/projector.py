@@ -54,13 +54,14 @@ import numpy as np
 
 from gptrace import param
 from gptrace.backend import Array2f, Array3f, Bool, Float, Int32, UInt32, device_array, dr
+from gptrace.core import spectral_value
 from gptrace.core.fov import parse_fov
 from gptrace.core.interaction import SurfaceInteraction
 from gptrace.core.ray import LARGEST, Ray
 from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
-from .emitter import DeltaEmitter, direction_sample, lookup_at
+from .emitter import DeltaEmitter, direction_sample, lookup_at, sample_emission
 
 
 @register("emitter", "projector")
@@ -127,8 +128,9 @@ class Projector(DeltaEmitter):
         return ds, dr.select(lit, E * (self.intensity / (dr.square(local.z) * cos_theta)),
                              0.0)
 
-    def sample_ray(self, u_pos, u_dir, active=True):
-        # Mitsuba's projector.cpp: through the image point uv the texture samples.
+    def sample_ray(self, u_pos, u_dir, active=True, wavelength_u=None):
+        # Mitsuba's projector.cpp: through the image point uv the texture samples; in the
+        # spectral variant E / p(λ), the wavelengths drawn from the irradiance there.
         if self.texels is None:
             uv, pdf = Array2f(u_dir), Float(1.0)
         else:
@@ -138,10 +140,14 @@ class Projector(DeltaEmitter):
                                      (0.5 - uv.y) / self.v_factor, 1.0))
         si = dr.zeros(SurfaceInteraction, width)
         si.p, si.uv = dr.zeros(Array3f, width) + vector(self.position), uv
-        E = self.irradiance.eval(si, active)
         d = (vector(self.world_x) * local.x + vector(self.world_y) * local.y
              + vector(self.world_z) * local.z)
-        return Ray(si.p, d, Float(LARGEST)), dr.select(
+        ray = Ray(si.p, d, Float(LARGEST))
+        if wavelength_u is None:
+            E = self.irradiance.eval(si, active)
+        else:
+            ray.wavelengths, E = sample_emission(self.irradiance, si, wavelength_u, active)
+        return ray, dr.select(
             Bool(active), E * (self.intensity * self.image_area) / pdf, 0.0)
 
 
@@ -155,8 +161,14 @@ class TexelDistribution:
         centres = np.stack(np.meshgrid((np.arange(w) + 0.5) / w, (np.arange(h) + 0.5) / h),
                            axis=-1).reshape(-1, 2).astype(np.float32)
         # The texels as the texture holds them (a lookup at a texel's centre is the
-        # texel), reduced to one value as Mitsuba's rebuild_internals does.
-        values = bitmap._single(bitmap.texture.eval(Array2f(*centres.T)))
+        # texel), reduced to one value as Mitsuba's rebuild_internals does: in the
+        # spectral variant a colour texel's by the mean of its model spectrum.
+        texels = bitmap.texture.eval(Array2f(*centres.T))
+        if getattr(bitmap, "spectral", False):
+            coeff = np.stack([np.asarray(c, np.float32) for c in texels[:3]], axis=1)
+            values = spectral_value.model_mean(coeff)
+        else:
+            values = bitmap._single(texels)
         values = np.asarray(values, np.float64).reshape(h, w)
         rows = np.cumsum(values, axis=1)
         self.cond = device_array(Float, rows.astype(np.float32).ravel())

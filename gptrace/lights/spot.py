@@ -35,7 +35,7 @@ from gptrace.textures.texture import ConstantTexture
 from gptrace.plugin import f32, vector
 from gptrace.registry import register
 
-from .emitter import DeltaEmitter, direction_sample, is_uniform, lookup_at
+from .emitter import DeltaEmitter, direction_sample, is_uniform, lookup_at, sample_emission
 
 
 @register("emitter", "spot")
@@ -112,17 +112,24 @@ class SpotLight(DeltaEmitter):
             I = I * self.texture.eval(si, lit)
         return ds, dr.select(lit, I * falloff / dr.square(ds.dist), 0.0)
 
-    def sample_ray(self, u_pos, u_dir, active=True):
+    def sample_ray(self, u_pos, u_dir, active=True, wavelength_u=None):
         # Mitsuba's spot.cpp: a direction uniform in the cutoff cone, drawn with the
-        # position sample, weight I T(uv) falloff / pdf_cone.
+        # position sample, weight I T(uv) falloff / pdf_cone; in the spectral variant
+        # I / p(λ), the wavelengths drawn from the intensity, T at them.
         local = square_to_uniform_cone(u_pos, self.cos_cutoff)
         pdf = square_to_uniform_cone_pdf(local, self.cos_cutoff)
         width = dr.width(local.x)
         si = dr.zeros(SurfaceInteraction, width)
         si.p, si.uv = dr.zeros(Array3f, width) + vector(self.position), self.texture_uv(local)
         lit = Bool(active)
-        I = self.intensity.eval(si, lit) * self.texture.eval(si, lit)
         d = (vector(self.world_x) * local.x + vector(self.world_y) * local.y
              + vector(self.world_z) * local.z)
-        return Ray(si.p, d, Float(LARGEST)), dr.select(lit, I * (self.falloff(local) / pdf),
-                                                       0.0)
+        ray = Ray(si.p, d, Float(LARGEST))
+        if wavelength_u is None:
+            I = self.intensity.eval(si, lit) * self.texture.eval(si, lit)
+        else:
+            si.wavelengths, I = sample_emission(self.intensity, si, wavelength_u, lit)
+            ray.wavelengths = si.wavelengths
+            if self.textured:
+                I = I * self.texture.eval(si, lit)
+        return ray, dr.select(lit, I * (self.falloff(local) / pdf), 0.0)

@@ -56,3 +56,54 @@ class Blackbody(SpectrumTexture):
 
     def mean(self) -> np.ndarray:
         return np.full(3, self._mean)
+
+    @dr.syntax
+    def sample_spectrum(self, si, u, active=True):
+        """Wavelengths drawn by Wien's approximation to Planck's law, each the root of its
+        CDF ``(F(λ) - F(360)) / (F(830) - F(360)) = u``, found by Newton steps that fall
+        back to bisection until within 1e-5 of the integral or of the range, weight
+        ``B(λ) / p(λ)`` (Mitsuba's ``sample_spectrum`` and ``cdf_and_pdf``, in float32)."""
+        f = _F
+        K = f(self.temperature)
+        c1 = f(C1)
+        c1_2 = c1 * c1
+        c1_3, c1_4 = c1_2 * c1, c1_2 * c1_2
+        # The constant factors of F's terms, grouped as Mitsuba's expression groups them.
+        c0k, k1 = f(C0) * K, f(3) * c1_2 * K
+        k2, k3 = f(6) * c1 * (K * K), f(6) * (K * K * K)
+
+        def cdf_pdf(lam):
+            lam = lam * 1e-9
+            lam2 = dr.square(lam)
+            lam3 = lam2 * lam
+            expval = dr.exp(-float(c1) / (float(K) * lam))
+            poly = float(c1_3) + float(k1) * lam + float(k2) * lam2 + float(k3) * lam3
+            cdf = float(c0k) * expval * poly / (float(c1_4) * lam3)
+            return cdf, _C0_NM * expval / (lam2 * lam3)
+
+        lo_cdf, _ = cdf_pdf(Float(CIE_MIN))
+        hi_cdf, _ = cdf_pdf(Float(CIE_MAX))
+        integral = hi_cdf - lo_cdf
+        n = dr.width(u)
+        lams, weights = [], []
+        for k in range(4):
+            sample = dr.fma(u[k], integral, lo_cdf)
+            a, b = dr.full(Float, CIE_MIN, n), dr.full(Float, CIE_MAX, n)
+            t = dr.full(Float, 0.5 * (CIE_MIN + CIE_MAX), n)
+            deriv = dr.zeros(Float, n)
+            going = dr.full(Bool, True, n)   # every lane evaluates once, as there
+            searching = Bool(active) & going
+            while going:
+                t = dr.select((t > a) & (t < b), t, 0.5 * (a + b))
+                value, deriv = cdf_pdf(t)
+                value = value - sample
+                searching &= (dr.abs(value) > 1e-5 * integral) \
+                    & (b - a > float(f(1e-5) * f(CIE_MAX - CIE_MIN)))
+                below = value <= 0.0
+                a = dr.select(searching & below, t, a)
+                b = dr.select(searching & ~below, t, b)
+                t = dr.select(searching, t - value / deriv, t)
+                going = searching
+            lams.append(t)
+            weights.append(self._at(t, active) / (deriv / integral))
+        return Array4f(*lams), Array4f(*weights)

@@ -73,6 +73,84 @@ def _search_steps(count: int) -> int:
     return int(np.ceil(np.log2(max(count - 1, 1)))) + 1
 
 
+def _sampling_tables(spectra) -> dict:
+    """The host tables of Mitsuba's sampling of the sampled spectra ``spectra`` (a list
+    of (wavelengths, values, regular)), end to end: each spectrum's CDF at the ends of
+    its intervals, trapezoid sums accumulated in double and stored in float32, the
+    range of its intervals with mass and the integral (the CDF at the last of them);
+    for a regular one its interval and inverse as Mitsuba's ``ContinuousDistribution``
+    holds them (``compute_cdf_scalar``), for an irregular one its nodes
+    (``IrregularContinuousDistribution``)."""
+    out = {k: [] for k in ("cdf_first", "valid_lo", "valid_hi", "integral", "interval",
+                           "inv_interval", "lo")}
+    cdf_all, start = [], 0
+    for w, v, regular in spectra:
+        x = np.asarray(w, np.float32).astype(np.float64)
+        y = np.asarray(v, np.float32).astype(np.float64)
+        if regular:
+            h = (x[-1] - x[0]) / (x.size - 1)
+            mass = 0.5 * h * (y[:-1] + y[1:])
+        else:
+            h = 0.0
+            mass = 0.5 * (x[1:] - x[:-1]) * (y[:-1] + y[1:])
+        nonzero = np.flatnonzero(mass > 0)
+        if nonzero.size == 0:
+            raise ValueError("a sampled spectrum that emits light has no mass to sample "
+                             "wavelengths from (all its values are 0)")
+        cdf = np.cumsum(mass).astype(np.float32)
+        interval = np.float32(h)
+        out["cdf_first"].append(start)
+        out["valid_lo"].append(int(nonzero[0]))
+        out["valid_hi"].append(int(nonzero[-1]))
+        out["integral"].append(cdf[nonzero[-1]])
+        out["interval"].append(interval)
+        out["inv_interval"].append(np.float32(1) / interval if regular else np.float32(0))
+        out["lo"].append(np.float32(x[0]))
+        cdf_all.append(cdf)
+        start += cdf.size
+    out["cdf"] = np.concatenate(cdf_all)
+    span = max(hi - lo for lo, hi in zip(out["valid_lo"], out["valid_hi"]))
+    out["steps"] = int(np.log2(span)) + 1 if span > 0 else 0
+    return out
+
+
+def _sample(wavelengths: Float, values: Float, cdf: Float, first, cdf_first, valid_lo,
+            valid_hi, integral, interval, inv_interval, lo, regular, steps: int, u: Float,
+            active) -> Float:
+    """The wavelength at which the normalised CDF of the lanes' sampled spectra is
+    ``u`` (scalars or per lane, as :func:`_sampling_tables` lays them out): Mitsuba's
+    ``sample`` of its (irregular) continuous distribution, the interval by its binary
+    search (``steps`` steps from the first to the last interval with mass), the CDF's
+    quadratic inverted within it."""
+    active = Bool(active)
+    s = u * integral
+    lo_i, hi_i = UInt32(valid_lo) + 0, UInt32(valid_hi) + 0
+    for _ in range(steps):
+        middle = (lo_i + hi_i) >> 1
+        c = dr.gather(Float, cdf, UInt32(cdf_first) + middle, active)
+        below = ((c < s) | (c == 0)) & (c != integral)
+        lo_i = dr.select(below, dr.minimum(middle + 1, hi_i), lo_i)
+        hi_i = dr.select(below, hi_i, middle)
+    i = lo_i
+    y0 = dr.gather(Float, values, UInt32(first) + i, active)
+    y1 = dr.gather(Float, values, UInt32(first) + i + 1, active)
+    c0 = dr.gather(Float, cdf, UInt32(cdf_first) + i - 1, active & (i > 0))
+    x0 = dr.gather(Float, wavelengths, UInt32(first) + i, active)
+    x1 = dr.gather(Float, wavelengths, UInt32(first) + i + 1, active)
+    w = x1 - x0
+    # Regular: ContinuousDistribution::sample; irregular: its Irregular twin.
+    s_reg = (s - c0) * inv_interval
+    t_reg = dr.select(y0 == y1, s_reg * dr.rcp(y0),
+                      (y0 - dr.safe_sqrt(dr.fma(y0, y0, 2.0 * s_reg * (y1 - y0))))
+                      * dr.rcp(y0 - y1))
+    s_irr = (s - c0) / w
+    t_irr = dr.select(y0 == y1, s_irr / y0,
+                      (y0 - dr.safe_sqrt(dr.square(y0) + 2.0 * s_irr * (y1 - y0)))
+                      / (y0 - y1))
+    return dr.select(Bool(regular), dr.fma(Float(i) + t_reg, interval, lo),
+                     dr.fma(t_irr, w, x0))
+
+
 class SampledSpectrum(SpectrumTexture):
     name = "irregular"
 
@@ -115,6 +193,23 @@ class SampledSpectrum(SpectrumTexture):
 
     def mean(self) -> np.ndarray:
         return self.rgb
+
+    def sample_spectrum(self, si, u, active=True):
+        """Wavelengths drawn in proportion to the spectrum, weight its integral
+        (Mitsuba's ``regular`` and ``irregular`` ``sample_spectrum``). Its CDF is
+        built on first use (a pass traced before any is recorded)."""
+        t = self.__dict__.get("_sampling")
+        if t is None:
+            t = _sampling_tables([(*self.samples, self.regular)])
+            t["cdf"] = device_array(Float, t["cdf"])
+            self._sampling = t
+        integral = float(t["integral"][0])
+        lam = Array4f(*(_sample(self.wavelengths, self.values, t["cdf"], 0, 0,
+                                t["valid_lo"][0], t["valid_hi"][0], integral,
+                                float(t["interval"][0]), float(t["inv_interval"][0]),
+                                float(t["lo"][0]), self.regular, t["steps"], u[k], active)
+                        for k in range(4)))
+        return lam, dr.zeros(Array4f, dr.width(lam)) + integral
 
     @classmethod
     def table(cls, by_slot: dict, slots: int) -> "SpectrumTable":
@@ -171,3 +266,42 @@ class SpectrumTable:
         return Array4f(*(_interpolate(self.wavelengths, self.values, wavelengths[k], first,
                                       count, lo, hi, inv_step, regular, self.steps, active)
                          for k in range(4)))
+
+    def sample_spectrum(self, slot: UInt32, u: Array4f, active):
+        """The lanes' wavelengths drawn from their spectra with ``u``, and the weights
+        (:meth:`SampledSpectrum.sample_spectrum`, each lane in its own spectrum). The
+        CDFs are built on first use from the table's own arrays."""
+        t = self.__dict__.get("_sampling")
+        if t is None:
+            w, v = np.asarray(self.wavelengths), np.asarray(self.values)
+            first, count = np.asarray(self.offset), np.asarray(self.count)
+            regular = np.ones(first.size, bool) if self.regular is None else \
+                np.asarray(self.regular) != 0
+            held = np.flatnonzero(np.asarray(self.holder))
+            host = _sampling_tables([(w[first[k]:first[k] + count[k]],
+                                      v[first[k]:first[k] + count[k]], regular[k])
+                                     for k in held])
+            t = {"steps": host["steps"], "cdf": device_array(Float, host["cdf"])}
+            for name in ("cdf_first", "valid_lo", "valid_hi", "integral", "interval",
+                         "inv_interval", "lo"):
+                column = np.zeros(first.size, np.float64)
+                column[held] = host[name]
+                t[name] = device_array(UInt32 if name in ("cdf_first", "valid_lo",
+                                                          "valid_hi") else Float, column)
+            self._sampling = t
+        active = Bool(active)
+
+        def per_lane(name, kind=Float):
+            return dr.gather(kind, t[name], slot, active)
+
+        first = dr.gather(UInt32, self.offset, slot, active)
+        regular = True if self.regular is None else \
+            dr.gather(UInt32, self.regular, slot, active) != 0
+        integral = per_lane("integral")
+        args = (first, per_lane("cdf_first", UInt32), per_lane("valid_lo", UInt32),
+                per_lane("valid_hi", UInt32), integral, per_lane("interval"),
+                per_lane("inv_interval"), per_lane("lo"), regular, t["steps"])
+        values, cdf = self.values, t["cdf"]
+        lam = Array4f(*(_sample(self.wavelengths, values, cdf, *args, u[k], active)
+                        for k in range(4)))
+        return lam, Array4f(integral, integral, integral, integral)

@@ -14,7 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from gptrace.backend import Array1f, Array2f, Array3f, Array4f, Float
-from gptrace.core import spectral_value, variant
+from gptrace.core import spectral_value, variant, wavelengths
 from gptrace.plugin import Plugin
 
 
@@ -64,6 +64,14 @@ class Texture(Plugin):
         """The average over the texture's domain (linear RGB)."""
         raise NotImplementedError
 
+    def sample_spectrum(self, si, u, active=True):
+        """``(wavelengths, value / density)`` drawn from the texture's spectrum at ``si``
+        with the four numbers ``u`` (the spectral variant's emission sampling, Mitsuba's
+        ``Texture::sample_spectrum``): here uniformly on [360, 830] nm, Mitsuba's
+        ``bitmap``'s strategy; a light tracer refuses the textures Mitsuba has none for."""
+        lam, width = wavelengths.sample_uniform_spectrum(u)
+        return lam, self.eval(replace(si, wavelengths=lam), active) * width
+
 
 class ConstantTexture(Texture):
     """The same value everywhere; it enters kernels as a literal."""
@@ -93,6 +101,12 @@ class ConstantTexture(Texture):
         if variant.is_mono():
             return Array1f(variant.mono_value(self.constant))
         return Array3f(*[float(np.float32(c)) for c in self.constant])
+
+    def sample_spectrum(self, si, u, active=True):
+        """Wavelengths drawn from the record's spectrum
+        (:func:`gptrace.core.wavelengths.sample_record`)."""
+        r = [float(np.float32(c)) for c in self.spectral]
+        return wavelengths.sample_record(Array4f(*r[:4]), r[4], self.d65, u, active)
 
     def eval_1(self, si, active=True) -> Float:
         """Its single value, as Mitsuba's: the RGB average; in the spectral variant the
