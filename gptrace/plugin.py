@@ -39,6 +39,9 @@ class Plugin:
     #: the colour kinds' base classes narrow it to ``("rgb",)`` and each plugin lists
     #: the variants it has been made and validated for. The loader refuses the others.
     variants: tuple = ("rgb", "spectral", "mono")
+    #: The variants Mitsuba 3.9.1 itself refuses the plugin in, with its words; the
+    #: loader says so instead of "not available yet".
+    mitsuba_refuses: dict = {}
     #: Where the scene declares it (file:line), for messages; set by the loader.
     where = param.host()
     #: The declared parameters (:mod:`gptrace.param`) by attribute name, the base

@@ -149,6 +149,11 @@ class SceneContext:
             raise SceneError(f"{props.where}: unsupported {kind} plugin '{props.type}'{hint}; "
                              f"gptrace supports: {', '.join(registry.names(kind))}")
         if variant.variant() not in cls.variants:
+            why = cls.mitsuba_refuses.get(variant.variant())
+            if why:
+                raise props.error(f"{kind} '{props.type}' does not render in the "
+                                  f"{variant.variant()} variant, as in Mitsuba 3.9.1 "
+                                  f"({why})", VariantError)
             raise props.error(f"{kind} '{props.type}' is not available in gptrace's "
                               f"{variant.variant()} variant yet (it renders in "
                               f"{', '.join(cls.variants)})", VariantError)

@@ -89,9 +89,9 @@ class SunskyBase(Emitter):
     the radiance, the sampling and the densities, given :meth:`sun_state`."""
 
     environment = True
-    #: Mitsuba 3.9.1's ``BaseSunskyEmitter`` refuses its mono variant ("can only render
-    #: in Spectral or RGB modes"); so does gptrace's loader.
     variants = ("rgb", "spectral")
+    #: Mitsuba 3.9.1's ``BaseSunskyEmitter`` refuses its mono variant.
+    mitsuba_refuses = {"mono": "its sunsky can only render in spectral or RGB modes"}
     albedo = param.texture("albedo", 0.3, "reflectance")
 
     def __init__(self, props):

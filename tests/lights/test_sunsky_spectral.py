@@ -217,7 +217,7 @@ def test04_spectral_tables_are_mitsubas():
 def test05_mono_is_refused_as_by_mitsuba(mi_spectral, name):   # noqa: F811
     """Mitsuba 3.9.1 renders the sun and sky in its RGB and spectral variants only
     (sunsky.h throws in mono); gptrace's loader refuses the mono variant."""
-    with pytest.raises(VariantError, match=f"{name}.*mono"):
+    with pytest.raises(VariantError, match=f"{name}.*mono variant, as in Mitsuba 3.9.1"):
         load_dict({"type": "scene", "light": {"type": name}}, variant="mono")
     previous = mi_spectral.variant()
     mi_spectral.set_variant("llvm_ad_mono")
