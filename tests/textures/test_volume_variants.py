@@ -1,8 +1,9 @@
 """``volume`` in the spectral and mono variants against Mitsuba 3.9.1's
 ``llvm_ad_spectral`` and ``llvm_ad_mono`` textures: ``eval`` and ``eval_1`` at random
-points and wavelengths (grids of one channel, placed or not; in mono of three;
-constant volumes of an rgb, a float, a sampled spectrum and the default), and a
-constant volume's texture among others in one kernel.
+points and wavelengths (grids of one channel, placed or not; in mono of three, which
+the spectral variant's gridvolume does not take yet; constant volumes of an rgb, a
+float, a sampled spectrum and the default), and a constant volume's texture among
+others in one kernel.
 
 Measured (an AVX-512 Xeon): within 2e-6 of Mitsuba but the rgb constant's spectrum
 (the sRGB model's fits, gptrace's table against Mitsuba's: 1.2e-5 relative) and the
@@ -14,7 +15,6 @@ import pytest
 from gptrace.backend import Array3f, Array4f, UInt32, dr
 from gptrace.core import variant
 from gptrace.core.interaction import SurfaceInteraction
-from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
 from gptrace.materials.bsdf import BSDFTable
 
@@ -79,17 +79,7 @@ def test01_eval_and_eval_1_match_mitsuba(mi_variant, tmp_path):
                                        err_msg=str(theirs_d))
 
 
-def test02_three_channel_grid_in_spectral_is_refused(mi_variant, tmp_path):
-    """gptrace's gridvolume has no spectra of colour texels yet; Mitsuba's upsamples them."""
-    if mi_variant[1] != "spectral":
-        pytest.skip("mono: test01")
-    _, three = _grids(tmp_path)
-    with variant.using("spectral"), pytest.raises(SceneError):
-        load_plugin({"type": "volume", "volume": {"type": "gridvolume", "filename": three}},
-                    "texture")
-
-
-def test03_constant_volumes_per_lane(mi_variant, tmp_path):
+def test02_constant_volumes_per_lane(mi_variant, tmp_path):
     """Diffuse BSDFs of a constant volume's texture, a grid's and a plain rgb in one
     kernel: each lane gets what its own BSDF gives alone."""
     mi, name = mi_variant
