@@ -56,3 +56,45 @@ def test03_bad_value_rejected_as_by_mitsuba(mi, d, message):
         mi.load_dict({"type": "diffuse", "reflectance": d})
     with pytest.raises(SceneError, match=r"'reflectance': texture 'rawconstant': " + message):
         load_plugin({"type": "diffuse", "reflectance": d})
+
+
+@pytest.mark.parametrize("name", ["spectral", "mono"])
+@pytest.mark.parametrize("value", [0.3, -2.0, [0.3, 0.2, 1.5]])
+def test04_spectral_and_mono_as_mitsuba(name, value):
+    """In spectral and mono a float is that value at every wavelength, alone and packed
+    with other diffuse BSDFs' constants; a 3-vector's ``eval`` is refused, as Mitsuba
+    refuses it ("not defined for 3 channels")."""
+    import copy
+
+    from gptrace.backend import Array4f, Float, UInt32
+    from gptrace.core import variant
+    from gptrace.plugin import PluginTable
+    mi = pytest.importorskip("mitsuba")
+    previous = mi.variant()
+    mi.set_variant(f"llvm_ad_{name}")
+    try:
+        t = mi.load_dict({"type": "rawconstant", "value": copy.deepcopy(value)})
+        si = mi.SurfaceInteraction3f()
+        if name == "spectral":
+            si.wavelengths = mi.Spectrum([450, 500, 600, 700])
+        try:
+            theirs = np.array(t.eval(si)).ravel()
+        except RuntimeError as e:
+            theirs = str(e)
+    finally:
+        if previous is not None:
+            mi.set_variant(previous)
+    with variant.using(name):
+        d = {"type": "diffuse", "reflectance": {"type": "rawconstant", "value": value}}
+        bsdf = load_plugin(d)
+        si = dr.zeros(SurfaceInteraction, 1)
+        si.wavelengths = Array4f(Float(450), Float(500), Float(600), Float(700))
+        if isinstance(theirs, str):
+            assert "3 channels" in theirs
+            with pytest.raises(ValueError, match="3 channels"):
+                bsdf.reflectance.eval(si)
+            return
+        group = PluginTable([bsdf, load_plugin({"type": "diffuse", "reflectance": 0.5})])
+        packed = group.groups[0].view(UInt32(0), True).reflectance.eval(si)
+        for ours in (bsdf.reflectance.eval(si), packed):
+            np.testing.assert_allclose(np.array(ours).ravel(), theirs, rtol=1e-6)
