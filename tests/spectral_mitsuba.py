@@ -3,6 +3,8 @@
 The fixture sets the variant for one test module and restores the one set before it, so
 that the RGB tests that follow in the same run (the session's ``mi`` fixture) keep theirs.
 """
+import contextlib
+
 import gptrace  # noqa: F401  (must precede any mitsuba import)
 import pytest
 
@@ -15,6 +17,19 @@ def mi_spectral():
     yield mitsuba
     if previous is not None:
         mitsuba.set_variant(previous)
+
+
+@contextlib.contextmanager
+def mitsuba_in(variant: str):
+    """Mitsuba in ``llvm_ad_<variant>`` for the block, the variant set before restored."""
+    mitsuba = pytest.importorskip("mitsuba")
+    previous = mitsuba.variant()
+    mitsuba.set_variant(f"llvm_ad_{variant}")
+    try:
+        yield mitsuba
+    finally:
+        if previous is not None:
+            mitsuba.set_variant(previous)
 
 
 def spectral_si(mi, wavelengths):

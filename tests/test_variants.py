@@ -138,17 +138,12 @@ def test_single_values_are_mitsubas(name, value):
     import copy
 
     from gptrace.loader import load_plugin
-    mi = pytest.importorskip("mitsuba")
-    previous = mi.variant()
-    mi.set_variant(f"llvm_ad_{name}")
-    try:
+    from tests.spectral_mitsuba import mitsuba_in
+    with mitsuba_in(name) as mi:
         vol = mi.load_dict({"type": "constvolume", "value": copy.deepcopy(value)})
         it = mi.Interaction3f()
         it.p = mi.Point3f(0.5, 0.5, 0.5)
         theirs = float(np.asarray(vol.eval_1(it)).ravel()[0])
-    finally:
-        if previous is not None:
-            mi.set_variant(previous)
     from gptrace.backend import Array3f
     with variant.using(name):
         volume = load_plugin({"type": "constvolume", "value": copy.deepcopy(value)})

@@ -69,10 +69,8 @@ def test04_spectral_and_mono_as_mitsuba(name, value):
     from gptrace.backend import Array4f, Float, UInt32
     from gptrace.core import variant
     from gptrace.plugin import PluginTable
-    mi = pytest.importorskip("mitsuba")
-    previous = mi.variant()
-    mi.set_variant(f"llvm_ad_{name}")
-    try:
+    from tests.spectral_mitsuba import mitsuba_in
+    with mitsuba_in(name) as mi:
         t = mi.load_dict({"type": "rawconstant", "value": copy.deepcopy(value)})
         si = mi.SurfaceInteraction3f()
         if name == "spectral":
@@ -81,9 +79,6 @@ def test04_spectral_and_mono_as_mitsuba(name, value):
             theirs = np.array(t.eval(si)).ravel()
         except RuntimeError as e:
             theirs = str(e)
-    finally:
-        if previous is not None:
-            mi.set_variant(previous)
     with variant.using(name):
         d = {"type": "diffuse", "reflectance": {"type": "rawconstant", "value": value}}
         bsdf = load_plugin(d)
