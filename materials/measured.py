@@ -136,6 +136,8 @@ def _mirror(w: Array3f, sx, sy) -> Array3f:
 @register("bsdf", "measured")
 class Measured(BSDF):
     variants = ("rgb", "spectral")
+    mitsuba_refuses = {"mono": "its measured reads RGB files only in RGB variants and "
+                               "spectral files only in spectral ones"}
     smooth = True
     tables = param.table()   # the five warps' arrays (core/marginal2d.pack)
     description = param.host()
