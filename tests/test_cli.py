@@ -73,7 +73,6 @@ def test05_variants_render_and_refuse_what_they_lack(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "spectral variant" in r.stderr
     scene = tmp_path / "s.xml"
-    scene.write_text('<scene version="3.0.0"><shape type="sphere"><bsdf type="hair"/>'
-                     '</shape></scene>')
-    r = run_cli("render", str(scene), "--variant", "spectral", "-o", str(tmp_path / "x.exr"))
-    assert r.returncode == 2 and "not available in gptrace's spectral variant" in r.stderr
+    scene.write_text('<scene version="3.0.0"><emitter type="sunsky"/></scene>')
+    r = run_cli("render", str(scene), "--variant", "mono", "-o", str(tmp_path / "x.exr"))
+    assert r.returncode == 2 and "does not render in the mono variant" in r.stderr
