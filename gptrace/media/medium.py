@@ -118,7 +118,7 @@ class Medium(Plugin):
     @staticmethod
     def check(props, name: str, volume, upper: float | None) -> None:
         """``volume`` (parameter ``name``) lies in [0, upper] (upper None: [0, ∞))."""
-        lo, hi = volume.min(), volume.max()
+        lo, hi = volume.value_range()
         if lo < 0 or (upper is not None and hi > upper):
             bound = f"[0, {upper:g}]" if upper is not None else "[0, ∞)"
             raise props.error(f"'{name}' must lie in {bound} (got values in [{lo:g}, {hi:g}])")

@@ -53,6 +53,11 @@ class Volume(Plugin):
         """The smallest value of any channel anywhere (for the checks of media)."""
         raise NotImplementedError
 
+    def value_range(self) -> tuple[float, float]:
+        """(smallest, largest) of the values given (a medium's checks bound these, not
+        :meth:`max`, which a spectral grid takes from its upsampled texels)."""
+        return self.min(), self.max()
+
     #: Where the unit cube of the volume's local space lies in the scene.
     to_world: Transform = Transform()
 
