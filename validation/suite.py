@@ -40,6 +40,8 @@ class Entry:
     known_issue: str | None = None  # a renderer disagreement found and not yet fixed
     full_only: str | None = None    # why the quick suite (CI) leaves it out, unless named
     ref_params: dict = field(default_factory=dict)  # $name overrides for the reference only
+    # The variants neither renderer can render it in, and why (a variant run skips it).
+    not_in_variants: dict = field(default_factory=dict)
 
     @property
     def path(self) -> Path:
@@ -89,7 +91,11 @@ SUITE: list[Entry] = [
           _CORE + ["mesh_attribute", "ply", "twosided", "rectangle", "area"]),
     Entry("textures-raw", "textures-raw.xml",
           _CORE + ["volume", "rawconstant", "gridvolume", "constvolume", "roughconductor",
-                   "rectangle", "sphere", "cube", "area"]),
+                   "rectangle", "sphere", "cube", "area"],
+          not_in_variants=dict.fromkeys(("spectral", "mono"), (
+              "its reflectance is a rawconstant 3-vector, which Mitsuba 3.9.1's spectral "
+              "and mono variants cannot evaluate either ('eval() is not defined for 3 "
+              "channels')"))),
     Entry("checkerboard", "checkerboard.xml",
           _CORE + ["checkerboard", "rectangle", "sphere", "cube", "disk", "area", "constant",
                    "box"]),
@@ -576,9 +582,12 @@ def run_suite(mode: str = "quick", names=None, outdir=None, alpha: float = DEFAU
         if log:
             log(f"{e.name:24s} skipped ({why})")
 
+    renderer = overrides.get("renderer", "gptrace")
+    tested_variant = renderer.split(":", 1)[1] if renderer.startswith("gptrace:") else "rgb"
     for e in selected(names, mode):
         why = (f"scene file not found: {e.scene}" if not e.available else
-               not_for_candidates(e) if overrides.get("candidate") is not None else None)
+               e.not_in_variants.get(tested_variant) or
+               (not_for_candidates(e) if overrides.get("candidate") is not None else None))
         if why:
             skip(e, why)
             continue

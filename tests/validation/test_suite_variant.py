@@ -48,3 +48,15 @@ def test_the_variant_picks_the_reference_unless_one_is_given(variant):
     a.reference, a.candidate = "gptrace", None
     _variant_sides(a)
     assert a.reference == "gptrace"
+
+
+def test_an_entry_neither_renderer_renders_in_the_variant_is_skipped(tmp_path):
+    """``Entry.not_in_variants`` (textures-raw: a rawconstant 3-vector reflectance, which
+    Mitsuba's spectral and mono variants cannot evaluate) skips it there with its reason,
+    and keeps it in RGB."""
+    from gptrace.validation import suite
+    assert "rgb" not in suite.BY_NAME["textures-raw"].not_in_variants
+    rc = main(["validate", "--suite", "textures-raw", "--variant", "mono", "--quick",
+               "-o", str(tmp_path)])
+    rec = _records(tmp_path)["textures-raw"]
+    assert rc == 0 and "3 channels" in rec["skipped"]
