@@ -26,6 +26,19 @@ QUICK = {"res": 32, "spp": 32, "passes": 16}
 FULL = {"res": 64, "spp": 64, "passes": 32}
 
 
+#: Entries that cannot be validated in a variant, because Mitsuba 3.9.1 cannot render
+#: them there (gptrace refuses the first too).
+NOT_IN_VARIANTS = {
+    "textures-raw": dict.fromkeys(("spectral", "mono"), (
+        "its reflectance is a rawconstant 3-vector, which Mitsuba 3.9.1's spectral and mono "
+        "variants cannot evaluate either ('eval() is not defined for 3 channels')")),
+    "ptracer-envmap-path": {"spectral": (
+        "with darea = 0 its directionalarea emits rgb 0, and Mitsuba 3.9.1's "
+        "llvm_ad_spectral refuses to load the scene (the emission spectrum to sample "
+        "wavelengths from has 'no probability mass'); ptracer-envmap keeps the lamp")},
+}
+
+
 @dataclass
 class Entry:
     name: str
@@ -40,8 +53,12 @@ class Entry:
     known_issue: str | None = None  # a renderer disagreement found and not yet fixed
     full_only: str | None = None    # why the quick suite (CI) leaves it out, unless named
     ref_params: dict = field(default_factory=dict)  # $name overrides for the reference only
-    # The variants neither renderer can render it in, and why (a variant run skips it).
+    # The variants it cannot be validated in, and why (a variant run skips it): by
+    # default its entry in NOT_IN_VARIANTS.
     not_in_variants: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.not_in_variants = self.not_in_variants or NOT_IN_VARIANTS.get(self.name, {})
 
     @property
     def path(self) -> Path:
@@ -91,11 +108,7 @@ SUITE: list[Entry] = [
           _CORE + ["mesh_attribute", "ply", "twosided", "rectangle", "area"]),
     Entry("textures-raw", "textures-raw.xml",
           _CORE + ["volume", "rawconstant", "gridvolume", "constvolume", "roughconductor",
-                   "rectangle", "sphere", "cube", "area"],
-          not_in_variants=dict.fromkeys(("spectral", "mono"), (
-              "its reflectance is a rawconstant 3-vector, which Mitsuba 3.9.1's spectral "
-              "and mono variants cannot evaluate either ('eval() is not defined for 3 "
-              "channels')"))),
+                   "rectangle", "sphere", "cube", "area"]),
     Entry("checkerboard", "checkerboard.xml",
           _CORE + ["checkerboard", "rectangle", "sphere", "cube", "disk", "area", "constant",
                    "box"]),
