@@ -151,3 +151,17 @@ def test_single_values_are_mitsubas(name, value):
         texture = load_plugin({"type": "diffuse", "reflectance": copy.deepcopy(value)})
         ours_texture = float(np.asarray(texture.reflectance.eval_1(None)).ravel()[0])
     assert abs(ours - theirs) <= 2e-6 and abs(ours_texture - theirs) <= 2e-6
+
+
+def test_a_batch_of_sensors_renders_in_the_spectral_variant():
+    """A batch's rays are its sensors' rays chosen per lane before the wavelengths are
+    drawn; the image's two halves see the same emitting sphere."""
+    d = sphere_scene(1.0, albedo=0.5)
+    d["sensor"] = {"type": "batch",
+                   "a": {"type": "perspective", "fov": 30},
+                   "b": {"type": "perspective", "fov": 30},
+                   "film": {"type": "hdrfilm", "width": 16, "height": 8,
+                            "rfilter": {"type": "box"}}}
+    image = render(loader.load_dict(d, variant="spectral"), spp=16, seed=1).image
+    assert image.shape == (8, 16, 3) and np.all(np.isfinite(image))
+    assert np.allclose(image[:, :8].mean(), image[:, 8:].mean(), rtol=0.05)

@@ -77,7 +77,10 @@ class BatchSensor(Sensor):
         for k, s in enumerate(self.sensors[1:], start=1):
             ray_k, weight_k = s.sample(local, aperture_uv)
             here = index == k
-            ray = dr.select(here, ray_k, ray)
+            # The wavelengths are the render loop's to draw (none yet, in any variant).
+            ray = Ray(dr.select(here, ray_k.o, ray.o), dr.select(here, ray_k.d, ray.d),
+                      dr.select(here, ray_k.maxt, ray.maxt),
+                      dr.select(here, ray_k.time, ray.time), ray.wavelengths)
             if weight is not None or weight_k is not None:
                 weight = dr.select(here, Float(1.0 if weight_k is None else weight_k),
                                    Float(1.0 if weight is None else weight))
