@@ -46,3 +46,13 @@ def truncated(path, size: int):
     write(path)
     path.write_bytes(path.read_bytes()[:size])
     return str(path)
+
+
+#: The tensor files the tests write, by name: the writer's parameters.
+FILES = {
+    "iso": {},
+    "iso-rough": {"alpha_x": 0.7, "n_theta_i": 4, "res": 9},
+    "aniso-quarter": {"alpha_x": 0.15, "alpha_y": 0.45},
+    "aniso-half": {"alpha_x": 0.4, "alpha_y": 0.2, "reduction": 2, "n_phi_i": 4},
+    "aniso-full": {"alpha_x": 0.25, "alpha_y": 0.5, "reduction": 1, "n_phi_i": 5},
+}

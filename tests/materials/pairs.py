@@ -346,3 +346,9 @@ ROUGH = {"type": "roughconductor", "distribution": "ggx", "alpha_u": 0.1, "alpha
 WIDE = {"type": "roughconductor", "distribution": "ggx", "alpha_u": 0.3, "alpha_v": 0.6}
 CHECKER = {"type": "checkerboard", "color0": 0.9, "color1": 0.15,
            "to_uv": np.diag([3.0, 2.0, 1.0, 1.0])}
+
+
+def p3_samples(r):
+    """Mitsuba's samples of the p = 3 lobe: it leaves their tilted angle at 0, so they
+    lie exactly in the cross section (materials/hair.py)."""
+    return r["wo"][:, 1] == 0

@@ -14,7 +14,7 @@ from gptrace.materials.hair import Hair
 from ..adapters import (ALPHA, BSDFAdapter, array3, chi2_p_value, frame_towards,
                         mi_bsdf_eval_pdf, numpy3, unit)
 from ..agreement import DISCRETE, assert_agree, assert_same
-from .pairs import (assert_per_lane, directions, eval_pdf_local, local_at, mi_load,
+from .pairs import (p3_samples, assert_per_lane, directions, eval_pdf_local, local_at, mi_load,
                     same_sample, sample_local, uv_points)
 
 N = 10_000
@@ -35,12 +35,6 @@ CASES = {
 
 def hair(**kw):
     return load_plugin({"type": "hair", **kw})
-
-
-def p3_samples(r):
-    """Mitsuba's samples of the p = 3 lobe: it leaves their tilted angle at 0, so they
-    lie exactly in the cross section (materials/hair.py)."""
-    return r["wo"][:, 1] == 0
 
 
 def test01_create_and_defaults():

@@ -18,9 +18,9 @@ from gptrace.loader import load_plugin
 from tests.variant_mitsuba import mi_variant  # noqa: F401  (fixture)
 
 from ..agreement import DISCRETE, assert_agree, assert_same
-from .pairs import directions, eval_pdf_local, mi_load, same_sample, sample_local, uv_points
+from .pairs import (directions, eval_pdf_local, mi_load, p3_samples, same_sample,
+                    sample_local, uv_points)
 from .spectral_pairs import wavelengths
-from .test_hair import p3_samples
 
 N = 4_000
 RGB = {"type": "rgb", "value": [0.2, 0.25, 0.7]}

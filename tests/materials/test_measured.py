@@ -20,14 +20,7 @@ from .pairs import (assert_per_lane, directions, eval_pdf_local, mi_load, same_s
                     sample_local)
 
 N = 10_000
-
-FILES = {
-    "iso": {},
-    "iso-rough": {"alpha_x": 0.7, "n_theta_i": 4, "res": 9},
-    "aniso-quarter": {"alpha_x": 0.15, "alpha_y": 0.45},
-    "aniso-half": {"alpha_x": 0.4, "alpha_y": 0.2, "reduction": 2, "n_phi_i": 4},
-    "aniso-full": {"alpha_x": 0.25, "alpha_y": 0.5, "reduction": 1, "n_phi_i": 5},
-}
+FILES = bsdf_files.FILES
 
 
 @pytest.fixture(scope="module")

@@ -18,9 +18,9 @@ from tests.spectral_mitsuba import mi_spectral  # noqa: F401  (fixture)
 
 from ..agreement import DISCRETE, assert_agree, assert_same
 from . import bsdf_files
+from .bsdf_files import FILES
 from .pairs import directions, eval_pdf_local, mi_load, same_sample, sample_local
 from .spectral_pairs import wavelengths
-from .test_measured import FILES
 
 N = 4_000
 

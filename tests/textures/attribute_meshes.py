@@ -57,3 +57,22 @@ def grid_mesh(folder, fmt="binary_little_endian", seed=0):
     face = [("r", "uchar", rng.integers(0, 256, m)), ("g", "uchar", rng.integers(0, 256, m)),
             ("b", "uchar", rng.integers(0, 256, m)), ("id_0", "float", rng.random(m))]
     return write_ply(folder / f"grid-{fmt}.ply", fmt, vertex, face, np.array(faces))
+
+
+#: The attributes the test meshes carry.
+NAMES = ["vertex_color", "vertex_density", "vertex_tint_color", "face_color", "face_id"]
+
+
+def _scene(path, texture, mi=None):
+    shape = {"type": "ply", "filename": str(path),
+             "bsdf": {"type": "diffuse", "reflectance": texture}}
+    if mi is not None:
+        shape["to_world"] = mi.ScalarTransform4f().rotate([1, 0, 0], -20).scale(1.5)
+    else:
+        shape["to_world"] = np.array([[1.5, 0, 0, 0], [0, 1.5 * np.cos(np.radians(-20)),
+                                       -1.5 * np.sin(np.radians(-20)), 0],
+                                      [0, 1.5 * np.sin(np.radians(-20)),
+                                       1.5 * np.cos(np.radians(-20)), 0], [0, 0, 0, 1]])
+    return {"type": "scene", "mesh": shape,
+            "ball": {"type": "sphere", "center": [0.0, 0.0, 1.5], "radius": 0.3,
+                     "bsdf": {"type": "diffuse", "reflectance": texture}}}

@@ -9,10 +9,7 @@ from gptrace.errors import SceneError
 from gptrace.loader import load_dict, load_plugin
 from gptrace.readers.ply import read_ply
 
-from .attribute_meshes import grid_mesh
-
-NAMES = ["vertex_color", "vertex_density", "vertex_tint_color", "face_color", "face_id"]
-
+from .attribute_meshes import NAMES, _scene, grid_mesh
 
 @pytest.mark.parametrize("fmt", ["ascii", "binary_little_endian"])
 def test01_ply_attributes_are_mitsubas(mi, tmp_path, fmt):
@@ -40,21 +37,6 @@ def test02_polygon_attributes_go_to_each_triangle(tmp_path):
                  "property float w_x\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n"
                  "4 0 1 2 3 0.25\n3 1 4 2 0.75\n")
     assert read_ply(p).attributes["face_w"].ravel().tolist() == [0.25, 0.25, 0.75]
-
-
-def _scene(path, texture, mi=None):
-    shape = {"type": "ply", "filename": str(path),
-             "bsdf": {"type": "diffuse", "reflectance": texture}}
-    if mi is not None:
-        shape["to_world"] = mi.ScalarTransform4f().rotate([1, 0, 0], -20).scale(1.5)
-    else:
-        shape["to_world"] = np.array([[1.5, 0, 0, 0], [0, 1.5 * np.cos(np.radians(-20)),
-                                       -1.5 * np.sin(np.radians(-20)), 0],
-                                      [0, 1.5 * np.sin(np.radians(-20)),
-                                       1.5 * np.cos(np.radians(-20)), 0], [0, 0, 0, 1]])
-    return {"type": "scene", "mesh": shape,
-            "ball": {"type": "sphere", "center": [0.0, 0.0, 1.5], "radius": 0.3,
-                     "bsdf": {"type": "diffuse", "reflectance": texture}}}
 
 
 def ray_values(mi, path, texture, n=4096):

@@ -19,8 +19,7 @@ from gptrace.loader import load_dict
 
 from tests.variant_mitsuba import mi_variant  # noqa: F401  (fixture)
 from ..materials.spectral_pairs import wavelengths
-from .attribute_meshes import grid_mesh, write_ply
-from .test_mesh_attribute import NAMES, _scene
+from .attribute_meshes import NAMES, _scene, grid_mesh, write_ply
 
 N = 4096
 

@@ -6,21 +6,10 @@ from gptrace.backend import Array3f, dr
 from gptrace.core.interaction import SurfaceInteraction
 from gptrace.errors import SceneError
 from gptrace.loader import load_plugin
-from gptrace.readers.vol import write_vol
+
+from .volume_grids import TO_WORLD, _grids
 
 # to_world of the grid: translate, rotate about a unit axis, scale (Mitsuba's order).
-TO_WORLD = dict(translate=[0.1, -0.2, 0.3], axis=[2 ** -0.5, 2 ** -0.5, 0.0], angle=30.0,
-                scale=[0.7, 1.2, 0.9])
-
-
-def _grids(folder):
-    rng = np.random.default_rng(5)
-    one, three = folder / "one.vol", folder / "three.vol"
-    write_vol(one, rng.random((3, 4, 5)))
-    write_vol(three, rng.random((4, 3, 6, 3)))
-    return str(one), str(three)
-
-
 def _cases(mi, folder):
     """(gptrace dict, Mitsuba dict) of each case: grids of 1 and 3 channels, both filters
     and wrap modes, a placed grid, a constant volume."""

@@ -22,7 +22,7 @@ from tests.variant_mitsuba import mi_variant  # noqa: F401  (fixture)
 from ..adapters import array3
 from ..materials.pairs import directions, lanes
 from ..materials.spectral_pairs import wavelengths
-from .test_volume import _grids, TO_WORLD
+from .volume_grids import TO_WORLD, _grids
 
 N = 4096
 SAMPLED = {"type": "spectrum", "value": [[400, 0.3], [550, 0.9], [700, 0.8]]}
