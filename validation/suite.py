@@ -32,6 +32,9 @@ NOT_IN_VARIANTS = {
     "textures-raw": dict.fromkeys(("spectral", "mono"), (
         "its reflectance is a rawconstant 3-vector, which Mitsuba 3.9.1's spectral and mono "
         "variants cannot evaluate either ('eval() is not defined for 3 channels')")),
+    **dict.fromkeys(("bitmap-raw-nearest-mirror", "textured-params"), {"spectral": (
+        "a raw three-channel bitmap is evaluated as a colour, which Mitsuba 3.9.1's "
+        "llvm_ad_spectral refuses at render time (a raw bitmap has no spectrum)")}),
     "ptracer-envmap-path": {"spectral": (
         "with darea = 0 its directionalarea emits rgb 0, and Mitsuba 3.9.1's "
         "llvm_ad_spectral refuses to load the scene (the emission spectrum to sample "
