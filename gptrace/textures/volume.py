@@ -23,14 +23,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from gptrace.backend import Bool, Float, dr
+from gptrace.backend import Bool
 from gptrace.core import variant
 from gptrace.properties import VALUE_TYPES
 from gptrace.registry import register
-from gptrace.volumes.constvolume import ConstVolume
 from gptrace.volumes.volume import check_channels
 
-from .mean import texture_mean
 from .texture import Texture
 
 
@@ -47,25 +45,14 @@ class VolumeTexture(Texture):
             raise props.error(f"parameter 'volume' must be a volume plugin (gridvolume, "
                               f"constvolume; got {v!r})")
         self.volume = check_channels(props, "volume", props.ctx.build(v, "volume", "volume"))
-        #: A constant volume's single value in spectral and mono (Mitsuba's), else None.
-        self.single = None
         if variant.variant() == "rgb":
             self.constant = self.volume.constant
-        elif isinstance(self.volume, ConstVolume):
-            self.single = self._constant_single(self.volume)
-
-    @staticmethod
-    def _constant_single(volume: ConstVolume) -> float:
-        """Mitsuba's ``eval_1`` of a constant volume in spectral (its value's mean) or mono
-        (the luminance)."""
-        return float(np.float32(texture_mean(volume.texture)))
 
     def eval(self, si, active=True):
         return self.volume.eval(si.p, Bool(active), si.wavelengths)
 
     def eval_1(self, si, active=True):
-        if self.single is not None:
-            return dr.select(Bool(active), Float(self.single), 0.0)
+        # A constant volume's is Mitsuba's in each variant (ConstVolume.eval_1).
         return self.volume.eval_1(si.p, Bool(active))
 
     def mean(self) -> np.ndarray:
