@@ -36,6 +36,7 @@ import numpy as np
 from .backend import (Array1f, Array2f, Array3f, Array4f, Bool, Float, Int32, UInt32,
                       device_array, dr)
 from .core import spectral_value, variant
+from .core.wavelengths import sample_record
 
 
 class Param:
@@ -91,7 +92,8 @@ class GatheredTexture:
         #: Varying textures of one class evaluated together (a texture class's
         #: ``table``: the spectral variant's sampled spectra).
         self.tables = tables
-        #: The spectral variant's (records, illuminant flags, D65), else None.
+        #: The spectral variant's (records, illuminant flags, D65, single values), else
+        #: None.
         self.spectral = spectral
         #: The mono variant's values (a Float per slot), else None.
         self.mono = mono
@@ -124,6 +126,25 @@ class GatheredTexture:
             here = active & (self.slot == k)
             value = dr.select(here, texture.eval(si, here), value)
         return value
+
+    def sample_spectrum(self, si, u, active=True):
+        """``(wavelengths, value / density)`` drawn with the four numbers ``u`` from each
+        lane's own spectrum (:meth:`Texture.sample_spectrum`): its constant's record, its
+        sampled spectrum or its texture (the spectral variant)."""
+        active = Bool(active)
+        records, illuminant, d65, _ = self.spectral
+        lam, weight = sample_record(dr.gather(Array4f, records, self.slot, active),
+                                    dr.gather(Float, illuminant, self.slot, active), d65, u,
+                                    active)
+        for table in self.tables:
+            here = table.holds(self.slot, active)
+            lam_k, weight_k = table.sample_spectrum(self.slot, u, here)
+            lam, weight = dr.select(here, lam_k, lam), dr.select(here, weight_k, weight)
+        for k, texture in self.varying:
+            here = active & (self.slot == k)
+            lam_k, weight_k = texture.sample_spectrum(si, u, here)
+            lam, weight = dr.select(here, lam_k, lam), dr.select(here, weight_k, weight)
+        return lam, weight
 
     def eval_1(self, si, active=True) -> Float:
         active = Bool(active)

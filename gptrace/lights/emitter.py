@@ -23,8 +23,7 @@ from gptrace.backend import (Array2f, Array3f, Array4f, Bool, Float, Int32, UInt
 from gptrace.core import variant
 from gptrace.core.interaction import Interaction, SurfaceInteraction
 from gptrace.core.ray import RAY_EPSILON, Ray
-from gptrace.core.wavelengths import sample_record, sample_shifted
-from gptrace.param import GatheredTexture
+from gptrace.core.wavelengths import sample_shifted
 from gptrace.plugin import Plugin, PluginTable
 
 
@@ -73,24 +72,9 @@ def sample_emission(texture, si, wavelength_u, active=True):
     """``(wavelengths, Le / p(λ))``: a light path's wavelengths drawn from the emission
     ``texture`` at ``si`` with one uniform number per lane, shifted to four
     (``math::sample_shifted``) as Mitsuba's emitters pass it to
-    ``Texture::sample_spectrum``; a group's texture (a ``GatheredTexture``) samples
-    each lane's own constant, sampled spectrum or texture."""
-    u = sample_shifted(wavelength_u)
-    if not isinstance(texture, GatheredTexture):
-        return texture.sample_spectrum(si, u, active)
-    active, slot = Bool(active), texture.slot
-    records, illuminant, d65 = texture.spectral[:3]
-    lam, weight = sample_record(dr.gather(Array4f, records, slot, active),
-                                dr.gather(Float, illuminant, slot, active), d65, u, active)
-    for table in texture.tables:
-        here = table.holds(slot, active)
-        lam_k, weight_k = table.sample_spectrum(slot, u, here)
-        lam, weight = dr.select(here, lam_k, lam), dr.select(here, weight_k, weight)
-    for k, t in texture.varying:
-        here = active & (slot == k)
-        lam_k, weight_k = t.sample_spectrum(si, u, here)
-        lam, weight = dr.select(here, lam_k, lam), dr.select(here, weight_k, weight)
-    return lam, weight
+    ``Texture::sample_spectrum``; a group's texture
+    (:meth:`gptrace.param.GatheredTexture.sample_spectrum`) samples each lane's own."""
+    return texture.sample_spectrum(si, sample_shifted(wavelength_u), active)
 
 
 def path_emission(texture, ray: Ray, active=True, wavelength_u=None):

@@ -21,7 +21,7 @@ from .volume import Volume
 @register("volume", "constvolume")
 class ConstVolume(Volume):
     variants = ("rgb", "spectral", "mono")
-    #: In the spectral variant, the constant texture of the value (Mitsuba's
+    #: In the spectral and mono variants, the constant texture of the value (Mitsuba's
     #: ``props.texture("value")``), which gives its spectrum; None in RGB.
     texture = None
 
